@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.25)
+project(reliefseg VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(RELIEFSEG_TESTS "Build the tests" ON)
+option(RELIEFSEG_BENCH "Build the benchmarks" OFF)
+option(RELIEFSEG_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(RELIEFSEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(RELIEFSEG_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Shared test meshes")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nanoflann REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED)
+
+# Designated initialisers may leave members at their defaults (the API's habit), and GCC 12's
+# maybe-uninitialized analysis reports false positives inside Eigen's fixed-size types.
+set(RELIEFSEG_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-missing-field-initializers)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND RELIEFSEG_WARNINGS -Wno-maybe-uninitialized)
+endif()
+if(RELIEFSEG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_library(reliefseg
+  src/core/surface_mesh.cpp
+  src/core/mesh_builder.cpp
+  src/core/geometry.cpp
+  src/core/topology.cpp
+  src/core/surface_point.cpp
+  src/core/kd_tree.cpp
+  src/core/closest_point.cpp
+  src/core/dijkstra.cpp
+  src/core/heat_geodesics.cpp
+  src/core/io/io.cpp
+  src/core/io/off.cpp
+  src/core/io/obj.cpp
+  src/core/io/ply.cpp
+  src/core/io/stl.cpp
+  src/core/io/writers.cpp
+  src/synth/primitives.cpp
+)
+target_include_directories(reliefseg PUBLIC include)
+target_link_libraries(reliefseg PUBLIC Eigen3::Eigen fmt::fmt PRIVATE nanoflann::nanoflann OpenMP::OpenMP_CXX)
+target_compile_options(reliefseg PRIVATE ${RELIEFSEG_WARNINGS})
+
+add_executable(reliefseg_cli
+  apps/reliefseg/main.cpp
+  apps/reliefseg/cli.cpp
+  apps/reliefseg/info.cpp
+  apps/reliefseg/convert.cpp
+)
+set_target_properties(reliefseg_cli PROPERTIES OUTPUT_NAME reliefseg)
+target_link_libraries(reliefseg_cli PRIVATE reliefseg spdlog::spdlog nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_options(reliefseg_cli PRIVATE ${RELIEFSEG_WARNINGS})
+
+if(RELIEFSEG_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RELIEFSEG_BENCH)
+  add_subdirectory(bench)
+endif()
+if(RELIEFSEG_FUZZ)
+  add_subdirectory(fuzz)
+endif()

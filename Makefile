@@ -1,0 +1,48 @@
+# reliefseg: `make demo` and `make test` are the two commands of the README's quick start.
+JOBS ?= $(shell nproc)
+DATA ?= $(abspath ../shared/data)
+FUZZ_SECONDS ?= 30
+CMAKE_FLAGS = -G Ninja -DRELIEFSEG_DATA_DIR=$(DATA)
+
+.PHONY: setup build demo test test-sanitize fuzz bench format format-check clean
+
+setup:
+	@scripts/setup
+
+build: setup
+	@cmake -S . -B build/release $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake --build build/release -j $(JOBS)
+
+demo: build
+	@scripts/demo build/release/reliefseg $(DATA)
+
+test: build
+	@ctest --test-dir build/release --output-on-failure -j $(JOBS)
+
+# Debug build of the tests with AddressSanitizer and UndefinedBehaviorSanitizer.
+test-sanitize: setup
+	@cmake -S . -B build/sanitize $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Debug -DRELIEFSEG_SANITIZE=ON >/dev/null
+	@cmake --build build/sanitize -j $(JOBS)
+	@ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir build/sanitize --output-on-failure -j $(JOBS)
+
+# libFuzzer targets (clang): replay the committed corpus, then fuzz each reader FUZZ_SECONDS.
+fuzz: setup
+	@cmake -S . -B build/fuzz $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_COMPILER=clang++ -DRELIEFSEG_FUZZ=ON -DRELIEFSEG_TESTS=OFF >/dev/null
+	@cmake --build build/fuzz -j $(JOBS)
+	@scripts/fuzz build/fuzz $(FUZZ_SECONDS)
+
+bench: setup
+	@cmake -S . -B build/bench $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON -DRELIEFSEG_TESTS=OFF >/dev/null
+	@cmake --build build/bench -j $(JOBS)
+	@build/bench/bench/reliefseg_bench
+
+format:
+	@git ls-files '*.h' '*.cpp' | xargs clang-format -i
+
+format-check:
+	@git ls-files '*.h' '*.cpp' | xargs clang-format --dry-run --Werror
+
+clean:
+	rm -rf build out

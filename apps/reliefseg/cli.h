@@ -1,0 +1,47 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "reliefseg/core/io.h"
+
+namespace reliefseg::cli {
+
+/// Exit codes every subcommand follows.
+enum ExitCode : int {
+  kSuccess = 0,
+  kFailure = 1,   ///< an unexpected failure: a solver, an output that cannot be written
+  kUsage = 2,     ///< bad command line
+  kBadInput = 3,  ///< an unusable input file or user input
+};
+
+/// Options shared by every subcommand.
+struct GlobalOptions {
+  bool quiet = false;
+};
+
+/// Sets up the stderr logger: progress and notes unless --quiet; errors always.
+void setup_logging(const GlobalOptions& options);
+
+/// Adds `--non-manifold split|refuse` to a subcommand.
+void add_non_manifold_option(CLI::App& command, NonManifoldPolicy& policy);
+
+/// Stage progress on stderr, drawn only when stderr is a terminal and not --quiet.
+class ProgressBar {
+ public:
+  ProgressBar(const GlobalOptions& options, int stages);
+  ~ProgressBar();
+  void stage(const std::string& name);
+
+ private:
+  void draw() const;
+  bool enabled_;
+  int stages_;
+  int done_ = 0;
+  std::string name_;
+};
+
+void register_info(CLI::App& app, const GlobalOptions& global);
+void register_convert(CLI::App& app, const GlobalOptions& global);
+
+}  // namespace reliefseg::cli

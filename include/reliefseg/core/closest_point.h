@@ -1,0 +1,40 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "reliefseg/core/surface_point.h"
+
+namespace reliefseg {
+
+struct ClosestPoint {
+  SurfacePoint point;   ///< face and barycentric coordinates, all in [0, 1]
+  Vec3 position;        ///< the point in R^3
+  double distance = 0;  ///< from the query, in model units
+};
+
+/// Exact closest point on the mesh surface, through a bounding-volume hierarchy of the faces;
+/// used to snap user-given 3D points (spots, contours) to the surface. Holds a reference to the
+/// mesh, which must outlive it and not move; queries are thread-safe.
+class ClosestPointQuery {
+ public:
+  /// \throw InvalidInput if the mesh has no faces.
+  explicit ClosestPointQuery(const SurfaceMesh& mesh);
+
+  ClosestPoint closest(const Vec3& p) const;
+
+ private:
+  struct Node {
+    Eigen::AlignedBox3d box;
+    Index first = 0;   ///< leaf: first entry in faces_; inner: index of the left child
+    Index count = 0;   ///< leaf: number of faces; 0 for an inner node (right child = left + 1)
+  };
+  void build(Index node, Index begin, Index end, const std::vector<Vec3>& centroids);
+
+  const SurfaceMesh& mesh_;
+  std::vector<Face> faces_;
+  std::vector<Node> nodes_;
+};
+
+}  // namespace reliefseg

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "reliefseg/core/surface_mesh.h"
+
+namespace reliefseg {
+
+struct Reached {
+  Vertex vertex;
+  double distance = 0;
+};
+
+/// Shortest paths along mesh edges from a set of sources, stopped at a radius: the geodesic
+/// balls of paper 000 §4.1. Edge lengths are Euclidean or the caller's (e.g. the R^6
+/// feature-sensitive metric of paper 001 §3). Graph paths overestimate surface geodesics (by at
+/// most 1/cos(pi/8) - 1 = 8.2% on a regular grid with diagonals; see docs/geodesics.md).
+/// The workspace is reused between runs (cost proportional to the ball, not the mesh), so use
+/// one instance per thread.
+class BoundedDijkstra {
+ public:
+  /// Euclidean edge lengths.
+  explicit BoundedDijkstra(const SurfaceMesh& mesh);
+  /// The caller's edge lengths, which must outlive this object.
+  /// \throw InvalidInput if there is not one finite, non-negative length per edge.
+  BoundedDijkstra(const SurfaceMesh& mesh, const EdgeData<double>& edge_lengths);
+
+  /// Every vertex within `max_distance` of its nearest source, nearest first (sources at 0).
+  /// \throw InvalidInput for an invalid source vertex.
+  const std::vector<Reached>& run(std::span<const Vertex> sources,
+                                  double max_distance = std::numeric_limits<double>::infinity());
+
+ private:
+  const SurfaceMesh& mesh_;
+  EdgeData<double> own_lengths_;
+  const EdgeData<double>* lengths_;
+  std::vector<double> distance_;
+  std::vector<Index> stamp_;  // distance_[v] is valid when stamp_[v] == run_
+  Index run_ = 0;
+  std::vector<Reached> reached_;
+  std::vector<std::pair<double, Index>> heap_;
+};
+
+}  // namespace reliefseg

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "reliefseg/core/surface_mesh.h"
+
+namespace reliefseg {
+
+/// Unit normal of f from its winding; the zero vector for a degenerate face.
+Vec3 face_normal(const SurfaceMesh& mesh, Face f);
+/// Area of f.
+double face_area(const SurfaceMesh& mesh, Face f);
+FaceData<Vec3> face_normals(const SurfaceMesh& mesh);
+FaceData<double> face_areas(const SurfaceMesh& mesh);
+
+/// How face normals are weighted into vertex normals.
+enum class NormalWeighting {
+  Angle,  ///< by the face's interior angle at the vertex (Thürmer & Wüthrich)
+  Area,   ///< by face area: the normalised sum of the faces' cross products
+};
+
+/// Unit vertex normals; a vertex whose faces are all degenerate (or none) gets the zero vector.
+VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh,
+                                NormalWeighting weighting = NormalWeighting::Angle);
+
+/// Euclidean length of every edge.
+EdgeData<double> edge_lengths(const SurfaceMesh& mesh);
+/// Mean Euclidean edge length; 0 for a mesh without edges.
+double mean_edge_length(const SurfaceMesh& mesh);
+/// Axis-aligned bounding box of the vertices (empty for a mesh without vertices).
+Eigen::AlignedBox3d bounding_box(const SurfaceMesh& mesh);
+
+}  // namespace reliefseg

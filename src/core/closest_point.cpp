@@ -1,0 +1,121 @@
+#include "reliefseg/core/closest_point.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "reliefseg/core/errors.h"
+
+namespace reliefseg {
+
+namespace {
+
+constexpr Index kLeafSize = 4;
+
+/// Barycentric coordinates of the point of triangle (a, b, c) closest to p (Ericson,
+/// Real-Time Collision Detection, §5.1.5); degenerate triangles fall on their edges.
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 - d3 > 0 ? d1 / (d1 - d3) : 0;
+    return {1 - v, v, 0};
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 - d6 > 0 ? d2 / (d2 - d6) : 0;
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
+    const double denom = (d4 - d3) + (d5 - d6);
+    const double w = denom > 0 ? (d4 - d3) / denom : 0;
+    return {0, 1 - w, w};
+  }
+  const double sum = va + vb + vc;
+  if (!(sum > 0)) return {1, 0, 0};
+  const double v = vb / sum, w = vc / sum;
+  return {1 - v - w, v, w};
+}
+
+}  // namespace
+
+ClosestPointQuery::ClosestPointQuery(const SurfaceMesh& mesh) : mesh_(mesh) {
+  if (mesh.n_faces() == 0) throw InvalidInput("closest point query on a mesh without faces");
+  faces_.reserve(mesh.n_faces());
+  std::vector<Vec3> centroids(mesh.n_faces());
+  for (Face f : mesh.faces()) {
+    faces_.push_back(f);
+    const auto [a, b, c] = mesh.face_vertices(f);
+    centroids[f.idx()] = (mesh.position(a) + mesh.position(b) + mesh.position(c)) / 3.0;
+  }
+  nodes_.reserve(2 * mesh.n_faces() / kLeafSize + 2);
+  nodes_.emplace_back();
+  build(0, 0, Index(faces_.size()), centroids);
+}
+
+void ClosestPointQuery::build(Index node, Index begin, Index end,
+                              const std::vector<Vec3>& centroids) {
+  Eigen::AlignedBox3d box, centre_box;
+  for (Index i = begin; i < end; ++i) {
+    for (Vertex v : mesh_.face_vertices(faces_[i])) box.extend(mesh_.position(v));
+    centre_box.extend(centroids[faces_[i].idx()]);
+  }
+  nodes_[node].box = box;
+  if (end - begin <= kLeafSize) {
+    nodes_[node].first = begin;
+    nodes_[node].count = end - begin;
+    return;
+  }
+  int axis = 0;
+  centre_box.sizes().maxCoeff(&axis);
+  const Index middle = begin + (end - begin) / 2;
+  std::nth_element(faces_.begin() + begin, faces_.begin() + middle, faces_.begin() + end,
+                   [&](Face x, Face y) { return centroids[x.idx()][axis] < centroids[y.idx()][axis]; });
+  const Index left = Index(nodes_.size());
+  nodes_[node].first = left;
+  nodes_.resize(nodes_.size() + 2);
+  build(left, begin, middle, centroids);
+  build(left + 1, middle, end, centroids);
+}
+
+ClosestPoint ClosestPointQuery::closest(const Vec3& p) const {
+  ClosestPoint best;
+  double best_squared = std::numeric_limits<double>::infinity();
+  std::vector<Index> stack{0};
+  while (!stack.empty()) {
+    const Node& node = nodes_[stack.back()];
+    stack.pop_back();
+    if (node.box.squaredExteriorDistance(p) >= best_squared) continue;
+    if (node.count == 0) {
+      stack.push_back(node.first);
+      stack.push_back(node.first + 1);
+      continue;
+    }
+    for (Index i = node.first; i < node.first + node.count; ++i) {
+      const auto [a, b, c] = mesh_.face_vertices(faces_[i]);
+      const Vec3& pa = mesh_.position(a);
+      const Vec3& pb = mesh_.position(b);
+      const Vec3& pc = mesh_.position(c);
+      const Vec3 bary = closest_on_triangle(p, pa, pb, pc);
+      const Vec3 q = bary[0] * pa + bary[1] * pb + bary[2] * pc;
+      const double squared = (q - p).squaredNorm();
+      if (squared < best_squared) {
+        best_squared = squared;
+        best = {{faces_[i], bary}, q, 0};
+      }
+    }
+  }
+  best.distance = std::sqrt(best_squared);
+  return best;
+}
+
+}  // namespace reliefseg

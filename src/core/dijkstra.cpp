@@ -1,0 +1,69 @@
+#include "reliefseg/core/dijkstra.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <functional>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+
+namespace reliefseg {
+
+BoundedDijkstra::BoundedDijkstra(const SurfaceMesh& mesh)
+    : mesh_(mesh), own_lengths_(edge_lengths(mesh)), lengths_(&own_lengths_),
+      distance_(mesh.n_vertices()), stamp_(mesh.n_vertices(), 0) {}
+
+BoundedDijkstra::BoundedDijkstra(const SurfaceMesh& mesh, const EdgeData<double>& edge_lengths)
+    : mesh_(mesh), lengths_(&edge_lengths), distance_(mesh.n_vertices()),
+      stamp_(mesh.n_vertices(), 0) {
+  if (edge_lengths.size() != mesh.n_edges()) {
+    throw InvalidInput(fmt::format("{} edge lengths given for {} edges", edge_lengths.size(),
+                                   mesh.n_edges()));
+  }
+  for (Edge e : mesh.edges()) {
+    if (!(edge_lengths[e] >= 0) || !std::isfinite(edge_lengths[e])) {
+      throw InvalidInput(fmt::format("edge {} has length {}", e.idx(), edge_lengths[e]));
+    }
+  }
+}
+
+const std::vector<Reached>& BoundedDijkstra::run(std::span<const Vertex> sources,
+                                                 double max_distance) {
+  if (++run_ == 0) {  // the stamp wrapped around: forget every old stamp
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    run_ = 1;
+  }
+  reached_.clear();
+  heap_.clear();
+  const auto later = std::greater<>();
+  for (Vertex s : sources) {
+    if (!s.is_valid() || s.idx() >= mesh_.n_vertices()) {
+      throw InvalidInput(fmt::format("source vertex {} out of range", s.idx()));
+    }
+    if (stamp_[s.idx()] == run_) continue;  // a repeated source
+    stamp_[s.idx()] = run_;
+    distance_[s.idx()] = 0;
+    heap_.emplace_back(0.0, s.idx());
+  }
+  std::make_heap(heap_.begin(), heap_.end(), later);
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    const auto [d, v] = heap_.back();
+    heap_.pop_back();
+    if (d > distance_[v]) continue;  // a stale entry
+    reached_.push_back({Vertex(v), d});
+    for (Halfedge h : mesh_.outgoing_halfedges(Vertex(v))) {
+      const Index w = mesh_.to_vertex(h).idx();
+      const double dw = d + (*lengths_)[mesh_.edge(h)];
+      if (dw > max_distance || (stamp_[w] == run_ && dw >= distance_[w])) continue;
+      stamp_[w] = run_;
+      distance_[w] = dw;
+      heap_.emplace_back(dw, w);
+      std::push_heap(heap_.begin(), heap_.end(), later);
+    }
+  }
+  return reached_;
+}
+
+}  // namespace reliefseg

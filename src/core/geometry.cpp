@@ -1,0 +1,84 @@
+#include "reliefseg/core/geometry.h"
+
+#include <cmath>
+
+namespace reliefseg {
+
+namespace {
+
+Vec3 face_cross(const SurfaceMesh& mesh, Face f) {
+  const auto [a, b, c] = mesh.face_vertices(f);
+  const Vec3& pa = mesh.position(a);
+  return (mesh.position(b) - pa).cross(mesh.position(c) - pa);
+}
+
+/// Interior angle of the face of outgoing halfedge h at its origin.
+double corner_angle(const SurfaceMesh& mesh, Halfedge h) {
+  const Vec3& p = mesh.position(mesh.from_vertex(h));
+  const Vec3 u = mesh.position(mesh.to_vertex(h)) - p;
+  const Vec3 w = mesh.position(mesh.from_vertex(mesh.prev(h))) - p;
+  return std::atan2(u.cross(w).norm(), u.dot(w));
+}
+
+}  // namespace
+
+Vec3 face_normal(const SurfaceMesh& mesh, Face f) {
+  const Vec3 n = face_cross(mesh, f);
+  const double length = n.norm();
+  return length > 0 ? Vec3(n / length) : Vec3::Zero();
+}
+
+double face_area(const SurfaceMesh& mesh, Face f) { return 0.5 * face_cross(mesh, f).norm(); }
+
+FaceData<Vec3> face_normals(const SurfaceMesh& mesh) {
+  FaceData<Vec3> normals(mesh);
+  for (Face f : mesh.faces()) normals[f] = face_normal(mesh, f);
+  return normals;
+}
+
+FaceData<double> face_areas(const SurfaceMesh& mesh) {
+  FaceData<double> areas(mesh);
+  for (Face f : mesh.faces()) areas[f] = face_area(mesh, f);
+  return areas;
+}
+
+VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting) {
+  VertexData<Vec3> normals(mesh, Vec3::Zero());
+  for (Vertex v : mesh.vertices()) {
+    Vec3 sum = Vec3::Zero();
+    for (Halfedge h : mesh.outgoing_halfedges(v)) {
+      if (mesh.is_boundary(h)) continue;
+      const Face f = mesh.face(h);
+      sum += weighting == NormalWeighting::Area ? face_cross(mesh, f)
+                                                : Vec3(corner_angle(mesh, h) * face_normal(mesh, f));
+    }
+    const double length = sum.norm();
+    if (length > 0) normals[v] = sum / length;
+  }
+  return normals;
+}
+
+EdgeData<double> edge_lengths(const SurfaceMesh& mesh) {
+  EdgeData<double> lengths(mesh);
+  for (Edge e : mesh.edges()) {
+    const Halfedge h = mesh.halfedge(e, 0);
+    lengths[e] = (mesh.position(mesh.to_vertex(h)) - mesh.position(mesh.from_vertex(h))).norm();
+  }
+  return lengths;
+}
+
+double mean_edge_length(const SurfaceMesh& mesh) {
+  if (mesh.n_edges() == 0) return 0;
+  const EdgeData<double> lengths = edge_lengths(mesh);
+  double sum = 0;
+  for (double l : lengths.raw()) sum += l;
+  return sum / double(mesh.n_edges());
+}
+
+Eigen::AlignedBox3d bounding_box(const SurfaceMesh& mesh) {
+  Eigen::AlignedBox3d box;
+  for (Vertex v : mesh.vertices()) box.extend(mesh.position(v));
+  return box;
+}
+
+}  // namespace reliefseg

@@ -1,0 +1,104 @@
+#include "reliefseg/core/io.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
+#include "readers.h"
+#include "reliefseg/core/errors.h"
+
+namespace reliefseg {
+
+MeshFormat format_from_path(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".off") return MeshFormat::Off;
+  if (ext == ".obj") return MeshFormat::Obj;
+  if (ext == ".ply") return MeshFormat::Ply;
+  if (ext == ".stl") return MeshFormat::Stl;
+  throw InvalidInput(fmt::format("{}: unknown mesh format '{}' (expected .off, .obj, .ply or .stl)",
+                                 path.string(), ext));
+}
+
+PolygonSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_view name) {
+  switch (format) {
+    case MeshFormat::Off: return io_detail::parse_off(bytes, name);
+    case MeshFormat::Obj: return io_detail::parse_obj(bytes, name);
+    case MeshFormat::Ply: return io_detail::parse_ply(bytes, name);
+    case MeshFormat::Stl: return io_detail::parse_stl(bytes, name);
+  }
+  throw InvalidInput(fmt::format("{}: unknown mesh format", name));
+}
+
+BuiltMesh read_mesh_from_memory(std::string_view bytes, MeshFormat format, std::string_view name,
+                                const ReadOptions& options) {
+  const PolygonSoup soup = parse_mesh(bytes, format, name);
+  return build_mesh(soup, {.non_manifold = options.non_manifold, .source = std::string(name)});
+}
+
+BuiltMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options) {
+  const MeshFormat format = format_from_path(path);
+  return read_mesh_from_memory(read_file(path), format, path.string(), options);
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InvalidInput(fmt::format("{}: is a directory", path.string()));
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InvalidInput(fmt::format("{}: cannot open ({})", path.string(), std::strerror(errno)));
+  }
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size < 0) throw InvalidInput(fmt::format("{}: cannot determine its size", path.string()));
+  std::string bytes(std::size_t(size), '\0');
+  in.seekg(0);
+  if (!in.read(bytes.data(), size)) {
+    throw InvalidInput(fmt::format("{}: read failed", path.string()));
+  }
+  return bytes;
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
+  std::string temp = fmt::format("{}/.{}.tmp-XXXXXX", dir.string(), path.filename().string());
+  const int fd = ::mkstemp(temp.data());
+  auto fail = [&](const char* what) {
+    const int error = errno;
+    if (fd >= 0) ::close(fd);
+    ::unlink(temp.c_str());
+    throw IoError(fmt::format("{}: {} failed ({})", path.string(), what, std::strerror(error)));
+  };
+  if (fd < 0) {
+    throw IoError(fmt::format("{}: cannot create a file in {} ({})", path.string(), dir.string(),
+                              std::strerror(errno)));
+  }
+  std::size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) fail("write");
+    written += std::size_t(n);
+  }
+  if (::fchmod(fd, 0644) != 0) fail("chmod");
+  if (::fsync(fd) != 0) fail("fsync");
+  if (::close(fd) != 0) {
+    ::unlink(temp.c_str());
+    throw IoError(fmt::format("{}: close failed ({})", path.string(), std::strerror(errno)));
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(temp.c_str());
+    throw IoError(fmt::format("{}: rename failed ({})", path.string(), std::strerror(error)));
+  }
+}
+
+}  // namespace reliefseg

@@ -1,0 +1,67 @@
+#include "reliefseg/core/closest_point.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/mesh_builder.h"
+#include "reliefseg/synth/primitives.h"
+
+namespace reliefseg {
+namespace {
+
+// Brute force over all faces, using the projection when it falls inside and the edges otherwise.
+double brute_force_distance(const SurfaceMesh& mesh, const Vec3& p) {
+  double best = 1e300;
+  for (Face f : mesh.faces()) {
+    const auto [a, b, c] = mesh.face_vertices(f);
+    const Vec3 pa = mesh.position(a), pb = mesh.position(b), pc = mesh.position(c);
+    const Vec3 bary = barycentric_coordinates(p, pa, pb, pc);
+    if (bary.minCoeff() >= 0) {
+      best = std::min(best, (bary[0] * pa + bary[1] * pb + bary[2] * pc - p).norm());
+    }
+    for (auto [s, t] : {std::pair{pa, pb}, std::pair{pb, pc}, std::pair{pc, pa}}) {
+      const double x = std::clamp((p - s).dot(t - s) / (t - s).squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (s + x * (t - s) - p).norm());
+    }
+  }
+  return best;
+}
+
+TEST(ClosestPoint, AgreesWithBruteForceOnAPerturbedSphereAndAPlane) {
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> coordinate(-1.5, 1.5);
+  for (const SurfaceMesh& mesh : {make_sphere(2), make_plane({.nx = 9, .ny = 7, .jitter = 0.3})}) {
+    const ClosestPointQuery query(mesh);
+    for (int q = 0; q < 200; ++q) {
+      const Vec3 p(coordinate(random), coordinate(random), coordinate(random));
+      const ClosestPoint hit = query.closest(p);
+      EXPECT_NEAR(hit.distance, brute_force_distance(mesh, p), 1e-12);
+      EXPECT_NEAR((position(mesh, hit.point) - hit.position).norm(), 0, 1e-12);
+      EXPECT_GE(hit.point.bary.minCoeff(), -1e-15);
+      EXPECT_NEAR(hit.point.bary.sum(), 1.0, 1e-12);
+    }
+  }
+}
+
+TEST(ClosestPoint, PointsOnTheSurfaceSnapToThemselves) {
+  const SurfaceMesh mesh = make_sphere(3);
+  const ClosestPointQuery query(mesh);
+  for (Face f : mesh.faces()) {
+    const Vec3 p = position(mesh, {f, Vec3(0.25, 0.25, 0.5)});
+    const ClosestPoint hit = query.closest(p);
+    EXPECT_LT(hit.distance, 1e-12);
+    EXPECT_EQ(hit.point.face, f);
+  }
+}
+
+TEST(ClosestPoint, RefusesAMeshWithoutFaces) {
+  PolygonSoup soup;
+  soup.points = {{0, 0, 0}};
+  const BuiltMesh built = build_mesh(soup);
+  EXPECT_THROW(ClosestPointQuery{built.mesh}, InvalidInput);
+}
+
+}  // namespace
+}  // namespace reliefseg

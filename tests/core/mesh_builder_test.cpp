@@ -1,0 +1,140 @@
+#include "reliefseg/core/mesh_builder.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/topology.h"
+#include "test_support.h"
+
+namespace reliefseg {
+namespace {
+
+PolygonSoup soup(std::vector<Vec3> points, std::vector<std::vector<Index>> faces) {
+  PolygonSoup s;
+  s.points = std::move(points);
+  for (const auto& f : faces) s.add_face(f);
+  return s;
+}
+
+std::string error_of(const PolygonSoup& s, const BuildOptions& options = {}) {
+  try {
+    build_mesh(s, options);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::vector<Vec3> kSquare = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+
+TEST(BuildMesh, KeepsInputOrderOfVerticesAndFaces) {
+  const BuiltMesh built = build_mesh(soup(kSquare, {{0, 1, 2}, {0, 2, 3}}));
+  test::expect_valid_connectivity(built.mesh);
+  const auto f1 = built.mesh.face_vertices(Face(1));
+  EXPECT_EQ(f1[0], Vertex(0));
+  EXPECT_EQ(f1[1], Vertex(2));
+  EXPECT_EQ(f1[2], Vertex(3));
+  EXPECT_EQ(built.mesh.position(Vertex(2)), kSquare[2]);
+  EXPECT_TRUE(built.report.is_manifold());
+}
+
+TEST(BuildMesh, TriangulatesPolygonsAndMapsTrianglesToThem) {
+  const BuiltMesh built =
+      build_mesh(soup({{0, 0, 0}, {1, 0, 0}, {2, 1, 0}, {1, 2, 0}, {0, 1, 0}, {3, 3, 0}},
+                      {{0, 1, 2, 3, 4}, {2, 5, 3}}));
+  EXPECT_EQ(built.mesh.n_faces(), 4u);
+  EXPECT_EQ(built.report.triangulated_polygons, 1u);
+  EXPECT_EQ(built.input_face, (std::vector<Index>{0, 0, 0, 1}));
+  test::expect_valid_connectivity(built.mesh);
+}
+
+TEST(BuildMesh, RejectsNonFiniteCoordinatesWithCount) {
+  const double nan = std::nan("");
+  const std::string message =
+      error_of(soup({{0, 0, 0}, {nan, 0, 0}, {1, INFINITY, 0}}, {{0, 1, 2}}), {.source = "m.off"});
+  EXPECT_NE(message.find("m.off: 2 vertices have NaN or infinite coordinates (first: vertex 1)"),
+            std::string::npos)
+      << message;
+}
+
+TEST(BuildMesh, RejectsBadIndices) {
+  EXPECT_NE(error_of(soup(kSquare, {{0, 1, 7}})).find("refers to vertex 7"), std::string::npos);
+  EXPECT_NE(error_of(soup(kSquare, {{0, 1, 1}})).find("repeats vertex 1"), std::string::npos);
+  EXPECT_NE(error_of(soup(kSquare, {{0, 1}})).find("has 2 vertices"), std::string::npos);
+}
+
+TEST(BuildMesh, ReportsAndKeepsDegenerateFaces) {
+  const BuiltMesh built =
+      build_mesh(soup({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 0}}, {{0, 1, 3}, {1, 2, 3}, {0, 2, 1}}));
+  EXPECT_EQ(built.report.degenerate_faces, 1u);
+  EXPECT_EQ(built.report.first_degenerate_face, 2u);
+  EXPECT_EQ(built.mesh.n_faces(), 3u);
+  test::expect_valid_connectivity(built.mesh);
+}
+
+// Three triangles on one edge (a "book" of pages).
+PolygonSoup book() {
+  return soup({{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1}},
+              {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}});
+}
+
+TEST(BuildMesh, SplitsNonManifoldEdges) {
+  const BuiltMesh built = build_mesh(book());
+  test::expect_valid_connectivity(built.mesh);
+  EXPECT_EQ(built.report.non_manifold_edges, 1u);
+  EXPECT_FALSE(built.report.is_manifold());
+  // The third page is cut off: its two edge vertices get copies mapped back to 0 and 1.
+  EXPECT_EQ(built.mesh.n_vertices(), 7u);
+  EXPECT_EQ(built.input_vertex[5], 0u);
+  EXPECT_EQ(built.input_vertex[6], 1u);
+  EXPECT_EQ(connected_components(built.mesh).count, 2u);
+}
+
+TEST(BuildMesh, RefusesNonManifoldEdgesWhenAsked) {
+  const std::string message =
+      error_of(book(), {.non_manifold = NonManifoldPolicy::Refuse, .source = "book.obj"});
+  EXPECT_NE(message.find("book.obj: non-manifold edge between vertices 0 and 1 (3 faces)"),
+            std::string::npos)
+      << message;
+}
+
+TEST(BuildMesh, SplitsBowtieVertices) {
+  const PolygonSoup bowtie =
+      soup({{0, 0, 0}, {1, 1, 0}, {1, -1, 0}, {-1, 1, 0}, {-1, -1, 0}}, {{0, 2, 1}, {0, 3, 4}});
+  const BuiltMesh built = build_mesh(bowtie);
+  test::expect_valid_connectivity(built.mesh);
+  EXPECT_EQ(built.report.non_manifold_vertices, 1u);
+  EXPECT_EQ(built.report.added_vertices, 1u);
+  EXPECT_EQ(built.input_vertex.back(), 0u);
+  EXPECT_EQ(built.mesh.position(Vertex(5)), Vec3(0, 0, 0));
+  EXPECT_NE(error_of(bowtie, {.non_manifold = NonManifoldPolicy::Refuse})
+                .find("non-manifold vertex 0"),
+            std::string::npos);
+}
+
+TEST(BuildMesh, CutsInconsistentlyOrientedEdges) {
+  const BuiltMesh built = build_mesh(soup(kSquare, {{0, 1, 2}, {0, 3, 2}}));
+  test::expect_valid_connectivity(built.mesh);
+  EXPECT_EQ(built.report.inconsistent_edges, 1u);
+  EXPECT_EQ(built.mesh.n_vertices(), 6u);
+}
+
+TEST(BuildMesh, HandlesDuplicateFacesAndIsolatedVertices) {
+  std::vector<Vec3> points = kSquare;
+  points.emplace_back(5, 5, 5);
+  const BuiltMesh built = build_mesh(soup(points, {{0, 1, 2}, {0, 1, 2}, {0, 2, 3}}));
+  test::expect_valid_connectivity(built.mesh);
+  EXPECT_EQ(built.report.isolated_vertices, 1u);
+  EXPECT_TRUE(built.mesh.is_isolated(Vertex(4)));
+  EXPECT_EQ(built.report.non_manifold_edges + built.report.inconsistent_edges, 3u);
+}
+
+TEST(BuildMesh, MakeMeshRefusesNonManifoldInput) {
+  const std::vector<std::array<Index, 3>> triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  EXPECT_THROW(make_mesh(book().points, triangles), InvalidInput);
+}
+
+}  // namespace
+}  // namespace reliefseg

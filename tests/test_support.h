@@ -1,0 +1,47 @@
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "reliefseg/core/surface_mesh.h"
+
+namespace reliefseg::test {
+
+/// The shared meshes (../shared/data beside the repository).
+inline std::filesystem::path data_dir() { return RELIEFSEG_DATA_DIR; }
+/// Files committed with the tests (tests/data).
+inline std::filesystem::path test_data_dir() {
+  return std::filesystem::path(RELIEFSEG_SOURCE_DIR) / "tests" / "data";
+}
+
+/// Asserts the halfedge invariants every mesh must satisfy.
+inline void expect_valid_connectivity(const SurfaceMesh& mesh) {
+  for (Halfedge h : mesh.halfedges()) {
+    ASSERT_EQ(mesh.opposite(mesh.opposite(h)), h);
+    ASSERT_EQ(mesh.prev(mesh.next(h)), h) << "halfedge " << h.idx();
+    ASSERT_EQ(mesh.next(mesh.prev(h)), h);
+    ASSERT_EQ(mesh.from_vertex(mesh.next(h)), mesh.to_vertex(h));
+    ASSERT_NE(mesh.to_vertex(h), mesh.from_vertex(h));
+    ASSERT_EQ(mesh.face(mesh.next(h)), mesh.face(h));
+    ASSERT_FALSE(mesh.is_boundary(h) && mesh.is_boundary(mesh.opposite(h)))
+        << "edge " << mesh.edge(h).idx() << " has no face";
+    if (!mesh.is_boundary(h)) {
+      ASSERT_EQ(mesh.next(mesh.next(mesh.next(h))), h);
+    }
+  }
+  for (Vertex v : mesh.vertices()) {
+    if (mesh.is_isolated(v)) continue;
+    ASSERT_EQ(mesh.from_vertex(mesh.halfedge(v)), v);
+    int boundary = 0;
+    for (Halfedge h : mesh.outgoing_halfedges(v)) {
+      ASSERT_EQ(mesh.from_vertex(h), v);
+      boundary += mesh.is_boundary(h);
+    }
+    ASSERT_LE(boundary, 1) << "vertex " << v.idx() << " is not manifold";
+  }
+  for (Face f : mesh.faces()) ASSERT_EQ(mesh.face(mesh.halfedge(f)), f);
+}
+
+}  // namespace reliefseg::test
