@@ -10,7 +10,9 @@
 namespace reliefseg::test {
 
 /// The shared meshes (../shared/data beside the repository).
-inline std::filesystem::path data_dir() { return RELIEFSEG_DATA_DIR; }
+inline std::filesystem::path data_dir() {
+  return RELIEFSEG_DATA_DIR;
+}
 /// Files committed with the tests (tests/data).
 inline std::filesystem::path test_data_dir() {
   return std::filesystem::path(RELIEFSEG_SOURCE_DIR) / "tests" / "data";

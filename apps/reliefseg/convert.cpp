@@ -17,8 +17,9 @@ struct ConvertOptions {
 void register_convert(CLI::App& app, const GlobalOptions& global) {
   auto options = std::make_shared<ConvertOptions>();
   CLI::App* command = app.add_subcommand(
-      "convert", "Convert a mesh between formats (read: off obj ply stl; write: ply off obj), "
-                 "validating and repairing it on the way");
+      "convert",
+      "Convert a mesh between formats (read: off obj ply stl; write: ply off obj), "
+      "validating and repairing it on the way");
   command->add_option("IN", options->input, "input mesh")->required();
   command->add_option("OUT", options->output, "output mesh; the extension picks the format")
       ->required();

@@ -35,8 +35,8 @@ nlohmann::json describe(const InfoOptions& options, const BuiltMesh& built) {
   j["boundary_loop_sizes"] = loop_sizes;
   j["mean_edge_length"] = mean_edge_length(mesh);
   if (!box.isEmpty()) {
-    j["bounding_box"] = {{"min", point(box.min())}, {"max", point(box.max())},
-                         {"diagonal", box.diagonal().norm()}};
+    j["bounding_box"] = {
+        {"min", point(box.min())}, {"max", point(box.max())}, {"diagonal", box.diagonal().norm()}};
   }
   j["input"] = {{"vertices", r.input_vertices},
                 {"faces", r.input_faces},
@@ -86,7 +86,8 @@ void print_text(const nlohmann::json& j) {
   row("isolated vertices", fmt::format("{}", j["isolated_vertices"].get<std::size_t>()));
   const auto& input = j["input"];
   if (input["triangulated_polygons"].get<std::size_t>() > 0) {
-    row("polygons triangulated", fmt::format("{}", input["triangulated_polygons"].get<std::size_t>()));
+    row("polygons triangulated",
+        fmt::format("{}", input["triangulated_polygons"].get<std::size_t>()));
   }
   if (input["welded_corners"].get<std::size_t>() > 0) {
     row("STL corners welded", fmt::format("{}", input["welded_corners"].get<std::size_t>()));
@@ -98,8 +99,9 @@ void print_text(const nlohmann::json& j) {
 void register_info(CLI::App& app, const GlobalOptions& global) {
   auto options = std::make_shared<InfoOptions>();
   CLI::App* command = app.add_subcommand(
-      "info", "Counts, components, boundary loops, edge length, bounding box and the validation "
-              "report (non-manifold, degenerate, isolated) of a mesh");
+      "info",
+      "Counts, components, boundary loops, edge length, bounding box and the validation "
+      "report (non-manifold, degenerate, isolated) of a mesh");
   command->add_option("MESH", options->mesh, "mesh file (.off, .obj, .ply, .stl)")->required();
   command->add_flag("--json", options->json, "print machine-readable JSON instead of text");
   add_non_manifold_option(*command, options->non_manifold);

@@ -78,8 +78,9 @@ void ClosestPointQuery::build(Index node, Index begin, Index end,
   int axis = 0;
   centre_box.sizes().maxCoeff(&axis);
   const Index middle = begin + (end - begin) / 2;
-  std::nth_element(faces_.begin() + begin, faces_.begin() + middle, faces_.begin() + end,
-                   [&](Face x, Face y) { return centroids[x.idx()][axis] < centroids[y.idx()][axis]; });
+  std::nth_element(
+      faces_.begin() + begin, faces_.begin() + middle, faces_.begin() + end,
+      [&](Face x, Face y) { return centroids[x.idx()][axis] < centroids[y.idx()][axis]; });
   const Index left = Index(nodes_.size());
   nodes_[node].first = left;
   nodes_.resize(nodes_.size() + 2);

@@ -1,8 +1,8 @@
 #include "reliefseg/core/dijkstra.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <functional>
 
 #include "reliefseg/core/errors.h"
@@ -11,15 +11,20 @@
 namespace reliefseg {
 
 BoundedDijkstra::BoundedDijkstra(const SurfaceMesh& mesh)
-    : mesh_(mesh), own_lengths_(edge_lengths(mesh)), lengths_(&own_lengths_),
-      distance_(mesh.n_vertices()), stamp_(mesh.n_vertices(), 0) {}
+    : mesh_(mesh),
+      own_lengths_(edge_lengths(mesh)),
+      lengths_(&own_lengths_),
+      distance_(mesh.n_vertices()),
+      stamp_(mesh.n_vertices(), 0) {}
 
 BoundedDijkstra::BoundedDijkstra(const SurfaceMesh& mesh, const EdgeData<double>& edge_lengths)
-    : mesh_(mesh), lengths_(&edge_lengths), distance_(mesh.n_vertices()),
+    : mesh_(mesh),
+      lengths_(&edge_lengths),
+      distance_(mesh.n_vertices()),
       stamp_(mesh.n_vertices(), 0) {
   if (edge_lengths.size() != mesh.n_edges()) {
-    throw InvalidInput(fmt::format("{} edge lengths given for {} edges", edge_lengths.size(),
-                                   mesh.n_edges()));
+    throw InvalidInput(
+        fmt::format("{} edge lengths given for {} edges", edge_lengths.size(), mesh.n_edges()));
   }
   for (Edge e : mesh.edges()) {
     if (!(edge_lengths[e] >= 0) || !std::isfinite(edge_lengths[e])) {

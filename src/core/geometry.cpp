@@ -28,7 +28,9 @@ Vec3 face_normal(const SurfaceMesh& mesh, Face f) {
   return length > 0 ? Vec3(n / length) : Vec3::Zero();
 }
 
-double face_area(const SurfaceMesh& mesh, Face f) { return 0.5 * face_cross(mesh, f).norm(); }
+double face_area(const SurfaceMesh& mesh, Face f) {
+  return 0.5 * face_cross(mesh, f).norm();
+}
 
 FaceData<Vec3> face_normals(const SurfaceMesh& mesh) {
   FaceData<Vec3> normals(mesh);
@@ -49,8 +51,9 @@ VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighti
     for (Halfedge h : mesh.outgoing_halfedges(v)) {
       if (mesh.is_boundary(h)) continue;
       const Face f = mesh.face(h);
-      sum += weighting == NormalWeighting::Area ? face_cross(mesh, f)
-                                                : Vec3(corner_angle(mesh, h) * face_normal(mesh, f));
+      sum += weighting == NormalWeighting::Area
+                 ? face_cross(mesh, f)
+                 : Vec3(corner_angle(mesh, h) * face_normal(mesh, f));
     }
     const double length = sum.norm();
     if (length > 0) normals[v] = sum / length;

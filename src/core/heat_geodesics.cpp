@@ -1,8 +1,8 @@
 #include "reliefseg/core/heat_geodesics.h"
 
+#include <fmt/format.h>
 #include <Eigen/SparseCholesky>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 
 #include "reliefseg/core/errors.h"
@@ -146,12 +146,13 @@ HeatGeodesicSolver::HeatGeodesicSolver(const SurfaceMesh& mesh,
   }
   for (Edge e : mesh.edges()) {
     if (!(edge_lengths[e] >= 0) || !std::isfinite(edge_lengths[e])) {
-      throw InvalidInput(fmt::format("heat method: edge {} has length {}", e.idx(), edge_lengths[e]));
+      throw InvalidInput(
+          fmt::format("heat method: edge {} has length {}", e.idx(), edge_lengths[e]));
     }
   }
   if (!(options.time_factor > 0)) {
-    throw InvalidInput(fmt::format("heat method: time factor must be positive, got {}",
-                                   options.time_factor));
+    throw InvalidInput(
+        fmt::format("heat method: time factor must be positive, got {}", options.time_factor));
   }
   impl_ = std::make_unique<Impl>(mesh, edge_lengths, options);
 }

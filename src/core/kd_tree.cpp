@@ -24,7 +24,8 @@ struct VertexKdTree::Impl {
   Tree tree;
 
   explicit Impl(const SurfaceMesh& mesh)
-      : cloud{mesh.positions().raw()}, tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
+      : cloud{mesh.positions().raw()},
+        tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
     tree.buildIndex();
   }
 };

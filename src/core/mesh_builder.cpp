@@ -1,7 +1,7 @@
 #include "reliefseg/core/mesh_builder.h"
 
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 #include <numeric>
 
 #include "reliefseg/core/errors.h"
@@ -35,16 +35,17 @@ void check_points(const PolygonSoup& soup, const BuildOptions& options) {
     }
   }
   if (bad > 0) {
-    throw InvalidInput(fmt::format("{}{} vertices have NaN or infinite coordinates (first: vertex {})",
-                                   prefix(options), bad, first));
+    throw InvalidInput(
+        fmt::format("{}{} vertices have NaN or infinite coordinates (first: vertex {})",
+                    prefix(options), bad, first));
   }
 }
 
 void check_face(const PolygonSoup& soup, std::size_t f, const BuildOptions& options) {
   const auto face = soup.face(f);
   if (face.size() < 3) {
-    throw InvalidInput(
-        fmt::format("{}face {} has {} vertices; at least 3 needed", prefix(options), f, face.size()));
+    throw InvalidInput(fmt::format("{}face {} has {} vertices; at least 3 needed", prefix(options),
+                                   f, face.size()));
   }
   for (Index v : face) {
     if (v >= soup.points.size()) {
@@ -56,8 +57,7 @@ void check_face(const PolygonSoup& soup, std::size_t f, const BuildOptions& opti
   std::sort(sorted.begin(), sorted.end());
   const auto repeated = std::adjacent_find(sorted.begin(), sorted.end());
   if (repeated != sorted.end()) {
-    throw InvalidInput(
-        fmt::format("{}face {} repeats vertex {}", prefix(options), f, *repeated));
+    throw InvalidInput(fmt::format("{}face {} repeats vertex {}", prefix(options), f, *repeated));
   }
 }
 
@@ -86,8 +86,8 @@ void count_degenerate(const std::vector<Vec3>& points, const std::vector<Triangl
     const Vec3& a = points[triangles[t][0]];
     const Vec3& b = points[triangles[t][1]];
     const Vec3& c = points[triangles[t][2]];
-    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(),
-                                     (a - c).squaredNorm()});
+    const double longest =
+        std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
     // Twice the area over the squared longest edge is the height relative to that edge.
     if (longest == 0 || (b - a).cross(c - a).norm() < 1e-10 * longest) {
       if (report.degenerate_faces++ == 0) report.first_degenerate_face = Index(t);
@@ -113,7 +113,9 @@ struct CornersByVertex {
   }
 };
 
-Index next_corner(Index c) { return c - c % 3 + (c + 1) % 3; }
+Index next_corner(Index c) {
+  return c - c % 3 + (c + 1) % 3;
+}
 
 /// Decides which pairs of opposite corner halfedges become one edge: the manifold pairs, and
 /// on a non-manifold edge the first a->b with the first b->a; every other one is a boundary.
@@ -181,15 +183,16 @@ std::vector<Index> split_fans(const std::vector<Index>& corner_vertex, const Cor
     fans.clear();
     for (Index c : corners) {
       const Index root = find_root(parent, c);
-      auto it = std::find_if(fans.begin(), fans.end(), [&](auto& fan) { return fan.first == root; });
+      auto it =
+          std::find_if(fans.begin(), fans.end(), [&](auto& fan) { return fan.first == root; });
       if (it == fans.end()) {
         Index id = v;
         if (!fans.empty()) {
           if (options.non_manifold == NonManifoldPolicy::Refuse) {
-            throw InvalidInput(fmt::format(
-                "{}non-manifold vertex {} (its faces form several fans); refused "
-                "(--non-manifold split repairs it)",
-                prefix(options), v));
+            throw InvalidInput(
+                fmt::format("{}non-manifold vertex {} (its faces form several fans); refused "
+                            "(--non-manifold split repairs it)",
+                            prefix(options), v));
           }
           id = Index(positions.size());
           positions.raw().push_back(positions.raw()[v]);

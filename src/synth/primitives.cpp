@@ -55,7 +55,8 @@ SurfaceMesh make_plane(const PlaneOptions& o) {
   for (int i = 0; i <= o.nx; ++i) {
     for (int j = 0; j <= o.ny; ++j) {
       Vec3 p(i * dx, j * dy, 0);
-      if (i > 0 && i < o.nx && j > 0 && j < o.ny) p += Vec3(offset(random) * dx, offset(random) * dy, 0);
+      if (i > 0 && i < o.nx && j > 0 && j < o.ny)
+        p += Vec3(offset(random) * dx, offset(random) * dy, 0);
       points.push_back(p);
     }
   }

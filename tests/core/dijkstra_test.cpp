@@ -44,8 +44,9 @@ TEST(BoundedDijkstra, BallsHoldExactlyTheVerticesWithinTheRadius) {
   std::size_t inside = 0;
   for (Vertex v : sphere.vertices()) inside += full[v] <= radius;
   EXPECT_EQ(ball.size(), inside);
-  EXPECT_TRUE(std::is_sorted(ball.begin(), ball.end(),
-                             [](const Reached& a, const Reached& b) { return a.distance < b.distance; }));
+  EXPECT_TRUE(std::is_sorted(ball.begin(), ball.end(), [](const Reached& a, const Reached& b) {
+    return a.distance < b.distance;
+  }));
   for (const Reached& r : ball) EXPECT_DOUBLE_EQ(r.distance, full[r.vertex]);
 }
 

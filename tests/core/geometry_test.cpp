@@ -23,7 +23,8 @@ TEST(Geometry, SphereAreaAndNormalsMatchTheAnalyticSphere) {
     const VertexData<Vec3> normals = vertex_normals(sphere, w);
     for (Vertex v : sphere.vertices()) {
       ASSERT_NEAR(normals[v].norm(), 1.0, 1e-12);
-      ASSERT_GT(normals[v].dot(sphere.position(v).normalized()), std::cos(0.2 * std::numbers::pi / 180));
+      ASSERT_GT(normals[v].dot(sphere.position(v).normalized()),
+                std::cos(0.2 * std::numbers::pi / 180));
     }
   }
   for (Face f : sphere.faces()) {

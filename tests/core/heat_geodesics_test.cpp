@@ -40,7 +40,8 @@ TEST(HeatGeodesics, PlaneDistancesAreEuclidean) {
   const VertexData<double> d = solver.distances(std::array{source});
   EXPECT_EQ(d[source], 0);
   const Vec3 o = plane.position(source);
-  const auto e = errors(plane, d, [&](Vertex v) { return (plane.position(v) - o).norm(); }, 0.1);
+  const auto e = errors(
+      plane, d, [&](Vertex v) { return (plane.position(v) - o).norm(); }, 0.1);
   RecordProperty("plane_errors", fmt::format("mean {:.4f} max {:.4f}", e.mean, e.max));
   EXPECT_LT(e.mean, 0.02);
   EXPECT_LT(e.max, 0.08);
@@ -63,7 +64,8 @@ TEST(HeatGeodesics, SphereDistancesAreGreatCircles) {
 
 TEST(HeatGeodesics, CylinderDistancesAreTheUnrolledPlane) {
   const double radius = 1.0;
-  const SurfaceMesh cylinder = make_cylinder({.radius = radius, .length = 4, .around = 96, .along = 64});
+  const SurfaceMesh cylinder =
+      make_cylinder({.radius = radius, .length = 4, .around = 96, .along = 64});
   const HeatGeodesicSolver solver(cylinder);
   const Vertex source(32);  // on the middle ring
   const VertexData<double> d = solver.distances(std::array{source});
@@ -79,7 +81,8 @@ TEST(HeatGeodesics, CylinderDistancesAreTheUnrolledPlane) {
 TEST(HeatGeodesics, ScaledEdgeLengthsScaleTheDistances) {
   const SurfaceMesh sphere = make_sphere(3);
   EdgeData<double> lengths = edge_lengths(sphere);
-  const VertexData<double> base = HeatGeodesicSolver(sphere, lengths).distances(std::array{Vertex(4)});
+  const VertexData<double> base =
+      HeatGeodesicSolver(sphere, lengths).distances(std::array{Vertex(4)});
   for (double& l : lengths.raw()) l *= 3;
   const VertexData<double> scaled =
       HeatGeodesicSolver(sphere, lengths).distances(std::array{Vertex(4)});
@@ -93,7 +96,8 @@ TEST(HeatGeodesics, TheFactorisationServesManySources) {
     const VertexData<double> d = solver.distances(std::array{s});
     const Vec3 o = sphere.position(s);
     const auto e = errors(
-        sphere, d, [&](Vertex v) { return test::sphere_distance(o, sphere.position(v), 1.0); }, 0.1);
+        sphere, d, [&](Vertex v) { return test::sphere_distance(o, sphere.position(v), 1.0); },
+        0.1);
     EXPECT_LT(e.mean, 0.03);
   }
   // Two antipodal sources: no vertex is farther than a quarter great circle.

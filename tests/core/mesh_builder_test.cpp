@@ -66,8 +66,8 @@ TEST(BuildMesh, RejectsBadIndices) {
 }
 
 TEST(BuildMesh, ReportsAndKeepsDegenerateFaces) {
-  const BuiltMesh built =
-      build_mesh(soup({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 0}}, {{0, 1, 3}, {1, 2, 3}, {0, 2, 1}}));
+  const BuiltMesh built = build_mesh(
+      soup({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 0}}, {{0, 1, 3}, {1, 2, 3}, {0, 2, 1}}));
   EXPECT_EQ(built.report.degenerate_faces, 1u);
   EXPECT_EQ(built.report.first_degenerate_face, 2u);
   EXPECT_EQ(built.mesh.n_faces(), 3u);
@@ -109,9 +109,9 @@ TEST(BuildMesh, SplitsBowtieVertices) {
   EXPECT_EQ(built.report.added_vertices, 1u);
   EXPECT_EQ(built.input_vertex.back(), 0u);
   EXPECT_EQ(built.mesh.position(Vertex(5)), Vec3(0, 0, 0));
-  EXPECT_NE(error_of(bowtie, {.non_manifold = NonManifoldPolicy::Refuse})
-                .find("non-manifold vertex 0"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(bowtie, {.non_manifold = NonManifoldPolicy::Refuse}).find("non-manifold vertex 0"),
+      std::string::npos);
 }
 
 TEST(BuildMesh, CutsInconsistentlyOrientedEdges) {

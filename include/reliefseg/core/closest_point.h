@@ -27,8 +27,8 @@ class ClosestPointQuery {
  private:
   struct Node {
     Eigen::AlignedBox3d box;
-    Index first = 0;   ///< leaf: first entry in faces_; inner: index of the left child
-    Index count = 0;   ///< leaf: number of faces; 0 for an inner node (right child = left + 1)
+    Index first = 0;  ///< leaf: first entry in faces_; inner: index of the left child
+    Index count = 0;  ///< leaf: number of faces; 0 for an inner node (right child = left + 1)
   };
   void build(Index node, Index begin, Index end, const std::vector<Vec3>& centroids);
 

@@ -42,15 +42,15 @@ struct BuildOptions {
 /// What validation found and repaired. Counts refer to the input unless said otherwise.
 struct MeshReport {
   std::size_t input_vertices = 0;
-  std::size_t input_faces = 0;             ///< polygons as given
-  std::size_t triangulated_polygons = 0;   ///< faces with more than 3 vertices, fan-triangulated
-  std::size_t welded_corners = 0;          ///< STL only: corners merged into shared vertices
-  std::size_t degenerate_faces = 0;        ///< near-zero area (height < 1e-10 longest edge); kept
-  std::size_t non_manifold_edges = 0;      ///< edges with more than two faces
-  std::size_t inconsistent_edges = 0;      ///< edges whose two faces have the same orientation
-  std::size_t non_manifold_vertices = 0;   ///< vertices whose faces form several fans
-  std::size_t added_vertices = 0;          ///< copies made when splitting non-manifold vertices
-  std::size_t isolated_vertices = 0;       ///< vertices of no face; kept
+  std::size_t input_faces = 0;            ///< polygons as given
+  std::size_t triangulated_polygons = 0;  ///< faces with more than 3 vertices, fan-triangulated
+  std::size_t welded_corners = 0;         ///< STL only: corners merged into shared vertices
+  std::size_t degenerate_faces = 0;       ///< near-zero area (height < 1e-10 longest edge); kept
+  std::size_t non_manifold_edges = 0;     ///< edges with more than two faces
+  std::size_t inconsistent_edges = 0;     ///< edges whose two faces have the same orientation
+  std::size_t non_manifold_vertices = 0;  ///< vertices whose faces form several fans
+  std::size_t added_vertices = 0;         ///< copies made when splitting non-manifold vertices
+  std::size_t isolated_vertices = 0;      ///< vertices of no face; kept
   Index first_degenerate_face = kInvalidIndex;  ///< a triangle id, for messages
 
   bool is_manifold() const {

@@ -7,12 +7,12 @@
 namespace reliefseg {
 
 struct PlaneOptions {
-  int nx = 32;            ///< cells along x
-  int ny = 32;            ///< cells along y
-  double width = 1.0;     ///< extent along x, from 0
-  double height = 1.0;    ///< extent along y, from 0
-  double jitter = 0.0;    ///< interior vertices move up to jitter x cell size in x and y
-  std::uint64_t seed = 1; ///< for the jitter
+  int nx = 32;             ///< cells along x
+  int ny = 32;             ///< cells along y
+  double width = 1.0;      ///< extent along x, from 0
+  double height = 1.0;     ///< extent along y, from 0
+  double jitter = 0.0;     ///< interior vertices move up to jitter x cell size in x and y
+  std::uint64_t seed = 1;  ///< for the jitter
 };
 
 /// A triangulated grid in the plane z = 0, normals +z; each cell is split along a diagonal

@@ -17,7 +17,8 @@ namespace reliefseg {
 
 MeshFormat format_from_path(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext == ".off") return MeshFormat::Off;
   if (ext == ".obj") return MeshFormat::Obj;
   if (ext == ".ply") return MeshFormat::Ply;
@@ -28,10 +29,14 @@ MeshFormat format_from_path(const std::filesystem::path& path) {
 
 PolygonSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_view name) {
   switch (format) {
-    case MeshFormat::Off: return io_detail::parse_off(bytes, name);
-    case MeshFormat::Obj: return io_detail::parse_obj(bytes, name);
-    case MeshFormat::Ply: return io_detail::parse_ply(bytes, name);
-    case MeshFormat::Stl: return io_detail::parse_stl(bytes, name);
+    case MeshFormat::Off:
+      return io_detail::parse_off(bytes, name);
+    case MeshFormat::Obj:
+      return io_detail::parse_obj(bytes, name);
+    case MeshFormat::Ply:
+      return io_detail::parse_ply(bytes, name);
+    case MeshFormat::Stl:
+      return io_detail::parse_stl(bytes, name);
   }
   throw InvalidInput(fmt::format("{}: unknown mesh format", name));
 }

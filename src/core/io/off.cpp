@@ -46,9 +46,10 @@ PolygonSoup parse_off(std::string_view data, std::string_view name) {
   // Every vertex line takes at least 6 bytes ("0 0 0\n") and every face line 8.
   const double needed = 6.0 * double(n_vertices) + 8.0 * double(n_faces);
   if (needed > double(reader.remaining_bytes())) {
-    reader.fail(fmt::format("header claims {} vertices and {} faces, more than the {} bytes left "
-                            "can hold (truncated file?)",
-                            n_vertices, n_faces, reader.remaining_bytes()));
+    reader.fail(
+        fmt::format("header claims {} vertices and {} faces, more than the {} bytes left "
+                    "can hold (truncated file?)",
+                    n_vertices, n_faces, reader.remaining_bytes()));
   }
 
   PolygonSoup soup;

@@ -28,18 +28,24 @@ std::optional<PlyType> parse_type(std::string_view name) {
 std::size_t type_size(PlyType type) {
   switch (type) {
     case PlyType::Int8:
-    case PlyType::UInt8: return 1;
+    case PlyType::UInt8:
+      return 1;
     case PlyType::Int16:
-    case PlyType::UInt16: return 2;
+    case PlyType::UInt16:
+      return 2;
     case PlyType::Int32:
     case PlyType::UInt32:
-    case PlyType::Float32: return 4;
-    case PlyType::Float64: return 8;
+    case PlyType::Float32:
+      return 4;
+    case PlyType::Float64:
+      return 8;
   }
   return 0;
 }
 
-bool is_integer(PlyType type) { return type != PlyType::Float32 && type != PlyType::Float64; }
+bool is_integer(PlyType type) {
+  return type != PlyType::Float32 && type != PlyType::Float64;
+}
 
 struct Property {
   std::string name;
@@ -93,10 +99,14 @@ Header parse_header(TextReader& reader) {
     if (keyword == "comment" || keyword == "obj_info") continue;
     if (keyword == "format") {
       tokens.next(a);
-      if (a == "ascii") header.encoding = Encoding::Ascii;
-      else if (a == "binary_little_endian") header.encoding = Encoding::BinaryLittleEndian;
-      else if (a == "binary_big_endian") header.encoding = Encoding::BinaryBigEndian;
-      else reader.fail(fmt::format("unknown format '{}'", a));
+      if (a == "ascii")
+        header.encoding = Encoding::Ascii;
+      else if (a == "binary_little_endian")
+        header.encoding = Encoding::BinaryLittleEndian;
+      else if (a == "binary_big_endian")
+        header.encoding = Encoding::BinaryBigEndian;
+      else
+        reader.fail(fmt::format("unknown format '{}'", a));
       has_format = true;
     } else if (keyword == "element") {
       Element element;
@@ -136,7 +146,9 @@ Header parse_header(TextReader& reader) {
 class ByteReader {
  public:
   ByteReader(std::string_view data, std::size_t pos, bool big_endian, std::string_view name)
-      : data_(data), pos_(pos), swap_(big_endian != (std::endian::native == std::endian::big)),
+      : data_(data),
+        pos_(pos),
+        swap_(big_endian != (std::endian::native == std::endian::big)),
         name_(name) {}
 
   std::size_t remaining() const { return data_.size() - pos_; }
@@ -156,27 +168,42 @@ class ByteReader {
 
   double read_double(PlyType type) {
     switch (type) {
-      case PlyType::Int8: return read<std::int8_t>();
-      case PlyType::UInt8: return read<std::uint8_t>();
-      case PlyType::Int16: return read<std::int16_t>();
-      case PlyType::UInt16: return read<std::uint16_t>();
-      case PlyType::Int32: return read<std::int32_t>();
-      case PlyType::UInt32: return read<std::uint32_t>();
-      case PlyType::Float32: return read<float>();
-      case PlyType::Float64: return read<double>();
+      case PlyType::Int8:
+        return read<std::int8_t>();
+      case PlyType::UInt8:
+        return read<std::uint8_t>();
+      case PlyType::Int16:
+        return read<std::int16_t>();
+      case PlyType::UInt16:
+        return read<std::uint16_t>();
+      case PlyType::Int32:
+        return read<std::int32_t>();
+      case PlyType::UInt32:
+        return read<std::uint32_t>();
+      case PlyType::Float32:
+        return read<float>();
+      case PlyType::Float64:
+        return read<double>();
     }
     return 0;
   }
   /// Integer types only (checked when the header is read).
   std::int64_t read_integer(PlyType type) {
     switch (type) {
-      case PlyType::Int8: return read<std::int8_t>();
-      case PlyType::UInt8: return read<std::uint8_t>();
-      case PlyType::Int16: return read<std::int16_t>();
-      case PlyType::UInt16: return read<std::uint16_t>();
-      case PlyType::Int32: return read<std::int32_t>();
-      case PlyType::UInt32: return read<std::uint32_t>();
-      default: fail("integer expected");
+      case PlyType::Int8:
+        return read<std::int8_t>();
+      case PlyType::UInt8:
+        return read<std::uint8_t>();
+      case PlyType::Int16:
+        return read<std::int16_t>();
+      case PlyType::UInt16:
+        return read<std::uint16_t>();
+      case PlyType::Int32:
+        return read<std::int32_t>();
+      case PlyType::UInt32:
+        return read<std::uint32_t>();
+      default:
+        fail("integer expected");
     }
   }
 
@@ -249,14 +276,14 @@ void check_sizes(const Header& header, std::size_t available, TextReader& reader
     needed += record * double(element.count);
   }
   if (needed > double(available)) {
-    reader.fail(fmt::format("header claims more records than the {} bytes of data can hold "
-                            "(truncated file?)",
-                            available));
+    reader.fail(
+        fmt::format("header claims more records than the {} bytes of data can hold "
+                    "(truncated file?)",
+                    available));
   }
 }
 
-void add_index(std::vector<Index>& face, std::int64_t v, std::uint64_t n_vertices,
-              auto&& fail) {
+void add_index(std::vector<Index>& face, std::int64_t v, std::uint64_t n_vertices, auto&& fail) {
   if (v < 0 || std::uint64_t(v) >= n_vertices) {
     fail(fmt::format("vertex index {} out of range [0, {})", v, n_vertices));
   }
@@ -312,8 +339,7 @@ void read_binary(const Header& header, const Layout& layout, std::string_view da
   }
 }
 
-void read_ascii(const Header& header, const Layout& layout, TextReader& reader,
-                PolygonSoup& soup) {
+void read_ascii(const Header& header, const Layout& layout, TextReader& reader, PolygonSoup& soup) {
   std::uint64_t n_vertices = 0;
   std::vector<Index> face;
   auto fail = [&](const std::string& message) { reader.fail(message); };
@@ -326,8 +352,8 @@ void read_ascii(const Header& header, const Layout& layout, TextReader& reader,
     for (std::uint64_t r = 0; r < element.count; ++r) {
       std::string_view line;
       if (!reader.next_line(line)) {
-        reader.fail(fmt::format("file ends after {} of {} '{}' records", r, element.count,
-                                element.name));
+        reader.fail(
+            fmt::format("file ends after {} of {} '{}' records", r, element.count, element.name));
       }
       Tokens tokens(line);
       std::string_view token;

@@ -44,8 +44,8 @@ class Welder {
 
 PolygonSoup parse_binary(std::string_view data, std::string_view name) {
   if (data.size() < 84) {
-    throw InvalidInput(fmt::format("{}: byte {}: binary STL shorter than its 84-byte header", name,
-                                   data.size()));
+    throw InvalidInput(
+        fmt::format("{}: byte {}: binary STL shorter than its 84-byte header", name, data.size()));
   }
   std::uint32_t n = 0;
   std::memcpy(&n, data.data() + 80, 4);  // STL is little endian, as is every supported host

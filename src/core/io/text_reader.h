@@ -1,8 +1,8 @@
 #pragma once
 
+#include <fmt/format.h>
 #include <charconv>
 #include <cstdint>
-#include <fmt/format.h>
 #include <string>
 #include <string_view>
 
@@ -41,7 +41,9 @@ class TextReader {
   std::size_t line_ = 0;
 };
 
-inline bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+inline bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 /// Whitespace-separated tokens of one line.
 class Tokens {

@@ -36,7 +36,8 @@ std::string ply(const SurfaceMesh& mesh, const WriteOptions& options) {
       out.push_back(char(c.g));
       out.push_back(char(c.b));
     }
-    if (!options.vertex_labels.empty()) append_binary(out, std::int32_t(options.vertex_labels[v.idx()]));
+    if (!options.vertex_labels.empty())
+      append_binary(out, std::int32_t(options.vertex_labels[v.idx()]));
   }
   for (Face f : mesh.faces()) {
     out.push_back(char(3));
@@ -94,13 +95,17 @@ void write_mesh(const std::filesystem::path& path, const SurfaceMesh& mesh,
         fmt::format("{}: vertex colours and labels can only be written to PLY", path.string()));
   }
   switch (format) {
-    case MeshFormat::Ply: return write_file_atomically(path, ply(mesh, options));
-    case MeshFormat::Off: return write_file_atomically(path, off(mesh));
-    case MeshFormat::Obj: return write_file_atomically(path, obj(mesh));
+    case MeshFormat::Ply:
+      return write_file_atomically(path, ply(mesh, options));
+    case MeshFormat::Off:
+      return write_file_atomically(path, off(mesh));
+    case MeshFormat::Obj:
+      return write_file_atomically(path, obj(mesh));
     case MeshFormat::Stl:
-      throw InvalidInput(fmt::format("{}: writing STL is not supported (it loses shared "
-                                     "vertices); use .ply, .off or .obj",
-                                     path.string()));
+      throw InvalidInput(
+          fmt::format("{}: writing STL is not supported (it loses shared "
+                      "vertices); use .ply, .off or .obj",
+                      path.string()));
   }
 }
 
