@@ -23,11 +23,12 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
 
-# Designated initialisers may leave members at their defaults (the API's habit), and GCC 12's
-# maybe-uninitialized analysis reports false positives inside Eigen's fixed-size types.
+# Designated initialisers may leave members at their defaults (the API's habit). GCC 12 reports
+# false positives for maybe-uninitialized inside Eigen's fixed-size types and for restrict in
+# std::string concatenation (GCC bug 105329).
 set(RELIEFSEG_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-missing-field-initializers)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  list(APPEND RELIEFSEG_WARNINGS -Wno-maybe-uninitialized)
+  list(APPEND RELIEFSEG_WARNINGS -Wno-maybe-uninitialized -Wno-restrict)
 endif()
 if(RELIEFSEG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -10,12 +10,17 @@ add_executable(reliefseg_tests
   core/closest_point_test.cpp
   core/dijkstra_test.cpp
   core/heat_geodesics_test.cpp
+  core/io_test.cpp
+  core/shared_data_test.cpp
+  apps/cli_test.cpp
 )
 target_include_directories(reliefseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(reliefseg_tests PRIVATE reliefseg GTest::gtest GTest::gtest_main)
+target_link_libraries(reliefseg_tests PRIVATE reliefseg nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+add_dependencies(reliefseg_tests reliefseg_cli)
 target_compile_options(reliefseg_tests PRIVATE ${RELIEFSEG_WARNINGS})
 target_compile_definitions(reliefseg_tests PRIVATE
   RELIEFSEG_DATA_DIR="${RELIEFSEG_DATA_DIR}"
-  RELIEFSEG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  RELIEFSEG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  RELIEFSEG_CLI="$<TARGET_FILE:reliefseg_cli>")
 include(GoogleTest)
 gtest_discover_tests(reliefseg_tests)

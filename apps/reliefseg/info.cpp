@@ -33,6 +33,12 @@ nlohmann::json describe(const InfoOptions& options, const BuiltMesh& built) {
   j["components"] = components.count;
   j["boundary_loops"] = loop_sizes.size();
   j["boundary_loop_sizes"] = loop_sizes;
+  const long chi = long(mesh.n_vertices()) - long(mesh.n_edges()) + long(mesh.n_faces());
+  j["euler_characteristic"] = chi;
+  // chi = 2C - B - 2g, summed over the components (isolated vertices count as spheres' points).
+  const long isolated = long(r.isolated_vertices);
+  j["genus"] =
+      (2 * (long(components.count) - isolated) - long(loop_sizes.size()) - (chi - isolated)) / 2;
   j["mean_edge_length"] = mean_edge_length(mesh);
   if (!box.isEmpty()) {
     j["bounding_box"] = {
@@ -62,6 +68,8 @@ void print_text(const nlohmann::json& j) {
   row("edges", fmt::format("{}", j["edges"].get<std::size_t>()));
   row("components", fmt::format("{}", j["components"].get<std::size_t>()));
   row("boundary loops", fmt::format("{}", j["boundary_loops"].get<std::size_t>()));
+  row("genus", fmt::format("{} (Euler characteristic {})", j["genus"].get<long>(),
+                           j["euler_characteristic"].get<long>()));
   row("mean edge length", fmt::format("{:.6g}", j["mean_edge_length"].get<double>()));
   if (j.contains("bounding_box")) {
     const auto& box = j["bounding_box"];

@@ -35,9 +35,9 @@ void check_points(const PolygonSoup& soup, const BuildOptions& options) {
     }
   }
   if (bad > 0) {
-    throw InvalidInput(
-        fmt::format("{}{} vertices have NaN or infinite coordinates (first: vertex {})",
-                    prefix(options), bad, first));
+    throw InvalidInput(fmt::format("{}{} {} NaN or infinite coordinates (first: vertex {})",
+                                   prefix(options), bad, bad == 1 ? "vertex has" : "vertices have",
+                                   first));
   }
 }
 

@@ -43,15 +43,15 @@ PolygonSoup parse_off(std::string_view data, std::string_view name) {
   }
   const std::int64_t n_vertices = counts[0], n_faces = counts[1];
   if (n_vertices < 0 || n_faces < 0) reader.fail("negative vertex or face count");
-  // Every vertex line takes at least 6 bytes ("0 0 0\n") and every face line 8.
-  const double needed = 6.0 * double(n_vertices) + 8.0 * double(n_faces);
+  // Every vertex line takes at least 6 bytes ("0 0 0\n") and every face line 2 ("0\n"); the
+  // last line may lack its newline.
+  const double needed = 6.0 * double(n_vertices) + 2.0 * double(n_faces) - 1;
   if (needed > double(reader.remaining_bytes())) {
     reader.fail(
         fmt::format("header claims {} vertices and {} faces, more than the {} bytes left "
                     "can hold (truncated file?)",
                     n_vertices, n_faces, reader.remaining_bytes()));
   }
-
   PolygonSoup soup;
   soup.points.reserve(std::size_t(n_vertices));
   for (std::int64_t i = 0; i < n_vertices; ++i) {

@@ -31,6 +31,7 @@ class TextReader {
   std::size_t position() const { return pos_ > data_.size() ? data_.size() : pos_; }
 
   [[noreturn]] void fail(std::string_view message) const {
+    if (line_ == 0) throw InvalidInput(fmt::format("{}: {}", name_, message));
     throw InvalidInput(fmt::format("{}:{}: {}", name_, line_, message));
   }
 

@@ -1,0 +1,147 @@
+// The CLI's conventions: exit codes, one error line, --json, atomic outputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.h"
+
+namespace reliefseg {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("reliefseg-cli-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  CliRun run(const std::string& args) const {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string command = std::string("'") + RELIEFSEG_CLI + "' " + args + " >" + quoted(out) +
+                                " 2>" + quoted(err) + " </dev/null";
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  }
+  static std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+  static std::size_t errors(const std::string& s) {
+    std::size_t n = 0;
+    for (std::size_t at = s.find("reliefseg: error: "); at != std::string::npos;
+         at = s.find("reliefseg: error: ", at + 1)) {
+      ++n;
+    }
+    return n;
+  }
+  static std::size_t lines(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
+
+  fs::path dir_;
+};
+
+TEST_F(Cli, HelpForEverySubcommand) {
+  EXPECT_EQ(run("--help").code, 0);
+  for (const char* sub : {"info", "convert"}) {
+    const CliRun r = run(std::string(sub) + " --help");
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.out.find("--non-manifold"), std::string::npos) << r.out;
+  }
+}
+
+TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
+  for (const char* args : {"", "info", "frobnicate", "info --bogus x.off", "convert a.off"}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("reliefseg: error: ", 0), 0u) << r.err;
+  }
+}
+
+TEST_F(Cli, BadInputExitsThreeWithOneLineNamingTheFile) {
+  for (const auto& entry : fs::directory_iterator(test::test_data_dir() / "malformed")) {
+    const CliRun r = run("info " + quoted(entry.path()));
+    EXPECT_EQ(r.code, 3) << entry.path();
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(entry.path().string()), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  EXPECT_EQ(run("info /nonexistent.off").code, 3);
+}
+
+TEST_F(Cli, InfoJsonDescribesEverySharedMesh) {
+  std::size_t meshes = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(test::data_dir())) {
+    if (entry.path().extension() != ".off") continue;
+    const CliRun r = run("info --json " + quoted(entry.path()));
+    ASSERT_EQ(r.code, 0) << entry.path() << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_GT(j["vertices"].get<int>(), 0);
+    const int chi = j["vertices"].get<int>() - j["edges"].get<int>() + j["faces"].get<int>();
+    EXPECT_EQ(j["euler_characteristic"].get<int>(), chi);
+    // chi = 2C - B - 2g for orientable surfaces: the genus is a whole non-negative number.
+    const int twice_genus = 2 * j["components"].get<int>() - j["boundary_loops"].get<int>() - chi;
+    EXPECT_EQ(twice_genus, 2 * j["genus"].get<int>());
+    EXPECT_GE(twice_genus, 0);
+    EXPECT_GT(j["mean_edge_length"].get<double>(), 0);
+    EXPECT_TRUE(j["manifold"].get<bool>());
+    ++meshes;
+  }
+  EXPECT_EQ(meshes, 27u);
+}
+
+TEST_F(Cli, InfoReportsRepairs) {
+  const fs::path book = dir_ / "book.obj";
+  std::ofstream(book) << "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n";
+  const CliRun r = run("info --json " + quoted(book));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["manifold"].get<bool>());
+  EXPECT_EQ(j["non_manifold_edges"].get<int>(), 1);
+  EXPECT_EQ(j["added_vertices"].get<int>(), 2);
+  const CliRun refused = run("info --non-manifold refuse " + quoted(book));
+  EXPECT_EQ(refused.code, 3);
+  EXPECT_NE(refused.err.find("non-manifold edge between vertices 0 and 1"), std::string::npos);
+}
+
+TEST_F(Cli, ConvertWritesAtomicallyOrNothing) {
+  const fs::path cube = test::test_data_dir() / "valid" / "cube.obj";
+  const CliRun ok = run("convert " + quoted(cube) + " " + quoted(dir_ / "cube.ply"));
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_EQ(run("info " + quoted(dir_ / "cube.ply")).code, 0);
+  EXPECT_EQ(run("-q convert " + quoted(cube) + " " + quoted(dir_ / "quiet.off")).err, "");
+
+  const CliRun missing_dir = run("convert " + quoted(cube) + " " + quoted(dir_ / "no" / "cube.ply"));
+  EXPECT_EQ(missing_dir.code, 1);
+  EXPECT_EQ(errors(missing_dir.err), 1u) << missing_dir.err;
+  const CliRun stl = run("convert " + quoted(cube) + " " + quoted(dir_ / "cube.stl"));
+  EXPECT_EQ(stl.code, 3);
+  EXPECT_FALSE(fs::exists(dir_ / "cube.stl"));
+  const CliRun bad = run("convert " + quoted(test::test_data_dir() / "malformed" / "nan.off") + " " +
+                      quoted(dir_ / "nan.ply"));
+  EXPECT_EQ(bad.code, 3);
+  EXPECT_FALSE(fs::exists(dir_ / "nan.ply"));
+}
+
+}  // namespace
+}  // namespace reliefseg

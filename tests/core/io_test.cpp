@@ -1,0 +1,158 @@
+#include "reliefseg/core/io.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <map>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/synth/primitives.h"
+#include "test_support.h"
+
+namespace reliefseg {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TempDir {
+ public:
+  TempDir() : path_(fs::temp_directory_path() / fs::path("reliefseg-io-" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+std::string error_of(const fs::path& path) {
+  try {
+    read_mesh(path);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ReadMesh, EveryLayoutOfTheCubeGivesTheSameClosedMesh) {
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(test::test_data_dir() / "valid")) {
+    SCOPED_TRACE(entry.path().string());
+    const BuiltMesh built = read_mesh(entry.path());
+    test::expect_valid_connectivity(built.mesh);
+    EXPECT_EQ(built.mesh.n_vertices(), 8u);
+    EXPECT_EQ(built.mesh.n_faces(), 12u);
+    EXPECT_TRUE(built.report.is_manifold());
+    double area = 0;
+    for (double a : face_areas(built.mesh).raw()) area += a;
+    EXPECT_NEAR(area, 6.0, 1e-12);
+    // Outward winding survives every reader: the signed volume is +1.
+    double volume = 0;
+    for (Face f : built.mesh.faces()) {
+      const auto [a, b, c] = built.mesh.face_vertices(f);
+      volume += built.mesh.position(a).dot(built.mesh.position(b).cross(built.mesh.position(c))) / 6;
+    }
+    EXPECT_NEAR(volume, 1.0, 1e-12);
+    EXPECT_EQ(built.mesh.position(Vertex(6)), Vec3(1, 1, 1));  // input order is kept
+    ++files;
+  }
+  EXPECT_EQ(files, 9u);
+}
+
+TEST(ReadMesh, QuadsAreTriangulatedAndMappedBack) {
+  const BuiltMesh built = read_mesh(test::test_data_dir() / "valid" / "cube.off");
+  EXPECT_EQ(built.report.input_faces, 6u);
+  EXPECT_EQ(built.report.triangulated_polygons, 6u);
+  EXPECT_EQ(built.input_face[11], 5u);
+}
+
+TEST(ReadMesh, StlIsWeldedByPosition) {
+  const BuiltMesh built = read_mesh(test::test_data_dir() / "valid" / "cube_binary.stl");
+  EXPECT_EQ(built.report.welded_corners, 36u - 8u);
+}
+
+TEST(ReadMesh, EveryMalformedFileGivesOneErrorLineNamingIt) {
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(test::test_data_dir() / "malformed")) {
+    SCOPED_TRACE(entry.path().string());
+    const std::string message = error_of(entry.path());
+    ASSERT_FALSE(message.empty()) << "no error";
+    EXPECT_EQ(message.rfind(entry.path().string(), 0), 0u) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    ++files;
+  }
+  EXPECT_GE(files, 40u);
+}
+
+TEST(ReadMesh, MessagesSayWhatIsWrongAndWhere) {
+  const std::map<std::string, std::string> expected = {
+      {"huge_counts.off", ":2: header claims 1000000000000 vertices"},
+      {"huge_count_binary.ply", "header claims more records than the 36 bytes"},
+      {"truncated_faces.off", ":6: file ends after 1 of 2 faces"},
+      {"index_out_of_range.off", ":6: face 0: vertex index 3 out of range [0, 3)"},
+      {"nan.off", ": 1 vertex has NaN or infinite coordinates (first: vertex 1)"},
+      {"out_of_range.obj", ":5: vertex index 4 out of range (the file has 3 vertices)"},
+      {"bad_list_length.ply", ": byte 206: unexpected end of file"},
+      {"binary_index_out_of_range.ply", ": byte 218: vertex index -7 out of range"},
+      {"count_mismatch.stl", "binary STL claims 1000 triangles but holds only 12"},
+      {"repeated_index.off", "face 0 repeats vertex 1"},
+  };
+  for (const auto& [file, fragment] : expected) {
+    const std::string message = error_of(test::test_data_dir() / "malformed" / file);
+    EXPECT_NE(message.find(fragment), std::string::npos) << file << ": " << message;
+  }
+}
+
+TEST(ReadMesh, MissingFilesAndUnknownFormatsAreBadInput) {
+  EXPECT_THROW(read_mesh("/nonexistent/mesh.off"), InvalidInput);
+  EXPECT_THROW(read_mesh(test::test_data_dir() / "make_fixtures.py"), InvalidInput);
+  EXPECT_THROW(read_mesh(test::test_data_dir()), InvalidInput);
+}
+
+TEST(WriteMesh, RoundTripsEveryWrittenFormat) {
+  const TempDir dir;
+  const SurfaceMesh mesh = make_sphere(2, 1.7);
+  for (const char* name : {"s.ply", "s.off", "s.obj"}) {
+    const fs::path path = dir.path() / name;
+    write_mesh(path, mesh);
+    const BuiltMesh back = read_mesh(path);
+    ASSERT_EQ(back.mesh.n_vertices(), mesh.n_vertices());
+    ASSERT_EQ(back.mesh.n_faces(), mesh.n_faces());
+    for (Vertex v : mesh.vertices()) EXPECT_EQ(back.mesh.position(v), mesh.position(v)) << name;
+    for (Face f : mesh.faces()) EXPECT_EQ(back.mesh.face_vertices(f), mesh.face_vertices(f));
+  }
+}
+
+TEST(WriteMesh, PlyCarriesColoursAndLabels) {
+  const TempDir dir;
+  const SurfaceMesh mesh = make_plane({.nx = 2, .ny = 2});
+  std::vector<Rgb> colours(mesh.n_vertices(), Rgb{200, 10, 30});
+  std::vector<int> labels(mesh.n_vertices(), 1);
+  const fs::path path = dir.path() / "labelled.ply";
+  write_mesh(path, mesh, {.vertex_colors = colours, .vertex_labels = labels});
+  const std::string bytes = read_file(path);
+  EXPECT_NE(bytes.find("property uchar red"), std::string::npos);
+  EXPECT_NE(bytes.find("property int label"), std::string::npos);
+  EXPECT_EQ(read_mesh(path).mesh.n_vertices(), mesh.n_vertices());
+  EXPECT_THROW(write_mesh(dir.path() / "x.off", mesh, {.vertex_labels = labels}), InvalidInput);
+  labels.pop_back();
+  EXPECT_THROW(write_mesh(dir.path() / "y.ply", mesh, {.vertex_labels = labels}), InvalidInput);
+}
+
+TEST(WriteMesh, FailuresLeaveNothingBehind) {
+  const TempDir dir;
+  const SurfaceMesh mesh = make_sphere(0);
+  EXPECT_THROW(write_mesh(dir.path() / "missing" / "m.ply", mesh), IoError);
+  EXPECT_THROW(write_mesh(dir.path() / "m.stl", mesh), InvalidInput);
+  write_mesh(dir.path() / "m.ply", mesh);
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
+  EXPECT_EQ(entries, 1u);  // no temporary file left over
+}
+
+}  // namespace
+}  // namespace reliefseg
