@@ -57,9 +57,14 @@ struct HeatGeodesicSolver::Impl {
   std::vector<char> inert;  // vertices without a non-degenerate face
   Solver heat, poisson;
   EdgeData<double> lengths;
+  HalfedgeData<std::uint8_t> corner_of_halfedge;  // 0, 1, 2 within its face
 
   Impl(const SurfaceMesh& m, const EdgeData<double>& l, const HeatGeodesicOptions& options)
-      : mesh(m), components(connected_components(m)), inert(m.n_vertices(), 1), lengths(l) {
+      : mesh(m),
+        components(connected_components(m)),
+        inert(m.n_vertices(), 1),
+        lengths(l),
+        corner_of_halfedge(m, 0) {
     const std::size_t n = mesh.n_vertices();
     faces.reserve(mesh.n_faces());
     double length_sum = 0;
@@ -98,23 +103,38 @@ struct HeatGeodesicSolver::Impl {
     M.setFromTriplets(diagonal.begin(), diagonal.end());
 
     const double t = options.time_factor * h * h;
-    factorise(heat, SparseMatrix(M + t * L), "heat flow");
     // L is singular (constants) on every component: a tiny mass shift makes it definite.
     const double mean_mass = n ? mass_sum / double(n) : 1.0;
-    factorise(poisson, SparseMatrix(L + (1e-10 / (mean_mass > 0 ? mean_mass : 1.0)) * M),
-              "Poisson");
-  }
-
-  static void factorise(Solver& solver, const SparseMatrix& A, const char* what) {
-    solver.compute(A);
-    if (solver.info() != Eigen::Success) {
-      throw SolverError(fmt::format("heat method: the {} system could not be factorised", what));
+    const SparseMatrix heat_matrix = M + t * L;
+    const SparseMatrix poisson_matrix = L + (1e-10 / (mean_mass > 0 ? mean_mass : 1.0)) * M;
+    // The two factorisations are independent: one per core.
+#pragma omp parallel sections num_threads(2)
+    {
+#pragma omp section
+      heat.compute(heat_matrix);
+#pragma omp section
+      poisson.compute(poisson_matrix);
+    }
+    if (heat.info() != Eigen::Success || poisson.info() != Eigen::Success) {
+      throw SolverError(fmt::format("heat method: the {} system could not be factorised",
+                                    heat.info() != Eigen::Success ? "heat flow" : "Poisson"));
+    }
+    for (Face f : mesh.faces()) {
+      const Halfedge h = mesh.halfedge(f);
+      corner_of_halfedge[h] = 0;
+      corner_of_halfedge[mesh.next(h)] = 1;
+      corner_of_halfedge[mesh.next(mesh.next(h))] = 2;
     }
   }
 
+  /// Integrated divergence at every vertex of X = -grad u / |grad u| (Crane et al. eq. 4):
+  /// each face's share per corner in parallel, then gathered per vertex.
   Eigen::VectorXd divergence_of_normalised_gradient(const Eigen::VectorXd& u) const {
-    Eigen::VectorXd div = Eigen::VectorXd::Zero(u.size());
-    for (const FaceLayout& face : faces) {
+    const std::int64_t n_faces = std::int64_t(faces.size());
+    std::vector<std::array<double, 3>> share(faces.size(), {0, 0, 0});
+#pragma omp parallel for schedule(static)
+    for (std::int64_t f = 0; f < n_faces; ++f) {
+      const FaceLayout& face = faces[std::size_t(f)];
       if (face.area == 0) continue;
       Vec2 grad = Vec2::Zero();
       for (int i = 0; i < 3; ++i) {
@@ -127,8 +147,18 @@ struct HeatGeodesicSolver::Impl {
       for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3, k = (i + 2) % 3;
         const Vec2 e_ij = face.p[j] - face.p[i], e_ik = face.p[k] - face.p[i];
-        div[face.v[i]] += 0.5 * (face.cot[k] * e_ij.dot(X) + face.cot[j] * e_ik.dot(X));
+        share[std::size_t(f)][i] = 0.5 * (face.cot[k] * e_ij.dot(X) + face.cot[j] * e_ik.dot(X));
       }
+    }
+    Eigen::VectorXd div = Eigen::VectorXd::Zero(u.size());
+    const std::int64_t n = std::int64_t(mesh.n_vertices());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t v = 0; v < n; ++v) {
+      double sum = 0;
+      for (Halfedge h : mesh.outgoing_halfedges(Vertex(Index(v)))) {
+        if (!mesh.is_boundary(h)) sum += share[mesh.face(h).idx()][corner_of_halfedge[h]];
+      }
+      div[v] = sum;
     }
     return div;
   }

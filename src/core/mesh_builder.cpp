@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "detail/huge_pages.h"
 #include "reliefseg/core/errors.h"
 
 namespace reliefseg {
@@ -20,18 +21,18 @@ struct MeshAssembler {
 
 namespace {
 
-using Triangle = std::array<Index, 3>;
-
 std::string prefix(const BuildOptions& options) {
   return options.source.empty() ? std::string() : options.source + ": ";
 }
 
 void check_points(const PolygonSoup& soup, const BuildOptions& options) {
-  std::size_t bad = 0;
-  std::size_t first = 0;
-  for (std::size_t i = 0; i < soup.points.size(); ++i) {
-    if (!soup.points[i].allFinite()) {
-      if (bad++ == 0) first = i;
+  const std::int64_t n = std::int64_t(soup.points.size());
+  std::int64_t bad = 0, first = n;
+#pragma omp parallel for reduction(+ : bad) reduction(min : first)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (!soup.points[std::size_t(i)].allFinite()) {
+      ++bad;
+      first = std::min(first, i);
     }
   }
   if (bad > 0) {
@@ -41,68 +42,88 @@ void check_points(const PolygonSoup& soup, const BuildOptions& options) {
   }
 }
 
-void check_face(const PolygonSoup& soup, std::size_t f, const BuildOptions& options) {
-  const auto face = soup.face(f);
+void check_face(std::span<const Index> face, std::size_t f, std::size_t n_points,
+                const BuildOptions& options, std::vector<Index>& scratch) {
   if (face.size() < 3) {
     throw InvalidInput(fmt::format("{}face {} has {} vertices; at least 3 needed", prefix(options),
                                    f, face.size()));
   }
   for (Index v : face) {
-    if (v >= soup.points.size()) {
+    if (v >= n_points) {
       throw InvalidInput(fmt::format("{}face {} refers to vertex {} but there are {} vertices",
-                                     prefix(options), f, v, soup.points.size()));
+                                     prefix(options), f, v, n_points));
     }
   }
-  std::vector<Index> sorted(face.begin(), face.end());
-  std::sort(sorted.begin(), sorted.end());
-  const auto repeated = std::adjacent_find(sorted.begin(), sorted.end());
-  if (repeated != sorted.end()) {
-    throw InvalidInput(fmt::format("{}face {} repeats vertex {}", prefix(options), f, *repeated));
+  Index repeated = kInvalidIndex;
+  if (face.size() == 3) {
+    if (face[0] == face[1] || face[0] == face[2]) repeated = face[0];
+    if (face[1] == face[2]) repeated = face[1];
+  } else {
+    scratch.assign(face.begin(), face.end());
+    std::sort(scratch.begin(), scratch.end());
+    const auto it = std::adjacent_find(scratch.begin(), scratch.end());
+    if (it != scratch.end()) repeated = *it;
+  }
+  if (repeated != kInvalidIndex) {
+    throw InvalidInput(fmt::format("{}face {} repeats vertex {}", prefix(options), f, repeated));
   }
 }
 
-/// Fan triangulation; fills the map from triangles to input faces.
-std::vector<Triangle> triangulate(const PolygonSoup& soup, const BuildOptions& options,
-                                  std::vector<Index>& input_face, MeshReport& report) {
-  std::vector<Triangle> triangles;
+/// Fan triangulation into corners: corner 3t+i is vertex i of triangle t. Fills the map from
+/// triangles to input faces.
+std::vector<Index> triangulate(const PolygonSoup& soup, const BuildOptions& options,
+                               std::vector<Index>& input_face, MeshReport& report) {
   const std::size_t n_faces = soup.n_faces();
-  if (soup.indices.size() > 2 * n_faces) triangles.reserve(soup.indices.size() - 2 * n_faces);
-  input_face.reserve(triangles.capacity());
+  const std::size_t n_triangles =
+      soup.indices.size() > 2 * n_faces ? soup.indices.size() - 2 * n_faces : 0;
+  std::vector<Index> corners, scratch;
+  detail::assign_huge(corners, 3 * n_triangles, Index(0));
+  detail::assign_huge(input_face, n_triangles, Index(0));
+  std::size_t t = 0;
   for (std::size_t f = 0; f < n_faces; ++f) {
-    check_face(soup, f, options);
     const auto face = soup.face(f);
+    check_face(face, f, soup.points.size(), options, scratch);
     if (face.size() > 3) ++report.triangulated_polygons;
-    for (std::size_t k = 1; k + 1 < face.size(); ++k) {
-      triangles.push_back({face[0], face[k], face[k + 1]});
-      input_face.push_back(Index(f));
+    for (std::size_t k = 1; k + 1 < face.size(); ++k, ++t) {
+      corners[3 * t] = face[0];
+      corners[3 * t + 1] = face[k];
+      corners[3 * t + 2] = face[k + 1];
+      input_face[t] = Index(f);
     }
   }
-  return triangles;
+  return corners;
 }
 
-void count_degenerate(const std::vector<Vec3>& points, const std::vector<Triangle>& triangles,
+void count_degenerate(const std::vector<Vec3>& points, const std::vector<Index>& corners,
                       MeshReport& report) {
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    const Vec3& a = points[triangles[t][0]];
-    const Vec3& b = points[triangles[t][1]];
-    const Vec3& c = points[triangles[t][2]];
+  const std::int64_t n = std::int64_t(corners.size() / 3);
+  std::int64_t count = 0, first = n;
+#pragma omp parallel for reduction(+ : count) reduction(min : first)
+  for (std::int64_t t = 0; t < n; ++t) {
+    const Vec3& a = points[corners[3 * t]];
+    const Vec3& b = points[corners[3 * t + 1]];
+    const Vec3& c = points[corners[3 * t + 2]];
     const double longest =
         std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
     // Twice the area over the squared longest edge is the height relative to that edge.
     if (longest == 0 || (b - a).cross(c - a).norm() < 1e-10 * longest) {
-      if (report.degenerate_faces++ == 0) report.first_degenerate_face = Index(t);
+      ++count;
+      first = std::min(first, t);
     }
   }
+  report.degenerate_faces = std::size_t(count);
+  if (count > 0) report.first_degenerate_face = Index(first);
 }
 
-/// Corner halfedges grouped by origin vertex (compressed rows): corner 3t+i is the halfedge
-/// of triangle t from its vertex i to vertex i+1, and it starts at corner i's vertex.
+/// Corner halfedges grouped by origin vertex (compressed rows): corner 3t+i is also the
+/// halfedge of triangle t from its vertex i to vertex i+1.
 struct CornersByVertex {
   std::vector<Index> offsets;
   std::vector<Index> corners;
 
-  CornersByVertex(std::size_t n_vertices, const std::vector<Index>& corner_vertex)
-      : offsets(n_vertices + 1, 0), corners(corner_vertex.size()) {
+  CornersByVertex(std::size_t n_vertices, const std::vector<Index>& corner_vertex) {
+    detail::assign_huge(offsets, n_vertices + 1, Index(0));
+    detail::assign_huge(corners, corner_vertex.size(), Index(0));
     for (Index v : corner_vertex) ++offsets[v + 1];
     std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
     std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
@@ -116,97 +137,112 @@ struct CornersByVertex {
 Index next_corner(Index c) {
   return c - c % 3 + (c + 1) % 3;
 }
+Index prev_corner(Index c) {
+  return c - c % 3 + (c + 2) % 3;
+}
 
-/// Decides which pairs of opposite corner halfedges become one edge: the manifold pairs, and
-/// on a non-manifold edge the first a->b with the first b->a; every other one is a boundary.
-std::vector<Index> glue_edges(const std::vector<Index>& corner_vertex, const CornersByVertex& out,
-                              const BuildOptions& options, MeshReport& report) {
-  const Index n = Index(corner_vertex.size());
-  std::vector<Index> glued(n, kInvalidIndex);
-  for (Index c = 0; c < n; ++c) {
-    const Index a = corner_vertex[c];
-    const Index b = corner_vertex[next_corner(c)];
-    Index same = 0, first_same = kInvalidIndex, reverse = 0, first_reverse = kInvalidIndex;
+/// The corners running a->b and b->a for the edge of corner c.
+struct EdgeUse {
+  Index same = 0, first_same = kInvalidIndex, reverse = 0, first_reverse = kInvalidIndex;
+
+  EdgeUse(Index c, const std::vector<Index>& corner_vertex, const CornersByVertex& out) {
+    const Index a = corner_vertex[c], b = corner_vertex[next_corner(c)];
     for (Index d : out.of(a)) {
       if (corner_vertex[next_corner(d)] == b && same++ == 0) first_same = d;
     }
     for (Index d : out.of(b)) {
       if (corner_vertex[next_corner(d)] == a && reverse++ == 0) first_reverse = d;
     }
-    if (first_same == c && reverse > 0) glued[c] = first_reverse;
-    if (same + reverse <= 2 && same <= 1 && reverse <= 1) continue;
+  }
+  bool is_manifold() const { return same <= 1 && reverse <= 1; }
+};
+
+/// Decides which pairs of opposite corner halfedges become one edge: the manifold pairs, and
+/// on a non-manifold edge the first a->b with the first b->a; every other one is a boundary.
+std::vector<Index> glue_edges(const std::vector<Index>& corner_vertex, const CornersByVertex& out,
+                              const BuildOptions& options, MeshReport& report) {
+  const std::int64_t n = std::int64_t(corner_vertex.size());
+  std::vector<Index> glued;
+  detail::assign_huge(glued, std::size_t(n), kInvalidIndex);
+  std::int64_t crowded = 0, inconsistent = 0, first_bad = n;
+#pragma omp parallel for reduction(+ : crowded, inconsistent) reduction(min : first_bad)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Index c = Index(i);
+    const EdgeUse use(c, corner_vertex, out);
+    if (use.first_same == c && use.reverse > 0) glued[c] = use.first_reverse;
     // Count each offending undirected edge once, at its lowest corner.
-    if (std::min(first_same, first_reverse) != c) continue;
-    const bool crowded = same + reverse > 2;
-    crowded ? ++report.non_manifold_edges : ++report.inconsistent_edges;
-    if (options.non_manifold == NonManifoldPolicy::Refuse) {
-      throw InvalidInput(fmt::format(
-          "{}{} edge between vertices {} and {} ({} faces); refused (--non-manifold split repairs "
-          "it)",
-          prefix(options), crowded ? "non-manifold" : "inconsistently oriented", a, b,
-          same + reverse));
-    }
+    if (use.is_manifold() || std::min(use.first_same, use.first_reverse) != c) continue;
+    use.same + use.reverse > 2 ? ++crowded : ++inconsistent;
+    first_bad = std::min(first_bad, i);
+  }
+  report.non_manifold_edges = std::size_t(crowded);
+  report.inconsistent_edges = std::size_t(inconsistent);
+  if (first_bad < n && options.non_manifold == NonManifoldPolicy::Refuse) {
+    const Index c = Index(first_bad);
+    const EdgeUse use(c, corner_vertex, out);
+    throw InvalidInput(fmt::format(
+        "{}{} edge between vertices {} and {} ({} faces); refused (--non-manifold split repairs "
+        "it)",
+        prefix(options), use.same + use.reverse > 2 ? "non-manifold" : "inconsistently oriented",
+        corner_vertex[c], corner_vertex[next_corner(c)], use.same + use.reverse));
   }
   return glued;
 }
 
-Index find_root(std::vector<Index>& parent, Index c) {
-  while (parent[c] != c) {
-    parent[c] = parent[parent[c]];
-    c = parent[c];
+/// The corners of the fan around their vertex that contains corner `start`, found by crossing
+/// glued edges both ways; marks them visited.
+void walk_fan(Index start, const std::vector<Index>& glued, std::vector<char>& visited,
+              std::vector<Index>& fan) {
+  fan.clear();
+  Index c = start;
+  while (true) {  // across the outgoing edge of each corner
+    visited[c] = 1;
+    fan.push_back(c);
+    const Index g = glued[c];
+    if (g == kInvalidIndex) break;
+    c = next_corner(g);
+    if (c == start) return;  // a closed fan: an interior vertex
   }
-  return c;
+  for (c = start;;) {  // across the incoming edge
+    const Index g = glued[prev_corner(c)];
+    if (g == kInvalidIndex) return;
+    c = g;
+    visited[c] = 1;
+    fan.push_back(c);
+  }
 }
 
-/// Splits vertices whose corners form several fans (connected through glued edges); returns
-/// the new vertex of every corner and extends the positions and the input-vertex map.
-std::vector<Index> split_fans(const std::vector<Index>& corner_vertex, const CornersByVertex& out,
-                              const std::vector<Index>& glued, const BuildOptions& options,
-                              VertexData<Vec3>& positions, std::vector<Index>& input_vertex,
-                              MeshReport& report) {
-  const Index n = Index(corner_vertex.size());
-  std::vector<Index> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  for (Index c = 0; c < n; ++c) {
-    const Index g = glued[c];
-    if (g == kInvalidIndex || g < c) continue;
-    // c runs a->b and g runs b->a: the corners at a are c and next(g), at b next(c) and g.
-    parent[find_root(parent, c)] = find_root(parent, next_corner(g));
-    parent[find_root(parent, next_corner(c))] = find_root(parent, g);
-  }
-  std::vector<Index> new_vertex(corner_vertex);
-  std::vector<std::pair<Index, Index>> fans;  // (root, vertex) per vertex, reused
+/// Gives every fan after a vertex's first its own copy of the vertex (in place on the corners)
+/// and extends the positions and the input-vertex map.
+void split_fans(std::vector<Index>& corner_vertex, const CornersByVertex& out,
+                const std::vector<Index>& glued, const BuildOptions& options,
+                VertexData<Vec3>& positions, std::vector<Index>& input_vertex, MeshReport& report) {
+  std::vector<char> visited;
+  detail::assign_huge(visited, corner_vertex.size(), char(0));
+  std::vector<Index> fan;
   const Index n_vertices = Index(positions.size());
   for (Index v = 0; v < n_vertices; ++v) {
     const auto corners = out.of(v);
     if (corners.empty()) ++report.isolated_vertices;
-    fans.clear();
+    int fans = 0;
     for (Index c : corners) {
-      const Index root = find_root(parent, c);
-      auto it =
-          std::find_if(fans.begin(), fans.end(), [&](auto& fan) { return fan.first == root; });
-      if (it == fans.end()) {
-        Index id = v;
-        if (!fans.empty()) {
-          if (options.non_manifold == NonManifoldPolicy::Refuse) {
-            throw InvalidInput(
-                fmt::format("{}non-manifold vertex {} (its faces form several fans); refused "
-                            "(--non-manifold split repairs it)",
-                            prefix(options), v));
-          }
-          id = Index(positions.size());
-          positions.raw().push_back(positions.raw()[v]);
-          input_vertex.push_back(v);
-          ++report.added_vertices;
-        }
-        fans.emplace_back(root, id);
-        it = fans.end() - 1;
+      if (visited[c]) continue;
+      walk_fan(c, glued, visited, fan);
+      if (fans++ == 0) continue;  // the first fan keeps the vertex
+      if (options.non_manifold == NonManifoldPolicy::Refuse) {
+        throw InvalidInput(fmt::format(
+            "{}non-manifold vertex {} (its faces form several fans); refused (--non-manifold "
+            "split repairs it)",
+            prefix(options), v));
       }
-      new_vertex[c] = it->second;
+      const Index copy = Index(positions.size());
+      positions.raw().push_back(positions.raw()[v]);
+      input_vertex.push_back(v);
+      ++report.added_vertices;
+      for (Index d : fan) corner_vertex[d] = copy;
     }
-    if (fans.size() > 1) ++report.non_manifold_vertices;
+    if (fans > 1) ++report.non_manifold_vertices;
   }
-  return new_vertex;
 }
 
 }  // namespace
@@ -218,7 +254,8 @@ SurfaceMesh detail::MeshAssembler::assemble(VertexData<Vec3> positions,
   SurfaceMesh mesh;
   // Halfedge ids: every corner gets one; a glued pair shares an edge, an unglued corner's edge
   // gets a boundary twin.
-  std::vector<Index> hid(n_corners, kInvalidIndex);
+  std::vector<Index> hid;
+  detail::assign_huge(hid, n_corners, kInvalidIndex);
   Index n_halfedges = 0;
   for (Index c = 0; c < n_corners; ++c) {
     if (glued[c] == kInvalidIndex) {
@@ -230,14 +267,14 @@ SurfaceMesh detail::MeshAssembler::assemble(VertexData<Vec3> positions,
       n_halfedges += 2;
     }
   }
-  mesh.to_vertex_.assign(n_halfedges, Vertex());
-  mesh.next_.assign(n_halfedges, Halfedge());
-  mesh.prev_.assign(n_halfedges, Halfedge());
-  mesh.face_.assign(n_halfedges, Face());
-  mesh.vertex_halfedge_.assign(positions.size(), Halfedge());
-  mesh.face_halfedge_.resize(n_corners / 3);
-
-  std::vector<Index> boundary_out(positions.size(), kInvalidIndex);
+  detail::assign_huge(mesh.to_vertex_, n_halfedges, Vertex());
+  detail::assign_huge(mesh.next_, n_halfedges, Halfedge());
+  detail::assign_huge(mesh.prev_, n_halfedges, Halfedge());
+  detail::assign_huge(mesh.face_, n_halfedges, Face());
+  detail::assign_huge(mesh.vertex_halfedge_, positions.size(), Halfedge());
+  detail::assign_huge(mesh.face_halfedge_, n_corners / 3, Halfedge());
+  std::vector<Index> boundary_out;
+  detail::assign_huge(boundary_out, positions.size(), kInvalidIndex);
   for (Index c = 0; c < n_corners; ++c) {
     const Index h = hid[c];
     const Index n = hid[next_corner(c)];
@@ -267,30 +304,28 @@ SurfaceMesh detail::MeshAssembler::assemble(VertexData<Vec3> positions,
   return mesh;
 }
 
-BuiltMesh build_mesh(const PolygonSoup& soup, const BuildOptions& options) {
+BuiltMesh build_mesh(PolygonSoup soup, const BuildOptions& options) {
   BuiltMesh result;
   MeshReport& report = result.report;
   report.input_vertices = soup.points.size();
   report.input_faces = soup.n_faces();
   report.welded_corners = soup.welded_corners;
   check_points(soup, options);
-  const std::vector<Triangle> triangles = triangulate(soup, options, result.input_face, report);
-  count_degenerate(soup.points, triangles, report);
+  std::vector<Index> corner_vertex = triangulate(soup, options, result.input_face, report);
+  count_degenerate(soup.points, corner_vertex, report);
 
-  std::vector<Index> corner_vertex(3 * triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
-    std::copy(triangles[t].begin(), triangles[t].end(), corner_vertex.begin() + 3 * t);
-  }
-  const CornersByVertex out(soup.points.size(), corner_vertex);
-  const std::vector<Index> glued = glue_edges(corner_vertex, out, options, report);
-
-  VertexData<Vec3> positions(soup.points.size());
-  positions.raw() = soup.points;
-  result.input_vertex.resize(soup.points.size());
+  const std::size_t n_points = soup.points.size();
+  VertexData<Vec3> positions;
+  positions.raw() = std::move(soup.points);
+  result.input_vertex.resize(n_points);
   std::iota(result.input_vertex.begin(), result.input_vertex.end(), 0);
-  const std::vector<Index> new_vertex =
-      split_fans(corner_vertex, out, glued, options, positions, result.input_vertex, report);
-  result.mesh = detail::MeshAssembler::assemble(std::move(positions), new_vertex, glued);
+  std::vector<Index> glued;
+  {
+    const CornersByVertex out(n_points, corner_vertex);
+    glued = glue_edges(corner_vertex, out, options, report);
+    split_fans(corner_vertex, out, glued, options, positions, result.input_vertex, report);
+  }
+  result.mesh = detail::MeshAssembler::assemble(std::move(positions), corner_vertex, glued);
   return result;
 }
 
@@ -300,7 +335,7 @@ SurfaceMesh make_mesh(std::vector<Vec3> points, std::span<const std::array<Index
   soup.indices.reserve(3 * triangles.size());
   soup.face_offsets.reserve(triangles.size() + 1);
   for (const auto& t : triangles) soup.add_face(t);
-  return build_mesh(soup, {.non_manifold = NonManifoldPolicy::Refuse}).mesh;
+  return build_mesh(std::move(soup), {.non_manifold = NonManifoldPolicy::Refuse}).mesh;
 }
 
 }  // namespace reliefseg

@@ -32,8 +32,9 @@ std::string slurp(const fs::path& path) {
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("reliefseg-cli-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("reliefseg-cli-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -41,8 +42,8 @@ class Cli : public ::testing::Test {
 
   CliRun run(const std::string& args) const {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command = std::string("'") + RELIEFSEG_CLI + "' " + args + " >" + quoted(out) +
-                                " 2>" + quoted(err) + " </dev/null";
+    const std::string command = std::string("'") + RELIEFSEG_CLI + "' " + args + " >" +
+                                quoted(out) + " 2>" + quoted(err) + " </dev/null";
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   }
@@ -55,7 +56,9 @@ class Cli : public ::testing::Test {
     }
     return n;
   }
-  static std::size_t lines(const std::string& s) { return std::size_t(std::count(s.begin(), s.end(), '\n')); }
+  static std::size_t lines(const std::string& s) {
+    return std::size_t(std::count(s.begin(), s.end(), '\n'));
+  }
 
   fs::path dir_;
 };
@@ -112,7 +115,8 @@ TEST_F(Cli, InfoJsonDescribesEverySharedMesh) {
 
 TEST_F(Cli, InfoReportsRepairs) {
   const fs::path book = dir_ / "book.obj";
-  std::ofstream(book) << "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n";
+  std::ofstream(book)
+      << "v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n";
   const CliRun r = run("info --json " + quoted(book));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -131,14 +135,15 @@ TEST_F(Cli, ConvertWritesAtomicallyOrNothing) {
   EXPECT_EQ(run("info " + quoted(dir_ / "cube.ply")).code, 0);
   EXPECT_EQ(run("-q convert " + quoted(cube) + " " + quoted(dir_ / "quiet.off")).err, "");
 
-  const CliRun missing_dir = run("convert " + quoted(cube) + " " + quoted(dir_ / "no" / "cube.ply"));
+  const CliRun missing_dir =
+      run("convert " + quoted(cube) + " " + quoted(dir_ / "no" / "cube.ply"));
   EXPECT_EQ(missing_dir.code, 1);
   EXPECT_EQ(errors(missing_dir.err), 1u) << missing_dir.err;
   const CliRun stl = run("convert " + quoted(cube) + " " + quoted(dir_ / "cube.stl"));
   EXPECT_EQ(stl.code, 3);
   EXPECT_FALSE(fs::exists(dir_ / "cube.stl"));
-  const CliRun bad = run("convert " + quoted(test::test_data_dir() / "malformed" / "nan.off") + " " +
-                      quoted(dir_ / "nan.ply"));
+  const CliRun bad = run("convert " + quoted(test::test_data_dir() / "malformed" / "nan.off") +
+                         " " + quoted(dir_ / "nan.ply"));
   EXPECT_EQ(bad.code, 3);
   EXPECT_FALSE(fs::exists(dir_ / "nan.ply"));
 }

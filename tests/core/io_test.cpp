@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 
 class TempDir {
  public:
-  TempDir() : path_(fs::temp_directory_path() / fs::path("reliefseg-io-" + std::to_string(::getpid()))) {
+  TempDir()
+      : path_(fs::temp_directory_path() / fs::path("reliefseg-io-" + std::to_string(::getpid()))) {
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -54,7 +55,8 @@ TEST(ReadMesh, EveryLayoutOfTheCubeGivesTheSameClosedMesh) {
     double volume = 0;
     for (Face f : built.mesh.faces()) {
       const auto [a, b, c] = built.mesh.face_vertices(f);
-      volume += built.mesh.position(a).dot(built.mesh.position(b).cross(built.mesh.position(c))) / 6;
+      volume +=
+          built.mesh.position(a).dot(built.mesh.position(b).cross(built.mesh.position(c))) / 6;
     }
     EXPECT_NEAR(volume, 1.0, 1e-12);
     EXPECT_EQ(built.mesh.position(Vertex(6)), Vec3(1, 1, 1));  // input order is kept

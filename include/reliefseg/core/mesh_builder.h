@@ -76,7 +76,7 @@ struct BuiltMesh {
 /// refused as `options.non_manifold` says.
 /// \throw InvalidInput on NaN/Inf coordinates, faces with fewer than 3 vertices, out-of-range or
 ///        repeated indices, or (with NonManifoldPolicy::Refuse) a non-manifold configuration.
-BuiltMesh build_mesh(const PolygonSoup& soup, const BuildOptions& options = {});
+BuiltMesh build_mesh(PolygonSoup soup, const BuildOptions& options = {});
 
 /// Convenience for generators and tests: a manifold triangle mesh, or InvalidInput.
 SurfaceMesh make_mesh(std::vector<Vec3> points, std::span<const std::array<Index, 3>> triangles);

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -43,13 +44,61 @@ PolygonSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_vi
 
 BuiltMesh read_mesh_from_memory(std::string_view bytes, MeshFormat format, std::string_view name,
                                 const ReadOptions& options) {
-  const PolygonSoup soup = parse_mesh(bytes, format, name);
-  return build_mesh(soup, {.non_manifold = options.non_manifold, .source = std::string(name)});
+  return build_mesh(parse_mesh(bytes, format, name),
+                    {.non_manifold = options.non_manifold, .source = std::string(name)});
 }
+
+namespace {
+
+/// A read-only, private memory map of a whole file, faulted in at once.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+      throw InvalidInput(fmt::format("{}: is a directory", path.string()));
+    }
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd_ < 0) {
+      throw InvalidInput(fmt::format("{}: cannot open ({})", path.string(), std::strerror(errno)));
+    }
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0) {
+      ::close(fd_);
+      throw InvalidInput(fmt::format("{}: cannot stat ({})", path.string(), std::strerror(errno)));
+    }
+    size_ = std::size_t(st.st_size);
+    if (size_ == 0) return;
+    data_ = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd_, 0);
+    if (data_ == MAP_FAILED) {
+      ::close(fd_);
+      throw InvalidInput(fmt::format("{}: cannot map ({})", path.string(), std::strerror(errno)));
+    }
+  }
+  ~MappedFile() {
+    if (data_ != MAP_FAILED && size_ > 0) ::munmap(data_, size_);
+    ::close(fd_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+
+  std::string_view bytes() const {
+    return size_ == 0 ? std::string_view()
+                      : std::string_view(static_cast<const char*>(data_), size_);
+  }
+
+ private:
+  int fd_ = -1;
+  void* data_ = MAP_FAILED;
+  std::size_t size_ = 0;
+};
+
+}  // namespace
 
 BuiltMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options) {
   const MeshFormat format = format_from_path(path);
-  return read_mesh_from_memory(read_file(path), format, path.string(), options);
+  const MappedFile file(path);
+  return read_mesh_from_memory(file.bytes(), format, path.string(), options);
 }
 
 std::string read_file(const std::filesystem::path& path) {

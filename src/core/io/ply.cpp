@@ -3,6 +3,7 @@
 #include <optional>
 #include <vector>
 
+#include "../detail/huge_pages.h"
 #include "readers.h"
 #include "text_reader.h"
 
@@ -283,29 +284,35 @@ void check_sizes(const Header& header, std::size_t available, TextReader& reader
   }
 }
 
-void add_index(std::vector<Index>& face, std::int64_t v, std::uint64_t n_vertices, auto&& fail) {
+void add_index(PolygonSoup& soup, std::int64_t v, std::uint64_t n_vertices, auto&& fail) {
   if (v < 0 || std::uint64_t(v) >= n_vertices) {
     fail(fmt::format("vertex index {} out of range [0, {})", v, n_vertices));
   }
-  face.push_back(Index(v));
+  soup.indices.push_back(Index(v));
+}
+
+/// Sizes the soup for an element before its records are read; an index takes at least a byte
+/// of the file, which bounds what is reserved for the indices.
+void prepare(PolygonSoup& soup, const Element& element, std::size_t file_size) {
+  if (element.name == "vertex") {
+    detail::reserve_huge(soup.points, element.count);
+    soup.points.resize(element.count);
+  } else if (element.name == "face") {
+    detail::reserve_huge(soup.face_offsets, element.count + 1);
+    detail::reserve_huge(soup.indices, std::min<std::size_t>(3 * element.count, file_size));
+  }
 }
 
 void read_binary(const Header& header, const Layout& layout, std::string_view data,
                  std::string_view name, PolygonSoup& soup) {
+  const std::size_t data_size = data.size();
   ByteReader in(data, header.data_start, header.encoding == Encoding::BinaryBigEndian, name);
   std::uint64_t n_vertices = 0;
-  std::vector<Index> face;
   auto fail = [&](const std::string& message) { in.fail(message); };
   for (const Element& element : header.elements) {
     const bool is_vertex = element.name == "vertex", is_face = element.name == "face";
-    if (is_vertex) {
-      n_vertices = element.count;
-      soup.points.resize(element.count);
-    }
-    if (is_face) {
-      soup.face_offsets.reserve(element.count + 1);
-      soup.indices.reserve(3 * element.count);
-    }
+    if (is_vertex) n_vertices = element.count;
+    prepare(soup, element, data_size);
     if (!is_vertex && !is_face && !element.has_lists()) {
       in.need(element.count * element.min_binary_size());
       in.skip(element.count * element.min_binary_size());
@@ -320,11 +327,10 @@ void read_binary(const Header& header, const Layout& layout, std::string_view da
             in.fail(fmt::format("invalid list length {}", count));
           }
           if (is_face && p == layout.indices) {
-            face.clear();
             for (std::int64_t k = 0; k < count; ++k) {
-              add_index(face, in.read_integer(property.type), n_vertices, fail);
+              add_index(soup, in.read_integer(property.type), n_vertices, fail);
             }
-            soup.add_face(face);
+            soup.face_offsets.push_back(soup.indices.size());
           } else {
             in.skip(std::size_t(count) * type_size(property.type));
           }
@@ -340,15 +346,13 @@ void read_binary(const Header& header, const Layout& layout, std::string_view da
 }
 
 void read_ascii(const Header& header, const Layout& layout, TextReader& reader, PolygonSoup& soup) {
+  const std::size_t data_size = reader.remaining_bytes();
   std::uint64_t n_vertices = 0;
-  std::vector<Index> face;
   auto fail = [&](const std::string& message) { reader.fail(message); };
   for (const Element& element : header.elements) {
     const bool is_vertex = element.name == "vertex", is_face = element.name == "face";
-    if (is_vertex) {
-      n_vertices = element.count;
-      soup.points.resize(element.count);
-    }
+    if (is_vertex) n_vertices = element.count;
+    prepare(soup, element, data_size);
     for (std::uint64_t r = 0; r < element.count; ++r) {
       std::string_view line;
       if (!reader.next_line(line)) {
@@ -378,7 +382,6 @@ void read_ascii(const Header& header, const Layout& layout, TextReader& reader, 
           reader.fail(fmt::format("invalid list length '{}'", token));
         }
         const bool keep = is_face && p == layout.indices;
-        face.clear();
         for (std::int64_t k = 0; k < std::int64_t(count); ++k) {
           if (!keep) {
             next_number();
@@ -388,9 +391,9 @@ void read_ascii(const Header& header, const Layout& layout, TextReader& reader, 
           if (!tokens.next(token) || !parse_number(token, v)) {
             reader.fail(fmt::format("'{}' record {}: expected a vertex index", element.name, r));
           }
-          add_index(face, v, n_vertices, fail);
+          add_index(soup, v, n_vertices, fail);
         }
-        if (keep) soup.add_face(face);
+        if (keep) soup.face_offsets.push_back(soup.indices.size());
       }
     }
   }
