@@ -15,8 +15,9 @@ struct Reached {
 
 /// Shortest paths along mesh edges from a set of sources, stopped at a radius: the geodesic
 /// balls of paper 000 §4.1. Edge lengths are Euclidean or the caller's (e.g. the R^6
-/// feature-sensitive metric of paper 001 §3). Graph paths overestimate surface geodesics (by at
-/// most 1/cos(pi/8) - 1 = 8.2% on a regular grid with diagonals; see docs/geodesics.md).
+/// feature-sensitive metric of paper 001 §3). Graph paths overestimate surface geodesics: by
+/// 6.8% on average on a jittered grid with random diagonals (docs/geodesics.md); use
+/// HeatGeodesicSolver where accuracy matters more than locality.
 /// The workspace is reused between runs (cost proportional to the ball, not the mesh), so use
 /// one instance per thread.
 class BoundedDijkstra {
