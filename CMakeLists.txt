@@ -55,10 +55,16 @@ add_library(reliefseg
   src/core/io/ply.cpp
   src/core/io/stl.cpp
   src/core/io/writers.cpp
+  src/core/annotations.cpp
   src/synth/primitives.cpp
+  src/synth/shapes.cpp
+  src/synth/textures.cpp
+  src/synth/iso_contours.cpp
+  src/synth/relief_scene.cpp
 )
 target_include_directories(reliefseg PUBLIC include)
-target_link_libraries(reliefseg PUBLIC Eigen3::Eigen fmt::fmt PRIVATE nanoflann::nanoflann OpenMP::OpenMP_CXX)
+target_link_libraries(reliefseg PUBLIC Eigen3::Eigen fmt::fmt
+  PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 target_compile_options(reliefseg PRIVATE ${RELIEFSEG_WARNINGS})
 
 add_executable(reliefseg_cli
@@ -66,6 +72,7 @@ add_executable(reliefseg_cli
   apps/reliefseg/cli.cpp
   apps/reliefseg/info.cpp
   apps/reliefseg/convert.cpp
+  apps/reliefseg/synth.cpp
 )
 set_target_properties(reliefseg_cli PROPERTIES OUTPUT_NAME reliefseg)
 target_link_libraries(reliefseg_cli PRIVATE reliefseg spdlog::spdlog nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 /// A 1000 x 1000-cell grid (1,002,001 vertices, 2M faces) written once as binary PLY.
 const fs::path& million_vertex_ply() {
   static const fs::path path = [] {
-    const fs::path p = fs::temp_directory_path() / ("reliefseg-bench-" + std::to_string(::getpid()) + ".ply");
+    const fs::path p =
+        fs::temp_directory_path() / ("reliefseg-bench-" + std::to_string(::getpid()) + ".ply");
     reliefseg::write_mesh(p, reliefseg::make_plane({.nx = 1000, .ny = 1000, .jitter = 0.2}));
     return p;
   }();

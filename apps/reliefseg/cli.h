@@ -43,5 +43,6 @@ class ProgressBar {
 
 void register_info(CLI::App& app, const GlobalOptions& global);
 void register_convert(CLI::App& app, const GlobalOptions& global);
+void register_synth(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace reliefseg::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", global.quiet, "print only errors (and the requested output)");
   cli::register_info(app, global);
   cli::register_convert(app, global);
+  cli::register_synth(app, global);
   app.parse_complete_callback([&] { cli::setup_logging(global); });
 
   auto error = [](const char* message) { std::fprintf(stderr, "reliefseg: error: %s\n", message); };

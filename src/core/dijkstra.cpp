@@ -35,6 +35,14 @@ BoundedDijkstra::BoundedDijkstra(const SurfaceMesh& mesh, const EdgeData<double>
 
 const std::vector<Reached>& BoundedDijkstra::run(std::span<const Vertex> sources,
                                                  double max_distance) {
+  std::vector<Reached> seeds;
+  seeds.reserve(sources.size());
+  for (Vertex s : sources) seeds.push_back({s, 0.0});
+  return run(seeds, max_distance);
+}
+
+const std::vector<Reached>& BoundedDijkstra::run(std::span<const Reached> sources,
+                                                 double max_distance) {
   if (++run_ == 0) {  // the stamp wrapped around: forget every old stamp
     std::fill(stamp_.begin(), stamp_.end(), 0);
     run_ = 1;
@@ -42,14 +50,16 @@ const std::vector<Reached>& BoundedDijkstra::run(std::span<const Vertex> sources
   reached_.clear();
   heap_.clear();
   const auto later = std::greater<>();
-  for (Vertex s : sources) {
-    if (!s.is_valid() || s.idx() >= mesh_.n_vertices()) {
-      throw InvalidInput(fmt::format("source vertex {} out of range", s.idx()));
+  for (const Reached& s : sources) {
+    const Index v = s.vertex.idx();
+    if (!s.vertex.is_valid() || v >= mesh_.n_vertices()) {
+      throw InvalidInput(fmt::format("source vertex {} out of range", v));
     }
-    if (stamp_[s.idx()] == run_) continue;  // a repeated source
-    stamp_[s.idx()] = run_;
-    distance_[s.idx()] = 0;
-    heap_.emplace_back(0.0, s.idx());
+    if (!(s.distance >= 0) || s.distance > max_distance) continue;
+    if (stamp_[v] == run_ && distance_[v] <= s.distance) continue;  // a repeated source
+    stamp_[v] = run_;
+    distance_[v] = s.distance;
+    heap_.emplace_back(s.distance, v);
   }
   std::make_heap(heap_.begin(), heap_.end(), later);
   while (!heap_.empty()) {

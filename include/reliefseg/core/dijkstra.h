@@ -32,6 +32,10 @@ class BoundedDijkstra {
   /// \throw InvalidInput for an invalid source vertex.
   const std::vector<Reached>& run(std::span<const Vertex> sources,
                                   double max_distance = std::numeric_limits<double>::infinity());
+  /// Same from sources that start at given distances (e.g. the corners of a face around a
+  /// point inside it); sources farther than `max_distance` are dropped.
+  const std::vector<Reached>& run(std::span<const Reached> sources,
+                                  double max_distance = std::numeric_limits<double>::infinity());
 
  private:
   const SurfaceMesh& mesh_;

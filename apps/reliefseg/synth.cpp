@@ -1,0 +1,106 @@
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli.h"
+#include "reliefseg/core/errors.h"
+#include "reliefseg/synth/relief_scene.h"
+
+namespace reliefseg::cli {
+
+namespace {
+
+struct SynthOptions {
+  std::string scene;
+  std::string out;
+  bool list = false;
+  std::size_t vertices = 60000;
+  std::uint64_t seed = 1;
+  double noise = 0.02;
+};
+
+void print_list() {
+  for (const SceneSpec& spec : scene_catalogue()) {
+    fmt::print("{:<18} {}\n", spec.name, spec.description);
+  }
+}
+
+void write_scene(const SynthOptions& options, const SceneSpec& spec, const ReliefScene& scene) {
+  const std::filesystem::path dir = options.out;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir)) {
+    throw IoError(fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
+  }
+  std::vector<Rgb> colours(scene.labels.size());
+  std::vector<int> labels(scene.labels.begin(), scene.labels.end());
+  std::string label_text;
+  label_text.reserve(2 * labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    colours[i] = labels[i] ? Rgb{230, 140, 40} : Rgb{170, 170, 170};
+    label_text += labels[i] ? "1\n" : "0\n";
+  }
+  write_mesh(dir / "mesh.ply", scene.mesh, {.vertex_colors = colours, .vertex_labels = labels});
+  write_file_atomically(dir / "gt_labels.txt", label_text);
+  write_curves(dir / "gt_boundary.json", scene.boundary);
+  write_curves(dir / "contour.json", scene.contours);
+  write_spots(dir / "spots.json", scene.spots);
+  const nlohmann::json info = {
+      {"scene", spec.name},
+      {"description", spec.description},
+      {"base", to_string(spec.base)},
+      {"texture", to_string(spec.texture)},
+      {"vertices", scene.mesh.n_vertices()},
+      {"faces", scene.mesh.n_faces()},
+      {"seed", options.seed},
+      {"noise", options.noise},
+      {"mean_edge_length", scene.mean_edge_length},
+      {"relief_height", scene.relief_height},
+      {"texture_radius", scene.texture_radius},
+      {"texture_period", spec.texture_period},
+      {"texture_depth", spec.texture_depth},
+      {"wall_slope_deg", spec.wall_slope_deg},
+      {"relief_vertices", std::count(labels.begin(), labels.end(), 1)},
+      {"boundary_curves", scene.boundary.size()},
+  };
+  write_file_atomically(dir / "scene.json", info.dump(2) + "\n");
+}
+
+}  // namespace
+
+void register_synth(CLI::App& app, const GlobalOptions& global) {
+  auto options = std::make_shared<SynthOptions>();
+  CLI::App* command = app.add_subcommand(
+      "synth", "Generate a synthetic relief scene with its ground truth (mesh.ply, gt_labels.txt, "
+               "gt_boundary.json, spots.json, contour.json, scene.json)");
+  command->add_option("SCENE", options->scene, "scene name (see --list)");
+  command->add_option("-o,--out", options->out, "output folder (created if missing)");
+  command->add_flag("--list", options->list, "list the scenes with a line each, then exit");
+  command->add_option("--vertices", options->vertices, "approximate vertex count")
+      ->default_val(60000)
+      ->check(CLI::Range(std::size_t(1000), std::size_t(50000000)));
+  command->add_option("--seed", options->seed, "random seed")->default_val(1);
+  command->add_option("--noise", options->noise, "scanner noise along the normal, mm (std. dev.)")
+      ->default_val(0.02)
+      ->check(CLI::Range(0.0, 1.0));
+  command->callback([options, &global] {
+    if (options->list) return print_list();
+    if (options->scene.empty() || options->out.empty()) {
+      throw CLI::ValidationError("synth", "needs SCENE and -o DIR (or --list)");
+    }
+    const SceneSpec& spec = find_scene(options->scene);
+    ProgressBar progress(global, 2);
+    progress.stage("generating " + spec.name);
+    const ReliefScene scene =
+        make_scene(spec, {.vertices = options->vertices, .seed = options->seed, .noise = options->noise});
+    progress.stage("writing " + options->out);
+    write_scene(*options, spec, scene);
+    spdlog::info("{}: {} vertices, {} relief, h = {} mm, mean edge {:.3g} mm; written to {}/", spec.name,
+                 scene.mesh.n_vertices(), std::count(scene.labels.begin(), scene.labels.end(), 1),
+                 scene.relief_height, scene.mean_edge_length, options->out);
+  });
+}
+
+}  // namespace reliefseg::cli

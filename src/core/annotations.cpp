@@ -1,0 +1,200 @@
+#include "reliefseg/core/annotations.h"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "reliefseg/core/closest_point.h"
+#include "reliefseg/core/dijkstra.h"
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/core/io.h"
+
+namespace reliefseg {
+
+namespace {
+
+using nlohmann::json;
+
+json parse_json(const std::filesystem::path& path) {
+  try {
+    return json::parse(read_file(path));
+  } catch (const json::parse_error& e) {
+    throw InvalidInput(fmt::format("{}: invalid JSON at byte {}", path.string(), e.byte));
+  }
+}
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& item,
+                       const std::string& message) {
+  throw InvalidInput(fmt::format("{}: {}: {}", path.string(), item, message));
+}
+
+Vec3 point_of(const json& j, const std::filesystem::path& path, const std::string& item) {
+  if (!j.is_array() || j.size() != 3) fail(path, item, "expected [x, y, z]");
+  Vec3 p;
+  for (int k = 0; k < 3; ++k) {
+    if (!j[k].is_number()) fail(path, item, "coordinates must be numbers");
+    p[k] = j[k].get<double>();
+  }
+  if (!p.allFinite()) fail(path, item, "coordinates must be finite");
+  return p;
+}
+
+std::vector<Spot> spots_of(const json& root, const char* kind, const std::filesystem::path& path) {
+  std::vector<Spot> spots;
+  if (!root.contains(kind)) return spots;
+  const json& list = root[kind];
+  if (!list.is_array()) fail(path, kind, "expected a list of spots");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string item = fmt::format("{}[{}]", kind, i);
+    const json& j = list[i];
+    if (!j.is_object()) fail(path, item, "expected an object");
+    Spot spot;
+    if (j.contains("vertex")) {
+      if (!j["vertex"].is_number_unsigned()) fail(path, item, "'vertex' must be a vertex id");
+      spot.vertex = j["vertex"].get<Index>();
+    } else if (j.contains("center")) {
+      spot.center = point_of(j["center"], path, item + ".center");
+    } else {
+      fail(path, item, "needs 'center' or 'vertex'");
+    }
+    if (!j.contains("radius") || !j["radius"].is_number() || !(j["radius"].get<double>() > 0)) {
+      fail(path, item, "'radius' must be a positive number");
+    }
+    spot.radius = j["radius"].get<double>();
+    spots.push_back(spot);
+  }
+  return spots;
+}
+
+json spot_json(const Spot& spot) {
+  json j{{"radius", spot.radius}};
+  if (spot.vertex) {
+    j["vertex"] = *spot.vertex;
+  } else {
+    j["center"] = {spot.center[0], spot.center[1], spot.center[2]};
+  }
+  return j;
+}
+
+/// Snaps p to the surface, refusing points too far from it.
+ClosestPoint snap(const ClosestPointQuery& query, const Vec3& p, double unit, const std::string& item) {
+  const ClosestPoint hit = query.closest(p);
+  if (hit.distance > kMaxSnapDistance * unit) {
+    throw InvalidInput(fmt::format(
+        "{}: point ({:.6g}, {:.6g}, {:.6g}) is {:.1f} mean edge lengths from the mesh (more than "
+        "{})",
+        item, p[0], p[1], p[2], hit.distance / unit, kMaxSnapDistance));
+  }
+  return hit;
+}
+
+}  // namespace
+
+TrainingSpots read_spots(const std::filesystem::path& path) {
+  const json root = parse_json(path);
+  if (!root.is_object()) fail(path, "top level", "expected {\"relief\": [...], \"background\": [...]}");
+  return {spots_of(root, "relief", path), spots_of(root, "background", path)};
+}
+
+std::vector<Curve> read_curves(const std::filesystem::path& path) {
+  const json root = parse_json(path);
+  if (!root.is_object() || !root.contains("contours") || !root["contours"].is_array()) {
+    fail(path, "top level", "expected {\"contours\": [...]}");
+  }
+  std::vector<Curve> curves;
+  const json& list = root["contours"];
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string item = fmt::format("contours[{}]", i);
+    const json& j = list[i];
+    if (!j.is_object() || !j.contains("points") || !j["points"].is_array()) {
+      fail(path, item, "expected {\"closed\": bool, \"points\": [[x, y, z], ...]}");
+    }
+    Curve curve;
+    if (j.contains("closed")) {
+      if (!j["closed"].is_boolean()) fail(path, item, "'closed' must be true or false");
+      curve.closed = j["closed"].get<bool>();
+    }
+    for (std::size_t k = 0; k < j["points"].size(); ++k) {
+      curve.points.push_back(point_of(j["points"][k], path, fmt::format("{}.points[{}]", item, k)));
+    }
+    curves.push_back(std::move(curve));
+  }
+  return curves;
+}
+
+void write_spots(const std::filesystem::path& path, const TrainingSpots& spots) {
+  json root{{"relief", json::array()}, {"background", json::array()}};
+  for (const Spot& s : spots.relief) root["relief"].push_back(spot_json(s));
+  for (const Spot& s : spots.background) root["background"].push_back(spot_json(s));
+  write_file_atomically(path, root.dump(2) + "\n");
+}
+
+void write_curves(const std::filesystem::path& path, const std::vector<Curve>& curves) {
+  json root{{"contours", json::array()}};
+  for (const Curve& c : curves) {
+    json points = json::array();
+    for (const Vec3& p : c.points) points.push_back({p[0], p[1], p[2]});
+    root["contours"].push_back({{"closed", c.closed}, {"points", std::move(points)}});
+  }
+  write_file_atomically(path, root.dump(1) + "\n");
+}
+
+SpotVertices resolve_spots(const SurfaceMesh& mesh, const TrainingSpots& spots) {
+  if (spots.relief.empty()) throw InvalidInput("no relief spots given");
+  if (spots.background.empty()) throw InvalidInput("no background spots given");
+  const ClosestPointQuery query(mesh);
+  const double unit = mean_edge_length(mesh);
+  BoundedDijkstra dijkstra(mesh);
+  auto resolve = [&](const std::vector<Spot>& list, const char* kind) {
+    std::vector<Vertex> result;
+    std::vector<char> taken(mesh.n_vertices(), 0);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const Spot& spot = list[i];
+      const std::string item = fmt::format("{} spot {}", kind, i);
+      std::vector<Reached> seeds;
+      if (spot.vertex) {
+        if (*spot.vertex >= mesh.n_vertices()) {
+          throw InvalidInput(fmt::format("{}: vertex {} out of range (the mesh has {} vertices)",
+                                         item, *spot.vertex, mesh.n_vertices()));
+        }
+        seeds.push_back({Vertex(*spot.vertex), 0.0});
+      } else {
+        const ClosestPoint hit = snap(query, spot.center, unit, item);
+        for (Vertex v : mesh.face_vertices(hit.point.face)) {
+          seeds.push_back({v, (mesh.position(v) - hit.position).norm()});
+        }
+      }
+      std::size_t covered = 0;
+      for (const Reached& r : dijkstra.run(seeds, spot.radius)) {
+        ++covered;
+        if (!taken[r.vertex.idx()]) result.push_back(r.vertex);
+        taken[r.vertex.idx()] = 1;
+      }
+      if (covered == 0) {
+        throw InvalidInput(fmt::format("{} (radius {:.6g}) covers no vertex", item, spot.radius));
+      }
+    }
+    return result;
+  };
+  return {resolve(spots.relief, "relief"), resolve(spots.background, "background")};
+}
+
+void check_curves(const SurfaceMesh& mesh, const std::vector<Curve>& curves) {
+  if (curves.empty()) throw InvalidInput("no contour given");
+  const ClosestPointQuery query(mesh);
+  const double unit = mean_edge_length(mesh);
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const Curve& c = curves[i];
+    const std::size_t needed = c.closed ? 3 : 2;
+    if (c.points.size() < needed) {
+      throw InvalidInput(fmt::format("contour {}: a{} contour needs at least {} points, it has {}", i,
+                                     c.closed ? " closed" : "n open", needed, c.points.size()));
+    }
+    for (std::size_t k = 0; k < c.points.size(); ++k) {
+      snap(query, c.points[k], unit, fmt::format("contour {} point {}", i, k));
+    }
+  }
+}
+
+}  // namespace reliefseg

@@ -1,0 +1,288 @@
+#include "reliefseg/synth/relief_scene.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "iso_contours.h"
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/synth/primitives.h"
+#include "shapes.h"
+#include "textures.h"
+
+namespace reliefseg {
+
+using synth_detail::kPatchHeight;
+using synth_detail::kPatchWidth;
+using synth_detail::Vec2;
+
+const std::vector<SceneSpec>& scene_catalogue() {
+  static const std::vector<SceneSpec> scenes = {
+      {.name = "bird-dimples",
+       .description = "a bird on a branch (concavities, thin legs) on a plaque with regular dimples",
+       .texture = TextureKind::Dimples,
+       .shape = ReliefShape::Bird},
+      {.name = "men-two-textures",
+       .description = "two figures on a background of two textures: small bumps above, grooves below "
+                      "(the paper's 'Men')",
+       .texture = TextureKind::TwoTextures,
+       .shape = ReliefShape::TwoFigures},
+      {.name = "lady-weak-step",
+       .description = "a figure whose 0.8 mm step is no higher than the 1 mm stochastic pits around "
+                      "it (the paper's 'Lady': smoothing must fail)",
+       .texture = TextureKind::Pits,
+       .shape = ReliefShape::Figure,
+       .step_height = 0.8,
+       .wall_slope_deg = 45,
+       .texture_depth = 1.0},
+      {.name = "letters-knurl",
+       .description = "raised letters 'RS' on a knurled pen-holder cylinder",
+       .base = SceneBase::Cylinder,
+       .texture = TextureKind::Knurl,
+       .shape = ReliefShape::Letters,
+       .step_height = 1.6,
+       .texture_depth = 0.5,
+       .texture_period = 3.0},
+      {.name = "band-grooves",
+       .description = "a wavy relief band crossing the whole plaque (two open boundaries) over "
+                      "parallel grooves",
+       .texture = TextureKind::Grooves,
+       .shape = ReliefShape::Band,
+       .wall_slope_deg = 50},
+      {.name = "vase-bird",
+       .description = "a bird with engraved detail on its top, on a vase-like surface of revolution "
+                      "with bumps",
+       .base = SceneBase::Vase,
+       .texture = TextureKind::Bumps,
+       .shape = ReliefShape::Bird,
+       .texture_depth = 0.5,
+       .top_detail = true},
+      {.name = "figure-pits",
+       .description = "a figure on a cylinder with stochastic pits well below its 2.4 mm step",
+       .base = SceneBase::Cylinder,
+       .texture = TextureKind::Pits,
+       .shape = ReliefShape::Figure,
+       .wall_slope_deg = 70},
+  };
+  return scenes;
+}
+
+const SceneSpec& find_scene(std::string_view name) {
+  std::string known;
+  for (const SceneSpec& spec : scene_catalogue()) {
+    if (spec.name == name) return spec;
+    known += (known.empty() ? "" : ", ") + spec.name;
+  }
+  throw InvalidInput(fmt::format("unknown scene '{}' (known: {})", name, known));
+}
+
+std::string_view to_string(SceneBase base) {
+  switch (base) {
+    case SceneBase::Plane: return "plane";
+    case SceneBase::Cylinder: return "cylinder";
+    case SceneBase::Vase: return "vase";
+  }
+  return "";
+}
+
+std::string_view to_string(TextureKind texture) {
+  switch (texture) {
+    case TextureKind::Dimples: return "dimples";
+    case TextureKind::Bumps: return "bumps";
+    case TextureKind::Grooves: return "grooves";
+    case TextureKind::Knurl: return "knurl";
+    case TextureKind::Pits: return "pits";
+    case TextureKind::TwoTextures: return "two-textures";
+  }
+  return "";
+}
+
+namespace {
+
+/// The base surface over the parameter patch: a point and its unit normal.
+struct BasePoint {
+  Vec3 position, normal;
+};
+
+BasePoint base_point(SceneBase base, const Vec2& p) {
+  const double u = p.x() - kPatchWidth / 2, v = p.y();
+  switch (base) {
+    case SceneBase::Plane: return {Vec3(p.x(), v, 0), Vec3(0, 0, 1)};
+    case SceneBase::Cylinder: {  // a pen holder of radius 35, unrolled isometrically
+      const double radius = 35, angle = u / radius;
+      const Vec3 n(std::sin(angle), 0, std::cos(angle));
+      return {radius * n + Vec3(0, v, 0), n};
+    }
+    case SceneBase::Vase: {  // radius 30 +- 6 along the axis y
+      const double w = std::numbers::pi * v / kPatchHeight;
+      const double rho = 30 + 6 * std::sin(1.4 * w + 0.3);
+      const double slope = 6 * std::cos(1.4 * w + 0.3) * 1.4 * std::numbers::pi / kPatchHeight;
+      const double angle = u / 30;
+      const Vec3 radial(std::sin(angle), 0, std::cos(angle));
+      return {rho * radial + Vec3(0, v, 0), Vec3(radial - slope * Vec3(0, 1, 0)).normalized()};
+    }
+  }
+  return {};
+}
+
+/// Scene geometry as functions of the parameter point.
+class SceneField {
+ public:
+  SceneField(const SceneSpec& spec, std::uint64_t seed)
+      : spec_(spec), seed_(seed),
+        wall_(spec.step_height / std::tan(spec.wall_slope_deg * std::numbers::pi / 180)) {}
+
+  double distance(const Vec2& p) const { return synth_detail::shape_distance(spec_.shape, p); }
+  double wall_width() const { return wall_; }
+
+  /// Displacement along the base normal: texture outside, a step of height h over the wall,
+  /// optional engraved rings on the top.
+  double height(const Vec2& p) const {
+    const double s = distance(p);
+    const double rise = std::clamp(-s / wall_, 0.0, 1.0);
+    const double step = spec_.step_height * rise * rise * (3 - 2 * rise);  // smoothstep wall
+    double top = 0;
+    if (spec_.top_detail && s < -wall_ - 1.0) {
+      const double ring = 0.5 + 0.5 * std::cos(2 * std::numbers::pi * s / 1.6);
+      top = -0.25 * std::pow(ring, 6);
+    }
+    return (1 - rise) * synth_detail::texture_height(spec_, p, seed_) + step + top;
+  }
+
+  Vec3 surface(const Vec2& p) const {
+    const BasePoint b = base_point(spec_.base, p);
+    return b.position + height(p) * b.normal;
+  }
+
+ private:
+  const SceneSpec& spec_;
+  std::uint64_t seed_;
+  double wall_;
+};
+
+std::vector<Curve> to_curves(const SceneField& field, const std::vector<synth_detail::Polyline2d>& lines,
+                             std::size_t resample_to) {
+  std::vector<Curve> curves;
+  for (const auto& line : lines) {
+    if (line.points.size() < 2) continue;
+    Curve curve{.closed = line.closed};
+    const std::vector<Vec2> points = resample_to ? synth_detail::resample(line, resample_to) : line.points;
+    for (const Vec2& p : points) curve.points.push_back(field.surface(p));
+    curves.push_back(std::move(curve));
+  }
+  return curves;
+}
+
+/// Up to `count` spot centres spread over the candidates (farthest-point order).
+std::vector<Vec2> spread(const std::vector<Vec2>& candidates, std::size_t count) {
+  std::vector<Vec2> chosen;
+  if (candidates.empty()) return chosen;
+  chosen.push_back(candidates[candidates.size() / 2]);
+  while (chosen.size() < count) {
+    double best = 0;
+    const Vec2* pick = nullptr;
+    for (const Vec2& c : candidates) {
+      double nearest = 1e300;
+      for (const Vec2& s : chosen) nearest = std::min(nearest, (c - s).norm());
+      if (nearest > best) best = nearest, pick = &c;
+    }
+    if (!pick || best <= 0) break;
+    chosen.push_back(*pick);
+  }
+  return chosen;
+}
+
+/// Spots well inside each class; the radius shrinks until thin reliefs hold a spot.
+TrainingSpots make_spots(const SceneSpec& spec, const SceneField& field, double unit) {
+  // Grid points at least `margin` inside the patch that pass `keep`.
+  auto candidates = [](double margin, auto&& keep) {
+    std::vector<Vec2> result;
+    for (double x = margin; x < kPatchWidth - margin; x += 1.0) {
+      for (double y = margin; y < kPatchHeight - margin; y += 1.0) {
+        if (keep(Vec2(x, y))) result.emplace_back(x, y);
+      }
+    }
+    return result;
+  };
+  TrainingSpots spots;
+  // Relief spots fit inside the relief (wall included): thin reliefs get smaller spots.
+  double deepest = 0;
+  for (const Vec2& p : candidates(1.0, [](const Vec2&) { return true; })) {
+    deepest = std::max(deepest, -field.distance(p));
+  }
+  const double radius = std::max(std::min(1.5 * spec.texture_period, 0.6 * deepest), 2 * unit);
+  const std::vector<Vec2> inside = candidates(
+      radius + 1, [&](const Vec2& p) { return field.distance(p) < -(radius + 0.3); });
+  for (const Vec2& c : spread(inside, 3)) {
+    spots.relief.push_back({.center = field.surface(c), .radius = radius});
+  }
+  const double background_radius = 1.5 * spec.texture_period;
+  const auto background = [&](bool upper) {
+    return candidates(background_radius + 1, [&](const Vec2& p) {
+      return field.distance(p) > background_radius + 2 &&
+             (spec.texture != TextureKind::TwoTextures || synth_detail::in_upper_region(p) == upper);
+    });
+  };
+  // Both background textures of a two-texture scene get spots.
+  const bool two = spec.texture == TextureKind::TwoTextures;
+  for (bool upper : two ? std::vector<bool>{true, false} : std::vector<bool>{true}) {
+    for (const Vec2& c : spread(background(upper), two ? 2 : 4)) {
+      spots.background.push_back({.center = field.surface(c), .radius = background_radius});
+    }
+  }
+  return spots;
+}
+
+}  // namespace
+
+ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options) {
+  if (options.vertices < 1000) {
+    throw InvalidInput(fmt::format("synth: --vertices must be at least 1000, got {}", options.vertices));
+  }
+  if (!(options.noise >= 0)) throw InvalidInput("synth: noise must be non-negative");
+  const SceneField field(spec, options.seed);
+  // A jittered grid with random diagonals, the usual range-scan triangulation.
+  const int nx = std::max(2, int(std::lround(std::sqrt(double(options.vertices) * kPatchWidth / kPatchHeight))));
+  const int ny = std::max(2, int(std::lround(double(options.vertices) / nx)));
+  ReliefScene scene;
+  scene.mesh = make_plane({.nx = nx - 1, .ny = ny - 1, .width = kPatchWidth, .height = kPatchHeight,
+                           .jitter = 0.3, .seed = options.seed});
+  std::mt19937_64 random(options.seed * 0x9E3779B97F4A7C15ULL + 7);
+  std::normal_distribution<double> noise(0.0, options.noise);
+  scene.labels.resize(scene.mesh.n_vertices());
+  for (Vertex v : scene.mesh.vertices()) {
+    const Vec2 p = scene.mesh.position(v).head<2>();
+    const BasePoint b = base_point(spec.base, p);
+    scene.labels[v.idx()] = field.distance(p) < 0 ? 1 : 0;
+    scene.mesh.position(v) = b.position + (field.height(p) + (options.noise > 0 ? noise(random) : 0.0)) * b.normal;
+  }
+  scene.mean_edge_length = mean_edge_length(scene.mesh);
+  scene.relief_height = spec.step_height;
+  scene.texture_radius = spec.texture_period;
+
+  const auto distance = [&](const Vec2& p) { return field.distance(p); };
+  const double cell = 0.2;
+  scene.boundary = to_curves(field, synth_detail::iso_contours(distance, kPatchWidth, kPatchHeight, cell), 0);
+  // The user's rough contour: the outline pushed out by 3 h onto the background.
+  const double offset = 3 * spec.step_height;
+  const auto outside = [&](const Vec2& p) { return field.distance(p) - offset; };
+  std::vector<synth_detail::Polyline2d> outlines =
+      synth_detail::iso_contours(outside, kPatchWidth, kPatchHeight, cell);
+  // A user draws around the relief, not around the holes of the pushed-out outline: a closed
+  // loop whose outside (beyond its leftmost point) lies within the outline is such a hole.
+  std::erase_if(outlines, [&](const synth_detail::Polyline2d& line) {
+    if (!line.closed) return false;
+    const Vec2 left = *std::min_element(line.points.begin(), line.points.end(),
+                                        [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
+    return outside(left - Vec2(cell, 0)) < 0;
+  });
+  scene.contours = to_curves(field, outlines, 32);
+  scene.spots = make_spots(spec, field, scene.mean_edge_length);
+  return scene;
+}
+
+}  // namespace reliefseg
