@@ -12,6 +12,8 @@ add_executable(reliefseg_tests
   core/heat_geodesics_test.cpp
   core/io_test.cpp
   core/shared_data_test.cpp
+  core/annotations_test.cpp
+  synth/relief_scene_test.cpp
   apps/cli_test.cpp
 )
 target_include_directories(reliefseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -32,7 +32,8 @@ void write_scene(const SynthOptions& options, const SceneSpec& spec, const Relie
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (!std::filesystem::is_directory(dir)) {
-    throw IoError(fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
+    throw IoError(
+        fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
   }
   std::vector<Rgb> colours(scene.labels.size());
   std::vector<int> labels(scene.labels.begin(), scene.labels.end());
@@ -73,8 +74,9 @@ void write_scene(const SynthOptions& options, const SceneSpec& spec, const Relie
 void register_synth(CLI::App& app, const GlobalOptions& global) {
   auto options = std::make_shared<SynthOptions>();
   CLI::App* command = app.add_subcommand(
-      "synth", "Generate a synthetic relief scene with its ground truth (mesh.ply, gt_labels.txt, "
-               "gt_boundary.json, spots.json, contour.json, scene.json)");
+      "synth",
+      "Generate a synthetic relief scene with its ground truth (mesh.ply, gt_labels.txt, "
+      "gt_boundary.json, spots.json, contour.json, scene.json)");
   command->add_option("SCENE", options->scene, "scene name (see --list)");
   command->add_option("-o,--out", options->out, "output folder (created if missing)");
   command->add_flag("--list", options->list, "list the scenes with a line each, then exit");
@@ -93,13 +95,14 @@ void register_synth(CLI::App& app, const GlobalOptions& global) {
     const SceneSpec& spec = find_scene(options->scene);
     ProgressBar progress(global, 2);
     progress.stage("generating " + spec.name);
-    const ReliefScene scene =
-        make_scene(spec, {.vertices = options->vertices, .seed = options->seed, .noise = options->noise});
+    const ReliefScene scene = make_scene(
+        spec, {.vertices = options->vertices, .seed = options->seed, .noise = options->noise});
     progress.stage("writing " + options->out);
     write_scene(*options, spec, scene);
-    spdlog::info("{}: {} vertices, {} relief, h = {} mm, mean edge {:.3g} mm; written to {}/", spec.name,
-                 scene.mesh.n_vertices(), std::count(scene.labels.begin(), scene.labels.end(), 1),
-                 scene.relief_height, scene.mean_edge_length, options->out);
+    spdlog::info("{}: {} vertices, {} relief, h = {} mm, mean edge {:.3g} mm; written to {}/",
+                 spec.name, scene.mesh.n_vertices(),
+                 std::count(scene.labels.begin(), scene.labels.end(), 1), scene.relief_height,
+                 scene.mean_edge_length, options->out);
   });
 }
 

@@ -78,7 +78,8 @@ json spot_json(const Spot& spot) {
 }
 
 /// Snaps p to the surface, refusing points too far from it.
-ClosestPoint snap(const ClosestPointQuery& query, const Vec3& p, double unit, const std::string& item) {
+ClosestPoint snap(const ClosestPointQuery& query, const Vec3& p, double unit,
+                  const std::string& item) {
   const ClosestPoint hit = query.closest(p);
   if (hit.distance > kMaxSnapDistance * unit) {
     throw InvalidInput(fmt::format(
@@ -93,7 +94,8 @@ ClosestPoint snap(const ClosestPointQuery& query, const Vec3& p, double unit, co
 
 TrainingSpots read_spots(const std::filesystem::path& path) {
   const json root = parse_json(path);
-  if (!root.is_object()) fail(path, "top level", "expected {\"relief\": [...], \"background\": [...]}");
+  if (!root.is_object())
+    fail(path, "top level", "expected {\"relief\": [...], \"background\": [...]}");
   return {spots_of(root, "relief", path), spots_of(root, "background", path)};
 }
 
@@ -188,8 +190,8 @@ void check_curves(const SurfaceMesh& mesh, const std::vector<Curve>& curves) {
     const Curve& c = curves[i];
     const std::size_t needed = c.closed ? 3 : 2;
     if (c.points.size() < needed) {
-      throw InvalidInput(fmt::format("contour {}: a{} contour needs at least {} points, it has {}", i,
-                                     c.closed ? " closed" : "n open", needed, c.points.size()));
+      throw InvalidInput(fmt::format("contour {}: a{} contour needs at least {} points, it has {}",
+                                     i, c.closed ? " closed" : "n open", needed, c.points.size()));
     }
     for (std::size_t k = 0; k < c.points.size(); ++k) {
       snap(query, c.points[k], unit, fmt::format("contour {} point {}", i, k));

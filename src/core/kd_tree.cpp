@@ -23,14 +23,16 @@ struct VertexKdTree::Impl {
   Cloud cloud;
   Tree tree;
 
-  explicit Impl(const SurfaceMesh& mesh)
-      : cloud{mesh.positions().raw()},
-        tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
+  explicit Impl(std::vector<Vec3> points)
+      : cloud{std::move(points)}, tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
     tree.buildIndex();
   }
 };
 
-VertexKdTree::VertexKdTree(const SurfaceMesh& mesh) : impl_(std::make_unique<Impl>(mesh)) {}
+VertexKdTree::VertexKdTree(const SurfaceMesh& mesh)
+    : impl_(std::make_unique<Impl>(mesh.positions().raw())) {}
+VertexKdTree::VertexKdTree(std::vector<Vec3> points)
+    : impl_(std::make_unique<Impl>(std::move(points))) {}
 VertexKdTree::~VertexKdTree() = default;
 VertexKdTree::VertexKdTree(VertexKdTree&&) noexcept = default;
 VertexKdTree& VertexKdTree::operator=(VertexKdTree&&) noexcept = default;

@@ -8,7 +8,8 @@ namespace reliefseg::synth_detail {
 
 std::vector<Polyline2d> iso_contours(const std::function<double(const Vec2&)>& f, double width,
                                      double height, double cell) {
-  const int nx = std::max(1, int(std::ceil(width / cell))), ny = std::max(1, int(std::ceil(height / cell)));
+  const int nx = std::max(1, int(std::ceil(width / cell))),
+            ny = std::max(1, int(std::ceil(height / cell)));
   const double dx = width / nx, dy = height / ny;
   std::vector<double> value(std::size_t(nx + 1) * (ny + 1));
   auto at = [&](int i, int j) -> double& { return value[std::size_t(j) * (nx + 1) + i]; };
@@ -20,7 +21,9 @@ std::vector<Polyline2d> iso_contours(const std::function<double(const Vec2&)>& f
   }
   // Crossing points are keyed by their grid edge: horizontal edges first, then vertical ones.
   auto h_edge = [&](int i, int j) { return std::int64_t(j) * nx + i; };
-  auto v_edge = [&](int i, int j) { return std::int64_t(nx) * (ny + 1) + std::int64_t(j) * (nx + 1) + i; };
+  auto v_edge = [&](int i, int j) {
+    return std::int64_t(nx) * (ny + 1) + std::int64_t(j) * (nx + 1) + i;
+  };
   auto crossing = [&](std::int64_t edge) {
     int i, j;
     Vec2 a, b;
@@ -45,7 +48,8 @@ std::vector<Polyline2d> iso_contours(const std::function<double(const Vec2&)>& f
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       // Cell edges counter-clockwise from the bottom: 0 bottom, 1 right, 2 top, 3 left.
-      const std::array<std::int64_t, 4> edge = {h_edge(i, j), v_edge(i + 1, j), h_edge(i, j + 1), v_edge(i, j)};
+      const std::array<std::int64_t, 4> edge = {h_edge(i, j), v_edge(i + 1, j), h_edge(i, j + 1),
+                                                v_edge(i, j)};
       const std::array<double, 4> corner = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
       std::vector<int> cut;
       for (int k = 0; k < 4; ++k) {
@@ -91,7 +95,8 @@ std::vector<Vec2> resample(const Polyline2d& line, std::size_t count) {
   std::vector<Vec2> points = line.points;
   if (line.closed) points.push_back(points.front());
   std::vector<double> length(points.size(), 0.0);
-  for (std::size_t i = 1; i < points.size(); ++i) length[i] = length[i - 1] + (points[i] - points[i - 1]).norm();
+  for (std::size_t i = 1; i < points.size(); ++i)
+    length[i] = length[i - 1] + (points[i] - points[i - 1]).norm();
   std::vector<Vec2> result;
   const std::size_t steps = line.closed ? count : count - 1;
   std::size_t k = 0;

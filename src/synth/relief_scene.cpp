@@ -23,17 +23,20 @@ using synth_detail::Vec2;
 const std::vector<SceneSpec>& scene_catalogue() {
   static const std::vector<SceneSpec> scenes = {
       {.name = "bird-dimples",
-       .description = "a bird on a branch (concavities, thin legs) on a plaque with regular dimples",
+       .description =
+           "a bird on a branch (concavities, thin legs) on a plaque with regular dimples",
        .texture = TextureKind::Dimples,
        .shape = ReliefShape::Bird},
       {.name = "men-two-textures",
-       .description = "two figures on a background of two textures: small bumps above, grooves below "
-                      "(the paper's 'Men')",
+       .description =
+           "two figures on a background of two textures: small bumps above, grooves below "
+           "(the paper's 'Men')",
        .texture = TextureKind::TwoTextures,
        .shape = ReliefShape::TwoFigures},
       {.name = "lady-weak-step",
-       .description = "a figure whose 0.8 mm step is no higher than the 1 mm stochastic pits around "
-                      "it (the paper's 'Lady': smoothing must fail)",
+       .description =
+           "a figure whose 0.8 mm step is no higher than the 1 mm stochastic pits around "
+           "it (the paper's 'Lady': smoothing must fail)",
        .texture = TextureKind::Pits,
        .shape = ReliefShape::Figure,
        .step_height = 0.8,
@@ -54,8 +57,9 @@ const std::vector<SceneSpec>& scene_catalogue() {
        .shape = ReliefShape::Band,
        .wall_slope_deg = 50},
       {.name = "vase-bird",
-       .description = "a bird with engraved detail on its top, on a vase-like surface of revolution "
-                      "with bumps",
+       .description =
+           "a bird with engraved detail on its top, on a vase-like surface of revolution "
+           "with bumps",
        .base = SceneBase::Vase,
        .texture = TextureKind::Bumps,
        .shape = ReliefShape::Bird,
@@ -82,21 +86,30 @@ const SceneSpec& find_scene(std::string_view name) {
 
 std::string_view to_string(SceneBase base) {
   switch (base) {
-    case SceneBase::Plane: return "plane";
-    case SceneBase::Cylinder: return "cylinder";
-    case SceneBase::Vase: return "vase";
+    case SceneBase::Plane:
+      return "plane";
+    case SceneBase::Cylinder:
+      return "cylinder";
+    case SceneBase::Vase:
+      return "vase";
   }
   return "";
 }
 
 std::string_view to_string(TextureKind texture) {
   switch (texture) {
-    case TextureKind::Dimples: return "dimples";
-    case TextureKind::Bumps: return "bumps";
-    case TextureKind::Grooves: return "grooves";
-    case TextureKind::Knurl: return "knurl";
-    case TextureKind::Pits: return "pits";
-    case TextureKind::TwoTextures: return "two-textures";
+    case TextureKind::Dimples:
+      return "dimples";
+    case TextureKind::Bumps:
+      return "bumps";
+    case TextureKind::Grooves:
+      return "grooves";
+    case TextureKind::Knurl:
+      return "knurl";
+    case TextureKind::Pits:
+      return "pits";
+    case TextureKind::TwoTextures:
+      return "two-textures";
   }
   return "";
 }
@@ -111,7 +124,8 @@ struct BasePoint {
 BasePoint base_point(SceneBase base, const Vec2& p) {
   const double u = p.x() - kPatchWidth / 2, v = p.y();
   switch (base) {
-    case SceneBase::Plane: return {Vec3(p.x(), v, 0), Vec3(0, 0, 1)};
+    case SceneBase::Plane:
+      return {Vec3(p.x(), v, 0), Vec3(0, 0, 1)};
     case SceneBase::Cylinder: {  // a pen holder of radius 35, unrolled isometrically
       const double radius = 35, angle = u / radius;
       const Vec3 n(std::sin(angle), 0, std::cos(angle));
@@ -133,7 +147,8 @@ BasePoint base_point(SceneBase base, const Vec2& p) {
 class SceneField {
  public:
   SceneField(const SceneSpec& spec, std::uint64_t seed)
-      : spec_(spec), seed_(seed),
+      : spec_(spec),
+        seed_(seed),
         wall_(spec.step_height / std::tan(spec.wall_slope_deg * std::numbers::pi / 180)) {}
 
   double distance(const Vec2& p) const { return synth_detail::shape_distance(spec_.shape, p); }
@@ -164,13 +179,15 @@ class SceneField {
   double wall_;
 };
 
-std::vector<Curve> to_curves(const SceneField& field, const std::vector<synth_detail::Polyline2d>& lines,
+std::vector<Curve> to_curves(const SceneField& field,
+                             const std::vector<synth_detail::Polyline2d>& lines,
                              std::size_t resample_to) {
   std::vector<Curve> curves;
   for (const auto& line : lines) {
     if (line.points.size() < 2) continue;
     Curve curve{.closed = line.closed};
-    const std::vector<Vec2> points = resample_to ? synth_detail::resample(line, resample_to) : line.points;
+    const std::vector<Vec2> points =
+        resample_to ? synth_detail::resample(line, resample_to) : line.points;
     for (const Vec2& p : points) curve.points.push_back(field.surface(p));
     curves.push_back(std::move(curve));
   }
@@ -215,8 +232,8 @@ TrainingSpots make_spots(const SceneSpec& spec, const SceneField& field, double 
     deepest = std::max(deepest, -field.distance(p));
   }
   const double radius = std::max(std::min(1.5 * spec.texture_period, 0.6 * deepest), 2 * unit);
-  const std::vector<Vec2> inside = candidates(
-      radius + 1, [&](const Vec2& p) { return field.distance(p) < -(radius + 0.3); });
+  const std::vector<Vec2> inside =
+      candidates(radius + 1, [&](const Vec2& p) { return field.distance(p) < -(radius + 0.3); });
   for (const Vec2& c : spread(inside, 3)) {
     spots.relief.push_back({.center = field.surface(c), .radius = radius});
   }
@@ -224,7 +241,8 @@ TrainingSpots make_spots(const SceneSpec& spec, const SceneField& field, double 
   const auto background = [&](bool upper) {
     return candidates(background_radius + 1, [&](const Vec2& p) {
       return field.distance(p) > background_radius + 2 &&
-             (spec.texture != TextureKind::TwoTextures || synth_detail::in_upper_region(p) == upper);
+             (spec.texture != TextureKind::TwoTextures ||
+              synth_detail::in_upper_region(p) == upper);
     });
   };
   // Both background textures of a two-texture scene get spots.
@@ -241,16 +259,22 @@ TrainingSpots make_spots(const SceneSpec& spec, const SceneField& field, double 
 
 ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options) {
   if (options.vertices < 1000) {
-    throw InvalidInput(fmt::format("synth: --vertices must be at least 1000, got {}", options.vertices));
+    throw InvalidInput(
+        fmt::format("synth: --vertices must be at least 1000, got {}", options.vertices));
   }
   if (!(options.noise >= 0)) throw InvalidInput("synth: noise must be non-negative");
   const SceneField field(spec, options.seed);
   // A jittered grid with random diagonals, the usual range-scan triangulation.
-  const int nx = std::max(2, int(std::lround(std::sqrt(double(options.vertices) * kPatchWidth / kPatchHeight))));
+  const int nx = std::max(
+      2, int(std::lround(std::sqrt(double(options.vertices) * kPatchWidth / kPatchHeight))));
   const int ny = std::max(2, int(std::lround(double(options.vertices) / nx)));
   ReliefScene scene;
-  scene.mesh = make_plane({.nx = nx - 1, .ny = ny - 1, .width = kPatchWidth, .height = kPatchHeight,
-                           .jitter = 0.3, .seed = options.seed});
+  scene.mesh = make_plane({.nx = nx - 1,
+                           .ny = ny - 1,
+                           .width = kPatchWidth,
+                           .height = kPatchHeight,
+                           .jitter = 0.3,
+                           .seed = options.seed});
   std::mt19937_64 random(options.seed * 0x9E3779B97F4A7C15ULL + 7);
   std::normal_distribution<double> noise(0.0, options.noise);
   scene.labels.resize(scene.mesh.n_vertices());
@@ -258,7 +282,8 @@ ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options) {
     const Vec2 p = scene.mesh.position(v).head<2>();
     const BasePoint b = base_point(spec.base, p);
     scene.labels[v.idx()] = field.distance(p) < 0 ? 1 : 0;
-    scene.mesh.position(v) = b.position + (field.height(p) + (options.noise > 0 ? noise(random) : 0.0)) * b.normal;
+    scene.mesh.position(v) =
+        b.position + (field.height(p) + (options.noise > 0 ? noise(random) : 0.0)) * b.normal;
   }
   scene.mean_edge_length = mean_edge_length(scene.mesh);
   scene.relief_height = spec.step_height;
@@ -266,7 +291,8 @@ ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options) {
 
   const auto distance = [&](const Vec2& p) { return field.distance(p); };
   const double cell = 0.2;
-  scene.boundary = to_curves(field, synth_detail::iso_contours(distance, kPatchWidth, kPatchHeight, cell), 0);
+  scene.boundary =
+      to_curves(field, synth_detail::iso_contours(distance, kPatchWidth, kPatchHeight, cell), 0);
   // The user's rough contour: the outline pushed out by 3 h onto the background.
   const double offset = 3 * spec.step_height;
   const auto outside = [&](const Vec2& p) { return field.distance(p) - offset; };

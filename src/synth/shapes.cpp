@@ -9,7 +9,9 @@ namespace reliefseg::synth_detail {
 
 namespace {
 
-double circle(const Vec2& p, const Vec2& c, double r) { return (p - c).norm() - r; }
+double circle(const Vec2& p, const Vec2& c, double r) {
+  return (p - c).norm() - r;
+}
 
 /// Distance to segment ab minus r: a stroke of half-width r.
 double capsule(const Vec2& p, const Vec2& a, const Vec2& b, double r) {
@@ -51,7 +53,8 @@ double bird(const Vec2& p) {
   const double neck = capsule(p, {58, 44}, {64, 49}, 4);
   const double beak = convex(p, {{71, 47}, {80, 50}, {71, 53}});
   const double tail = convex(p, {{36, 36}, {34, 46}, {17, 53}, {21, 40}});
-  const double legs = std::min(capsule(p, {45, 31}, {43, 19}, 0.9), capsule(p, {52, 31}, {54, 19}, 0.9));
+  const double legs =
+      std::min(capsule(p, {45, 31}, {43, 19}, 0.9), capsule(p, {52, 31}, {54, 19}, 0.9));
   const double branch = capsule(p, {12, 18}, {88, 16}, 1.6);
   return std::min({body, head, neck, beak, tail, legs, branch});
 }
@@ -68,12 +71,21 @@ double figure(const Vec2& p, const Vec2& centre, double scale) {
 
 double letters(const Vec2& p) {
   const double r = 2.2;
-  const double R = std::min({stroke(p, {{22, 15}, {22, 55}}, r),
-                             stroke(p, {{22, 55}, {34, 55}, {39, 49}, {38, 41}, {34, 37}, {22, 37}}, r),
-                             stroke(p, {{30, 37}, {40, 15}}, r)});
+  const double R =
+      std::min({stroke(p, {{22, 15}, {22, 55}}, r),
+                stroke(p, {{22, 55}, {34, 55}, {39, 49}, {38, 41}, {34, 37}, {22, 37}}, r),
+                stroke(p, {{30, 37}, {40, 15}}, r)});
   const double S = stroke(p,
-                          {{74, 52}, {68, 56}, {58, 55}, {54, 49}, {57, 42}, {70, 36}, {74, 28},
-                           {70, 19}, {60, 16}, {53, 20}},
+                          {{74, 52},
+                           {68, 56},
+                           {58, 55},
+                           {54, 49},
+                           {57, 42},
+                           {70, 36},
+                           {74, 28},
+                           {70, 19},
+                           {60, 16},
+                           {53, 20}},
                           r);
   return std::min(R, S);
 }
@@ -87,11 +99,16 @@ double band(const Vec2& p) {
 
 double shape_distance(ReliefShape shape, const Vec2& p) {
   switch (shape) {
-    case ReliefShape::Bird: return bird(p);
-    case ReliefShape::Figure: return figure(p, {50, 35}, 0.9);
-    case ReliefShape::TwoFigures: return std::min(figure(p, {29, 36}, 0.85), figure(p, {71, 36}, 0.85));
-    case ReliefShape::Letters: return letters(p);
-    case ReliefShape::Band: return band(p);
+    case ReliefShape::Bird:
+      return bird(p);
+    case ReliefShape::Figure:
+      return figure(p, {50, 35}, 0.9);
+    case ReliefShape::TwoFigures:
+      return std::min(figure(p, {29, 36}, 0.85), figure(p, {71, 36}, 0.85));
+    case ReliefShape::Letters:
+      return letters(p);
+    case ReliefShape::Band:
+      return band(p);
   }
   return 1e300;
 }

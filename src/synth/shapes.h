@@ -17,6 +17,8 @@ inline constexpr double kPatchHeight = 70.0;
 double shape_distance(ReliefShape shape, const Vec2& p);
 
 /// Whether the shape crosses the whole patch (its outline is open, ending on the border).
-inline bool crosses_patch(ReliefShape shape) { return shape == ReliefShape::Band; }
+inline bool crosses_patch(ReliefShape shape) {
+  return shape == ReliefShape::Band;
+}
 
 }  // namespace reliefseg::synth_detail

@@ -75,11 +75,16 @@ bool in_upper_region(const Vec2& p) {
 double texture_height(const SceneSpec& spec, const Vec2& p, std::uint64_t seed) {
   const double period = spec.texture_period, depth = spec.texture_depth;
   switch (spec.texture) {
-    case TextureKind::Dimples: return cap_grid(p, period, -depth);
-    case TextureKind::Bumps: return cap_grid(p, period, depth);
-    case TextureKind::Grooves: return grooves(p, period, depth);
-    case TextureKind::Knurl: return knurl(p, period, depth);
-    case TextureKind::Pits: return pits(p, period, depth, seed);
+    case TextureKind::Dimples:
+      return cap_grid(p, period, -depth);
+    case TextureKind::Bumps:
+      return cap_grid(p, period, depth);
+    case TextureKind::Grooves:
+      return grooves(p, period, depth);
+    case TextureKind::Knurl:
+      return knurl(p, period, depth);
+    case TextureKind::Pits:
+      return pits(p, period, depth, seed);
     case TextureKind::TwoTextures:
       // 'Men': small bumps in the sky, coarser grooves on the floor.
       return in_upper_region(p) ? cap_grid(p, 0.75 * period, 0.7 * depth)

@@ -17,6 +17,8 @@ struct Neighbour {
 class VertexKdTree {
  public:
   explicit VertexKdTree(const SurfaceMesh& mesh);
+  /// Over any points (a polyline's samples, say): neighbours then index `points`.
+  explicit VertexKdTree(std::vector<Vec3> points);
   ~VertexKdTree();
   VertexKdTree(VertexKdTree&&) noexcept;
   VertexKdTree& operator=(VertexKdTree&&) noexcept;

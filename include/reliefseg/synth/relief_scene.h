@@ -24,11 +24,11 @@ struct SceneSpec {
   SceneBase base = SceneBase::Plane;
   TextureKind texture = TextureKind::Dimples;
   ReliefShape shape = ReliefShape::Bird;
-  double step_height = 2.4;      ///< relief height h above the background (paper 000 §5: 2.4 mm)
-  double wall_slope_deg = 60;    ///< steepness of the relief's wall; 90 = vertical
-  double texture_depth = 0.6;    ///< depth (or height) of the texture elements
-  double texture_period = 4.0;   ///< spacing of the texture elements
-  bool top_detail = false;       ///< shallow engraved detail on the relief's top
+  double step_height = 2.4;     ///< relief height h above the background (paper 000 §5: 2.4 mm)
+  double wall_slope_deg = 60;   ///< steepness of the relief's wall; 90 = vertical
+  double texture_depth = 0.6;   ///< depth (or height) of the texture elements
+  double texture_period = 4.0;  ///< spacing of the texture elements
+  bool top_detail = false;      ///< shallow engraved detail on the relief's top
 };
 
 /// The scenes `reliefseg synth` knows, in `--list` order.
@@ -50,8 +50,8 @@ struct ReliefScene {
   TrainingSpots spots;               ///< spots well inside each class
   std::vector<Curve> contours;       ///< rough initial contours on the background
   double mean_edge_length = 0;
-  double relief_height = 0;          ///< h
-  double texture_radius = 0;         ///< suggested r for the texture features: one period
+  double relief_height = 0;   ///< h
+  double texture_radius = 0;  ///< suggested r for the texture features: one period
 };
 
 /// Generates a scene (height field over a jittered grid on the base, displaced along the base
