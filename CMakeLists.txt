@@ -56,6 +56,10 @@ add_library(reliefseg
   src/core/io/stl.cpp
   src/core/io/writers.cpp
   src/core/annotations.cpp
+  src/core/label_io.cpp
+  src/eval/label_scores.cpp
+  src/eval/boundary_distance.cpp
+  src/eval/part_scores.cpp
   src/synth/primitives.cpp
   src/synth/shapes.cpp
   src/synth/textures.cpp
@@ -73,6 +77,8 @@ add_executable(reliefseg_cli
   apps/reliefseg/info.cpp
   apps/reliefseg/convert.cpp
   apps/reliefseg/synth.cpp
+  apps/reliefseg/score.cpp
+  apps/reliefseg/score_parts.cpp
 )
 set_target_properties(reliefseg_cli PROPERTIES OUTPUT_NAME reliefseg)
 target_link_libraries(reliefseg_cli PRIVATE reliefseg spdlog::spdlog nlohmann_json::nlohmann_json CLI11::CLI11)

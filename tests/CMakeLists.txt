@@ -13,7 +13,11 @@ add_executable(reliefseg_tests
   core/io_test.cpp
   core/shared_data_test.cpp
   core/annotations_test.cpp
+  core/label_io_test.cpp
   synth/relief_scene_test.cpp
+  eval/label_scores_test.cpp
+  eval/boundary_distance_test.cpp
+  eval/part_scores_test.cpp
   apps/cli_test.cpp
 )
 target_include_directories(reliefseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -44,5 +44,7 @@ class ProgressBar {
 void register_info(CLI::App& app, const GlobalOptions& global);
 void register_convert(CLI::App& app, const GlobalOptions& global);
 void register_synth(CLI::App& app, const GlobalOptions& global);
+void register_score(CLI::App& app, const GlobalOptions& global);
+void register_score_parts(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace reliefseg::cli

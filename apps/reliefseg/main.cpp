@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   cli::register_info(app, global);
   cli::register_convert(app, global);
   cli::register_synth(app, global);
+  cli::register_score(app, global);
+  cli::register_score_parts(app, global);
   app.parse_complete_callback([&] { cli::setup_logging(global); });
 
   auto error = [](const char* message) { std::fprintf(stderr, "reliefseg: error: %s\n", message); };

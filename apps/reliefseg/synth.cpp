@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/label_io.h"
 #include "reliefseg/synth/relief_scene.h"
 
 namespace reliefseg::cli {
@@ -37,14 +38,11 @@ void write_scene(const SynthOptions& options, const SceneSpec& spec, const Relie
   }
   std::vector<Rgb> colours(scene.labels.size());
   std::vector<int> labels(scene.labels.begin(), scene.labels.end());
-  std::string label_text;
-  label_text.reserve(2 * labels.size());
   for (std::size_t i = 0; i < labels.size(); ++i) {
     colours[i] = labels[i] ? Rgb{230, 140, 40} : Rgb{170, 170, 170};
-    label_text += labels[i] ? "1\n" : "0\n";
   }
   write_mesh(dir / "mesh.ply", scene.mesh, {.vertex_colors = colours, .vertex_labels = labels});
-  write_file_atomically(dir / "gt_labels.txt", label_text);
+  write_labels(dir / "gt_labels.txt", labels);
   write_curves(dir / "gt_boundary.json", scene.boundary);
   write_curves(dir / "contour.json", scene.contours);
   write_spots(dir / "spots.json", scene.spots);

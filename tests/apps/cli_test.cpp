@@ -70,6 +70,8 @@ TEST_F(Cli, HelpForEverySubcommand) {
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.out.find("--non-manifold"), std::string::npos) << r.out;
   }
+  for (const char* sub : {"synth", "score", "score-parts"})
+    EXPECT_EQ(run(std::string(sub) + " --help").code, 0);
 }
 
 TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
@@ -146,6 +148,57 @@ TEST_F(Cli, ConvertWritesAtomicallyOrNothing) {
                          " " + quoted(dir_ / "nan.ply"));
   EXPECT_EQ(bad.code, 3);
   EXPECT_FALSE(fs::exists(dir_ / "nan.ply"));
+}
+
+TEST_F(Cli, SynthWritesASceneThatScoresPerfectlyAgainstItself) {
+  const CliRun list = run("synth --list");
+  EXPECT_EQ(list.code, 0);
+  EXPECT_EQ(lines(list.out), 7u);
+  const fs::path scene = dir_ / "bird";
+  const CliRun made = run("synth bird-dimples --vertices 5000 --seed 2 -o " + quoted(scene));
+  ASSERT_EQ(made.code, 0) << made.err;
+  for (const char* file : {"mesh.ply", "gt_labels.txt", "gt_boundary.json", "spots.json",
+                           "contour.json", "scene.json"}) {
+    EXPECT_TRUE(fs::exists(scene / file)) << file;
+  }
+  const auto info = nlohmann::json::parse(slurp(scene / "scene.json"));
+  EXPECT_EQ(info["relief_height"].get<double>(), 2.4);
+  const std::string gt = quoted(scene / "gt_labels.txt"),
+                    boundary = quoted(scene / "gt_boundary.json");
+  const CliRun score =
+      run("score --json --truth " + gt + " --labels " + gt + " --mesh " +
+          quoted(scene / "mesh.ply") + " --truth-boundary " + boundary + " --boundary " + boundary);
+  ASSERT_EQ(score.code, 0) << score.err;
+  const auto j = nlohmann::json::parse(score.out);
+  EXPECT_EQ(j["kappa"].get<double>(), 1.0);
+  EXPECT_EQ(j["boundary_distance"]["predicted_to_truth"]["p95"].get<double>(), 0.0);
+  EXPECT_EQ(run("synth nothing -o " + quoted(dir_ / "x")).code, 3);
+  EXPECT_EQ(run("synth bird-dimples").code, 2);
+}
+
+TEST_F(Cli, ScoreRefusesContradictoryOrMismatchedInput) {
+  const fs::path a = dir_ / "a.txt", b = dir_ / "b.txt";
+  std::ofstream(a) << "0\n1\n1\n";
+  std::ofstream(b) << "0\n1\n";
+  EXPECT_EQ(run("score --truth " + quoted(a) + " --labels " + quoted(b)).code, 3);
+  EXPECT_EQ(
+      run("score --truth " + quoted(a) + " --labels " + quoted(a) + " --boundary x.json").code, 2);
+  const CliRun ok = run("score --truth " + quoted(a) + " --labels " + quoted(a));
+  EXPECT_EQ(ok.code, 0);
+  EXPECT_NE(ok.out.find("kappa     1.0000"), std::string::npos) << ok.out;
+}
+
+TEST_F(Cli, ScorePartsOnTheBenchmark) {
+  const fs::path psb = test::data_dir() / "psb-dev";
+  const std::string seg = quoted(psb / "seg" / "21" / "21_0.seg");
+  const CliRun self = run("score-parts --json " + quoted(psb / "off" / "21.off") + " --labels " +
+                          seg + " --truth " + seg);
+  ASSERT_EQ(self.code, 0) << self.err;
+  const auto j = nlohmann::json::parse(self.out);
+  EXPECT_EQ(j["average"]["rand_index"].get<double>(), 0.0);
+  const CliRun wrong =
+      run("score-parts " + quoted(psb / "off" / "1.off") + " --labels " + seg + " --truth " + seg);
+  EXPECT_EQ(wrong.code, 3);  // model 21's labels do not fit model 1
 }
 
 }  // namespace

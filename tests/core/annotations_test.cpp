@@ -60,14 +60,17 @@ TEST_F(Annotations, SpotsAndCurvesRoundTrip) {
 TEST_F(Annotations, MalformedFilesNameTheItem) {
   EXPECT_NE(error_of([&] { read_spots(file("a.json", "{\"relief\": [")); }).find("invalid JSON"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { read_spots(file("b.json", R"({"relief": [{"center": [0, 0, 0]}]})")); })
-                .find("relief[0]: 'radius' must be a positive number"),
+  EXPECT_NE(error_of([&] {
+              read_spots(file("b.json", R"({"relief": [{"center": [0, 0, 0]}]})"));
+            }).find("relief[0]: 'radius' must be a positive number"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { read_spots(file("c.json", R"({"background": [{"radius": 1}]})")); })
-                .find("background[0]: needs 'center' or 'vertex'"),
+  EXPECT_NE(error_of([&] {
+              read_spots(file("c.json", R"({"background": [{"radius": 1}]})"));
+            }).find("background[0]: needs 'center' or 'vertex'"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { read_curves(file("d.json", R"({"contours": [{"points": [[0, 0]]}]})")); })
-                .find("contours[0].points[0]: expected [x, y, z]"),
+  EXPECT_NE(error_of([&] {
+              read_curves(file("d.json", R"({"contours": [{"points": [[0, 0]]}]})"));
+            }).find("contours[0].points[0]: expected [x, y, z]"),
             std::string::npos);
   EXPECT_NE(error_of([&] { read_curves(file("e.json", "[]")); }).find("expected {\"contours\""),
             std::string::npos);
@@ -78,7 +81,8 @@ TEST_F(Annotations, SpotsCoverTheirGeodesicDisc) {
                             .background = {{.vertex = 0, .radius = 0.1}}};
   const SpotVertices vertices = resolve_spots(plane_, spots);
   std::size_t inner = 0;
-  for (Vertex v : plane_.vertices()) inner += (plane_.position(v) - Vec3(0.5, 0.5, 0)).norm() < 0.17;
+  for (Vertex v : plane_.vertices())
+    inner += (plane_.position(v) - Vec3(0.5, 0.5, 0)).norm() < 0.17;
   std::size_t inner_found = 0;
   for (Vertex v : vertices.relief) {
     const double d = (plane_.position(v) - Vec3(0.5, 0.5, 0)).norm();
@@ -96,14 +100,16 @@ TEST_F(Annotations, BadSpotsAreRefusedByName) {
   const Spot good{.center = Vec3(0.5, 0.5, 0), .radius = 0.1};
   EXPECT_EQ(error({.relief = {good}}), "no background spots given");
   EXPECT_EQ(error({.background = {good}}), "no relief spots given");
-  EXPECT_NE(error({.relief = {good, {.center = Vec3(0.5, 0.5, 1), .radius = 0.1}}, .background = {good}})
-                .find("relief spot 1: point (0.5, 0.5, 1) is"),
-            std::string::npos);
+  EXPECT_NE(
+      error({.relief = {good, {.center = Vec3(0.5, 0.5, 1), .radius = 0.1}}, .background = {good}})
+          .find("relief spot 1: point (0.5, 0.5, 1) is"),
+      std::string::npos);
   EXPECT_NE(error({.relief = {good}, .background = {{.vertex = 5000, .radius = 0.1}}})
                 .find("background spot 0: vertex 5000 out of range"),
             std::string::npos);
   // Between vertices and smaller than the distance to any of them.
-  EXPECT_NE(error({.relief = {good}, .background = {{.center = Vec3(0.5 + 0.008, 0.5 + 0.004, 0), .radius = 0.001}}})
+  EXPECT_NE(error({.relief = {good},
+                   .background = {{.center = Vec3(0.5 + 0.008, 0.5 + 0.004, 0), .radius = 0.001}}})
                 .find("background spot 0 (radius 0.001) covers no vertex"),
             std::string::npos);
 }
@@ -117,8 +123,9 @@ TEST_F(Annotations, BadCurvesAreRefusedByName) {
             "contour 0: a closed contour needs at least 3 points, it has 2");
   EXPECT_EQ(error({{.closed = false, .points = {{0, 0, 0}}}}),
             "contour 0: an open contour needs at least 2 points, it has 1");
-  EXPECT_NE(error({{.closed = false, .points = {{0, 0, 0}, {0.5, 0.5, 3}}}}).find("contour 0 point 1"),
-            std::string::npos);
+  EXPECT_NE(
+      error({{.closed = false, .points = {{0, 0, 0}, {0.5, 0.5, 3}}}}).find("contour 0 point 1"),
+      std::string::npos);
   EXPECT_EQ(error({{.closed = false, .points = {{0, 0, 0.01}, {0.5, 0.5, 0}}}}), "");
 }
 

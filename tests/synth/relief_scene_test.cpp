@@ -32,7 +32,9 @@ std::vector<double> heights_above_fitted_background(const ReliefScene& scene, Sc
     }
     return f;
   };
-  auto value = [&](const Vec3& p) { return base == SceneBase::Plane ? p.z() : std::hypot(p.x(), p.z()); };
+  auto value = [&](const Vec3& p) {
+    return base == SceneBase::Plane ? p.z() : std::hypot(p.x(), p.z());
+  };
   std::vector<Eigen::VectorXd> rows;
   std::vector<double> targets;
   for (Vertex v : mesh.vertices()) {
@@ -42,7 +44,8 @@ std::vector<double> heights_above_fitted_background(const ReliefScene& scene, Sc
   }
   Eigen::MatrixXd A(rows.size(), rows[0].size());
   Eigen::VectorXd b(rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) A.row(Eigen::Index(i)) = rows[i], b[Eigen::Index(i)] = targets[i];
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    A.row(Eigen::Index(i)) = rows[i], b[Eigen::Index(i)] = targets[i];
   const Eigen::VectorXd coefficients = A.colPivHouseholderQr().solve(b);
   std::vector<double> heights;
   for (Vertex v : mesh.vertices()) {
@@ -59,13 +62,15 @@ TEST_P(Scenes, GroundTruthMatchesTheGeometry) {
   const SurfaceMesh& mesh = scene.mesh;
   test::expect_valid_connectivity(mesh);
   ASSERT_EQ(scene.labels.size(), mesh.n_vertices());
-  const double relief = double(std::count(scene.labels.begin(), scene.labels.end(), 1)) / double(mesh.n_vertices());
+  const double relief =
+      double(std::count(scene.labels.begin(), scene.labels.end(), 1)) / double(mesh.n_vertices());
   EXPECT_GT(relief, 0.03);
   EXPECT_LT(relief, 0.4);
 
   // Relief vertices well away from the true boundary stand h above the fitted background.
   std::vector<Vec3> boundary_points;
-  for (const Curve& c : scene.boundary) boundary_points.insert(boundary_points.end(), c.points.begin(), c.points.end());
+  for (const Curve& c : scene.boundary)
+    boundary_points.insert(boundary_points.end(), c.points.begin(), c.points.end());
   const std::vector<double> heights = heights_above_fitted_background(scene, spec.base);
   std::vector<double> top, background;
   const VertexKdTree boundary_tree(boundary_points);
@@ -92,7 +97,8 @@ TEST_P(Scenes, GroundTruthMatchesTheGeometry) {
   }
   EXPECT_GT(double(between), 0.98 * double(boundary_points.size()));
   for (const Curve& c : scene.boundary) EXPECT_EQ(c.closed, spec.shape != ReliefShape::Band);
-  EXPECT_EQ(scene.boundary.size() == 2 && !scene.boundary[0].closed, spec.shape == ReliefShape::Band);
+  EXPECT_EQ(scene.boundary.size() == 2 && !scene.boundary[0].closed,
+            spec.shape == ReliefShape::Band);
 
   // The user's input: spots inside their class, contours on the background around the relief.
   const SpotVertices spots = resolve_spots(mesh, scene.spots);
@@ -142,7 +148,8 @@ TEST(Scene, UnknownNamesAndBadSizesAreRefused) {
     find_scene("dragon");
     FAIL();
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown scene 'dragon' (known: bird-dimples,"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("unknown scene 'dragon' (known: bird-dimples,"),
+              std::string::npos);
   }
   EXPECT_THROW(make_scene(find_scene("bird-dimples"), {.vertices = 10}), InvalidInput);
 }
