@@ -37,6 +37,8 @@ bench: setup
 	@cmake -S . -B build/bench $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON -DRELIEFSEG_TESTS=OFF >/dev/null
 	@cmake --build build/bench -j $(JOBS)
 	@build/bench/bench/reliefseg_bench
+	@cmake --build build/bench --target reliefseg_cli -j $(JOBS) >/dev/null
+	@scripts/bench-cli build/bench/reliefseg
 
 format:
 	@git ls-files '*.h' '*.cpp' | xargs clang-format -i
