@@ -18,21 +18,28 @@ struct ScoreOptions {
   bool json = false;
 };
 
-nlohmann::json directed_json(const DirectedDistance& d) { return {{"mean", d.mean}, {"p95", d.p95}}; }
+nlohmann::json directed_json(const DirectedDistance& d) {
+  return {{"mean", d.mean}, {"p95", d.p95}};
+}
 
 }  // namespace
 
 void register_score(CLI::App& app, const GlobalOptions&) {
   auto options = std::make_shared<ScoreOptions>();
   CLI::App* command = app.add_subcommand(
-      "score", "Score relief labels against the truth: Cohen's kappa, IoU, confusion matrix and, "
-               "with --mesh and both boundaries, the boundary distance in mean edge lengths");
-  command->add_option("--truth", options->truth, "true labels, one 0/1 per vertex (gt_labels.txt)")->required();
-  command->add_option("--labels", options->labels, "predicted labels, one 0/1 per vertex")->required();
-  CLI::Option* mesh = command->add_option("--mesh", options->mesh, "the mesh (for edge lengths and boundary distances)");
+      "score",
+      "Score relief labels against the truth: Cohen's kappa, IoU, confusion matrix and, "
+      "with --mesh and both boundaries, the boundary distance in mean edge lengths");
+  command->add_option("--truth", options->truth, "true labels, one 0/1 per vertex (gt_labels.txt)")
+      ->required();
+  command->add_option("--labels", options->labels, "predicted labels, one 0/1 per vertex")
+      ->required();
+  CLI::Option* mesh = command->add_option("--mesh", options->mesh,
+                                          "the mesh (for edge lengths and boundary distances)");
   CLI::Option* truth_boundary = command->add_option("--truth-boundary", options->truth_boundary,
                                                     "true boundary curves (gt_boundary.json)");
-  CLI::Option* boundary = command->add_option("--boundary", options->boundary, "predicted boundary curves");
+  CLI::Option* boundary =
+      command->add_option("--boundary", options->boundary, "predicted boundary curves");
   truth_boundary->needs(mesh)->needs(boundary);
   boundary->needs(mesh)->needs(truth_boundary);
   command->add_flag("--json", options->json, "print JSON");
@@ -48,8 +55,8 @@ void register_score(CLI::App& app, const GlobalOptions&) {
       }
       if (!options->boundary.empty()) {
         const double unit = mean_edge_length(built.mesh);
-        const BoundaryDistance d = boundary_distance(read_curves(options->boundary),
-                                                     read_curves(options->truth_boundary), 0.1 * unit, unit);
+        const BoundaryDistance d = boundary_distance(
+            read_curves(options->boundary), read_curves(options->truth_boundary), 0.1 * unit, unit);
         j["boundary_distance"] = {{"unit", "mean edge length"},
                                   {"mean_edge_length", unit},
                                   {"predicted_to_truth", directed_json(d.predicted_to_truth)},
@@ -66,16 +73,20 @@ void register_score(CLI::App& app, const GlobalOptions&) {
                       {"false_background", c.false_background},
                       {"true_background", c.true_background}};
     if (options->json) return fmt::print("{}\n", j.dump(2));
-    fmt::print("kappa     {:.4f}\nIoU       {:.4f}\naccuracy  {:.4f}\n", s.kappa, s.iou, s.accuracy);
+    fmt::print("kappa     {:.4f}\nIoU       {:.4f}\naccuracy  {:.4f}\n", s.kappa, s.iou,
+               s.accuracy);
     fmt::print("                   truth relief  truth background\n");
     fmt::print("predicted relief   {:>12}  {:>16}\n", c.true_relief, c.false_relief);
     fmt::print("predicted backgr.  {:>12}  {:>16}\n", c.false_background, c.true_background);
     if (j.contains("boundary_distance")) {
       const auto& d = j["boundary_distance"];
-      fmt::print("boundary distance (mean edge lengths): predicted->truth mean {:.3f} p95 {:.3f}; "
-                 "truth->predicted mean {:.3f} p95 {:.3f}\n",
-                 d["predicted_to_truth"]["mean"].get<double>(), d["predicted_to_truth"]["p95"].get<double>(),
-                 d["truth_to_predicted"]["mean"].get<double>(), d["truth_to_predicted"]["p95"].get<double>());
+      fmt::print(
+          "boundary distance (mean edge lengths): predicted->truth mean {:.3f} p95 {:.3f}; "
+          "truth->predicted mean {:.3f} p95 {:.3f}\n",
+          d["predicted_to_truth"]["mean"].get<double>(),
+          d["predicted_to_truth"]["p95"].get<double>(),
+          d["truth_to_predicted"]["mean"].get<double>(),
+          d["truth_to_predicted"]["p95"].get<double>());
     }
   });
 }

@@ -19,7 +19,8 @@ struct ScorePartsOptions {
 };
 
 nlohmann::json to_json(const PartScores& s) {
-  return {{"cut_discrepancy", std::isnan(s.cut_discrepancy) ? nlohmann::json() : nlohmann::json(s.cut_discrepancy)},
+  return {{"cut_discrepancy",
+           std::isnan(s.cut_discrepancy) ? nlohmann::json() : nlohmann::json(s.cut_discrepancy)},
           {"hamming", s.hamming},
           {"hamming_rm", s.hamming_rm},
           {"hamming_rf", s.hamming_rf},
@@ -33,17 +34,23 @@ nlohmann::json to_json(const PartScores& s) {
 void register_score_parts(CLI::App& app, const GlobalOptions&) {
   auto options = std::make_shared<ScorePartsOptions>();
   CLI::App* command = app.add_subcommand(
-      "score-parts", "Princeton Segmentation Benchmark metrics of a per-face segmentation against "
-                     "one or more true ones (cut discrepancy, Hamming Rm/Rf, 1 - Rand index, GCE, "
-                     "LCE), averaged over the truths");
+      "score-parts",
+      "Princeton Segmentation Benchmark metrics of a per-face segmentation against "
+      "one or more true ones (cut discrepancy, Hamming Rm/Rf, 1 - Rand index, GCE, "
+      "LCE), averaged over the truths");
   command->add_option("MESH", options->mesh, "the mesh the segmentations label")->required();
-  command->add_option("--labels", options->labels, "predicted segmentation: one segment id per face (.seg)")->required();
-  command->add_option("--truth", options->truths, "a true segmentation (.seg); repeat for several")->required();
+  command
+      ->add_option("--labels", options->labels,
+                   "predicted segmentation: one segment id per face (.seg)")
+      ->required();
+  command->add_option("--truth", options->truths, "a true segmentation (.seg); repeat for several")
+      ->required();
   command->add_flag("--json", options->json, "print JSON");
   command->callback([options] {
     const BuiltMesh built = read_mesh(options->mesh);
     if (built.mesh.n_faces() != built.report.input_faces) {
-      throw InvalidInput(fmt::format("{}: has polygons; per-face labels need a triangle mesh", options->mesh));
+      throw InvalidInput(
+          fmt::format("{}: has polygons; per-face labels need a triangle mesh", options->mesh));
     }
     const std::vector<int> predicted = read_labels(options->labels);
     std::vector<PartScores> scores;
@@ -55,13 +62,15 @@ void register_score_parts(CLI::App& app, const GlobalOptions&) {
     }
     const PartScores mean = average(scores);
     if (options->json) {
-      return fmt::print("{}\n", nlohmann::json{{"average", to_json(mean)}, {"per_truth", per_truth}}.dump(2));
+      return fmt::print(
+          "{}\n", nlohmann::json{{"average", to_json(mean)}, {"per_truth", per_truth}}.dump(2));
     }
     fmt::print("averaged over {} true segmentations:\n", scores.size());
-    fmt::print("  cut discrepancy   {:.4f}\n  hamming           {:.4f} (Rm {:.4f}, Rf {:.4f})\n"
-               "  1 - rand index    {:.4f}\n  GCE               {:.4f}\n  LCE               {:.4f}\n",
-               mean.cut_discrepancy, mean.hamming, mean.hamming_rm, mean.hamming_rf, mean.rand_index,
-               mean.gce, mean.lce);
+    fmt::print(
+        "  cut discrepancy   {:.4f}\n  hamming           {:.4f} (Rm {:.4f}, Rf {:.4f})\n"
+        "  1 - rand index    {:.4f}\n  GCE               {:.4f}\n  LCE               {:.4f}\n",
+        mean.cut_discrepancy, mean.hamming, mean.hamming_rm, mean.hamming_rf, mean.rand_index,
+        mean.gce, mean.lce);
   });
 }
 

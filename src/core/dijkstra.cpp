@@ -22,15 +22,7 @@ BoundedDijkstra::BoundedDijkstra(const SurfaceMesh& mesh, const EdgeData<double>
       lengths_(&edge_lengths),
       distance_(mesh.n_vertices()),
       stamp_(mesh.n_vertices(), 0) {
-  if (edge_lengths.size() != mesh.n_edges()) {
-    throw InvalidInput(
-        fmt::format("{} edge lengths given for {} edges", edge_lengths.size(), mesh.n_edges()));
-  }
-  for (Edge e : mesh.edges()) {
-    if (!(edge_lengths[e] >= 0) || !std::isfinite(edge_lengths[e])) {
-      throw InvalidInput(fmt::format("edge {} has length {}", e.idx(), edge_lengths[e]));
-    }
-  }
+  check_edge_lengths(mesh, edge_lengths, "Dijkstra");
 }
 
 const std::vector<Reached>& BoundedDijkstra::run(std::span<const Vertex> sources,

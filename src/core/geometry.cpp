@@ -1,6 +1,10 @@
 #include "reliefseg/core/geometry.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
+
+#include "reliefseg/core/errors.h"
 
 namespace reliefseg {
 
@@ -68,6 +72,19 @@ EdgeData<double> edge_lengths(const SurfaceMesh& mesh) {
     lengths[e] = (mesh.position(mesh.to_vertex(h)) - mesh.position(mesh.from_vertex(h))).norm();
   }
   return lengths;
+}
+
+void check_edge_lengths(const SurfaceMesh& mesh, const EdgeData<double>& lengths,
+                        std::string_view who) {
+  if (lengths.size() != mesh.n_edges()) {
+    throw InvalidInput(
+        fmt::format("{}: {} edge lengths given for {} edges", who, lengths.size(), mesh.n_edges()));
+  }
+  for (Edge e : mesh.edges()) {
+    if (!(lengths[e] >= 0) || !std::isfinite(lengths[e])) {
+      throw InvalidInput(fmt::format("{}: edge {} has length {}", who, e.idx(), lengths[e]));
+    }
+  }
 }
 
 double mean_edge_length(const SurfaceMesh& mesh) {

@@ -170,16 +170,7 @@ HeatGeodesicSolver::HeatGeodesicSolver(const SurfaceMesh& mesh, const HeatGeodes
 HeatGeodesicSolver::HeatGeodesicSolver(const SurfaceMesh& mesh,
                                        const EdgeData<double>& edge_lengths,
                                        const HeatGeodesicOptions& options) {
-  if (edge_lengths.size() != mesh.n_edges()) {
-    throw InvalidInput(fmt::format("heat method: {} edge lengths given for {} edges",
-                                   edge_lengths.size(), mesh.n_edges()));
-  }
-  for (Edge e : mesh.edges()) {
-    if (!(edge_lengths[e] >= 0) || !std::isfinite(edge_lengths[e])) {
-      throw InvalidInput(
-          fmt::format("heat method: edge {} has length {}", e.idx(), edge_lengths[e]));
-    }
-  }
+  check_edge_lengths(mesh, edge_lengths, "heat method");
   if (!(options.time_factor > 0)) {
     throw InvalidInput(
         fmt::format("heat method: time factor must be positive, got {}", options.time_factor));

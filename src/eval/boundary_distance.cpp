@@ -17,7 +17,8 @@ struct Segment {
 std::vector<Segment> segments_of(const std::vector<Curve>& curves) {
   std::vector<Segment> segments;
   for (const Curve& c : curves) {
-    for (std::size_t i = 0; i + 1 < c.points.size(); ++i) segments.push_back({c.points[i], c.points[i + 1]});
+    for (std::size_t i = 0; i + 1 < c.points.size(); ++i)
+      segments.push_back({c.points[i], c.points[i + 1]});
     if (c.closed && c.points.size() > 2) segments.push_back({c.points.back(), c.points.front()});
     if (c.points.size() == 1) segments.push_back({c.points[0], c.points[0]});
   }
@@ -68,7 +69,8 @@ DirectedDistance directed(const std::vector<Vec3>& from, const std::vector<Segme
   DirectedDistance d;
   for (double x : distances) d.mean += x;
   d.mean /= double(distances.size());
-  const std::size_t k = std::min(distances.size() - 1, std::size_t(std::ceil(0.95 * double(distances.size()))) - 1);
+  const std::size_t k =
+      std::min(distances.size() - 1, std::size_t(std::ceil(0.95 * double(distances.size()))) - 1);
   std::nth_element(distances.begin(), distances.begin() + std::ptrdiff_t(k), distances.end());
   d.p95 = distances[k];
   return d;
@@ -76,13 +78,15 @@ DirectedDistance directed(const std::vector<Vec3>& from, const std::vector<Segme
 
 }  // namespace
 
-BoundaryDistance boundary_distance(const std::vector<Curve>& predicted, const std::vector<Curve>& truth,
-                                   double spacing, double unit) {
-  if (!(spacing > 0) || !(unit > 0)) throw InvalidInput("boundary distance: spacing and unit must be positive");
+BoundaryDistance boundary_distance(const std::vector<Curve>& predicted,
+                                   const std::vector<Curve>& truth, double spacing, double unit) {
+  if (!(spacing > 0) || !(unit > 0))
+    throw InvalidInput("boundary distance: spacing and unit must be positive");
   const std::vector<Segment> p = segments_of(predicted), t = segments_of(truth);
   if (p.empty()) throw InvalidInput("boundary distance: the predicted boundary is empty");
   if (t.empty()) throw InvalidInput("boundary distance: the true boundary is empty");
-  return {directed(samples_of(p, spacing), t, spacing, unit), directed(samples_of(t, spacing), p, spacing, unit)};
+  return {directed(samples_of(p, spacing), t, spacing, unit),
+          directed(samples_of(t, spacing), p, spacing, unit)};
 }
 
 }  // namespace reliefseg

@@ -20,14 +20,15 @@ double cohen_kappa(const ConfusionMatrix& c) {
 
 LabelScores score_labels(std::span<const int> truth, std::span<const int> predicted) {
   if (truth.size() != predicted.size()) {
-    throw InvalidInput(fmt::format("{} true labels but {} predicted labels", truth.size(),
-                                   predicted.size()));
+    throw InvalidInput(
+        fmt::format("{} true labels but {} predicted labels", truth.size(), predicted.size()));
   }
   if (truth.empty()) throw InvalidInput("no labels to score");
   LabelScores scores;
   ConfusionMatrix& c = scores.confusion;
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    for (const auto& [label, name] : {std::pair{truth[i], "true"}, std::pair{predicted[i], "predicted"}}) {
+    for (const auto& [label, name] :
+         {std::pair{truth[i], "true"}, std::pair{predicted[i], "predicted"}}) {
       if (label != 0 && label != 1) {
         throw InvalidInput(fmt::format("{} label {} of element {} is not 0 or 1", name, label, i));
       }

@@ -26,7 +26,7 @@ std::vector<Index> compact(std::span<const int> ids, std::size_t& count) {
 
 /// Overlap counts of two segmentations: sizes of each segment and of each intersection.
 struct Contingency {
-  std::vector<double> a, b;           // segment sizes (predicted, truth)
+  std::vector<double> a, b;                     // segment sizes (predicted, truth)
   std::map<std::pair<Index, Index>, double> n;  // intersection sizes
   double total = 0;
 };
@@ -102,7 +102,8 @@ double average_radius(const SurfaceMesh& mesh) {
   return sum / area;
 }
 
-double cut_discrepancy(const SurfaceMesh& mesh, const std::vector<Index>& s1, const std::vector<Index>& s2) {
+double cut_discrepancy(const SurfaceMesh& mesh, const std::vector<Index>& s1,
+                       const std::vector<Index>& s2) {
   const std::vector<Vertex> cut1 = cut_vertices(mesh, s1), cut2 = cut_vertices(mesh, s2);
   const double radius = average_radius(mesh);
   if (cut1.empty() || cut2.empty() || !(radius > 0)) return std::nan("");

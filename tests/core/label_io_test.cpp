@@ -11,7 +11,8 @@ namespace reliefseg {
 namespace {
 
 TEST(LabelIo, RoundTripsAndNamesTheBadLine) {
-  const auto dir = std::filesystem::temp_directory_path() / ("reliefseg-labels-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("reliefseg-labels-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::vector<int> labels = {0, 1, 1, -3, 12};
   write_labels(dir / "l.txt", labels);
@@ -21,7 +22,8 @@ TEST(LabelIo, RoundTripsAndNamesTheBadLine) {
     read_labels(dir / "bad.txt");
     FAIL();
   } catch (const InvalidInput& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "bad.txt").string() + ":4: expected one integer label, found '1 2'");
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "bad.txt").string() + ":4: expected one integer label, found '1 2'");
   }
   std::filesystem::remove_all(dir);
 }

@@ -18,7 +18,8 @@ TEST(PartScores, HandComputedFourFaces) {
   // overlaps n00 = 2, n10 = 1, n11 = 1.
   const SurfaceMesh mesh = make_plane({.nx = 2, .ny = 1});
   ASSERT_EQ(mesh.n_faces(), 4u);
-  const PartScores s = compare_segmentations(mesh, std::vector<int>{0, 0, 1, 1}, std::vector<int>{0, 0, 0, 1});
+  const PartScores s =
+      compare_segmentations(mesh, std::vector<int>{0, 0, 1, 1}, std::vector<int>{0, 0, 0, 1});
   EXPECT_NEAR(s.hamming_rm, 1 - 3.0 / 4, 1e-12);  // best overlaps per truth segment: 2 + 1
   EXPECT_NEAR(s.hamming_rf, 1 - 3.0 / 4, 1e-12);  // per predicted segment: 2 + 1
   EXPECT_NEAR(s.hamming, 0.25, 1e-12);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <string_view>
 
 #include "reliefseg/core/surface_mesh.h"
 
@@ -25,6 +26,10 @@ VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh,
 
 /// Euclidean length of every edge.
 EdgeData<double> edge_lengths(const SurfaceMesh& mesh);
+/// Checks caller-given edge lengths: one per edge, finite and non-negative.
+/// \throw InvalidInput naming `who` and the first bad edge.
+void check_edge_lengths(const SurfaceMesh& mesh, const EdgeData<double>& lengths,
+                        std::string_view who);
 /// Mean Euclidean edge length; 0 for a mesh without edges.
 double mean_edge_length(const SurfaceMesh& mesh);
 /// Axis-aligned bounding box of the vertices (empty for a mesh without vertices).

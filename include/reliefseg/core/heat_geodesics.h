@@ -23,7 +23,7 @@ class HeatGeodesicSolver {
  public:
   /// Euclidean edge lengths. \throw SolverError if a factorisation fails.
   explicit HeatGeodesicSolver(const SurfaceMesh& mesh, const HeatGeodesicOptions& options = {});
-  /// The caller's edge lengths (one per edge, finite, positive).
+  /// The caller's edge lengths (one per edge, finite, non-negative).
   /// \throw InvalidInput for bad lengths; SolverError if a factorisation fails.
   HeatGeodesicSolver(const SurfaceMesh& mesh, const EdgeData<double>& edge_lengths,
                      const HeatGeodesicOptions& options = {});

@@ -7,12 +7,14 @@ namespace reliefseg {
 
 /// Counts of a two-class labelling against the truth (paper 000 Table 1); 1 = relief.
 struct ConfusionMatrix {
-  std::size_t true_relief = 0;        ///< predicted relief, truly relief
-  std::size_t false_relief = 0;       ///< predicted relief, truly background
-  std::size_t false_background = 0;   ///< predicted background, truly relief
-  std::size_t true_background = 0;    ///< predicted background, truly background
+  std::size_t true_relief = 0;       ///< predicted relief, truly relief
+  std::size_t false_relief = 0;      ///< predicted relief, truly background
+  std::size_t false_background = 0;  ///< predicted background, truly relief
+  std::size_t true_background = 0;   ///< predicted background, truly background
 
-  std::size_t total() const { return true_relief + false_relief + false_background + true_background; }
+  std::size_t total() const {
+    return true_relief + false_relief + false_background + true_background;
+  }
 };
 
 struct LabelScores {

@@ -167,45 +167,33 @@ class ByteReader {
     pos_ += bytes;
   }
 
-  double read_double(PlyType type) {
+  /// A value of any type as `Out`; integer lists only ever use integer types (checked when
+  /// the header is read).
+  template <class Out>
+  Out read_as(PlyType type) {
     switch (type) {
       case PlyType::Int8:
-        return read<std::int8_t>();
+        return Out(read<std::int8_t>());
       case PlyType::UInt8:
-        return read<std::uint8_t>();
+        return Out(read<std::uint8_t>());
       case PlyType::Int16:
-        return read<std::int16_t>();
+        return Out(read<std::int16_t>());
       case PlyType::UInt16:
-        return read<std::uint16_t>();
+        return Out(read<std::uint16_t>());
       case PlyType::Int32:
-        return read<std::int32_t>();
+        return Out(read<std::int32_t>());
       case PlyType::UInt32:
-        return read<std::uint32_t>();
+        return Out(read<std::uint32_t>());
       case PlyType::Float32:
-        return read<float>();
+        return Out(read<float>());
       case PlyType::Float64:
-        return read<double>();
+        return Out(read<double>());
     }
-    return 0;
+    return Out(0);
   }
-  /// Integer types only (checked when the header is read).
   std::int64_t read_integer(PlyType type) {
-    switch (type) {
-      case PlyType::Int8:
-        return read<std::int8_t>();
-      case PlyType::UInt8:
-        return read<std::uint8_t>();
-      case PlyType::Int16:
-        return read<std::int16_t>();
-      case PlyType::UInt16:
-        return read<std::uint16_t>();
-      case PlyType::Int32:
-        return read<std::int32_t>();
-      case PlyType::UInt32:
-        return read<std::uint32_t>();
-      default:
-        fail("integer expected");
-    }
+    if (!is_integer(type)) fail("integer expected");
+    return read_as<std::int64_t>(type);
   }
 
   template <class T>
@@ -336,7 +324,7 @@ void read_binary(const Header& header, const Layout& layout, std::string_view da
           }
         } else if (is_vertex && (p == layout.x || p == layout.y || p == layout.z)) {
           const int axis = p == layout.x ? 0 : p == layout.y ? 1 : 2;
-          soup.points[r][axis] = in.read_double(property.type);
+          soup.points[r][axis] = in.read_as<double>(property.type);
         } else {
           in.skip(type_size(property.type));
         }
