@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli.h"
 #include "reliefseg/core/errors.h"
@@ -20,6 +21,9 @@ struct SynthOptions {
   std::size_t vertices = 60000;
   std::uint64_t seed = 1;
   double noise = 0.02;
+  std::optional<double> step_height;
+  std::optional<double> wall_slope;
+  bool top_detail = false;
 };
 
 void print_list() {
@@ -85,12 +89,24 @@ void register_synth(CLI::App& app, const GlobalOptions& global) {
   command->add_option("--noise", options->noise, "scanner noise along the normal, mm (std. dev.)")
       ->default_val(0.02)
       ->check(CLI::Range(0.0, 1.0));
+  command
+      ->add_option("--step-height", options->step_height,
+                   "relief height h in mm (default: the scene's)")
+      ->check(CLI::Range(0.05, 20.0));
+  command
+      ->add_option("--wall-slope", options->wall_slope,
+                   "wall steepness in degrees, 90 = vertical (default: the scene's)")
+      ->check(CLI::Range(10.0, 89.0));
+  command->add_flag("--top-detail", options->top_detail, "engrave ring detail on the relief top");
   command->callback([options, &global] {
     if (options->list) return print_list();
     if (options->scene.empty() || options->out.empty()) {
       throw CLI::ValidationError("synth", "needs SCENE and -o DIR (or --list)");
     }
-    const SceneSpec& spec = find_scene(options->scene);
+    SceneSpec spec = find_scene(options->scene);
+    if (options->step_height) spec.step_height = *options->step_height;
+    if (options->wall_slope) spec.wall_slope_deg = *options->wall_slope;
+    if (options->top_detail) spec.top_detail = true;
     ProgressBar progress(global, 2);
     progress.stage("generating " + spec.name);
     const ReliefScene scene = make_scene(

@@ -263,6 +263,13 @@ ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options) {
         fmt::format("synth: --vertices must be at least 1000, got {}", options.vertices));
   }
   if (!(options.noise >= 0)) throw InvalidInput("synth: noise must be non-negative");
+  if (!(spec.step_height > 0) || !(spec.wall_slope_deg > 0 && spec.wall_slope_deg < 90) ||
+      !(spec.texture_depth >= 0) || !(spec.texture_period > 0)) {
+    throw InvalidInput(
+        fmt::format("synth: scene '{}' needs h > 0, a wall slope in (0, 90) degrees, "
+                    "texture depth >= 0 and period > 0",
+                    spec.name));
+  }
   const SceneField field(spec, options.seed);
   // A jittered grid with random diagonals, the usual range-scan triangulation.
   const int nx = std::max(

@@ -152,6 +152,9 @@ TEST(Scene, UnknownNamesAndBadSizesAreRefused) {
               std::string::npos);
   }
   EXPECT_THROW(make_scene(find_scene("bird-dimples"), {.vertices = 10}), InvalidInput);
+  SceneSpec vertical = find_scene("bird-dimples");
+  vertical.wall_slope_deg = 90;
+  EXPECT_THROW(make_scene(vertical), InvalidInput);
 }
 
 }  // namespace

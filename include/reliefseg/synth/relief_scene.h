@@ -56,7 +56,8 @@ struct ReliefScene {
 
 /// Generates a scene (height field over a jittered grid on the base, displaced along the base
 /// normal by texture + relief step, plus noise).
-/// \throw InvalidInput if vertices < 1000 or noise < 0.
+/// \throw InvalidInput if vertices < 1000, noise < 0, or the spec's h, wall slope (0-90 degrees
+///        exclusive), texture depth or period are out of range.
 ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options = {});
 
 std::string_view to_string(SceneBase base);
