@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -71,42 +72,34 @@ struct HeatGeodesicSolver::Impl {
     for (Edge e : mesh.edges()) length_sum += lengths[e];
     const double h = mesh.n_edges() ? length_sum / double(mesh.n_edges()) : 1.0;
 
-    std::vector<Eigen::Triplet<double>> stiffness;
+    // Cotangent of the angle opposite each halfedge, and lumped vertex areas.
+    HalfedgeData<double> cot(mesh, 0.0);
     std::vector<double> mass(n, 0.0);
-    stiffness.reserve(9 * mesh.n_faces());
     for (Face f : mesh.faces()) {
       faces.push_back(lay_out(mesh, f, lengths));
       const FaceLayout& face = faces.back();
-      if (face.area == 0) continue;
-      for (int i = 0; i < 3; ++i) {
-        const Index a = face.v[(i + 1) % 3], b = face.v[(i + 2) % 3];
-        const double w = 0.5 * face.cot[i];  // half the cotangent opposite edge (a, b)
-        stiffness.emplace_back(a, b, -w);
-        stiffness.emplace_back(b, a, -w);
-        stiffness.emplace_back(a, a, w);
-        stiffness.emplace_back(b, b, w);
+      Halfedge h = mesh.halfedge(f);  // from corner 0 to corner 1, opposite corner 2
+      for (int i = 0; i < 3; ++i, h = mesh.next(h)) {
+        corner_of_halfedge[h] = std::uint8_t(i);
+        if (face.area == 0) continue;
+        cot[h] = face.cot[(i + 2) % 3];
         mass[face.v[i]] += face.area / 3;
         inert[face.v[i]] = 0;
       }
     }
-    // Inert vertices get an identity row so both systems stay definite.
+    const SparseMatrix L = cotan_laplacian(cot);
     double mass_sum = 0;
-    for (Index v = 0; v < n; ++v) {
-      mass_sum += mass[v];
-      if (inert[v]) stiffness.emplace_back(v, v, 1.0);
-    }
-    const auto size = Eigen::Index(n);
-    SparseMatrix L(size, size), M(size, size);
-    L.setFromTriplets(stiffness.begin(), stiffness.end());
-    std::vector<Eigen::Triplet<double>> diagonal;
-    for (Index v = 0; v < n; ++v) diagonal.emplace_back(v, v, inert[v] ? 1.0 : mass[v]);
-    M.setFromTriplets(diagonal.begin(), diagonal.end());
+    for (Index v = 0; v < n; ++v) mass_sum += mass[v];
+    // Inert vertices have an identity row in L and unit mass so both systems stay definite.
+    Eigen::VectorXd M(Eigen::Index(n), 1);
+    for (Index v = 0; v < n; ++v) M[v] = inert[v] ? 1.0 : mass[v];
 
     const double t = options.time_factor * h * h;
     // L is singular (constants) on every component: a tiny mass shift makes it definite.
     const double mean_mass = n ? mass_sum / double(n) : 1.0;
-    const SparseMatrix heat_matrix = M + t * L;
-    const SparseMatrix poisson_matrix = L + (1e-10 / (mean_mass > 0 ? mean_mass : 1.0)) * M;
+    SparseMatrix heat_matrix = t * L, poisson_matrix = L;
+    heat_matrix.diagonal() += M;
+    poisson_matrix.diagonal() += (1e-10 / (mean_mass > 0 ? mean_mass : 1.0)) * M;
     // The two factorisations are independent: one per core.
 #pragma omp parallel sections num_threads(2)
     {
@@ -119,12 +112,38 @@ struct HeatGeodesicSolver::Impl {
       throw SolverError(fmt::format("heat method: the {} system could not be factorised",
                                     heat.info() != Eigen::Success ? "heat flow" : "Poisson"));
     }
-    for (Face f : mesh.faces()) {
-      const Halfedge h = mesh.halfedge(f);
-      corner_of_halfedge[h] = 0;
-      corner_of_halfedge[mesh.next(h)] = 1;
-      corner_of_halfedge[mesh.next(mesh.next(h))] = 2;
+  }
+
+  /// The positive semi-definite cotangent Laplacian, built column by column in order (each
+  /// column: the vertex's neighbours sorted, and its diagonal).
+  SparseMatrix cotan_laplacian(const HalfedgeData<double>& cot) const {
+    const auto n = Eigen::Index(mesh.n_vertices());
+    SparseMatrix L(n, n);
+    Eigen::VectorXi sizes(n);
+    for (Vertex v : mesh.vertices()) sizes[v.idx()] = int(mesh.valence(v)) + 1;
+    L.reserve(sizes);
+    std::vector<std::pair<Index, double>> column;
+    for (Vertex v : mesh.vertices()) {
+      column.clear();
+      double diagonal = 0;
+      for (Halfedge h : mesh.outgoing_halfedges(v)) {
+        const double w = 0.5 * (cot[h] + cot[mesh.opposite(h)]);
+        column.emplace_back(mesh.to_vertex(h).idx(), -w);
+        diagonal += w;
+      }
+      column.emplace_back(v.idx(), inert[v.idx()] ? 1.0 : diagonal);
+      std::sort(column.begin(), column.end());
+      for (std::size_t k = 0; k < column.size(); ++k) {
+        // A vertex reached twice (a multi-edge left by a repair) adds up.
+        if (k > 0 && column[k].first == column[k - 1].first) {
+          L.coeffRef(column[k].first, v.idx()) += column[k].second;
+        } else {
+          L.insert(column[k].first, v.idx()) = column[k].second;
+        }
+      }
     }
+    L.makeCompressed();
+    return L;
   }
 
   /// Integrated divergence at every vertex of X = -grad u / |grad u| (Crane et al. eq. 4):
