@@ -31,6 +31,27 @@ TEST(PartScores, HandComputedFourFaces) {
   EXPECT_GT(s.cut_discrepancy, 0);
 }
 
+TEST(PartScores, CutDiscrepancyIsTheGeodesicGapBetweenCuts) {
+  // A 4 x 1 strip of unit cells: cutting at x = 1 versus x = 3 puts every cut vertex 2 edges
+  // from the other cut, versus x = 2 only 1 (no edge moves more than its length along x), so
+  // the discrepancy doubles; it does not change when the mesh is scaled.
+  const SurfaceMesh strip = make_plane({.nx = 4, .ny = 1, .width = 4, .height = 1});
+  auto cut_at = [&](const SurfaceMesh& mesh, double x, double scale) {
+    std::vector<int> s(mesh.n_faces());
+    for (Face f : mesh.faces()) {
+      double cx = 0;
+      for (Vertex v : mesh.face_vertices(f)) cx += mesh.position(v).x() / 3;
+      s[f.idx()] = cx < x * scale ? 0 : 1;
+    }
+    return s;
+  };
+  const double near = compare_segmentations(strip, cut_at(strip, 1, 1), cut_at(strip, 2, 1)).cut_discrepancy;
+  const double far = compare_segmentations(strip, cut_at(strip, 1, 1), cut_at(strip, 3, 1)).cut_discrepancy;
+  EXPECT_NEAR(far / near, 2.0, 1e-12);
+  const SurfaceMesh big = make_plane({.nx = 4, .ny = 1, .width = 8, .height = 2});
+  EXPECT_NEAR(compare_segmentations(big, cut_at(big, 1, 2), cut_at(big, 3, 2)).cut_discrepancy, far, 1e-12);
+}
+
 TEST(PartScores, IdenticalSegmentationsScoreZeroAndRenumberingDoesNotMatter) {
   const SurfaceMesh mesh = make_plane({.nx = 6, .ny = 6});
   std::vector<int> a(mesh.n_faces()), b(mesh.n_faces());
