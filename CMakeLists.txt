@@ -57,6 +57,9 @@ add_library(reliefseg
   src/core/io/writers.cpp
   src/core/annotations.cpp
   src/core/label_io.cpp
+  src/texture/local_properties.cpp
+  src/texture/neighbourhoods.cpp
+  src/texture/texture_features.cpp
   src/eval/label_scores.cpp
   src/eval/boundary_distance.cpp
   src/eval/part_scores.cpp

@@ -15,6 +15,8 @@ add_executable(reliefseg_tests
   core/annotations_test.cpp
   core/label_io_test.cpp
   synth/relief_scene_test.cpp
+  texture/local_properties_test.cpp
+  texture/texture_features_test.cpp
   eval/label_scores_test.cpp
   eval/boundary_distance_test.cpp
   eval/part_scores_test.cpp

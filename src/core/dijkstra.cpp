@@ -11,18 +11,27 @@
 namespace reliefseg {
 
 BoundedDijkstra::BoundedDijkstra(const SurfaceMesh& mesh)
-    : mesh_(mesh),
-      own_lengths_(edge_lengths(mesh)),
-      lengths_(&own_lengths_),
-      distance_(mesh.n_vertices()),
-      stamp_(mesh.n_vertices(), 0) {}
+    : distance_(mesh.n_vertices()), stamp_(mesh.n_vertices(), 0) {
+  build_adjacency(mesh, edge_lengths(mesh));
+}
 
 BoundedDijkstra::BoundedDijkstra(const SurfaceMesh& mesh, const EdgeData<double>& edge_lengths)
-    : mesh_(mesh),
-      lengths_(&edge_lengths),
-      distance_(mesh.n_vertices()),
-      stamp_(mesh.n_vertices(), 0) {
+    : distance_(mesh.n_vertices()), stamp_(mesh.n_vertices(), 0) {
   check_edge_lengths(mesh, edge_lengths, "Dijkstra");
+  build_adjacency(mesh, edge_lengths);
+}
+
+void BoundedDijkstra::build_adjacency(const SurfaceMesh& mesh, const EdgeData<double>& lengths) {
+  offsets_.assign(mesh.n_vertices() + 1, 0);
+  neighbours_.reserve(mesh.n_halfedges());
+  lengths_.reserve(mesh.n_halfedges());
+  for (Vertex v : mesh.vertices()) {
+    for (Halfedge h : mesh.outgoing_halfedges(v)) {
+      neighbours_.push_back(mesh.to_vertex(h).idx());
+      lengths_.push_back(lengths[mesh.edge(h)]);
+    }
+    offsets_[v.idx() + 1] = Index(neighbours_.size());
+  }
 }
 
 const std::vector<Reached>& BoundedDijkstra::run(std::span<const Vertex> sources,
@@ -44,7 +53,7 @@ const std::vector<Reached>& BoundedDijkstra::run(std::span<const Reached> source
   const auto later = std::greater<>();
   for (const Reached& s : sources) {
     const Index v = s.vertex.idx();
-    if (!s.vertex.is_valid() || v >= mesh_.n_vertices()) {
+    if (!s.vertex.is_valid() || v >= distance_.size()) {
       throw InvalidInput(fmt::format("source vertex {} out of range", v));
     }
     if (!(s.distance >= 0) || s.distance > max_distance) continue;
@@ -60,9 +69,9 @@ const std::vector<Reached>& BoundedDijkstra::run(std::span<const Reached> source
     heap_.pop_back();
     if (d > distance_[v]) continue;  // a stale entry
     reached_.push_back({Vertex(v), d});
-    for (Halfedge h : mesh_.outgoing_halfedges(Vertex(v))) {
-      const Index w = mesh_.to_vertex(h).idx();
-      const double dw = d + (*lengths_)[mesh_.edge(h)];
+    for (Index k = offsets_[v]; k < offsets_[v + 1]; ++k) {
+      const Index w = neighbours_[k];
+      const double dw = d + lengths_[k];
       if (dw > max_distance || (stamp_[w] == run_ && dw >= distance_[w])) continue;
       stamp_[w] = run_;
       distance_[w] = dw;

@@ -45,11 +45,14 @@ TEST(PartScores, CutDiscrepancyIsTheGeodesicGapBetweenCuts) {
     }
     return s;
   };
-  const double near = compare_segmentations(strip, cut_at(strip, 1, 1), cut_at(strip, 2, 1)).cut_discrepancy;
-  const double far = compare_segmentations(strip, cut_at(strip, 1, 1), cut_at(strip, 3, 1)).cut_discrepancy;
+  const double near =
+      compare_segmentations(strip, cut_at(strip, 1, 1), cut_at(strip, 2, 1)).cut_discrepancy;
+  const double far =
+      compare_segmentations(strip, cut_at(strip, 1, 1), cut_at(strip, 3, 1)).cut_discrepancy;
   EXPECT_NEAR(far / near, 2.0, 1e-12);
   const SurfaceMesh big = make_plane({.nx = 4, .ny = 1, .width = 8, .height = 2});
-  EXPECT_NEAR(compare_segmentations(big, cut_at(big, 1, 2), cut_at(big, 3, 2)).cut_discrepancy, far, 1e-12);
+  EXPECT_NEAR(compare_segmentations(big, cut_at(big, 1, 2), cut_at(big, 3, 2)).cut_discrepancy, far,
+              1e-12);
 }
 
 TEST(PartScores, IdenticalSegmentationsScoreZeroAndRenumberingDoesNotMatter) {

@@ -24,7 +24,7 @@ class BoundedDijkstra {
  public:
   /// Euclidean edge lengths.
   explicit BoundedDijkstra(const SurfaceMesh& mesh);
-  /// The caller's edge lengths, which must outlive this object.
+  /// The caller's edge lengths (copied).
   /// \throw InvalidInput if there is not one finite, non-negative length per edge.
   BoundedDijkstra(const SurfaceMesh& mesh, const EdgeData<double>& edge_lengths);
 
@@ -38,9 +38,13 @@ class BoundedDijkstra {
                                   double max_distance = std::numeric_limits<double>::infinity());
 
  private:
-  const SurfaceMesh& mesh_;
-  EdgeData<double> own_lengths_;
-  const EdgeData<double>* lengths_;
+  void build_adjacency(const SurfaceMesh& mesh, const EdgeData<double>& lengths);
+
+  // The vertex graph in compressed rows (neighbours of v: offsets_[v] .. offsets_[v + 1]), so
+  // the inner loop reads contiguous memory instead of walking halfedges.
+  std::vector<Index> offsets_;
+  std::vector<Index> neighbours_;
+  std::vector<double> lengths_;
   std::vector<double> distance_;
   std::vector<Index> stamp_;  // distance_[v] is valid when stamp_[v] == run_
   Index run_ = 0;

@@ -1,0 +1,285 @@
+#include "reliefseg/texture/texture_features.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+
+namespace reliefseg {
+
+namespace {
+
+constexpr std::array<const char*, kMeasureCount> kMeasureNames = {
+    "integral",          "mean",
+    "variance",          "1st-order energy",
+    "1st-order entropy", "2nd-order energy",
+    "2nd-order entropy", "2nd-order contrast",
+    "2nd-order homogeneity"};
+constexpr std::array<const char*, kLocalPropertyCount> kPropertyNames = {"planarity", "mean curvature",
+                                                                        "normal difference"};
+constexpr std::array<const char*, 3> kBallNames = {"r/4", "r/2", "r"};
+
+/// Bins of each vertex's value: linear between the 1st and 99th percentiles over the mesh.
+std::vector<std::uint8_t> bin_values(const VertexData<double>& values, int bins) {
+  std::vector<double> sorted = values.raw();
+  std::vector<std::uint8_t> result(sorted.size(), 0);
+  if (sorted.empty()) return result;
+  const std::size_t lo_rank = sorted.size() / 100, hi_rank = sorted.size() - 1 - sorted.size() / 100;
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(lo_rank), sorted.end());
+  const double lo = sorted[lo_rank];
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(hi_rank), sorted.end());
+  const double hi = sorted[hi_rank];
+  if (!(hi > lo)) return result;
+  for (std::size_t i = 0; i < result.size(); ++i) {
+    const double t = (values.raw()[i] - lo) / (hi - lo) * bins;
+    result[i] = std::uint8_t(std::clamp(int(std::floor(t)), 0, bins - 1));
+  }
+  return result;
+}
+
+/// Each vertex's co-occurrence partner: the 1-ring neighbour w minimising |(w - v) - d|.
+std::vector<Index> partners(const SurfaceMesh& mesh, const Vec3& d) {
+  std::vector<Index> result(mesh.n_vertices(), kInvalidIndex);
+  for (Vertex v : mesh.vertices()) {
+    double best = std::numeric_limits<double>::infinity();
+    for (Halfedge h : mesh.outgoing_halfedges(v)) {
+      const Vertex w = mesh.to_vertex(h);
+      const double miss = (mesh.position(w) - mesh.position(v) - d).squaredNorm();
+      if (miss < best) best = miss, result[v.idx()] = w.idx();
+    }
+  }
+  return result;
+}
+
+/// What to compute: needed[property][ball] is a bit set of measures.
+using Needs = std::array<std::array<unsigned, 3>, kLocalPropertyCount>;
+
+/// Running statistics of one property over a growing ball.
+class Accumulator {
+ public:
+  explicit Accumulator(int bins) : bins_(bins), histogram_(std::size_t(bins), 0), cooccurrence_(std::size_t(bins * bins), 0) {}
+
+  void reset() {
+    for (int b : touched_bins_) histogram_[std::size_t(b)] = 0;
+    for (int c : touched_cells_) cooccurrence_[std::size_t(c)] = 0;
+    touched_bins_.clear();
+    touched_cells_.clear();
+    n_ = pairs_ = 0;
+    sum_ = sum_sq_ = 0;
+  }
+
+  void add(double value, int bin, int partner_bin) {
+    ++n_;
+    sum_ += value;
+    sum_sq_ += value * value;
+    if (histogram_[std::size_t(bin)]++ == 0) touched_bins_.push_back(bin);
+    if (partner_bin < 0) return;
+    ++pairs_;
+    const int cell = bin * bins_ + partner_bin;
+    if (cooccurrence_[std::size_t(cell)]++ == 0) touched_cells_.push_back(cell);
+  }
+
+  double value(Measure m) const {
+    switch (m) {
+      case Measure::Mean: return sum_ / n_;
+      case Measure::Variance: return std::max(0.0, sum_sq_ / n_ - (sum_ / n_) * (sum_ / n_));
+      case Measure::Energy:
+      case Measure::Entropy: {
+        double energy = 0, entropy = 0;
+        for (int b : touched_bins_) {
+          const double p = double(histogram_[std::size_t(b)]) / n_;
+          energy += p * p;
+          entropy -= p * std::log2(p);
+        }
+        return m == Measure::Energy ? energy : entropy;
+      }
+      default: return second_order(m);
+    }
+  }
+
+ private:
+  double second_order(Measure m) const {
+    if (pairs_ == 0) return 0;
+    double result = 0;
+    for (int cell : touched_cells_) {
+      const double p = double(cooccurrence_[std::size_t(cell)]) / pairs_;
+      const int i = cell / bins_, j = cell % bins_;
+      switch (m) {
+        case Measure::CoEnergy: result += p * p; break;
+        case Measure::CoEntropy: result -= p * std::log2(p); break;
+        case Measure::Contrast: result += double((i - j) * (i - j)) * p; break;
+        default: result += p / (1.0 + double((i - j) * (i - j))); break;
+      }
+    }
+    return result;
+  }
+
+  int bins_;
+  std::vector<int> histogram_, cooccurrence_;
+  std::vector<int> touched_bins_, touched_cells_;
+  double n_ = 0, pairs_ = 0, sum_ = 0, sum_sq_ = 0;
+};
+
+class FeatureComputer {
+ public:
+  FeatureComputer(const SurfaceMesh& mesh, const TextureFeatureOptions& options, double radius)
+      : mesh_(mesh), options_(options), radius_(radius), props_(local_properties(mesh)) {
+    for (int p = 0; p < kLocalPropertyCount; ++p) bins_[p] = bin_values(props_[LocalProperty(p)], options.bins);
+    const Eigen::AlignedBox3d box = bounding_box(mesh);
+    partner_ = partners(mesh, box.diagonal().normalized() * mean_edge_length(mesh));
+  }
+
+  FeatureMatrix run(std::vector<FeatureId> features, std::vector<Vertex> vertices) const {
+    Needs needs{};
+    int largest = 0;
+    for (const FeatureId& f : features) {
+      needs[int(f.property)][f.ball] |= 1U << int(f.measure);
+      largest = std::max(largest, f.ball);
+    }
+    FeatureMatrix result{.features = std::move(features), .vertices = std::move(vertices), .radius = radius_};
+    result.values.resize(Eigen::Index(result.vertices.size()), Eigen::Index(result.features.size()));
+    // Only the largest ball asked for is traversed.
+    const double traversal = radius_ * (largest == 2 ? 1.0 : largest == 1 ? 0.5 : 0.25);
+    const std::int64_t n = std::int64_t(result.vertices.size());
+#pragma omp parallel
+    {
+      BallCollector collector(mesh_, options_.neighbourhood, traversal);
+      std::vector<Accumulator> accumulators(kLocalPropertyCount, Accumulator(options_.bins));
+      std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount> values{};
+#pragma omp for schedule(dynamic, 256)
+      for (std::int64_t row = 0; row < n; ++row) {
+        const Balls& balls = collector.around(result.vertices[std::size_t(row)]);
+        evaluate(result.vertices[std::size_t(row)], balls, needs, 2 - largest, accumulators, values);
+        for (std::size_t c = 0; c < result.features.size(); ++c) {
+          const FeatureId& f = result.features[c];
+          result.values(row, Eigen::Index(c)) = values[int(f.property)][f.ball][int(f.measure)];
+        }
+      }
+    }
+    return result;
+  }
+
+ private:
+  /// Fills values[property][ball][measure] for what `needs` asks, growing the balls in one pass.
+  /// The collector's balls are r / 2^shift times smaller than the features' (it traversed only
+  /// the largest ball asked for), so feature ball k is the collector's ball k + shift.
+  void evaluate(Vertex v, const Balls& balls, const Needs& needs, int shift,
+                std::vector<Accumulator>& accumulators,
+                std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount>& values) const {
+    std::array<bool, kLocalPropertyCount> active{};
+    for (int p = 0; p < kLocalPropertyCount; ++p) {
+      active[p] = (needs[p][0] | needs[p][1] | needs[p][2]) != 0;
+      if (active[p]) accumulators[std::size_t(p)].reset();
+    }
+    std::size_t next = 0;
+    for (int ball = 0; ball + shift < 3; ++ball) {
+      const std::size_t end = balls.end[std::size_t(ball + shift)];
+      for (; next < end; ++next) {
+        const Vertex w = balls.vertices[next];
+        const Index partner = partner_[w.idx()];
+        for (int p = 0; p < kLocalPropertyCount; ++p) {
+          if (!active[p]) continue;
+          const auto& bins = bins_[p];
+          accumulators[std::size_t(p)].add(props_[LocalProperty(p)][w], bins[w.idx()],
+                                           partner == kInvalidIndex ? -1 : bins[partner]);
+        }
+      }
+      const std::span<const Vertex> members(balls.vertices.data() + 1, end > 0 ? end - 1 : 0);
+      for (int p = 0; p < kLocalPropertyCount; ++p) {
+        const unsigned wanted = needs[p][ball];
+        for (int m = 0; m < kMeasureCount; ++m) {
+          if (!(wanted & (1U << m))) continue;
+          values[p][ball][m] = m == int(Measure::Integral) ? integral(LocalProperty(p), v, members)
+                                                           : accumulators[std::size_t(p)].value(Measure(m));
+        }
+      }
+    }
+  }
+
+  double integral(LocalProperty p, Vertex v, std::span<const Vertex> members) const {
+    switch (p) {
+      case LocalProperty::Planarity: return planarity(mesh_, props_.normals, v, members);
+      case LocalProperty::MeanCurvature: return mean_curvature(mesh_, props_.normals, v, members);
+      case LocalProperty::NormalDifference: return normal_difference(props_.normals, v, members);
+    }
+    return 0;
+  }
+
+  const SurfaceMesh& mesh_;
+  const TextureFeatureOptions& options_;
+  double radius_;
+  LocalProperties props_;
+  std::array<std::vector<std::uint8_t>, kLocalPropertyCount> bins_;
+  std::vector<Index> partner_;
+};
+
+}  // namespace
+
+FeatureId FeatureId::from_index(int index) {
+  if (index < 0 || index >= kFeatureCount) throw InvalidInput(fmt::format("feature id {} out of range 0-80", index));
+  return {Measure(index / 9), LocalProperty(index % 9 / 3), index % 3};
+}
+
+std::string FeatureId::name() const { return fmt::format("F_{}{}", int(measure) + 1, 3 * int(property) + ball + 1); }
+
+std::string FeatureId::description() const {
+  return fmt::format("{} of {}, ball {}", kMeasureNames[std::size_t(measure)],
+                     kPropertyNames[std::size_t(property)], kBallNames[std::size_t(ball)]);
+}
+
+std::vector<FeatureId> all_features() {
+  std::vector<FeatureId> result;
+  for (int i = 0; i < kFeatureCount; ++i) result.push_back(FeatureId::from_index(i));
+  return result;
+}
+
+std::vector<FeatureId> parse_features(std::string_view list) {
+  if (list == "all") return all_features();
+  std::vector<FeatureId> result;
+  while (!list.empty()) {
+    const std::size_t comma = list.find(',');
+    const std::string_view item = list.substr(0, comma);
+    list = comma == std::string_view::npos ? std::string_view() : list.substr(comma + 1);
+    int value = -1;
+    if (item.size() == 4 && item.substr(0, 2) == "F_" && item[2] >= '1' && item[2] <= '9' && item[3] >= '1' &&
+        item[3] <= '9') {
+      value = 9 * (item[2] - '1') + (item[3] - '1');
+    } else {
+      const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), value);
+      if (ec != std::errc() || end != item.data() + item.size()) value = -1;
+    }
+    if (value < 0 || value >= kFeatureCount) {
+      throw InvalidInput(fmt::format("feature '{}' is neither an id 0-80 nor a name F_11-F_99", item));
+    }
+    result.push_back(FeatureId::from_index(value));
+  }
+  if (result.empty()) throw InvalidInput("no feature given");
+  return result;
+}
+
+FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOptions& options) {
+  if (mesh.n_faces() == 0) throw InvalidInput("texture features of a mesh without faces");
+  if (options.bins < 2 || options.bins > 256) throw InvalidInput(fmt::format("bins must be 2-256, got {}", options.bins));
+  if (options.radius < 0 || !std::isfinite(options.radius)) {
+    throw InvalidInput(fmt::format("radius must be positive, got {}", options.radius));
+  }
+  const double radius = options.radius > 0 ? options.radius : 8 * mean_edge_length(mesh);
+  std::vector<Vertex> vertices = options.vertices;
+  if (vertices.empty()) {
+    for (Vertex v : mesh.vertices()) vertices.push_back(v);
+  }
+  for (Vertex v : vertices) {
+    if (!v.is_valid() || v.idx() >= mesh.n_vertices()) {
+      throw InvalidInput(fmt::format("vertex {} out of range (the mesh has {})", v.idx(), mesh.n_vertices()));
+    }
+  }
+  const FeatureComputer computer(mesh, options, radius);
+  return computer.run(options.features.empty() ? all_features() : options.features, std::move(vertices));
+}
+
+}  // namespace reliefseg
