@@ -57,6 +57,7 @@ add_library(reliefseg
   src/core/io/writers.cpp
   src/core/annotations.cpp
   src/core/label_io.cpp
+  src/core/npy.cpp
   src/texture/local_properties.cpp
   src/texture/neighbourhoods.cpp
   src/texture/texture_features.cpp
@@ -80,6 +81,7 @@ add_executable(reliefseg_cli
   apps/reliefseg/info.cpp
   apps/reliefseg/convert.cpp
   apps/reliefseg/synth.cpp
+  apps/reliefseg/features.cpp
   apps/reliefseg/score.cpp
   apps/reliefseg/score_parts.cpp
 )

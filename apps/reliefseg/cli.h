@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "reliefseg/core/errors.h"
 #include "reliefseg/core/io.h"
 
 namespace reliefseg::cli {
@@ -45,6 +46,7 @@ void register_info(CLI::App& app, const GlobalOptions& global);
 void register_convert(CLI::App& app, const GlobalOptions& global);
 void register_synth(CLI::App& app, const GlobalOptions& global);
 void register_score(CLI::App& app, const GlobalOptions& global);
+void register_features(CLI::App& app, const GlobalOptions& global);
 void register_score_parts(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace reliefseg::cli

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   cli::register_info(app, global);
   cli::register_convert(app, global);
   cli::register_synth(app, global);
+  cli::register_features(app, global);
   cli::register_score(app, global);
   cli::register_score_parts(app, global);
   app.parse_complete_callback([&] { cli::setup_logging(global); });

@@ -10,9 +10,12 @@ namespace reliefseg {
 
 const VertexData<double>& LocalProperties::operator[](LocalProperty p) const {
   switch (p) {
-    case LocalProperty::Planarity: return planarity;
-    case LocalProperty::MeanCurvature: return mean_curvature;
-    case LocalProperty::NormalDifference: return normal_difference;
+    case LocalProperty::Planarity:
+      return planarity;
+    case LocalProperty::MeanCurvature:
+      return mean_curvature;
+    case LocalProperty::NormalDifference:
+      return normal_difference;
   }
   return planarity;
 }
@@ -26,7 +29,8 @@ double planarity(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, Verte
   return normals[v].dot(mean - mesh.position(v));
 }
 
-double normal_difference(const VertexData<Vec3>& normals, Vertex v, std::span<const Vertex> neighbours) {
+double normal_difference(const VertexData<Vec3>& normals, Vertex v,
+                         std::span<const Vertex> neighbours) {
   if (neighbours.empty()) return 0;
   double sum = 0;
   for (Vertex w : neighbours) sum += normals[w].dot(normals[v]);
@@ -41,7 +45,8 @@ double mean_curvature(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, 
   const Vec3 t1 = (std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(n).normalized();
   const Vec3 t2 = n.cross(t1);
   const Vec3& p = mesh.position(v);
-  const auto others = std::count_if(neighbours.begin(), neighbours.end(), [v](Vertex w) { return w != v; });
+  const auto others =
+      std::count_if(neighbours.begin(), neighbours.end(), [v](Vertex w) { return w != v; });
   const bool linear = others >= 6;  // over-determined, or the fit interpolates the noise
   const int k = linear ? 5 : 3;
   Eigen::Matrix<double, 5, 5> AtA = Eigen::Matrix<double, 5, 5>::Zero();

@@ -5,7 +5,10 @@
 namespace reliefseg {
 
 BallCollector::BallCollector(const SurfaceMesh& mesh, Neighbourhood kind, double radius)
-    : mesh_(mesh), kind_(kind), radius_(radius), dijkstra_(mesh),
+    : mesh_(mesh),
+      kind_(kind),
+      radius_(radius),
+      dijkstra_(mesh),
       stamp_(kind == Neighbourhood::Euclidean ? mesh.n_vertices() : 0, 0) {}
 
 const Balls& BallCollector::around(Vertex v) {
@@ -29,7 +32,7 @@ const Balls& BallCollector::around(Vertex v) {
       }
     }
     std::stable_sort(found_.begin(), found_.end(),  // the centre stays first
-                      [](const Reached& a, const Reached& b) { return a.distance < b.distance; });
+                     [](const Reached& a, const Reached& b) { return a.distance < b.distance; });
     reached = &found_;
   }
   balls_.vertices.clear();

@@ -14,14 +14,17 @@ namespace reliefseg {
 
 namespace {
 
-constexpr std::array<const char*, kMeasureCount> kMeasureNames = {
-    "integral",          "mean",
-    "variance",          "1st-order energy",
-    "1st-order entropy", "2nd-order energy",
-    "2nd-order entropy", "2nd-order contrast",
-    "2nd-order homogeneity"};
-constexpr std::array<const char*, kLocalPropertyCount> kPropertyNames = {"planarity", "mean curvature",
-                                                                        "normal difference"};
+constexpr std::array<const char*, kMeasureCount> kMeasureNames = {"integral",
+                                                                  "mean",
+                                                                  "variance",
+                                                                  "1st-order energy",
+                                                                  "1st-order entropy",
+                                                                  "2nd-order energy",
+                                                                  "2nd-order entropy",
+                                                                  "2nd-order contrast",
+                                                                  "2nd-order homogeneity"};
+constexpr std::array<const char*, kLocalPropertyCount> kPropertyNames = {
+    "planarity", "mean curvature", "normal difference"};
 constexpr std::array<const char*, 3> kBallNames = {"r/4", "r/2", "r"};
 
 /// Bins of each vertex's value: linear between the 1st and 99th percentiles over the mesh.
@@ -29,7 +32,8 @@ std::vector<std::uint8_t> bin_values(const VertexData<double>& values, int bins)
   std::vector<double> sorted = values.raw();
   std::vector<std::uint8_t> result(sorted.size(), 0);
   if (sorted.empty()) return result;
-  const std::size_t lo_rank = sorted.size() / 100, hi_rank = sorted.size() - 1 - sorted.size() / 100;
+  const std::size_t lo_rank = sorted.size() / 100,
+                    hi_rank = sorted.size() - 1 - sorted.size() / 100;
   std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(lo_rank), sorted.end());
   const double lo = sorted[lo_rank];
   std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(hi_rank), sorted.end());
@@ -62,7 +66,8 @@ using Needs = std::array<std::array<unsigned, 3>, kLocalPropertyCount>;
 /// Running statistics of one property over a growing ball.
 class Accumulator {
  public:
-  explicit Accumulator(int bins) : bins_(bins), histogram_(std::size_t(bins), 0), cooccurrence_(std::size_t(bins * bins), 0) {}
+  explicit Accumulator(int bins)
+      : bins_(bins), histogram_(std::size_t(bins), 0), cooccurrence_(std::size_t(bins * bins), 0) {}
 
   void reset() {
     for (int b : touched_bins_) histogram_[std::size_t(b)] = 0;
@@ -86,8 +91,10 @@ class Accumulator {
 
   double value(Measure m) const {
     switch (m) {
-      case Measure::Mean: return sum_ / n_;
-      case Measure::Variance: return std::max(0.0, sum_sq_ / n_ - (sum_ / n_) * (sum_ / n_));
+      case Measure::Mean:
+        return sum_ / n_;
+      case Measure::Variance:
+        return std::max(0.0, sum_sq_ / n_ - (sum_ / n_) * (sum_ / n_));
       case Measure::Energy:
       case Measure::Entropy: {
         double energy = 0, entropy = 0;
@@ -98,7 +105,8 @@ class Accumulator {
         }
         return m == Measure::Energy ? energy : entropy;
       }
-      default: return second_order(m);
+      default:
+        return second_order(m);
     }
   }
 
@@ -110,10 +118,18 @@ class Accumulator {
       const double p = double(cooccurrence_[std::size_t(cell)]) / pairs_;
       const int i = cell / bins_, j = cell % bins_;
       switch (m) {
-        case Measure::CoEnergy: result += p * p; break;
-        case Measure::CoEntropy: result -= p * std::log2(p); break;
-        case Measure::Contrast: result += double((i - j) * (i - j)) * p; break;
-        default: result += p / (1.0 + double((i - j) * (i - j))); break;
+        case Measure::CoEnergy:
+          result += p * p;
+          break;
+        case Measure::CoEntropy:
+          result -= p * std::log2(p);
+          break;
+        case Measure::Contrast:
+          result += double((i - j) * (i - j)) * p;
+          break;
+        default:
+          result += p / (1.0 + double((i - j) * (i - j)));
+          break;
       }
     }
     return result;
@@ -129,7 +145,8 @@ class FeatureComputer {
  public:
   FeatureComputer(const SurfaceMesh& mesh, const TextureFeatureOptions& options, double radius)
       : mesh_(mesh), options_(options), radius_(radius), props_(local_properties(mesh)) {
-    for (int p = 0; p < kLocalPropertyCount; ++p) bins_[p] = bin_values(props_[LocalProperty(p)], options.bins);
+    for (int p = 0; p < kLocalPropertyCount; ++p)
+      bins_[p] = bin_values(props_[LocalProperty(p)], options.bins);
     const Eigen::AlignedBox3d box = bounding_box(mesh);
     partner_ = partners(mesh, box.diagonal().normalized() * mean_edge_length(mesh));
   }
@@ -141,8 +158,10 @@ class FeatureComputer {
       needs[int(f.property)][f.ball] |= 1U << int(f.measure);
       largest = std::max(largest, f.ball);
     }
-    FeatureMatrix result{.features = std::move(features), .vertices = std::move(vertices), .radius = radius_};
-    result.values.resize(Eigen::Index(result.vertices.size()), Eigen::Index(result.features.size()));
+    FeatureMatrix result{
+        .features = std::move(features), .vertices = std::move(vertices), .radius = radius_};
+    result.values.resize(Eigen::Index(result.vertices.size()),
+                         Eigen::Index(result.features.size()));
     // Only the largest ball asked for is traversed.
     const double traversal = radius_ * (largest == 2 ? 1.0 : largest == 1 ? 0.5 : 0.25);
     const std::int64_t n = std::int64_t(result.vertices.size());
@@ -154,7 +173,8 @@ class FeatureComputer {
 #pragma omp for schedule(dynamic, 256)
       for (std::int64_t row = 0; row < n; ++row) {
         const Balls& balls = collector.around(result.vertices[std::size_t(row)]);
-        evaluate(result.vertices[std::size_t(row)], balls, needs, 2 - largest, accumulators, values);
+        evaluate(result.vertices[std::size_t(row)], balls, needs, 2 - largest, accumulators,
+                 values);
         for (std::size_t c = 0; c < result.features.size(); ++c) {
           const FeatureId& f = result.features[c];
           result.values(row, Eigen::Index(c)) = values[int(f.property)][f.ball][int(f.measure)];
@@ -170,7 +190,8 @@ class FeatureComputer {
   /// the largest ball asked for), so feature ball k is the collector's ball k + shift.
   void evaluate(Vertex v, const Balls& balls, const Needs& needs, int shift,
                 std::vector<Accumulator>& accumulators,
-                std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount>& values) const {
+                std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount>&
+                    values) const {
     std::array<bool, kLocalPropertyCount> active{};
     for (int p = 0; p < kLocalPropertyCount; ++p) {
       active[p] = (needs[p][0] | needs[p][1] | needs[p][2]) != 0;
@@ -194,8 +215,9 @@ class FeatureComputer {
         const unsigned wanted = needs[p][ball];
         for (int m = 0; m < kMeasureCount; ++m) {
           if (!(wanted & (1U << m))) continue;
-          values[p][ball][m] = m == int(Measure::Integral) ? integral(LocalProperty(p), v, members)
-                                                           : accumulators[std::size_t(p)].value(Measure(m));
+          values[p][ball][m] = m == int(Measure::Integral)
+                                   ? integral(LocalProperty(p), v, members)
+                                   : accumulators[std::size_t(p)].value(Measure(m));
         }
       }
     }
@@ -203,9 +225,12 @@ class FeatureComputer {
 
   double integral(LocalProperty p, Vertex v, std::span<const Vertex> members) const {
     switch (p) {
-      case LocalProperty::Planarity: return planarity(mesh_, props_.normals, v, members);
-      case LocalProperty::MeanCurvature: return mean_curvature(mesh_, props_.normals, v, members);
-      case LocalProperty::NormalDifference: return normal_difference(props_.normals, v, members);
+      case LocalProperty::Planarity:
+        return planarity(mesh_, props_.normals, v, members);
+      case LocalProperty::MeanCurvature:
+        return mean_curvature(mesh_, props_.normals, v, members);
+      case LocalProperty::NormalDifference:
+        return normal_difference(props_.normals, v, members);
     }
     return 0;
   }
@@ -221,11 +246,14 @@ class FeatureComputer {
 }  // namespace
 
 FeatureId FeatureId::from_index(int index) {
-  if (index < 0 || index >= kFeatureCount) throw InvalidInput(fmt::format("feature id {} out of range 0-80", index));
+  if (index < 0 || index >= kFeatureCount)
+    throw InvalidInput(fmt::format("feature id {} out of range 0-80", index));
   return {Measure(index / 9), LocalProperty(index % 9 / 3), index % 3};
 }
 
-std::string FeatureId::name() const { return fmt::format("F_{}{}", int(measure) + 1, 3 * int(property) + ball + 1); }
+std::string FeatureId::name() const {
+  return fmt::format("F_{}{}", int(measure) + 1, 3 * int(property) + ball + 1);
+}
 
 std::string FeatureId::description() const {
   return fmt::format("{} of {}, ball {}", kMeasureNames[std::size_t(measure)],
@@ -246,15 +274,16 @@ std::vector<FeatureId> parse_features(std::string_view list) {
     const std::string_view item = list.substr(0, comma);
     list = comma == std::string_view::npos ? std::string_view() : list.substr(comma + 1);
     int value = -1;
-    if (item.size() == 4 && item.substr(0, 2) == "F_" && item[2] >= '1' && item[2] <= '9' && item[3] >= '1' &&
-        item[3] <= '9') {
+    if (item.size() == 4 && item.substr(0, 2) == "F_" && item[2] >= '1' && item[2] <= '9' &&
+        item[3] >= '1' && item[3] <= '9') {
       value = 9 * (item[2] - '1') + (item[3] - '1');
     } else {
       const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), value);
       if (ec != std::errc() || end != item.data() + item.size()) value = -1;
     }
     if (value < 0 || value >= kFeatureCount) {
-      throw InvalidInput(fmt::format("feature '{}' is neither an id 0-80 nor a name F_11-F_99", item));
+      throw InvalidInput(
+          fmt::format("feature '{}' is neither an id 0-80 nor a name F_11-F_99", item));
     }
     result.push_back(FeatureId::from_index(value));
   }
@@ -264,7 +293,8 @@ std::vector<FeatureId> parse_features(std::string_view list) {
 
 FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOptions& options) {
   if (mesh.n_faces() == 0) throw InvalidInput("texture features of a mesh without faces");
-  if (options.bins < 2 || options.bins > 256) throw InvalidInput(fmt::format("bins must be 2-256, got {}", options.bins));
+  if (options.bins < 2 || options.bins > 256)
+    throw InvalidInput(fmt::format("bins must be 2-256, got {}", options.bins));
   if (options.radius < 0 || !std::isfinite(options.radius)) {
     throw InvalidInput(fmt::format("radius must be positive, got {}", options.radius));
   }
@@ -275,11 +305,13 @@ FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOpti
   }
   for (Vertex v : vertices) {
     if (!v.is_valid() || v.idx() >= mesh.n_vertices()) {
-      throw InvalidInput(fmt::format("vertex {} out of range (the mesh has {})", v.idx(), mesh.n_vertices()));
+      throw InvalidInput(
+          fmt::format("vertex {} out of range (the mesh has {})", v.idx(), mesh.n_vertices()));
     }
   }
   const FeatureComputer computer(mesh, options, radius);
-  return computer.run(options.features.empty() ? all_features() : options.features, std::move(vertices));
+  return computer.run(options.features.empty() ? all_features() : options.features,
+                      std::move(vertices));
 }
 
 }  // namespace reliefseg

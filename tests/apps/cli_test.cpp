@@ -70,7 +70,7 @@ TEST_F(Cli, HelpForEverySubcommand) {
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.out.find("--non-manifold"), std::string::npos) << r.out;
   }
-  for (const char* sub : {"synth", "score", "score-parts"})
+  for (const char* sub : {"synth", "score", "score-parts", "features"})
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0);
 }
 
@@ -186,6 +186,32 @@ TEST_F(Cli, ScoreRefusesContradictoryOrMismatchedInput) {
   const CliRun ok = run("score --truth " + quoted(a) + " --labels " + quoted(a));
   EXPECT_EQ(ok.code, 0);
   EXPECT_NE(ok.out.find("kappa     1.0000"), std::string::npos) << ok.out;
+}
+
+TEST_F(Cli, FeaturesWriteANumpyMatrixAndItsColumns) {
+  const fs::path scene = dir_ / "pits";
+  ASSERT_EQ(run("-q synth figure-pits --vertices 3000 -o " + quoted(scene)).code, 0);
+  const fs::path npy = dir_ / "f.npy";
+  const CliRun r =
+      run("features " + quoted(scene / "mesh.ply") + " --features F_69,F_11,80 --vertices " +
+          quoted(scene / "spots.json") + " -o " + quoted(npy));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string bytes = slurp(npy);
+  ASSERT_EQ(bytes.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
+  const std::size_t header =
+      std::size_t(std::uint8_t(bytes[8])) | std::size_t(std::uint8_t(bytes[9])) << 8;
+  EXPECT_EQ((10 + header) % 64, 0u);
+  const auto sidecar = nlohmann::json::parse(slurp(dir_ / "f.json"));
+  const std::size_t rows = sidecar["vertices"].size();
+  EXPECT_GT(rows, 10u);
+  EXPECT_NE(bytes.find("'shape': (" + std::to_string(rows) + ", 3)"), std::string::npos);
+  EXPECT_EQ(bytes.size(), 10 + header + 4 * rows * 3);
+  EXPECT_EQ(sidecar["columns"][0]["name"], "F_69");
+  EXPECT_EQ(sidecar["columns"][2]["name"], "F_99");
+  EXPECT_EQ(
+      run("features " + quoted(scene / "mesh.ply") + " --features F_00 -o " + quoted(npy)).code, 3);
+  EXPECT_EQ(run("features " + quoted(scene / "mesh.ply") + " -o " + quoted(dir_ / "f.csv")).code,
+            3);
 }
 
 TEST_F(Cli, ScorePartsOnTheBenchmark) {

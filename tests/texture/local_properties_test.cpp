@@ -51,12 +51,14 @@ TEST(LocalProperties, SphereHasCurvatureOneOverRadius) {
   SurfaceMesh noisy = sphere;
   add_normal_noise(noisy, 0.01 * mean_edge_length(sphere), 5);
   const LocalProperties q = local_properties(noisy);
-  EXPECT_NEAR(mean_over(noisy, q.mean_curvature, [](Vertex) { return true; }), 1 / radius, 0.05 / radius);
+  EXPECT_NEAR(mean_over(noisy, q.mean_curvature, [](Vertex) { return true; }), 1 / radius,
+              0.05 / radius);
 }
 
 TEST(LocalProperties, CylinderHasCurvatureOneOverTwiceTheRadius) {
   const double radius = 1.5;
-  const SurfaceMesh cylinder = make_cylinder({.radius = radius, .length = 3, .around = 120, .along = 60});
+  const SurfaceMesh cylinder =
+      make_cylinder({.radius = radius, .length = 3, .around = 120, .along = 60});
   const LocalProperties p = local_properties(cylinder);
   auto interior = [&](Vertex v) { return !cylinder.is_boundary(v); };
   for (Vertex v : cylinder.vertices()) {

@@ -42,7 +42,8 @@ TEST(TextureFeatures, APlaneHasTheStatisticsOfOneValue) {
   for (Eigen::Index r = 0; r < f.values.rows(); ++r) {
     for (int c = 0; c < 81; ++c) {
       const Measure m = f.features[std::size_t(c)].measure;
-      const double expected = m == Measure::Energy || m == Measure::CoEnergy || m == Measure::Homogeneity ? 1.0 : 0.0;
+      const double expected =
+          m == Measure::Energy || m == Measure::CoEnergy || m == Measure::Homogeneity ? 1.0 : 0.0;
       ASSERT_NEAR(f.values(r, c), expected, 1e-9) << f.features[std::size_t(c)].description();
     }
   }
@@ -53,8 +54,8 @@ TEST(TextureFeatures, SubsetsAreRowsAndColumnsOfTheWhole) {
   const FeatureMatrix all = texture_features(scene.mesh, {.radius = scene.texture_radius});
   const std::vector<Vertex> some = {Vertex(5), Vertex(1234), Vertex(3000)};
   const std::vector<FeatureId> ids = parse_features("F_99,F_11,F_45");
-  const FeatureMatrix part =
-      texture_features(scene.mesh, {.radius = scene.texture_radius, .features = ids, .vertices = some});
+  const FeatureMatrix part = texture_features(
+      scene.mesh, {.radius = scene.texture_radius, .features = ids, .vertices = some});
   for (std::size_t r = 0; r < some.size(); ++r) {
     for (std::size_t c = 0; c < ids.size(); ++c) {
       EXPECT_DOUBLE_EQ(part.values(Eigen::Index(r), Eigen::Index(c)),
@@ -62,11 +63,13 @@ TEST(TextureFeatures, SubsetsAreRowsAndColumnsOfTheWhole) {
     }
   }
   // Asking only for small balls gives the same values as part of the full computation.
-  const FeatureMatrix small = texture_features(scene.mesh, {.radius = scene.texture_radius,
-                                                            .features = parse_features("F_21,F_54")});
+  const FeatureMatrix small = texture_features(
+      scene.mesh, {.radius = scene.texture_radius, .features = parse_features("F_21,F_54")});
   for (Vertex v : scene.mesh.vertices()) {
-    ASSERT_DOUBLE_EQ(small.values(v.idx(), 0), all.values(v.idx(), parse_features("F_21")[0].index()));
-    ASSERT_DOUBLE_EQ(small.values(v.idx(), 1), all.values(v.idx(), parse_features("F_54")[0].index()));
+    ASSERT_DOUBLE_EQ(small.values(v.idx(), 0),
+                     all.values(v.idx(), parse_features("F_21")[0].index()));
+    ASSERT_DOUBLE_EQ(small.values(v.idx(), 1),
+                     all.values(v.idx(), parse_features("F_54")[0].index()));
   }
 }
 
@@ -76,7 +79,8 @@ TEST(TextureFeatures, InvariantToMotionAndToScaleWithTheRadius) {
   const double r = 8 * scene.mean_edge_length;
   const FeatureMatrix base = texture_features(scene.mesh, {.radius = r});
   SurfaceMesh moved = scene.mesh;
-  const Eigen::Affine3d motion = Eigen::Translation3d(3, -2, 7) * Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized());
+  const Eigen::Affine3d motion =
+      Eigen::Translation3d(3, -2, 7) * Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized());
   for (Vertex v : moved.vertices()) moved.position(v) = motion * moved.position(v);
   const FeatureMatrix turned = texture_features(moved, {.radius = r});
   SurfaceMesh scaled = scene.mesh;
@@ -87,8 +91,11 @@ TEST(TextureFeatures, InvariantToMotionAndToScaleWithTheRadius) {
     // Lengths scale planarity by s and curvature by 1/s; normal difference and every
     // histogram or co-occurrence measure are dimensionless.
     double unit = 1;
-    if (f.measure == Measure::Integral || f.measure == Measure::Mean || f.measure == Measure::Variance) {
-      const double s = f.property == LocalProperty::Planarity ? 2.5 : f.property == LocalProperty::MeanCurvature ? 1 / 2.5 : 1;
+    if (f.measure == Measure::Integral || f.measure == Measure::Mean ||
+        f.measure == Measure::Variance) {
+      const double s = f.property == LocalProperty::Planarity       ? 2.5
+                       : f.property == LocalProperty::MeanCurvature ? 1 / 2.5
+                                                                    : 1;
       unit = f.measure == Measure::Variance ? s * s : s;
     }
     // The co-occurrence displacement follows the bounding box's diagonal (paper 000 §4.1.2),
@@ -99,7 +106,8 @@ TEST(TextureFeatures, InvariantToMotionAndToScaleWithTheRadius) {
       if (!second_order) {
         ASSERT_NEAR(turned.values(v.idx(), c), x, 1e-6 * (1 + std::abs(x))) << f.description();
       }
-      ASSERT_NEAR(bigger.values(v.idx(), c), unit * x, 1e-7 * (1 + std::abs(unit * x))) << f.description();
+      ASSERT_NEAR(bigger.values(v.idx(), c), unit * x, 1e-7 * (1 + std::abs(unit * x)))
+          << f.description();
     }
   }
 }
@@ -107,9 +115,11 @@ TEST(TextureFeatures, InvariantToMotionAndToScaleWithTheRadius) {
 TEST(TextureFeatures, ReliefAndBackgroundDifferInTheStrongFeatures) {
   const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 20000});
   const std::vector<FeatureId> strong = parse_features("F_69,F_99");  // the paper's best
-  const FeatureMatrix f = texture_features(scene.mesh, {.radius = scene.texture_radius, .features = strong});
+  const FeatureMatrix f =
+      texture_features(scene.mesh, {.radius = scene.texture_radius, .features = strong});
   std::vector<Vec3> boundary_points;
-  for (const Curve& c : scene.boundary) boundary_points.insert(boundary_points.end(), c.points.begin(), c.points.end());
+  for (const Curve& c : scene.boundary)
+    boundary_points.insert(boundary_points.end(), c.points.begin(), c.points.end());
   const VertexKdTree boundary(boundary_points);
   for (int c = 0; c < 2; ++c) {
     // The best single threshold separates the classes with a balanced accuracy above 90%.
@@ -126,7 +136,8 @@ TEST(TextureFeatures, ReliefAndBackgroundDifferInTheStrongFeatures) {
     double best = 0, below_relief = 0, below_background = 0;
     for (const auto& [x, label] : values) {
       (label ? below_relief : below_background) += 1;
-      const double low = 0.5 * (below_background / background + (relief - below_relief) / double(relief));
+      const double low =
+          0.5 * (below_background / background + (relief - below_relief) / double(relief));
       best = std::max({best, low, 1 - low});
     }
     RecordProperty(strong[std::size_t(c)].name() + "_balanced_accuracy", std::to_string(best));
@@ -136,12 +147,14 @@ TEST(TextureFeatures, ReliefAndBackgroundDifferInTheStrongFeatures) {
 
 TEST(TextureFeatures, EuclideanBallsHoldTheGeodesicOnes) {
   const SurfaceMesh sphere = make_sphere(4);
-  BallCollector geodesic(sphere, Neighbourhood::Geodesic, 0.3), euclidean(sphere, Neighbourhood::Euclidean, 0.3);
+  BallCollector geodesic(sphere, Neighbourhood::Geodesic, 0.3),
+      euclidean(sphere, Neighbourhood::Euclidean, 0.3);
   for (Vertex v : {Vertex(0), Vertex(77), Vertex(2000)}) {
     const std::vector<Vertex> g = geodesic.around(v).vertices;
     const Balls& e = euclidean.around(v);
     EXPECT_EQ(e.vertices.front(), v);
-    for (Vertex w : g) EXPECT_NE(std::find(e.vertices.begin(), e.vertices.end(), w), e.vertices.end());
+    for (Vertex w : g)
+      EXPECT_NE(std::find(e.vertices.begin(), e.vertices.end(), w), e.vertices.end());
     EXPECT_LE(e.end[0], e.end[1]);
     EXPECT_LE(e.end[1], e.end[2]);
   }

@@ -28,11 +28,12 @@ LocalProperties local_properties(const SurfaceMesh& mesh);
 double planarity(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, Vertex v,
                  std::span<const Vertex> neighbours);
 /// Normal difference (eq. 2) of v over the given neighbours.
-double normal_difference(const VertexData<Vec3>& normals, Vertex v, std::span<const Vertex> neighbours);
+double normal_difference(const VertexData<Vec3>& normals, Vertex v,
+                         std::span<const Vertex> neighbours);
 /// Mean curvature at v by a least-squares fit of z = a x^2 + b xy + c y^2 + d x + e y to the
 /// neighbours in the frame of the normal at v (Meek & Walton's paraboloid fit, the paper's
-/// [35]); with fewer than 6 neighbours the linear terms are dropped, with fewer than 4 (a boundary vertex of
-/// two faces) there is no over-determined fit and it is 0.
+/// [35]); with fewer than 6 neighbours the linear terms are dropped, with fewer than 4 (a boundary
+/// vertex of two faces) there is no over-determined fit and it is 0.
 double mean_curvature(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, Vertex v,
                       std::span<const Vertex> neighbours);
 

@@ -12,15 +12,15 @@ namespace reliefseg {
 
 /// The nine measures of paper 000 §4.1, in the row order of its Table 2.
 enum class Measure {
-  Integral = 0,     ///< the property estimated over the ball instead of the 1-ring
-  Mean,             ///< eq. 4
-  Variance,         ///< eq. 5
-  Energy,           ///< eq. 6: sum of squared histogram probabilities
-  Entropy,          ///< eq. 7: -sum H log2 H
-  CoEnergy,         ///< eq. 9, co-occurrence probabilities
-  CoEntropy,        ///< eq. 10 with the standard sign: -sum C log2 C
-  Contrast,         ///< eq. 11
-  Homogeneity,      ///< eq. 12
+  Integral = 0,  ///< the property estimated over the ball instead of the 1-ring
+  Mean,          ///< eq. 4
+  Variance,      ///< eq. 5
+  Energy,        ///< eq. 6: sum of squared histogram probabilities
+  Entropy,       ///< eq. 7: -sum H log2 H
+  CoEnergy,      ///< eq. 9, co-occurrence probabilities
+  CoEntropy,     ///< eq. 10 with the standard sign: -sum C log2 C
+  Contrast,      ///< eq. 11
+  Homogeneity,   ///< eq. 12
 };
 inline constexpr int kMeasureCount = 9;
 inline constexpr int kFeatureCount = 81;
