@@ -26,14 +26,20 @@ struct FeaturesOptions {
 void register_features(CLI::App& app, const GlobalOptions& global) {
   auto options = std::make_shared<FeaturesOptions>();
   CLI::App* command = app.add_subcommand(
-      "features", "Multi-scale texture features (paper 000 §4.1, the 81 of its Table 2) as a float32 "
-                  ".npy (#vertices by #features) with a JSON sidecar naming the columns");
+      "features",
+      "Multi-scale texture features (paper 000 §4.1, the 81 of its Table 2) as a float32 "
+      ".npy (#vertices by #features) with a JSON sidecar naming the columns");
   command->add_option("MESH", options->mesh, "mesh file")->required();
-  command->add_option("-o,--out", options->out, "output .npy; the sidecar is the same name with .json")->required();
-  command->add_option("-r,--radius", options->radius, "largest ball radius r (default 8 x mean edge length)")
+  command
+      ->add_option("-o,--out", options->out, "output .npy; the sidecar is the same name with .json")
+      ->required();
+  command
+      ->add_option("-r,--radius", options->radius,
+                   "largest ball radius r (default 8 x mean edge length)")
       ->check(CLI::PositiveNumber);
   command->add_option("--features", options->features, "'all' or ids/names, e.g. F_69,F_99,52");
-  command->add_option("--vertices", options->spots, "only the vertices of these training spots (spots.json)");
+  command->add_option("--vertices", options->spots,
+                      "only the vertices of these training spots (spots.json)");
   const std::map<std::string, Neighbourhood> kinds{{"geodesic", Neighbourhood::Geodesic},
                                                    {"euclidean", Neighbourhood::Euclidean}};
   command->add_option("--balls", options->neighbourhood, "geodesic or euclidean balls")
@@ -55,27 +61,33 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
     }
     progress.stage("computing features");
     const auto start = std::chrono::steady_clock::now();
-    const FeatureMatrix f = texture_features(
-        built.mesh, {.radius = options->radius, .neighbourhood = options->neighbourhood, .features = ids, .vertices = vertices});
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const FeatureMatrix f = texture_features(built.mesh, {.radius = options->radius,
+                                                          .neighbourhood = options->neighbourhood,
+                                                          .features = ids,
+                                                          .vertices = vertices});
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.stage("writing " + options->out);
     nlohmann::json columns = nlohmann::json::array();
     for (const FeatureId& id : f.features) {
-      columns.push_back({{"id", id.index()}, {"name", id.name()}, {"description", id.description()}});
+      columns.push_back(
+          {{"id", id.index()}, {"name", id.name()}, {"description", id.description()}});
     }
     nlohmann::json rows = nlohmann::json::array();
     for (Vertex v : f.vertices) rows.push_back(v.idx());
-    const nlohmann::json sidecar = {{"mesh", options->mesh},
-                                    {"radius", f.radius},
-                                    {"balls", options->neighbourhood == Neighbourhood::Geodesic ? "geodesic" : "euclidean"},
-                                    {"bins", 32},
-                                    {"columns", columns},
-                                    {"vertices", rows},
-                                    {"seconds", seconds}};
+    const nlohmann::json sidecar = {
+        {"mesh", options->mesh},
+        {"radius", f.radius},
+        {"balls", options->neighbourhood == Neighbourhood::Geodesic ? "geodesic" : "euclidean"},
+        {"bins", 32},
+        {"columns", columns},
+        {"vertices", rows},
+        {"seconds", seconds}};
     write_npy(options->out, f.values);
-    write_file_atomically(std::filesystem::path(options->out).replace_extension(".json"), sidecar.dump(1) + "\n");
-    spdlog::info("{} features of {} vertices (r = {:.4g}) in {:.2f} s; written to {}", f.features.size(),
-                 f.vertices.size(), f.radius, seconds, options->out);
+    write_file_atomically(std::filesystem::path(options->out).replace_extension(".json"),
+                          sidecar.dump(1) + "\n");
+    spdlog::info("{} features of {} vertices (r = {:.4g}) in {:.2f} s; written to {}",
+                 f.features.size(), f.vertices.size(), f.radius, seconds, options->out);
   });
 }
 

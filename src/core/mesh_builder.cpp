@@ -74,8 +74,11 @@ void check_face(std::span<const Index> face, std::size_t f, std::size_t n_points
 std::vector<Index> triangulate(const PolygonSoup& soup, const BuildOptions& options,
                                std::vector<Index>& input_face, MeshReport& report) {
   const std::size_t n_faces = soup.n_faces();
-  const std::size_t n_triangles =
-      soup.indices.size() > 2 * n_faces ? soup.indices.size() - 2 * n_faces : 0;
+  std::size_t n_triangles = 0;
+  for (std::size_t f = 0; f < n_faces; ++f) {
+    const std::size_t size = soup.face_offsets[f + 1] - soup.face_offsets[f];
+    n_triangles += size > 2 ? size - 2 : 0;
+  }
   std::vector<Index> corners, scratch;
   detail::assign_huge(corners, 3 * n_triangles, Index(0));
   detail::assign_huge(input_face, n_triangles, Index(0));

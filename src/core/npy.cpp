@@ -9,8 +9,9 @@
 namespace reliefseg {
 
 void write_npy(const std::filesystem::path& path, const Eigen::MatrixXd& values) {
-  std::string header = fmt::format("{{'descr': '<f4', 'fortran_order': False, 'shape': ({}, {}), }}",
-                                   values.rows(), values.cols());
+  std::string header =
+      fmt::format("{{'descr': '<f4', 'fortran_order': False, 'shape': ({}, {}), }}", values.rows(),
+                  values.cols());
   // Magic, version 1.0, header length; the header is padded with spaces to a multiple of 64
   // bytes and ends with a newline.
   const std::size_t preamble = 10;

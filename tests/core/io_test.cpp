@@ -90,6 +90,21 @@ TEST(ReadMesh, EveryMalformedFileGivesOneErrorLineNamingIt) {
   EXPECT_GE(files, 40u);
 }
 
+TEST(ReadMesh, FuzzerFindingsLoadOrAreRefused) {
+  // Inputs that once crashed a reader (tests/data/regressions): now a mesh or one error line.
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(test::test_data_dir() / "regressions")) {
+    SCOPED_TRACE(entry.path().string());
+    try {
+      test::expect_valid_connectivity(read_mesh(entry.path()).mesh);
+    } catch (const InvalidInput& e) {
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    }
+    ++files;
+  }
+  EXPECT_GE(files, 1u);
+}
+
 TEST(ReadMesh, MessagesSayWhatIsWrongAndWhere) {
   const std::map<std::string, std::string> expected = {
       {"huge_counts.off", ":2: header claims 1000000000000 vertices"},

@@ -65,6 +65,13 @@ TEST(BuildMesh, RejectsBadIndices) {
   EXPECT_NE(error_of(soup(kSquare, {{0, 1}})).find("has 2 vertices"), std::string::npos);
 }
 
+TEST(BuildMesh, RejectsAShortFaceAfterAPolygon) {
+  // Found by fuzzing: the triangle count must come from the faces, not from the index total.
+  PolygonSoup s = soup({{0, 0, 0}, {1, 0, 0}, {2, 1, 0}, {1, 2, 0}, {0, 1, 0}}, {{0, 1, 2, 3, 4}});
+  s.face_offsets.push_back(s.indices.size());  // a face without vertices
+  EXPECT_NE(error_of(s).find("face 1 has 0 vertices"), std::string::npos);
+}
+
 TEST(BuildMesh, ReportsAndKeepsDegenerateFaces) {
   const BuiltMesh built = build_mesh(
       soup({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 0}}, {{0, 1, 3}, {1, 2, 3}, {0, 2, 1}}));
