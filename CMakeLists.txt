@@ -60,6 +60,7 @@ add_library(reliefseg
   src/core/npy.cpp
   src/texture/local_properties.cpp
   src/texture/neighbourhoods.cpp
+  src/texture/ball_statistics.cpp
   src/texture/texture_features.cpp
   src/eval/label_scores.cpp
   src/eval/boundary_distance.cpp

@@ -15,17 +15,20 @@ const ReliefScene& scene_60k() {
 }
 
 void BM_LocalProperties60k(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(local_properties(scene_60k().mesh).planarity.raw().data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(local_properties(scene_60k().mesh).planarity.raw().data());
 }
 BENCHMARK(BM_LocalProperties60k)->Unit(benchmark::kMillisecond);
 
 void BM_Features60k(benchmark::State& state, const char* features) {
   for (auto _ : state) {
-    const FeatureMatrix f = texture_features(scene_60k().mesh, {.features = parse_features(features)});
+    const FeatureMatrix f =
+        texture_features(scene_60k().mesh, {.features = parse_features(features)});
     benchmark::DoNotOptimize(f.values.data());
   }
 }
 BENCHMARK_CAPTURE(BM_Features60k, all81, "all")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Features60k, planarity_mean_3_balls, "F_21,F_22,F_23")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Features60k, planarity_mean_3_balls, "F_21,F_22,F_23")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -17,6 +17,7 @@ add_executable(reliefseg_tests
   synth/relief_scene_test.cpp
   texture/local_properties_test.cpp
   texture/texture_features_test.cpp
+  texture/ball_statistics_test.cpp
   eval/label_scores_test.cpp
   eval/boundary_distance_test.cpp
   eval/part_scores_test.cpp

@@ -9,6 +9,7 @@
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
+#include "reliefseg/texture/ball_statistics.h"
 
 namespace reliefseg {
 
@@ -63,84 +64,6 @@ std::vector<Index> partners(const SurfaceMesh& mesh, const Vec3& d) {
 /// What to compute: needed[property][ball] is a bit set of measures.
 using Needs = std::array<std::array<unsigned, 3>, kLocalPropertyCount>;
 
-/// Running statistics of one property over a growing ball.
-class Accumulator {
- public:
-  explicit Accumulator(int bins)
-      : bins_(bins), histogram_(std::size_t(bins), 0), cooccurrence_(std::size_t(bins * bins), 0) {}
-
-  void reset() {
-    for (int b : touched_bins_) histogram_[std::size_t(b)] = 0;
-    for (int c : touched_cells_) cooccurrence_[std::size_t(c)] = 0;
-    touched_bins_.clear();
-    touched_cells_.clear();
-    n_ = pairs_ = 0;
-    sum_ = sum_sq_ = 0;
-  }
-
-  void add(double value, int bin, int partner_bin) {
-    ++n_;
-    sum_ += value;
-    sum_sq_ += value * value;
-    if (histogram_[std::size_t(bin)]++ == 0) touched_bins_.push_back(bin);
-    if (partner_bin < 0) return;
-    ++pairs_;
-    const int cell = bin * bins_ + partner_bin;
-    if (cooccurrence_[std::size_t(cell)]++ == 0) touched_cells_.push_back(cell);
-  }
-
-  double value(Measure m) const {
-    switch (m) {
-      case Measure::Mean:
-        return sum_ / n_;
-      case Measure::Variance:
-        return std::max(0.0, sum_sq_ / n_ - (sum_ / n_) * (sum_ / n_));
-      case Measure::Energy:
-      case Measure::Entropy: {
-        double energy = 0, entropy = 0;
-        for (int b : touched_bins_) {
-          const double p = double(histogram_[std::size_t(b)]) / n_;
-          energy += p * p;
-          entropy -= p * std::log2(p);
-        }
-        return m == Measure::Energy ? energy : entropy;
-      }
-      default:
-        return second_order(m);
-    }
-  }
-
- private:
-  double second_order(Measure m) const {
-    if (pairs_ == 0) return 0;
-    double result = 0;
-    for (int cell : touched_cells_) {
-      const double p = double(cooccurrence_[std::size_t(cell)]) / pairs_;
-      const int i = cell / bins_, j = cell % bins_;
-      switch (m) {
-        case Measure::CoEnergy:
-          result += p * p;
-          break;
-        case Measure::CoEntropy:
-          result -= p * std::log2(p);
-          break;
-        case Measure::Contrast:
-          result += double((i - j) * (i - j)) * p;
-          break;
-        default:
-          result += p / (1.0 + double((i - j) * (i - j)));
-          break;
-      }
-    }
-    return result;
-  }
-
-  int bins_;
-  std::vector<int> histogram_, cooccurrence_;
-  std::vector<int> touched_bins_, touched_cells_;
-  double n_ = 0, pairs_ = 0, sum_ = 0, sum_sq_ = 0;
-};
-
 class FeatureComputer {
  public:
   FeatureComputer(const SurfaceMesh& mesh, const TextureFeatureOptions& options, double radius)
@@ -168,7 +91,7 @@ class FeatureComputer {
 #pragma omp parallel
     {
       BallCollector collector(mesh_, options_.neighbourhood, traversal);
-      std::vector<Accumulator> accumulators(kLocalPropertyCount, Accumulator(options_.bins));
+      std::vector<BallStatistics> accumulators(kLocalPropertyCount, BallStatistics(options_.bins));
       std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount> values{};
 #pragma omp for schedule(dynamic, 256)
       for (std::int64_t row = 0; row < n; ++row) {
@@ -189,7 +112,7 @@ class FeatureComputer {
   /// The collector's balls are r / 2^shift times smaller than the features' (it traversed only
   /// the largest ball asked for), so feature ball k is the collector's ball k + shift.
   void evaluate(Vertex v, const Balls& balls, const Needs& needs, int shift,
-                std::vector<Accumulator>& accumulators,
+                std::vector<BallStatistics>& accumulators,
                 std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount>&
                     values) const {
     std::array<bool, kLocalPropertyCount> active{};
