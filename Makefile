@@ -31,7 +31,7 @@ test-sanitize: setup
 fuzz: setup
 	@cmake -S . -B build/fuzz $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_COMPILER=clang++ -DRELIEFSEG_FUZZ=ON -DRELIEFSEG_TESTS=OFF >/dev/null
-	@cmake --build build/fuzz -j $(JOBS)
+	@cmake --build build/fuzz -j $(JOBS) --target fuzz_off fuzz_obj fuzz_ply fuzz_stl
 	@scripts/fuzz build/fuzz $(FUZZ_SECONDS)
 
 bench: setup
