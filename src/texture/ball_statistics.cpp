@@ -33,9 +33,12 @@ void BallStatistics::add(double value, int bin, int partner_bin) {
 double BallStatistics::value(Measure measure) const {
   if (n_ == 0) return 0;
   switch (measure) {
-    case Measure::Integral: return 0;
-    case Measure::Mean: return sum_ / n_;
-    case Measure::Variance: return std::max(0.0, sum_sq_ / n_ - (sum_ / n_) * (sum_ / n_));
+    case Measure::Integral:
+      return 0;
+    case Measure::Mean:
+      return sum_ / n_;
+    case Measure::Variance:
+      return std::max(0.0, sum_sq_ / n_ - (sum_ / n_) * (sum_ / n_));
     case Measure::Energy:
     case Measure::Entropy: {
       double energy = 0, entropy = 0;
@@ -46,7 +49,8 @@ double BallStatistics::value(Measure measure) const {
       }
       return measure == Measure::Energy ? energy : entropy;
     }
-    default: return second_order(measure);
+    default:
+      return second_order(measure);
   }
 }
 
@@ -57,10 +61,18 @@ double BallStatistics::second_order(Measure measure) const {
     const double p = double(cooccurrence_[std::size_t(cell)]) / pairs_;
     const int i = cell / bins_, j = cell % bins_;
     switch (measure) {
-      case Measure::CoEnergy: result += p * p; break;
-      case Measure::CoEntropy: result -= p * std::log2(p); break;
-      case Measure::Contrast: result += double((i - j) * (i - j)) * p; break;
-      default: result += p / (1.0 + double((i - j) * (i - j))); break;
+      case Measure::CoEnergy:
+        result += p * p;
+        break;
+      case Measure::CoEntropy:
+        result -= p * std::log2(p);
+        break;
+      case Measure::Contrast:
+        result += double((i - j) * (i - j)) * p;
+        break;
+      default:
+        result += p / (1.0 + double((i - j) * (i - j)));
+        break;
     }
   }
   return result;
