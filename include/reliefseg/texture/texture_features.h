@@ -27,7 +27,7 @@ inline constexpr int kFeatureCount = 81;
 
 /// One of the 81 features: Table 2's row (measure) and column (property x ball). Balls 0, 1, 2
 /// have radius r/4, r/2, r (the paper's Ball-1, -2, -3). Its id is 9 (row - 1) + (column - 1),
-/// its name F_ij as in the paper (F_69: 2nd-order entropy of normal difference on ball r... ).
+/// its name F_ij as in the paper (F_69: 2nd-order energy of normal difference on ball r).
 struct FeatureId {
   Measure measure = Measure::Integral;
   LocalProperty property = LocalProperty::Planarity;
