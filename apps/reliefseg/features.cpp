@@ -79,7 +79,7 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
         {"mesh", options->mesh},
         {"radius", f.radius},
         {"balls", options->neighbourhood == Neighbourhood::Geodesic ? "geodesic" : "euclidean"},
-        {"bins", 32},
+        {"bins", TextureFeatureOptions{}.bins},
         {"columns", columns},
         {"vertices", rows},
         {"seconds", seconds}};
