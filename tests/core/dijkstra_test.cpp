@@ -28,6 +28,7 @@ TEST(BoundedDijkstra, OverestimatesPlaneDistancesByAFewPercent) {
     ++n;
   }
   RecordProperty("mean_relative_error", std::to_string(sum / n));
+  RecordProperty("max_relative_error", std::to_string(worst));
   EXPECT_LT(sum / n, 0.08);
   EXPECT_LT(worst, 0.25);
 }
