@@ -4,6 +4,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
+#include <span>
 
 namespace reliefseg::synth_detail {
 
@@ -28,7 +29,7 @@ double ellipse(const Vec2& p, const Vec2& c, const Vec2& axes) {
 
 /// Counter-clockwise convex polygon: the distance to its outline, negative inside.
 double convex(const Vec2& p, std::initializer_list<Vec2> corners) {
-  const std::vector<Vec2> v(corners);
+  const std::span<const Vec2> v(corners.begin(), corners.size());  // no copy per evaluation
   double to_line = -1e300, to_outline = 1e300;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const Vec2& a = v[i];
@@ -41,7 +42,7 @@ double convex(const Vec2& p, std::initializer_list<Vec2> corners) {
 
 /// A polyline drawn with a round pen of half-width r.
 double stroke(const Vec2& p, std::initializer_list<Vec2> points, double r) {
-  const std::vector<Vec2> v(points);
+  const std::span<const Vec2> v(points.begin(), points.size());
   double d = 1e300;
   for (std::size_t i = 0; i + 1 < v.size(); ++i) d = std::min(d, capsule(p, v[i], v[i + 1], r));
   return d;
