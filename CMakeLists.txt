@@ -22,6 +22,8 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
+find_library(LIBSVM_LIBRARY svm REQUIRED)
+find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
 
 # Designated initialisers may leave members at their defaults (the API's habit). GCC 12 reports
 # false positives for maybe-uninitialized inside Eigen's fixed-size types and for restrict in
@@ -62,6 +64,12 @@ add_library(reliefseg
   src/texture/neighbourhoods.cpp
   src/texture/ball_statistics.cpp
   src/texture/texture_features.cpp
+  src/learn/confusion_matrix.cpp
+  src/learn/feature_scaling.cpp
+  src/learn/svm_classifier.cpp
+  src/learn/cross_validation.cpp
+  src/learn/feature_selection.cpp
+  src/learn/svm_grid_search.cpp
   src/eval/label_scores.cpp
   src/eval/boundary_distance.cpp
   src/eval/part_scores.cpp
@@ -73,7 +81,8 @@ add_library(reliefseg
 )
 target_include_directories(reliefseg PUBLIC include)
 target_link_libraries(reliefseg PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+  PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX ${LIBSVM_LIBRARY})
+target_include_directories(reliefseg SYSTEM PRIVATE ${LIBSVM_INCLUDE_DIR})
 target_compile_options(reliefseg PRIVATE ${RELIEFSEG_WARNINGS})
 
 add_executable(reliefseg_cli

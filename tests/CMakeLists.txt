@@ -18,13 +18,18 @@ add_executable(reliefseg_tests
   texture/local_properties_test.cpp
   texture/texture_features_test.cpp
   texture/ball_statistics_test.cpp
+  learn/confusion_matrix_test.cpp
+  learn/feature_scaling_test.cpp
+  learn/svm_classifier_test.cpp
+  learn/cross_validation_test.cpp
+  learn/feature_selection_test.cpp
   eval/label_scores_test.cpp
   eval/boundary_distance_test.cpp
   eval/part_scores_test.cpp
   apps/cli_test.cpp
 )
 target_include_directories(reliefseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(reliefseg_tests PRIVATE reliefseg nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_link_libraries(reliefseg_tests PRIVATE reliefseg nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
 add_dependencies(reliefseg_tests reliefseg_cli)
 target_compile_options(reliefseg_tests PRIVATE ${RELIEFSEG_WARNINGS})
 target_compile_definitions(reliefseg_tests PRIVATE

@@ -6,18 +6,6 @@
 
 namespace reliefseg {
 
-double cohen_kappa(const ConfusionMatrix& c) {
-  const double n = double(c.total());
-  if (n == 0) return 0;
-  const double observed = double(c.true_relief + c.true_background) / n;
-  const double predicted_relief = double(c.true_relief + c.false_relief) / n;
-  const double truly_relief = double(c.true_relief + c.false_background) / n;
-  const double expected =
-      predicted_relief * truly_relief + (1 - predicted_relief) * (1 - truly_relief);
-  if (expected >= 1) return 1;  // both labellings are one same class: perfect agreement
-  return (observed - expected) / (1 - expected);
-}
-
 LabelScores score_labels(std::span<const int> truth, std::span<const int> predicted) {
   if (truth.size() != predicted.size()) {
     throw InvalidInput(
@@ -33,11 +21,7 @@ LabelScores score_labels(std::span<const int> truth, std::span<const int> predic
         throw InvalidInput(fmt::format("{} label {} of element {} is not 0 or 1", name, label, i));
       }
     }
-    if (predicted[i]) {
-      truth[i] ? ++c.true_relief : ++c.false_relief;
-    } else {
-      truth[i] ? ++c.false_background : ++c.true_background;
-    }
+    c.add(truth[i] == 1, predicted[i] == 1);
   }
   scores.kappa = cohen_kappa(c);
   const std::size_t either = c.true_relief + c.false_relief + c.false_background;

@@ -1,0 +1,138 @@
+#include "reliefseg/learn/cross_validation.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <exception>
+#include <random>
+
+#include "reliefseg/core/errors.h"
+
+namespace reliefseg {
+
+namespace {
+
+/// Sample indices of each class (0, 1), each list shuffled with `seed`.
+std::array<std::vector<Eigen::Index>, 2> shuffled_classes(std::span<const int> labels,
+                                                          std::uint64_t seed) {
+  std::array<std::vector<Eigen::Index>, 2> classes;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i] != 0 && labels[i] != 1) {
+      throw InvalidInput(fmt::format("label {} of sample {} is not 0 or 1", labels[i], i));
+    }
+    classes[std::size_t(labels[i])].push_back(Eigen::Index(i));
+  }
+  std::mt19937_64 random(seed);
+  for (auto& members : classes) std::shuffle(members.begin(), members.end(), random);
+  return classes;
+}
+
+/// Trains on the samples outside `fold` and predicts those inside.
+ConfusionMatrix validate_fold(const Eigen::MatrixXd& x, std::span<const int> labels,
+                              std::span<const int> folds, int fold, const SvmCandidate& candidate) {
+  std::vector<Eigen::Index> train_rows, test_rows;
+  for (std::size_t i = 0; i < folds.size(); ++i) {
+    (folds[i] == fold ? test_rows : train_rows).push_back(Eigen::Index(i));
+  }
+  std::vector<int> train_labels;
+  train_labels.reserve(train_rows.size());
+  for (Eigen::Index i : train_rows) train_labels.push_back(labels[std::size_t(i)]);
+  const Eigen::MatrixXd train_x = x(train_rows, candidate.columns);
+  const SvmClassifier svm = SvmClassifier::train(train_x, train_labels, candidate.parameters);
+  const std::vector<int> predicted = svm.predict(x(test_rows, candidate.columns));
+  ConfusionMatrix confusion;
+  for (std::size_t k = 0; k < test_rows.size(); ++k) {
+    confusion.add(labels[std::size_t(test_rows[k])] == 1, predicted[k] == 1);
+  }
+  return confusion;
+}
+
+}  // namespace
+
+std::vector<int> stratified_folds(std::span<const int> labels, int folds, std::uint64_t seed) {
+  if (folds < 2)
+    throw InvalidInput(fmt::format("{} folds: cross-validation needs 2 or more", folds));
+  const auto classes = shuffled_classes(labels, seed);
+  std::vector<int> fold_of(labels.size());
+  for (int c = 0; c < 2; ++c) {
+    if (classes[std::size_t(c)].size() < std::size_t(folds)) {
+      throw InvalidInput(fmt::format("{}-fold cross-validation: class {} has only {} samples",
+                                     folds, c, classes[std::size_t(c)].size()));
+    }
+    for (std::size_t k = 0; k < classes[std::size_t(c)].size(); ++k) {
+      fold_of[std::size_t(classes[std::size_t(c)][k])] = int(k % std::size_t(folds));
+    }
+  }
+  return fold_of;
+}
+
+std::vector<Eigen::Index> stratified_subset(std::span<const int> labels, std::size_t max_samples,
+                                            std::uint64_t seed) {
+  auto classes = shuffled_classes(labels, seed);
+  std::vector<Eigen::Index> subset;
+  if (labels.size() <= max_samples) {
+    subset.resize(labels.size());
+    for (std::size_t i = 0; i < labels.size(); ++i) subset[i] = Eigen::Index(i);
+    return subset;
+  }
+  for (auto& members : classes) {
+    if (members.empty()) continue;
+    const double share = double(members.size()) / double(labels.size());
+    const std::size_t keep = std::clamp<std::size_t>(
+        std::size_t(std::lround(share * double(max_samples))), 1, members.size());
+    subset.insert(subset.end(), members.begin(), members.begin() + std::ptrdiff_t(keep));
+  }
+  std::sort(subset.begin(), subset.end());
+  return subset;
+}
+
+std::vector<ConfusionMatrix> cross_validate(const Eigen::MatrixXd& x, std::span<const int> labels,
+                                            std::span<const int> folds,
+                                            std::span<const SvmCandidate> candidates) {
+  if (folds.size() != labels.size() || Eigen::Index(labels.size()) != x.rows()) {
+    throw InvalidInput(fmt::format("cross-validation: {} samples, {} labels, {} folds", x.rows(),
+                                   labels.size(), folds.size()));
+  }
+  const int fold_count = folds.empty() ? 0 : *std::max_element(folds.begin(), folds.end()) + 1;
+  if (!folds.empty() && *std::min_element(folds.begin(), folds.end()) < 0) {
+    throw InvalidInput("cross-validation: a fold number is negative");
+  }
+  for (const SvmCandidate& candidate : candidates) {
+    for (Eigen::Index column : candidate.columns) {
+      if (column < 0 || column >= x.cols()) {
+        throw InvalidInput(fmt::format("cross-validation: no feature column {}", column));
+      }
+    }
+  }
+  const std::ptrdiff_t jobs = std::ptrdiff_t(candidates.size()) * fold_count;
+  std::vector<ConfusionMatrix> per_job(static_cast<std::size_t>(jobs));
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic)
+  for (std::ptrdiff_t job = 0; job < jobs; ++job) {
+    try {
+      per_job[std::size_t(job)] = validate_fold(x, labels, folds, int(job % fold_count),
+                                                candidates[std::size_t(job / fold_count)]);
+    } catch (...) {
+#pragma omp critical(reliefseg_cross_validate)
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  std::vector<ConfusionMatrix> confusion(candidates.size());
+  for (std::ptrdiff_t job = 0; job < jobs; ++job) {
+    confusion[std::size_t(job / fold_count)] += per_job[std::size_t(job)];
+  }
+  return confusion;
+}
+
+std::vector<double> cross_validated_kappas(const Eigen::MatrixXd& x, std::span<const int> labels,
+                                           std::span<const int> folds,
+                                           std::span<const SvmCandidate> candidates) {
+  std::vector<double> kappas;
+  for (const ConfusionMatrix& confusion : cross_validate(x, labels, folds, candidates)) {
+    kappas.push_back(cohen_kappa(confusion));
+  }
+  return kappas;
+}
+
+}  // namespace reliefseg
