@@ -70,6 +70,10 @@ add_library(reliefseg
   src/learn/cross_validation.cpp
   src/learn/feature_selection.cpp
   src/learn/svm_grid_search.cpp
+  src/relief/training_samples.cpp
+  src/relief/relief_classification.cpp
+  src/relief/feature_kappa_table.cpp
+  src/relief/marked_regions.cpp
   src/eval/label_scores.cpp
   src/eval/boundary_distance.cpp
   src/eval/part_scores.cpp
@@ -92,6 +96,8 @@ add_executable(reliefseg_cli
   apps/reliefseg/convert.cpp
   apps/reliefseg/synth.cpp
   apps/reliefseg/features.cpp
+  apps/reliefseg/classify.cpp
+  apps/reliefseg/kappa_table.cpp
   apps/reliefseg/score.cpp
   apps/reliefseg/score_parts.cpp
 )

@@ -23,6 +23,8 @@ add_executable(reliefseg_tests
   learn/svm_classifier_test.cpp
   learn/cross_validation_test.cpp
   learn/feature_selection_test.cpp
+  relief/marked_regions_test.cpp
+  relief/relief_classification_test.cpp
   eval/label_scores_test.cpp
   eval/boundary_distance_test.cpp
   eval/part_scores_test.cpp
@@ -38,3 +40,13 @@ target_compile_definitions(reliefseg_tests PRIVATE
   RELIEFSEG_CLI="$<TARGET_FILE:reliefseg_cli>")
 include(GoogleTest)
 gtest_discover_tests(reliefseg_tests)
+
+# End-to-end checks that take tens of seconds: label "slow", run by `make test`, left out of the
+# sanitizer build.
+add_executable(reliefseg_slow_tests relief/relief_classification_slow_test.cpp)
+target_include_directories(reliefseg_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reliefseg_slow_tests PRIVATE reliefseg GTest::gtest GTest::gtest_main)
+target_compile_options(reliefseg_slow_tests PRIVATE ${RELIEFSEG_WARNINGS})
+target_compile_definitions(reliefseg_slow_tests PRIVATE
+  RELIEFSEG_DATA_DIR="${RELIEFSEG_DATA_DIR}" RELIEFSEG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(reliefseg_slow_tests PROPERTIES LABELS slow TIMEOUT 1200)

@@ -26,6 +26,41 @@ void add_non_manifold_option(CLI::App& command, NonManifoldPolicy& policy) {
       ->default_str("split");
 }
 
+void add_texture_options(CLI::App& command, TextureFeatureOptions& options) {
+  command
+      .add_option("-r,--radius", options.radius,
+                  "largest ball radius r (default 8 x mean edge length)")
+      ->check(CLI::PositiveNumber);
+  const std::map<std::string, Neighbourhood> kinds{{"geodesic", Neighbourhood::Geodesic},
+                                                   {"euclidean", Neighbourhood::Euclidean}};
+  command.add_option("--balls", options.neighbourhood, "geodesic or euclidean balls")
+      ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
+      ->default_str("geodesic");
+}
+
+void add_training_options(CLI::App& command, ClassificationOptions& options) {
+  add_texture_options(command, options.texture);
+  command.add_option("--seed", options.seed, "seed of the training sample and the folds")
+      ->capture_default_str();
+  command.add_option("--folds", options.folds, "k of the k-fold cross-validations")
+      ->check(CLI::Range(2, 20))
+      ->capture_default_str();
+  command
+      .add_option("--search-samples", options.search_samples,
+                  "training vertices (a stratified sample) on which features are assessed")
+      ->check(CLI::Range(std::size_t(20), std::size_t(1) << 30))
+      ->capture_default_str();
+}
+
+void create_output_folder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir)) {
+    throw IoError(
+        fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
+  }
+}
+
 ProgressBar::ProgressBar(const GlobalOptions& options, int stages)
     : enabled_(!options.quiet && ::isatty(STDERR_FILENO)), stages_(stages) {}
 

@@ -1,10 +1,12 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <string>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/io.h"
+#include "reliefseg/relief/relief_classification.h"
 
 namespace reliefseg::cli {
 
@@ -27,6 +29,15 @@ void setup_logging(const GlobalOptions& options);
 /// Adds `--non-manifold split|refuse` to a subcommand.
 void add_non_manifold_option(CLI::App& command, NonManifoldPolicy& policy);
 
+/// Adds `-r,--radius` and `--balls geodesic|euclidean` (the texture features' scale).
+void add_texture_options(CLI::App& command, TextureFeatureOptions& options);
+
+/// Adds the texture options and `--seed`, `--folds`, `--search-samples`.
+void add_training_options(CLI::App& command, ClassificationOptions& options);
+
+/// Creates `dir` (and its parents) if needed. \throw IoError if it cannot.
+void create_output_folder(const std::filesystem::path& dir);
+
 /// Stage progress on stderr, drawn only when stderr is a terminal and not --quiet.
 class ProgressBar {
  public:
@@ -48,5 +59,7 @@ void register_synth(CLI::App& app, const GlobalOptions& global);
 void register_score(CLI::App& app, const GlobalOptions& global);
 void register_features(CLI::App& app, const GlobalOptions& global);
 void register_score_parts(CLI::App& app, const GlobalOptions& global);
+void register_classify(CLI::App& app, const GlobalOptions& global);
+void register_kappa_table(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace reliefseg::cli

@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
@@ -17,8 +16,7 @@ namespace {
 
 struct FeaturesOptions {
   std::string mesh, out, spots, features = "all";
-  double radius = 0;
-  Neighbourhood neighbourhood = Neighbourhood::Geodesic;
+  TextureFeatureOptions texture;
 };
 
 }  // namespace
@@ -33,38 +31,28 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
   command
       ->add_option("-o,--out", options->out, "output .npy; the sidecar is the same name with .json")
       ->required();
-  command
-      ->add_option("-r,--radius", options->radius,
-                   "largest ball radius r (default 8 x mean edge length)")
-      ->check(CLI::PositiveNumber);
+  add_texture_options(*command, options->texture);
   command->add_option("--features", options->features, "'all' or ids/names, e.g. F_69,F_99,52");
   command->add_option("--vertices", options->spots,
                       "only the vertices of these training spots (spots.json)");
-  const std::map<std::string, Neighbourhood> kinds{{"geodesic", Neighbourhood::Geodesic},
-                                                   {"euclidean", Neighbourhood::Euclidean}};
-  command->add_option("--balls", options->neighbourhood, "geodesic or euclidean balls")
-      ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
-      ->default_str("geodesic");
   command->callback([options, &global] {
     if (std::filesystem::path(options->out).extension() != ".npy") {
       throw InvalidInput(fmt::format("{}: the output must be a .npy file", options->out));
     }
-    const std::vector<FeatureId> ids = parse_features(options->features);
+    TextureFeatureOptions texture = options->texture;
+    texture.features = parse_features(options->features);
     ProgressBar progress(global, 3);
     progress.stage("reading " + options->mesh);
     const BuiltMesh built = read_mesh(options->mesh);
-    std::vector<Vertex> vertices;
     if (!options->spots.empty()) {
       const SpotVertices spots = resolve_spots(built.mesh, read_spots(options->spots));
-      vertices = spots.relief;
-      vertices.insert(vertices.end(), spots.background.begin(), spots.background.end());
+      texture.vertices = spots.relief;
+      texture.vertices.insert(texture.vertices.end(), spots.background.begin(),
+                              spots.background.end());
     }
     progress.stage("computing features");
     const auto start = std::chrono::steady_clock::now();
-    const FeatureMatrix f = texture_features(built.mesh, {.radius = options->radius,
-                                                          .neighbourhood = options->neighbourhood,
-                                                          .features = ids,
-                                                          .vertices = vertices});
+    const FeatureMatrix f = texture_features(built.mesh, texture);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.stage("writing " + options->out);
@@ -78,8 +66,8 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
     const nlohmann::json sidecar = {
         {"mesh", options->mesh},
         {"radius", f.radius},
-        {"balls", options->neighbourhood == Neighbourhood::Geodesic ? "geodesic" : "euclidean"},
-        {"bins", TextureFeatureOptions{}.bins},
+        {"balls", texture.neighbourhood == Neighbourhood::Geodesic ? "geodesic" : "euclidean"},
+        {"bins", texture.bins},
         {"columns", columns},
         {"vertices", rows},
         {"seconds", seconds}};

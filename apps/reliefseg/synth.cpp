@@ -34,12 +34,7 @@ void print_list() {
 
 void write_scene(const SynthOptions& options, const SceneSpec& spec, const ReliefScene& scene) {
   const std::filesystem::path dir = options.out;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir)) {
-    throw IoError(
-        fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
-  }
+  create_output_folder(dir);
   std::vector<Rgb> colours(scene.labels.size());
   std::vector<int> labels(scene.labels.begin(), scene.labels.end());
   for (std::size_t i = 0; i < labels.size(); ++i) {

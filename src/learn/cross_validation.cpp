@@ -47,6 +47,32 @@ ConfusionMatrix validate_fold(const Eigen::MatrixXd& x, std::span<const int> lab
   return confusion;
 }
 
+/// Runs job(0 .. count-1) in parallel; rethrows the first exception a job threw.
+template <typename Job>
+void parallel_jobs(std::ptrdiff_t count, const Job& job) {
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic)
+  for (std::ptrdiff_t k = 0; k < count; ++k) {
+    try {
+      job(k);
+    } catch (...) {
+#pragma omp critical(reliefseg_parallel_jobs)
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+void check_candidates(const Eigen::MatrixXd& x, std::span<const SvmCandidate> candidates) {
+  for (const SvmCandidate& candidate : candidates) {
+    for (Eigen::Index column : candidate.columns) {
+      if (column < 0 || column >= x.cols()) {
+        throw InvalidInput(fmt::format("cross-validation: no feature column {}", column));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<int> stratified_folds(std::span<const int> labels, int folds, std::uint64_t seed) {
@@ -97,31 +123,34 @@ std::vector<ConfusionMatrix> cross_validate(const Eigen::MatrixXd& x, std::span<
   if (!folds.empty() && *std::min_element(folds.begin(), folds.end()) < 0) {
     throw InvalidInput("cross-validation: a fold number is negative");
   }
-  for (const SvmCandidate& candidate : candidates) {
-    for (Eigen::Index column : candidate.columns) {
-      if (column < 0 || column >= x.cols()) {
-        throw InvalidInput(fmt::format("cross-validation: no feature column {}", column));
-      }
-    }
-  }
+  check_candidates(x, candidates);
   const std::ptrdiff_t jobs = std::ptrdiff_t(candidates.size()) * fold_count;
   std::vector<ConfusionMatrix> per_job(static_cast<std::size_t>(jobs));
-  std::exception_ptr failure;
-#pragma omp parallel for schedule(dynamic)
-  for (std::ptrdiff_t job = 0; job < jobs; ++job) {
-    try {
-      per_job[std::size_t(job)] = validate_fold(x, labels, folds, int(job % fold_count),
-                                                candidates[std::size_t(job / fold_count)]);
-    } catch (...) {
-#pragma omp critical(reliefseg_cross_validate)
-      if (!failure) failure = std::current_exception();
-    }
-  }
-  if (failure) std::rethrow_exception(failure);
+  parallel_jobs(jobs, [&](std::ptrdiff_t job) {
+    per_job[std::size_t(job)] = validate_fold(x, labels, folds, int(job % fold_count),
+                                              candidates[std::size_t(job / fold_count)]);
+  });
   std::vector<ConfusionMatrix> confusion(candidates.size());
   for (std::ptrdiff_t job = 0; job < jobs; ++job) {
     confusion[std::size_t(job / fold_count)] += per_job[std::size_t(job)];
   }
+  return confusion;
+}
+
+std::vector<ConfusionMatrix> training_confusions(const Eigen::MatrixXd& x,
+                                                 std::span<const int> labels,
+                                                 std::span<const SvmCandidate> candidates) {
+  check_candidates(x, candidates);
+  std::vector<ConfusionMatrix> confusion(candidates.size());
+  parallel_jobs(std::ptrdiff_t(candidates.size()), [&](std::ptrdiff_t k) {
+    const SvmCandidate& candidate = candidates[std::size_t(k)];
+    const Eigen::MatrixXd columns = x(Eigen::all, candidate.columns);
+    const std::vector<int> predicted =
+        SvmClassifier::train(columns, labels, candidate.parameters).predict(columns);
+    for (std::size_t i = 0; i < predicted.size(); ++i) {
+      confusion[std::size_t(k)].add(labels[i] == 1, predicted[i] == 1);
+    }
+  });
   return confusion;
 }
 

@@ -70,7 +70,7 @@ TEST_F(Cli, HelpForEverySubcommand) {
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.out.find("--non-manifold"), std::string::npos) << r.out;
   }
-  for (const char* sub : {"synth", "score", "score-parts", "features"})
+  for (const char* sub : {"synth", "score", "score-parts", "features", "classify", "kappa-table"})
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0);
 }
 
@@ -212,6 +212,88 @@ TEST_F(Cli, FeaturesWriteANumpyMatrixAndItsColumns) {
       run("features " + quoted(scene / "mesh.ply") + " --features F_00 -o " + quoted(npy)).code, 3);
   EXPECT_EQ(run("features " + quoted(scene / "mesh.ply") + " -o " + quoted(dir_ / "f.csv")).code,
             3);
+}
+
+TEST_F(Cli, ClassifyWritesLabelsColoursAndAReport) {
+  const fs::path scene = dir_ / "bird";
+  ASSERT_EQ(run("-q synth bird-dimples --vertices 6000 -o " + quoted(scene)).code, 0);
+  const fs::path out = dir_ / "out";
+  const CliRun r = run("classify " + quoted(scene / "mesh.ply") + " --spots " +
+                       quoted(scene / "spots.json") + " --regions marked -o " + quoted(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "classification.json"));
+  EXPECT_EQ(report["selection"], "sffs");
+  EXPECT_EQ(report["regions"], "marked");
+  EXPECT_FALSE(report["features"].empty());
+  EXPECT_GT(report["kappa"]["training"].get<double>(), 0.9);
+  EXPECT_GT(report["kappa"]["cross_validation"].get<double>(), 0.9);
+  EXPECT_DOUBLE_EQ(report["svm"]["c"].get<double>(), 1.0);
+  for (const char* stage :
+       {"training_features", "selection", "training", "mesh_features", "prediction", "total"}) {
+    EXPECT_TRUE(report["seconds"].contains(stage)) << stage;
+  }
+  const std::string labels = slurp(out / "classification.txt");
+  EXPECT_EQ(lines(labels), report["vertices"].get<std::size_t>());
+  EXPECT_EQ(std::size_t(std::count(labels.begin(), labels.end(), '1')),
+            report["relief_vertices"].get<std::size_t>());
+  const CliRun score = run("score --truth " + quoted(scene / "gt_labels.txt") + " --labels " +
+                           quoted(out / "classification.txt"));
+  ASSERT_EQ(score.code, 0) << score.err;
+  EXPECT_EQ(run("info " + quoted(out / "classification.ply")).code, 0);
+  EXPECT_TRUE(fs::exists(out / "decision_values.npy"));
+}
+
+TEST_F(Cli, ClassifyRefusesUnusableSpotsWithoutWritingAnything) {
+  const fs::path scene = dir_ / "bird";
+  ASSERT_EQ(run("-q synth bird-dimples --vertices 4000 -o " + quoted(scene)).code, 0);
+  const auto spots = nlohmann::json::parse(slurp(scene / "spots.json"));
+  auto write = [&](const std::string& name, const nlohmann::json& json) {
+    std::ofstream(dir_ / name) << json.dump();
+    return dir_ / name;
+  };
+  nlohmann::json one_class = spots;
+  one_class["background"] = nlohmann::json::array();
+  nlohmann::json overlap = spots;
+  overlap["background"].push_back(spots["relief"][0]);
+  nlohmann::json tiny = spots;
+  tiny["relief"] = nlohmann::json::array({spots["relief"][0]});
+  tiny["relief"][0]["radius"] = 2.0;  // a few vertices at this resolution
+  const fs::path out = dir_ / "out";
+  for (const auto& [file, expected] : {std::pair{write("one.json", one_class), "background"},
+                                       std::pair{write("overlap.json", overlap), "both"},
+                                       std::pair{write("tiny.json", tiny), "at least 10"}}) {
+    const CliRun r = run("classify " + quoted(scene / "mesh.ply") + " --spots " + quoted(file) +
+                         " -o " + quoted(out));
+    EXPECT_EQ(r.code, 3) << file;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  EXPECT_EQ(run("classify " + quoted(scene / "mesh.ply") + " --spots " +
+                quoted(scene / "spots.json") + " --select best -o " + quoted(out))
+                .code,
+            2);
+}
+
+TEST_F(Cli, KappaTablePrintsTheNineByNineGrid) {
+  const fs::path scene = dir_ / "bird";
+  ASSERT_EQ(run("-q synth bird-dimples --vertices 4000 -o " + quoted(scene)).code, 0);
+  const std::string args =
+      "kappa-table " + quoted(scene / "mesh.ply") + " --spots " + quoted(scene / "spots.json");
+  const CliRun grid = run(args);
+  ASSERT_EQ(grid.code, 0) << grid.err;
+  EXPECT_NE(grid.out.find("homogeneity"), std::string::npos);
+  EXPECT_NE(grid.out.find("Nd r/2"), std::string::npos);
+  EXPECT_EQ(lines(grid.out), 2u * 11u + 1u);
+  const CliRun json = run(args + " --json");
+  ASSERT_EQ(json.code, 0) << json.err;
+  const auto table = nlohmann::json::parse(json.out);
+  ASSERT_EQ(table["features"].size(), 81u);
+  EXPECT_EQ(table["features"][53]["name"], "F_69");  // id 9 (6 - 1) + (9 - 1)
+  for (const auto& f : table["features"]) {
+    EXPECT_LE(f["kappa_cv"].get<double>(), 1.0);
+    EXPECT_GE(f["kappa_cv"].get<double>(), -1.0);
+  }
 }
 
 TEST_F(Cli, ScorePartsOnTheBenchmark) {

@@ -35,6 +35,13 @@ std::vector<ConfusionMatrix> cross_validate(const Eigen::MatrixXd& x, std::span<
                                             std::span<const int> folds,
                                             std::span<const SvmCandidate> candidates);
 
+/// The confusion matrix of each candidate trained on every sample and scored on the same
+/// samples (the training-set figure paper 000 reports; optimistic). Candidates run in parallel.
+/// \throw InvalidInput as cross_validate.
+std::vector<ConfusionMatrix> training_confusions(const Eigen::MatrixXd& x,
+                                                 std::span<const int> labels,
+                                                 std::span<const SvmCandidate> candidates);
+
 /// Kappa (paper 000 eq. 13) of each candidate's cross-validated predictions.
 std::vector<double> cross_validated_kappas(const Eigen::MatrixXd& x, std::span<const int> labels,
                                            std::span<const int> folds,

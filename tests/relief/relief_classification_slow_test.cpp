@@ -1,0 +1,152 @@
+// End-to-end classification on every synthetic scene and on the two scanned fragments (label
+// "slow": run by `make test`, left out of the sanitizer run).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "reliefseg/core/dijkstra.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/core/io.h"
+#include "reliefseg/core/label_io.h"
+#include "reliefseg/eval/label_scores.h"
+#include "reliefseg/relief/relief_classification.h"
+#include "reliefseg/synth/relief_scene.h"
+#include "test_support.h"
+
+namespace reliefseg {
+namespace {
+
+struct Case {
+  FeatureStrategy strategy;
+  RegionFilter regions;
+  const char* name;
+};
+constexpr Case kCases[] = {
+    {FeatureStrategy::Sffs, RegionFilter::None, "sffs"},
+    {FeatureStrategy::All, RegionFilter::None, "all"},
+    {FeatureStrategy::Kappa, RegionFilter::None, "kappa"},
+    {FeatureStrategy::Sffs, RegionFilter::Marked, "sffs + marked"},
+};
+
+/// Ground-truth kappa floors per scene and case (sffs, all, kappa, sffs + marked), 0.03-0.05
+/// under what the classifier reaches (docs/classification.md lists the measured values). The
+/// errors lie in a band of width ~r along the boundary, where the balls mix both classes.
+struct Floor {
+  const char* scene;
+  double kappa[4];
+};
+constexpr Floor kFloors[] = {
+    {"bird-dimples", {0.65, 0.78, 0.77, 0.85}},   {"men-two-textures", {0.75, 0.83, 0.75, 0.75}},
+    {"lady-weak-step", {0.55, 0.50, 0.18, 0.78}}, {"letters-knurl", {0.72, 0.85, 0.82, 0.72}},
+    {"band-grooves", {0.79, 0.83, 0.83, 0.83}},   {"vase-bird", {0.65, 0.70, 0.69, 0.65}},
+    {"figure-pits", {0.72, 0.74, 0.50, 0.90}},
+};
+
+TEST(ReliefClassificationScenes, EveryStrategyOnEveryScene) {
+  for (const Floor& floor : kFloors) {
+    const ReliefScene scene = make_scene(find_scene(floor.scene));
+    const SpotVertices spots = resolve_spots(scene.mesh, scene.spots);
+    const std::vector<int> truth(scene.labels.begin(), scene.labels.end());
+    for (int c = 0; c < 4; ++c) {
+      const ReliefClassification r = classify_relief(
+          scene.mesh, spots, {.strategy = kCases[c].strategy, .regions = kCases[c].regions});
+      const LabelScores s = score_labels(truth, r.labels);
+      std::printf("%-18s %-14s kappa %.3f IoU %.3f  (%zu features, cv kappa %.3f)\n", floor.scene,
+                  kCases[c].name, s.kappa, s.iou, r.features.size(), r.cv_kappa);
+      EXPECT_GT(r.cv_kappa, 0.6) << floor.scene << " " << kCases[c].name;
+      EXPECT_GE(s.kappa, floor.kappa[c]) << floor.scene << " " << kCases[c].name;
+    }
+  }
+}
+
+/// Spots drawn from labels: `count` centres per class, each at least 2 spot radii inside its
+/// class (graph distance from the other class), spread by farthest-point sampling from a
+/// seeded random start.
+SpotVertices spots_from_labels(const SurfaceMesh& mesh, const std::vector<int>& labels,
+                               double radius, int count) {
+  std::vector<Vertex> border;
+  for (Vertex v : mesh.vertices()) {
+    for (Halfedge h : mesh.outgoing_halfedges(v)) {
+      if (labels[mesh.to_vertex(h).idx()] != labels[v.idx()]) {
+        border.push_back(v);
+        break;
+      }
+    }
+  }
+  BoundedDijkstra dijkstra(mesh);
+  std::vector<double> inside(mesh.n_vertices(), 0);
+  for (const Reached& r : dijkstra.run(border)) inside[r.vertex.idx()] = r.distance;
+  std::mt19937 random(7);
+  TrainingSpots spots;
+  for (int label : {1, 0}) {
+    std::vector<Vertex> candidates;
+    for (Vertex v : mesh.vertices()) {
+      if (labels[v.idx()] == label && inside[v.idx()] > 2 * radius) candidates.push_back(v);
+    }
+    EXPECT_FALSE(candidates.empty());
+    if (candidates.empty()) continue;
+    std::vector<double> nearest(candidates.size(), 1e300);
+    std::size_t pick = std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(random);
+    for (int k = 0; k < count; ++k) {
+      const Vertex centre = candidates[pick];
+      (label ? spots.relief : spots.background)
+          .push_back({.vertex = centre.idx(), .radius = radius});
+      for (std::size_t i = 0; i < candidates.size(); ++i) {
+        nearest[i] =
+            std::min(nearest[i], (mesh.position(candidates[i]) - mesh.position(centre)).norm());
+      }
+      pick = std::size_t(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+    }
+  }
+  return resolve_spots(mesh, spots);
+}
+
+TEST(ReliefClassificationScans, ShrecFragmentsPerFaceIou) {
+  struct Fragment {
+    const char* name;
+    double iou_floor[4];  // per case, 0.03-0.04 under the measured IoU
+  };
+  for (const Fragment& fragment : {Fragment{"face", {0.85, 0.79, 0.77, 0.90}},
+                                   Fragment{"Eyebrow", {0.70, 0.68, 0.71, 0.77}}}) {
+    const auto dir = test::data_dir() / "shrec18-dev";
+    const BuiltMesh built = read_mesh(dir / (std::string(fragment.name) + ".off"));
+    const SurfaceMesh& mesh = built.mesh;
+    const std::vector<int> face_labels = read_labels(dir / (std::string(fragment.name) + ".seg"));
+    ASSERT_EQ(face_labels.size(), mesh.n_faces());
+    // A vertex is pattern ('relief') when most of its faces are.
+    std::vector<int> votes(mesh.n_vertices(), 0), faces(mesh.n_vertices(), 0),
+        labels(mesh.n_vertices());
+    for (Face f : mesh.faces()) {
+      for (Vertex v : mesh.face_vertices(f)) {
+        ++faces[v.idx()];
+        votes[v.idx()] += face_labels[f.idx()] != 0;
+      }
+    }
+    for (std::size_t i = 0; i < labels.size(); ++i) labels[i] = 2 * votes[i] > faces[i];
+    const double h = mean_edge_length(mesh);
+    const SpotVertices spots = spots_from_labels(mesh, labels, 5 * h, 8);
+    for (int k = 0; k < 4; ++k) {
+      const Case& c = kCases[k];
+      const ReliefClassification r =
+          classify_relief(mesh, spots, {.strategy = c.strategy, .regions = c.regions});
+      std::vector<int> truth, predicted;
+      for (Face f : mesh.faces()) {
+        int relief = 0;
+        for (Vertex v : mesh.face_vertices(f)) relief += r.labels[v.idx()];
+        truth.push_back(face_labels[f.idx()] != 0);
+        predicted.push_back(relief >= 2);
+      }
+      const LabelScores s = score_labels(truth, predicted);
+      std::printf(
+          "%-8s %-6s per-face IoU %.3f kappa %.3f (%zu + %zu training vertices, %zu features)\n",
+          fragment.name, c.name, s.iou, s.kappa, r.relief_samples, r.background_samples,
+          r.features.size());
+      EXPECT_GE(s.iou, fragment.iou_floor[k]) << fragment.name << " " << c.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace reliefseg
