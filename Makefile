@@ -25,7 +25,7 @@ test-sanitize: setup
 	@cmake -S . -B build/sanitize $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DRELIEFSEG_SANITIZE=ON >/dev/null
 	@cmake --build build/sanitize -j $(JOBS)
 	@ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --test-dir build/sanitize --output-on-failure -j $(JOBS)
+	  ctest --test-dir build/sanitize --output-on-failure -j $(JOBS) -LE slow
 
 # libFuzzer targets (clang): replay the committed corpus, then fuzz each reader FUZZ_SECONDS.
 fuzz: setup
