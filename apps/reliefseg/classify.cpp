@@ -125,9 +125,9 @@ void register_classify(CLI::App& app, const GlobalOptions& global) {
                                                     {"marked", RegionFilter::Marked}};
   command
       ->add_option("--regions", c->options.regions,
-                   "keep every relief region, or only those holding a relief spot")
+                   "only relief regions holding a relief spot, or every region the SVM finds")
       ->transform(CLI::CheckedTransformer(regions, CLI::ignore_case))
-      ->default_str("all");
+      ->default_str("marked");
   command->add_flag("--svm-search", c->svm_search,
                     "choose (C, gamma) by cross-validated grid search (default C = 1, "
                     "gamma = 1/#features)");

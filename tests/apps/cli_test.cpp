@@ -219,7 +219,7 @@ TEST_F(Cli, ClassifyWritesLabelsColoursAndAReport) {
   ASSERT_EQ(run("-q synth bird-dimples --vertices 6000 -o " + quoted(scene)).code, 0);
   const fs::path out = dir_ / "out";
   const CliRun r = run("classify " + quoted(scene / "mesh.ply") + " --spots " +
-                       quoted(scene / "spots.json") + " --regions marked -o " + quoted(out));
+                       quoted(scene / "spots.json") + " -o " + quoted(out));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto report = nlohmann::json::parse(slurp(out / "classification.json"));
   EXPECT_EQ(report["selection"], "sffs");

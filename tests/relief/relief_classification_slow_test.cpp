@@ -24,13 +24,14 @@ struct Case {
   const char* name;
 };
 constexpr Case kCases[] = {
-    {FeatureStrategy::Sffs, RegionFilter::None, "sffs"},
-    {FeatureStrategy::All, RegionFilter::None, "all"},
-    {FeatureStrategy::Kappa, RegionFilter::None, "kappa"},
-    {FeatureStrategy::Sffs, RegionFilter::Marked, "sffs + marked"},
+    {FeatureStrategy::Sffs, RegionFilter::Marked, "sffs"},
+    {FeatureStrategy::All, RegionFilter::Marked, "all"},
+    {FeatureStrategy::Kappa, RegionFilter::Marked, "kappa"},
+    {FeatureStrategy::Sffs, RegionFilter::None, "sffs, all regions"},
 };
 
-/// Ground-truth kappa floors per scene and case (sffs, all, kappa, sffs + marked), 0.03-0.05
+/// Ground-truth kappa floors per scene and case (sffs, all, kappa with the marked-region filter;
+/// sffs without it), 0.03-0.05
 /// under what the classifier reaches (docs/classification.md lists the measured values). The
 /// errors lie in a band of width ~r along the boundary, where the balls mix both classes.
 struct Floor {
@@ -38,10 +39,10 @@ struct Floor {
   double kappa[4];
 };
 constexpr Floor kFloors[] = {
-    {"bird-dimples", {0.65, 0.78, 0.77, 0.85}},   {"men-two-textures", {0.75, 0.83, 0.75, 0.75}},
-    {"lady-weak-step", {0.55, 0.50, 0.18, 0.78}}, {"letters-knurl", {0.72, 0.85, 0.82, 0.72}},
-    {"band-grooves", {0.79, 0.83, 0.83, 0.83}},   {"vase-bird", {0.65, 0.70, 0.69, 0.65}},
-    {"figure-pits", {0.72, 0.74, 0.50, 0.90}},
+    {"bird-dimples", {0.85, 0.85, 0.87, 0.65}},   {"men-two-textures", {0.75, 0.84, 0.79, 0.75}},
+    {"lady-weak-step", {0.78, 0.75, 0.33, 0.55}}, {"letters-knurl", {0.72, 0.89, 0.86, 0.72}},
+    {"band-grooves", {0.83, 0.85, 0.87, 0.79}},   {"vase-bird", {0.65, 0.71, 0.69, 0.65}},
+    {"figure-pits", {0.90, 0.92, 0.84, 0.72}},
 };
 
 TEST(ReliefClassificationScenes, EveryStrategyOnEveryScene) {
@@ -108,8 +109,8 @@ TEST(ReliefClassificationScans, ShrecFragmentsPerFaceIou) {
     const char* name;
     double iou_floor[4];  // per case, 0.03-0.04 under the measured IoU
   };
-  for (const Fragment& fragment : {Fragment{"face", {0.85, 0.79, 0.77, 0.90}},
-                                   Fragment{"Eyebrow", {0.70, 0.68, 0.71, 0.77}}}) {
+  for (const Fragment& fragment : {Fragment{"face", {0.90, 0.84, 0.84, 0.85}},
+                                   Fragment{"Eyebrow", {0.77, 0.76, 0.83, 0.70}}}) {
     const auto dir = test::data_dir() / "shrec18-dev";
     const BuiltMesh built = read_mesh(dir / (std::string(fragment.name) + ".off"));
     const SurfaceMesh& mesh = built.mesh;

@@ -26,7 +26,8 @@ const SmallScene& small_scene() {
 
 TEST(ReliefClassification, SffsClassifiesASceneAndReportsItsTrainingErrors) {
   const SmallScene& s = small_scene();
-  const ReliefClassification r = classify_relief(s.scene.mesh, s.spots);
+  const ReliefClassification r =
+      classify_relief(s.scene.mesh, s.spots, {.regions = RegionFilter::None});
   ASSERT_EQ(r.labels.size(), s.scene.mesh.n_vertices());
   ASSERT_EQ(r.decision_values.size(), Eigen::Index(r.labels.size()));
   for (std::size_t i = 0; i < r.labels.size(); ++i) {
@@ -44,7 +45,8 @@ TEST(ReliefClassification, SffsClassifiesASceneAndReportsItsTrainingErrors) {
   EXPECT_DOUBLE_EQ(r.svm.gamma, 1.0 / double(r.features.size()));
   EXPECT_GT(score_labels(s.truth, r.labels).kappa, 0.6);
   // Reproducible for a seed.
-  const ReliefClassification again = classify_relief(s.scene.mesh, s.spots);
+  const ReliefClassification again =
+      classify_relief(s.scene.mesh, s.spots, {.regions = RegionFilter::None});
   EXPECT_EQ(again.labels, r.labels);
   EXPECT_EQ(again.features, r.features);
 }
@@ -68,9 +70,9 @@ TEST(ReliefClassification, EachStrategyUsesItsFeatures) {
 
 TEST(ReliefClassification, MarkedRegionsOnlyRemoveRelief) {
   const SmallScene& s = small_scene();
-  const ReliefClassification raw = classify_relief(s.scene.mesh, s.spots);
-  const ReliefClassification marked =
-      classify_relief(s.scene.mesh, s.spots, {.regions = RegionFilter::Marked});
+  const ReliefClassification raw =
+      classify_relief(s.scene.mesh, s.spots, {.regions = RegionFilter::None});
+  const ReliefClassification marked = classify_relief(s.scene.mesh, s.spots);
   for (std::size_t i = 0; i < raw.labels.size(); ++i) ASSERT_LE(marked.labels[i], raw.labels[i]);
   for (Vertex v : s.spots.relief) EXPECT_EQ(marked.labels[v.idx()], raw.labels[v.idx()]);
 }

@@ -40,7 +40,7 @@ struct ClassificationOptions {
   TextureFeatureOptions texture;
   FeatureStrategy strategy = FeatureStrategy::Sffs;
   SvmTuning tuning = SvmTuning::Defaults;
-  RegionFilter regions = RegionFilter::None;
+  RegionFilter regions = RegionFilter::Marked;
   int folds = 3;  ///< k of the k-fold cross-validations
   /// The stratified sample of training vertices (at most this many) on which features are
   /// assessed: SFFS, the single-feature kappas and the grid search. LIBSVM's training time
