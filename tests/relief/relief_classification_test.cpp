@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/eval/label_scores.h"
@@ -66,6 +67,20 @@ TEST(ReliefClassification, EachStrategyUsesItsFeatures) {
   EXPECT_EQ(kappa.features.size(),
             std::size_t(std::count_if(kappa.feature_kappas.begin(), kappa.feature_kappas.end(),
                                       [](double k) { return k > 0.75; })));
+}
+
+TEST(ReliefClassification, GridSearchTunesTheSelectedFeaturesOnTheGrid) {
+  const SmallScene& s = small_scene();
+  const ReliefClassification defaults = classify_relief(s.scene.mesh, s.spots);
+  const ReliefClassification searched =
+      classify_relief(s.scene.mesh, s.spots, {.tuning = SvmTuning::GridSearch});
+  EXPECT_EQ(searched.features, defaults.features);  // the search follows the selection
+  const double log2_c = std::log2(searched.svm.c), log2_gamma = std::log2(searched.svm.gamma);
+  EXPECT_EQ(log2_c, std::round(log2_c));
+  EXPECT_EQ(log2_gamma, std::round(log2_gamma));
+  EXPECT_GE(log2_c, -3);
+  EXPECT_LE(log2_c, 11);
+  EXPECT_GT(searched.cv_kappa, 0.9);
 }
 
 TEST(ReliefClassification, MarkedRegionsOnlyRemoveRelief) {
