@@ -70,6 +70,9 @@ add_library(reliefseg
   src/learn/cross_validation.cpp
   src/learn/feature_selection.cpp
   src/learn/svm_grid_search.cpp
+  src/snake/snake_curve.cpp
+  src/snake/energy_terms.cpp
+  src/snake/snake_evolution.cpp
   src/relief/training_samples.cpp
   src/relief/relief_classification.cpp
   src/relief/feature_kappa_table.cpp

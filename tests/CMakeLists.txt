@@ -23,6 +23,8 @@ add_executable(reliefseg_tests
   learn/svm_classifier_test.cpp
   learn/cross_validation_test.cpp
   learn/feature_selection_test.cpp
+  snake/snake_curve_test.cpp
+  snake/snake_evolution_test.cpp
   relief/marked_regions_test.cpp
   relief/relief_classification_test.cpp
   eval/label_scores_test.cpp

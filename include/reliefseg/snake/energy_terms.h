@@ -1,0 +1,76 @@
+#pragma once
+
+#include <span>
+
+#include "reliefseg/core/closest_point.h"
+#include "reliefseg/snake/snake_curve.h"
+
+namespace reliefseg {
+
+/// What an energy term sees of the snake around the snaxel being moved.
+struct SnaxelContext {
+  const SnakeCurve& curve;
+  std::size_t index;
+  Vec3 normal;            ///< unit surface normal at the snaxel
+  Vec3 inward;            ///< unit direction in the tangent plane, across the curve, to the side
+                          ///< the snake moves into
+  double segment_length;  ///< the phase's target segment length
+};
+
+/// One term of the snake energy (paper 000 §4.3): the energy of moving a snaxel to a candidate
+/// position. Energies are dimensionless (lengths in segment lengths) so that the weights alone
+/// balance the terms.
+class EnergyTerm {
+ public:
+  explicit EnergyTerm(double weight) : weight_(weight) {}
+  virtual ~EnergyTerm() = default;
+  virtual double energy(const SnaxelContext& at, const ClosestPoint& candidate) const = 0;
+  double weight() const { return weight_; }
+
+ private:
+  double weight_;
+};
+
+/// Internal tension E_t: squared relative deviation of both adjacent segments from the target
+/// length, sum ((|c - p_j| - L) / L)^2.
+class TensionEnergy : public EnergyTerm {
+ public:
+  using EnergyTerm::EnergyTerm;
+  double energy(const SnaxelContext& at, const ClosestPoint& candidate) const override;
+};
+
+/// Internal bending E_b: squared discrete curvature |p_prev - 2 c + p_next|^2 / L^2.
+class BendingEnergy : public EnergyTerm {
+ public:
+  using EnergyTerm::EnergyTerm;
+  double energy(const SnaxelContext& at, const ClosestPoint& candidate) const override;
+};
+
+/// Deflation E_d: minus the displacement towards the inward side, in segment lengths: a constant
+/// pull that drives the snake on where the feature energy is flat; its weight sets the pull
+/// against the internal terms.
+class DeflationEnergy : public EnergyTerm {
+ public:
+  using EnergyTerm::EnergyTerm;
+  double energy(const SnaxelContext& at, const ClosestPoint& candidate) const override;
+};
+
+/// A feature energy given per vertex and interpolated linearly inside faces: E_f^c = 0.5 Label
+/// (eq. 14, Label = +1 relief, -1 background) or E_f^o = -sign(P) P^2 (eq. 15). Holds a
+/// reference to the field and the mesh.
+class FieldEnergy : public EnergyTerm {
+ public:
+  FieldEnergy(double weight, const SurfaceMesh& mesh, const VertexData<double>& field)
+      : EnergyTerm(weight), mesh_(mesh), field_(field) {}
+  double energy(const SnaxelContext& at, const ClosestPoint& candidate) const override;
+
+ private:
+  const SurfaceMesh& mesh_;
+  const VertexData<double>& field_;
+};
+
+/// The per-vertex field of eq. 14 from 0/1 classification labels: 0.5 for relief, -0.5 for
+/// background. \throw InvalidInput if there is not one 0/1 label per vertex.
+VertexData<double> classification_energy(const SurfaceMesh& mesh, std::span<const int> labels);
+
+}  // namespace reliefseg

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <span>
+
+#include "reliefseg/snake/energy_terms.h"
+
+namespace reliefseg {
+
+/// Which side of the curve a snake moves into.
+enum class SnakeSide {
+  Enclosed,  ///< closed curves: the side they enclose (about the mean surface normal)
+  Left,      ///< the left of the direction of travel, seen from outside the surface
+  Right,
+};
+
+struct EvolutionOptions {
+  double segment_length = 0;  ///< target segment length, model units (> 0)
+  double step = 0;            ///< spacing of candidate positions; 0 = segment_length / 2
+  int candidates = 2;         ///< candidate positions on each side of a snaxel
+  SnakeSide side = SnakeSide::Enclosed;
+  int max_iterations = 400;
+  double converged_moves = 0.01;  ///< converged when at most this fraction of snaxels moves
+};
+
+struct EvolutionReport {
+  int iterations = 0;
+  bool converged = false;
+  std::size_t moves = 0;  ///< snaxels that moved in the last iteration
+};
+
+/// Greedy snake evolution (paper 000 §4.3; Williams and Shah's greedy algorithm): each
+/// iteration visits the snaxels in order and moves each to the candidate position, across the
+/// curve in the tangent plane and projected back onto the surface, of least weighted total
+/// energy (staying put unless a candidate is strictly better); a candidate that would bring the
+/// curve within a quarter segment of a non-adjacent part of itself is skipped, so the curve
+/// stays simple. The curve is resampled to the segment length after every iteration. Stops
+/// when at most `converged_moves` of the snaxels moved, or after `max_iterations`.
+/// \throw InvalidInput if segment_length is not positive, candidates < 1, the curve has fewer
+///        than 3 (closed) or 2 (open) snaxels, or side is Enclosed for an open curve.
+EvolutionReport evolve_snake(SnakeCurve& curve, const SurfaceMesh& mesh,
+                             const ClosestPointQuery& surface,
+                             const VertexData<Vec3>& vertex_normals,
+                             std::span<const EnergyTerm* const> terms,
+                             const EvolutionOptions& options);
+
+}  // namespace reliefseg

@@ -1,0 +1,130 @@
+#include "reliefseg/snake/snake_curve.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "reliefseg/core/dijkstra.h"
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+
+namespace reliefseg {
+
+namespace {
+
+/// The nearest corner of the face a point lies in.
+Vertex nearest_corner(const SurfaceMesh& mesh, const SurfacePoint& point) {
+  const auto corners = mesh.face_vertices(point.face);
+  int best = 0;
+  for (int k = 1; k < 3; ++k) {
+    if (point.bary[k] > point.bary[best]) best = k;
+  }
+  return corners[std::size_t(best)];
+}
+
+/// Vertices of a shortest edge path from `from` to `to` (both included).
+std::vector<Vertex> edge_path(const SurfaceMesh& mesh, BoundedDijkstra& dijkstra, Vertex from,
+                              Vertex to) {
+  // Dijkstra from `to`; then walk down the distances from `from`.
+  std::vector<double> distance(mesh.n_vertices(), -1);
+  for (const Reached& r : dijkstra.run(std::array{to})) distance[r.vertex.idx()] = r.distance;
+  if (distance[from.idx()] < 0) return {};
+  std::vector<Vertex> path{from};
+  for (Vertex v = from; v != to;) {
+    Vertex best = v;
+    double best_distance = distance[v.idx()];
+    for (Halfedge h : mesh.outgoing_halfedges(v)) {
+      const Vertex w = mesh.to_vertex(h);
+      const double d = distance[w.idx()];
+      const double through = d + (mesh.position(w) - mesh.position(v)).norm();
+      if (d >= 0 && d < best_distance &&
+          std::abs(through - distance[v.idx()]) < 1e-9 * (1 + distance[v.idx()])) {
+        best = w;
+        best_distance = d;
+      }
+    }
+    if (best == v) break;  // rounding: no predecessor found
+    path.push_back(v = best);
+  }
+  return path;
+}
+
+}  // namespace
+
+double curve_length(const SnakeCurve& curve) {
+  double length = 0;
+  const std::size_t segments = curve.closed ? curve.size() : curve.size() - 1;
+  for (std::size_t i = 0; i < segments && curve.size() > 1; ++i) {
+    length += (curve.position((i + 1) % curve.size()) - curve.position(i)).norm();
+  }
+  return length;
+}
+
+SnakeCurve initial_snake(const SurfaceMesh& mesh, const ClosestPointQuery& surface,
+                         const Curve& curve, double segment_length) {
+  if (!(segment_length > 0)) {
+    throw InvalidInput(fmt::format("snake segment length {} is not positive", segment_length));
+  }
+  check_curves(mesh, {curve});
+  std::vector<ClosestPoint> snapped;
+  for (const Vec3& p : curve.points) snapped.push_back(surface.closest(p));
+  BoundedDijkstra dijkstra(mesh);
+  SnakeCurve joined{.closed = curve.closed};
+  const std::size_t legs = curve.closed ? snapped.size() : snapped.size() - 1;
+  for (std::size_t k = 0; k < legs; ++k) {
+    const ClosestPoint& a = snapped[k];
+    const ClosestPoint& b = snapped[(k + 1) % snapped.size()];
+    const std::vector<Vertex> path =
+        edge_path(mesh, dijkstra, nearest_corner(mesh, a.point), nearest_corner(mesh, b.point));
+    if (path.empty()) {
+      throw InvalidInput(
+          fmt::format("contour points {} and {} lie on parts of the mesh that are not connected", k,
+                      (k + 1) % snapped.size()));
+    }
+    joined.snaxels.push_back(a);
+    // The path's inner vertices (its ends are the corners next to a and b).
+    for (std::size_t j = 1; j + 1 < path.size(); ++j) {
+      joined.snaxels.push_back(surface.closest(mesh.position(path[j])));
+    }
+  }
+  if (!curve.closed) joined.snaxels.push_back(snapped.back());
+  return resample(surface, joined, segment_length);
+}
+
+SnakeCurve resample(const ClosestPointQuery& surface, const SnakeCurve& curve,
+                    double segment_length) {
+  const double total = curve_length(curve);
+  const std::size_t segments =
+      std::max<std::size_t>(std::size_t(std::lround(total / segment_length)), curve.closed ? 3 : 1);
+  const double spacing = total / double(segments);
+  SnakeCurve result{.closed = curve.closed};
+  const std::size_t points = curve.closed ? segments : segments + 1;
+  std::size_t segment = 0;
+  double start = 0;  // arc length at the start of `segment`
+  for (std::size_t k = 0; k < points; ++k) {
+    const double s = std::min(double(k) * spacing, total);
+    for (;;) {
+      const Vec3& a = curve.position(segment);
+      const Vec3& b = curve.position((segment + 1) % curve.size());
+      const double length = (b - a).norm();
+      const bool last = segment + 1 >= (curve.closed ? curve.size() : curve.size() - 1);
+      if (s <= start + length || last) {
+        const double t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
+        result.snaxels.push_back(surface.closest(a + t * (b - a)));
+        break;
+      }
+      start += length;
+      ++segment;
+    }
+  }
+  return result;
+}
+
+Curve to_curve(const SnakeCurve& snake) {
+  Curve curve{.closed = snake.closed};
+  for (const ClosestPoint& s : snake.snaxels) curve.points.push_back(s.position);
+  return curve;
+}
+
+}  // namespace reliefseg

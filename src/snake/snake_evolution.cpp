@@ -1,0 +1,203 @@
+#include "reliefseg/snake/snake_evolution.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "reliefseg/core/errors.h"
+
+namespace reliefseg {
+
+namespace {
+
+Vec3 interpolated_normal(const SurfaceMesh& mesh, const VertexData<Vec3>& normals,
+                         const SurfacePoint& p) {
+  const auto corners = mesh.face_vertices(p.face);
+  Vec3 n = Vec3::Zero();
+  for (int k = 0; k < 3; ++k) n += p.bary[k] * normals[corners[std::size_t(k)]];
+  return n.normalized();
+}
+
+double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+/// +1 if n x t points to the side the snake moves into, -1 otherwise.
+double side_sign(const SnakeCurve& curve, const SurfaceMesh& mesh, const VertexData<Vec3>& normals,
+                 SnakeSide side) {
+  if (side == SnakeSide::Left) return 1;
+  if (side == SnakeSide::Right) return -1;
+  // Enclosed: the sign of the curve's area about its mean normal (positive when it turns
+  // counter-clockwise, seen from outside, so that its left is inside).
+  Vec3 mean_normal = Vec3::Zero(), centre = Vec3::Zero();
+  for (const ClosestPoint& s : curve.snaxels) {
+    mean_normal += interpolated_normal(mesh, normals, s.point);
+    centre += s.position;
+  }
+  centre /= double(curve.size());
+  Vec3 area = Vec3::Zero();
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    area += (curve.position(i) - centre).cross(curve.position(curve.next(i)) - centre);
+  }
+  return area.dot(mean_normal) >= 0 ? 1 : -1;
+}
+
+/// The mesh boundary as segments, for the ends of open snakes to slide along.
+class MeshBoundary {
+ public:
+  explicit MeshBoundary(const SurfaceMesh& mesh) {
+    for (Halfedge h : mesh.halfedges()) {
+      if (!mesh.is_boundary(h)) continue;
+      segments_.push_back({mesh.position(mesh.from_vertex(h)), mesh.position(mesh.to_vertex(h))});
+    }
+  }
+  /// Whether p lies on the boundary (within `tolerance`).
+  bool contains(const Vec3& p, double tolerance) const {
+    return !segments_.empty() && (nearest(p) - p).norm() <= tolerance;
+  }
+  Vec3 nearest(const Vec3& p) const {
+    Vec3 best = p;
+    double best_distance = std::numeric_limits<double>::infinity();
+    for (const auto& [a, b] : segments_) {
+      const Vec3 ab = b - a;
+      const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+      const Vec3 q = a + t * ab;
+      if ((q - p).norm() < best_distance) best_distance = (q - p).norm(), best = q;
+    }
+    return best;
+  }
+
+ private:
+  std::vector<std::pair<Vec3, Vec3>> segments_;
+};
+
+class GreedyEvolution {
+ public:
+  GreedyEvolution(SnakeCurve& curve, const SurfaceMesh& mesh, const ClosestPointQuery& surface,
+                  const VertexData<Vec3>& normals, std::span<const EnergyTerm* const> terms,
+                  const EvolutionOptions& options)
+      : curve_(curve),
+        mesh_(mesh),
+        surface_(surface),
+        normals_(normals),
+        terms_(terms),
+        options_(options),
+        step_(options.step > 0 ? options.step : 0.5 * options.segment_length),
+        boundary_(mesh) {}
+
+  EvolutionReport run() {
+    EvolutionReport report;
+    while (report.iterations < options_.max_iterations) {
+      ++report.iterations;
+      report.moves = iterate();
+      curve_ = resample(surface_, curve_, options_.segment_length);
+      if (double(report.moves) <= options_.converged_moves * double(curve_.size())) {
+        report.converged = true;
+        break;
+      }
+    }
+    return report;
+  }
+
+ private:
+  /// One pass over the snaxels; returns how many moved.
+  std::size_t iterate() {
+    const double sign = side_sign(curve_, mesh_, normals_, options_.side);
+    std::size_t moves = 0;
+    const int k_max = options_.candidates;
+    std::vector<ClosestPoint> candidates;
+    std::vector<double> total;
+    for (std::size_t i = 0; i < curve_.size(); ++i) {
+      const ClosestPoint& here = curve_.snaxels[i];
+      const Vec3 normal = interpolated_normal(mesh_, normals_, here.point);
+      Vec3 tangent = curve_.position(curve_.next(i)) - curve_.position(curve_.previous(i));
+      Vec3 inward = sign * normal.cross(tangent);
+      if (inward.squaredNorm() == 0) continue;
+      inward.normalize();
+      const SnaxelContext context{curve_, i, normal, inward, options_.segment_length};
+      // An open snake's end on the mesh boundary slides along it.
+      const bool sliding = !curve_.closed && (i == 0 || i + 1 == curve_.size()) &&
+                           boundary_.contains(here.position, 1e-3 * options_.segment_length);
+      candidates.clear();
+      for (int k = -k_max; k <= k_max; ++k) {
+        if (k == 0) {
+          candidates.push_back(here);
+          continue;
+        }
+        const Vec3 target = here.position + k * step_ * inward;
+        candidates.push_back(surface_.closest(sliding ? boundary_.nearest(target) : target));
+      }
+      total.assign(candidates.size(), 0.0);
+      for (const EnergyTerm* term : terms_) {
+        for (std::size_t c = 0; c < candidates.size(); ++c) {
+          total[c] += term->weight() * term->energy(context, candidates[c]);
+        }
+      }
+      std::size_t best = std::size_t(k_max);  // stay, unless a candidate is strictly better
+      for (std::size_t c = 0; c < candidates.size(); ++c) {
+        if (total[c] < total[best] && keeps_simple(i, candidates[c].position)) best = c;
+      }
+      if (best != std::size_t(k_max)) {
+        curve_.snaxels[i] = candidates[best];
+        ++moves;
+      }
+    }
+    return moves;
+  }
+
+  /// Whether moving snaxel i to p keeps every non-adjacent snaxel a quarter segment away from
+  /// its two new segments.
+  bool keeps_simple(std::size_t i, const Vec3& p) const {
+    const std::size_t n = curve_.size();
+    const Vec3& a = curve_.position(curve_.previous(i));
+    const Vec3& b = curve_.position(curve_.next(i));
+    const double clearance = 0.25 * options_.segment_length;
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t gap = std::min((j + n - i) % n, (i + n - j) % n);
+      if (curve_.closed ? gap <= 2 : (j + 2 >= i && j <= i + 2)) continue;
+      const Vec3& q = curve_.position(j);
+      if (point_segment_distance(q, a, p) < clearance ||
+          point_segment_distance(q, p, b) < clearance)
+        return false;
+    }
+    return true;
+  }
+
+  SnakeCurve& curve_;
+  const SurfaceMesh& mesh_;
+  const ClosestPointQuery& surface_;
+  const VertexData<Vec3>& normals_;
+  std::span<const EnergyTerm* const> terms_;
+  const EvolutionOptions& options_;
+  double step_;
+  MeshBoundary boundary_;
+};
+
+}  // namespace
+
+EvolutionReport evolve_snake(SnakeCurve& curve, const SurfaceMesh& mesh,
+                             const ClosestPointQuery& surface,
+                             const VertexData<Vec3>& vertex_normals,
+                             std::span<const EnergyTerm* const> terms,
+                             const EvolutionOptions& options) {
+  if (!(options.segment_length > 0)) {
+    throw InvalidInput(
+        fmt::format("snake segment length {} is not positive", options.segment_length));
+  }
+  if (options.candidates < 1) throw InvalidInput("a snake needs at least one candidate per side");
+  if (curve.size() < (curve.closed ? 3u : 2u)) {
+    throw InvalidInput(fmt::format("a {} snake needs at least {} snaxels, this one has {}",
+                                   curve.closed ? "closed" : "open", curve.closed ? 3 : 2,
+                                   curve.size()));
+  }
+  if (!curve.closed && options.side == SnakeSide::Enclosed) {
+    throw InvalidInput("an open snake encloses nothing: give the side it moves into");
+  }
+  return GreedyEvolution(curve, mesh, surface, vertex_normals, terms, options).run();
+}
+
+}  // namespace reliefseg

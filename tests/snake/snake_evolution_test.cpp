@@ -1,0 +1,100 @@
+#include "reliefseg/snake/snake_evolution.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/synth/primitives.h"
+#include "snake/snake_test_support.h"
+
+namespace reliefseg {
+namespace {
+
+/// A plane with a disc of 'relief' labels, and the coarse-phase energy of paper 000 §4.3.1.
+struct DiscScene {
+  SurfaceMesh mesh = make_plane({.nx = 80, .ny = 80, .jitter = 0.3});
+  ClosestPointQuery surface{mesh};
+  VertexData<Vec3> normals = vertex_normals(mesh);
+  VertexData<double> field;
+  static constexpr double kRadius = 0.2;
+
+  DiscScene() {
+    std::vector<int> labels(mesh.n_vertices());
+    for (Vertex v : mesh.vertices()) {
+      labels[v.idx()] = (mesh.position(v) - Vec3(0.5, 0.5, 0)).norm() < kRadius;
+    }
+    field = classification_energy(mesh, labels);
+  }
+};
+
+struct CoarseTerms {
+  TensionEnergy tension{1};
+  BendingEnergy bending{0.3};
+  DeflationEnergy deflation{1};
+  FieldEnergy feature;
+  std::vector<const EnergyTerm*> all{&tension, &bending, &deflation, &feature};
+  explicit CoarseTerms(const DiscScene& s) : feature(3, s.mesh, s.field) {}
+};
+
+TEST(SnakeEvolution, ACoarseSnakeShrinksOntoTheClassificationBoundary) {
+  const DiscScene s;
+  const CoarseTerms terms(s);
+  for (bool reversed : {false, true}) {
+    Curve start = test::circle(0.5, 0.5, 0.42, 12);
+    if (reversed) std::reverse(start.points.begin(), start.points.end());
+    const double segment = 0.04;
+    SnakeCurve snake = initial_snake(s.mesh, s.surface, start, segment);
+    const EvolutionReport report =
+        evolve_snake(snake, s.mesh, s.surface, s.normals, terms.all, {.segment_length = segment});
+    EXPECT_TRUE(report.converged) << report.iterations;
+    for (std::size_t i = 0; i < snake.size(); ++i) {
+      const double r = (snake.position(i) - Vec3(0.5, 0.5, 0)).norm();
+      EXPECT_GT(r, DiscScene::kRadius - 0.02) << i;
+      EXPECT_LT(r, DiscScene::kRadius + 0.035) << i;  // a step plus an edge
+      EXPECT_LT(snake.snaxels[i].distance, 1e-9);
+    }
+  }
+}
+
+TEST(SnakeEvolution, AnOpenSnakeMovesToItsSideUpToAStraightBoundary) {
+  const DiscScene s;
+  // 'Relief' above y = 0.5; a line across the plane at y = 0.1, moving up (its left when
+  // travelling in +x), ends sliding along the plane's sides.
+  std::vector<int> labels(s.mesh.n_vertices());
+  for (Vertex v : s.mesh.vertices()) labels[v.idx()] = s.mesh.position(v).y() > 0.5;
+  const VertexData<double> field = classification_energy(s.mesh, labels);
+  TensionEnergy tension{1};
+  BendingEnergy bending{0.3};
+  DeflationEnergy deflation{1};
+  FieldEnergy feature{3, s.mesh, field};
+  const std::vector<const EnergyTerm*> terms{&tension, &bending, &deflation, &feature};
+  const Curve line{.closed = false, .points = {Vec3(0, 0.1, 0), Vec3(1, 0.1, 0)}};
+  SnakeCurve snake = initial_snake(s.mesh, s.surface, line, 0.04);
+  const EvolutionReport report = evolve_snake(snake, s.mesh, s.surface, s.normals, terms,
+                                              {.segment_length = 0.04, .side = SnakeSide::Left});
+  EXPECT_TRUE(report.converged);
+  for (std::size_t i = 0; i < snake.size(); ++i) {
+    EXPECT_GT(snake.position(i).y(), 0.5 - 0.035) << i;
+    EXPECT_LT(snake.position(i).y(), 0.5) << i;
+  }
+  EXPECT_NEAR(curve_length(snake), 1.0, 0.05);
+}
+
+TEST(SnakeEvolution, RefusesUnusableOptions) {
+  const DiscScene s;
+  SnakeCurve snake = initial_snake(s.mesh, s.surface, test::circle(0.5, 0.5, 0.3, 8), 0.05);
+  const std::vector<const EnergyTerm*> none;
+  EXPECT_THROW(evolve_snake(snake, s.mesh, s.surface, s.normals, none, {}), InvalidInput);
+  EXPECT_THROW(evolve_snake(snake, s.mesh, s.surface, s.normals, none,
+                            {.segment_length = 0.05, .candidates = 0}),
+               InvalidInput);
+  SnakeCurve open = snake;
+  open.closed = false;
+  EXPECT_THROW(evolve_snake(open, s.mesh, s.surface, s.normals, none, {.segment_length = 0.05}),
+               InvalidInput);
+}
+
+}  // namespace
+}  // namespace reliefseg
