@@ -91,14 +91,23 @@ void ClosestPointQuery::build(Index node, Index begin, Index end,
 ClosestPoint ClosestPointQuery::closest(const Vec3& p) const {
   ClosestPoint best;
   double best_squared = std::numeric_limits<double>::infinity();
-  std::vector<Index> stack{0};
+  // Depth-first, nearer child first, each entry with its box's squared distance.
+  std::vector<std::pair<double, Index>> stack{{nodes_[0].box.squaredExteriorDistance(p), 0}};
   while (!stack.empty()) {
-    const Node& node = nodes_[stack.back()];
+    const auto [box_squared, index] = stack.back();
     stack.pop_back();
-    if (node.box.squaredExteriorDistance(p) >= best_squared) continue;
+    if (box_squared >= best_squared) continue;
+    const Node& node = nodes_[index];
     if (node.count == 0) {
-      stack.push_back(node.first);
-      stack.push_back(node.first + 1);
+      const double left = nodes_[node.first].box.squaredExteriorDistance(p);
+      const double right = nodes_[node.first + 1].box.squaredExteriorDistance(p);
+      if (left <= right) {
+        stack.emplace_back(right, node.first + 1);
+        stack.emplace_back(left, node.first);
+      } else {
+        stack.emplace_back(left, node.first);
+        stack.emplace_back(right, node.first + 1);
+      }
       continue;
     }
     for (Index i = node.first; i < node.first + node.count; ++i) {
