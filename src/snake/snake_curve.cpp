@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
@@ -23,32 +24,53 @@ Vertex nearest_corner(const SurfaceMesh& mesh, const SurfacePoint& point) {
   return corners[std::size_t(best)];
 }
 
-/// Vertices of a shortest edge path from `from` to `to` (both included).
-std::vector<Vertex> edge_path(const SurfaceMesh& mesh, BoundedDijkstra& dijkstra, Vertex from,
-                              Vertex to) {
-  // Dijkstra from `to`; then walk down the distances from `from`.
-  std::vector<double> distance(mesh.n_vertices(), -1);
-  for (const Reached& r : dijkstra.run(std::array{to})) distance[r.vertex.idx()] = r.distance;
-  if (distance[from.idx()] < 0) return {};
-  std::vector<Vertex> path{from};
-  for (Vertex v = from; v != to;) {
-    Vertex best = v;
-    double best_distance = distance[v.idx()];
-    for (Halfedge h : mesh.outgoing_halfedges(v)) {
-      const Vertex w = mesh.to_vertex(h);
-      const double d = distance[w.idx()];
-      const double through = d + (mesh.position(w) - mesh.position(v)).norm();
-      if (d >= 0 && d < best_distance &&
-          std::abs(through - distance[v.idx()]) < 1e-9 * (1 + distance[v.idx()])) {
-        best = w;
-        best_distance = d;
-      }
+/// Shortest edge paths between vertices, searched within a few times their straight distance.
+class EdgePaths {
+ public:
+  explicit EdgePaths(const SurfaceMesh& mesh)
+      : mesh_(mesh), dijkstra_(mesh), distance_(mesh.n_vertices(), -1) {}
+
+  /// The vertices of a shortest path from `from` to `to`, both included; empty if the two are
+  /// not connected.
+  std::vector<Vertex> operator()(Vertex from, Vertex to) {
+    const double straight = (mesh_.position(from) - mesh_.position(to)).norm();
+    for (double bound : {4 * straight + 1e-9, std::numeric_limits<double>::infinity()}) {
+      // Dijkstra from `to`, then down the distances from `from`.
+      const std::vector<Reached>& reached = dijkstra_.run(std::array{to}, bound);
+      for (const Reached& r : reached) distance_[r.vertex.idx()] = r.distance;
+      std::vector<Vertex> path = descend(from, to);
+      for (const Reached& r : reached) distance_[r.vertex.idx()] = -1;
+      if (!path.empty()) return path;
     }
-    if (best == v) break;  // rounding: no predecessor found
-    path.push_back(v = best);
+    return {};
   }
-  return path;
-}
+
+ private:
+  std::vector<Vertex> descend(Vertex from, Vertex to) const {
+    if (distance_[from.idx()] < 0) return {};
+    std::vector<Vertex> path{from};
+    for (Vertex v = from; v != to;) {
+      // The predecessor: the neighbour through which v's distance was reached.
+      Vertex best = v;
+      double best_gap = std::numeric_limits<double>::infinity();
+      for (Halfedge h : mesh_.outgoing_halfedges(v)) {
+        const Vertex w = mesh_.to_vertex(h);
+        const double d = distance_[w.idx()];
+        if (d < 0 || d >= distance_[v.idx()]) continue;
+        const double gap =
+            std::abs(d + (mesh_.position(w) - mesh_.position(v)).norm() - distance_[v.idx()]);
+        if (gap < best_gap) best_gap = gap, best = w;
+      }
+      if (best == v) break;
+      path.push_back(v = best);
+    }
+    return path;
+  }
+
+  const SurfaceMesh& mesh_;
+  BoundedDijkstra dijkstra_;
+  std::vector<double> distance_;  // -1 outside the last search
+};
 
 }  // namespace
 
@@ -69,14 +91,14 @@ SnakeCurve initial_snake(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
   check_curves(mesh, {curve});
   std::vector<ClosestPoint> snapped;
   for (const Vec3& p : curve.points) snapped.push_back(surface.closest(p));
-  BoundedDijkstra dijkstra(mesh);
+  EdgePaths edge_path(mesh);
   SnakeCurve joined{.closed = curve.closed};
   const std::size_t legs = curve.closed ? snapped.size() : snapped.size() - 1;
   for (std::size_t k = 0; k < legs; ++k) {
     const ClosestPoint& a = snapped[k];
     const ClosestPoint& b = snapped[(k + 1) % snapped.size()];
     const std::vector<Vertex> path =
-        edge_path(mesh, dijkstra, nearest_corner(mesh, a.point), nearest_corner(mesh, b.point));
+        edge_path(nearest_corner(mesh, a.point), nearest_corner(mesh, b.point));
     if (path.empty()) {
       throw InvalidInput(
           fmt::format("contour points {} and {} lie on parts of the mesh that are not connected", k,
