@@ -77,6 +77,8 @@ add_library(reliefseg
   src/relief/relief_classification.cpp
   src/relief/feature_kappa_table.cpp
   src/relief/marked_regions.cpp
+  src/relief/relief_height.cpp
+  src/relief/relief_boundary.cpp
   src/eval/label_scores.cpp
   src/eval/boundary_distance.cpp
   src/eval/part_scores.cpp

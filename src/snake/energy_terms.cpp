@@ -30,11 +30,37 @@ double DeflationEnergy::energy(const SnaxelContext& at, const ClosestPoint& cand
   return -(candidate.position - at.curve.position(at.index)).dot(at.inward) / at.segment_length;
 }
 
-double FieldEnergy::energy(const SnaxelContext&, const ClosestPoint& candidate) const {
-  const auto corners = mesh_.face_vertices(candidate.point.face);
+double interpolate(const SurfaceMesh& mesh, const VertexData<double>& field,
+                   const SurfacePoint& point) {
+  const auto corners = mesh.face_vertices(point.face);
   double value = 0;
-  for (int k = 0; k < 3; ++k) value += candidate.point.bary[k] * field_[corners[std::size_t(k)]];
+  for (int k = 0; k < 3; ++k) value += point.bary[k] * field[corners[std::size_t(k)]];
   return value;
+}
+
+double FieldEnergy::energy(const SnaxelContext&, const ClosestPoint& candidate) const {
+  return interpolate(mesh_, field_, candidate.point);
+}
+
+void AttractionEnergy::begin_snaxel(const SnaxelContext& at) {
+  const Vec3& here = at.curve.position(at.index);
+  const double p_here = interpolate(mesh_, planarity_, at.curve.snaxels[at.index].point);
+  double best = p_here;
+  towards_ = Vec3::Zero();
+  const int samples = std::max(1, int(reach_ / spacing_));
+  for (double side : {1.0, -1.0}) {
+    for (int k = 1; k <= samples; ++k) {
+      const ClosestPoint q = surface_.closest(here + side * k * spacing_ * at.inward);
+      const double p = interpolate(mesh_, planarity_, q.point);
+      if (p > best) best = p, towards_ = q.position - here;
+    }
+  }
+  pull_ = (p_here - best) * (p_here - best);
+}
+
+double AttractionEnergy::energy(const SnaxelContext& at, const ClosestPoint& candidate) const {
+  const Vec3 move = candidate.position - at.curve.position(at.index);
+  return move.dot(towards_) > 0 ? -pull_ : 0.0;
 }
 
 VertexData<double> classification_energy(const SurfaceMesh& mesh, std::span<const int> labels) {

@@ -75,10 +75,20 @@ class MeshBoundary {
   std::vector<std::pair<Vec3, Vec3>> segments_;
 };
 
+SnaxelFrame frame_at(const SnakeCurve& curve, std::size_t i, const SurfaceMesh& mesh,
+                     const VertexData<Vec3>& normals, double sign) {
+  SnaxelFrame frame;
+  frame.normal = interpolated_normal(mesh, normals, curve.snaxels[i].point);
+  const Vec3 tangent = curve.position(curve.next(i)) - curve.position(curve.previous(i));
+  const Vec3 inward = sign * frame.normal.cross(tangent);
+  if (inward.squaredNorm() > 0) frame.inward = inward.normalized();
+  return frame;
+}
+
 class GreedyEvolution {
  public:
   GreedyEvolution(SnakeCurve& curve, const SurfaceMesh& mesh, const ClosestPointQuery& surface,
-                  const VertexData<Vec3>& normals, std::span<const EnergyTerm* const> terms,
+                  const VertexData<Vec3>& normals, std::span<EnergyTerm* const> terms,
                   const EvolutionOptions& options)
       : curve_(curve),
         mesh_(mesh),
@@ -113,12 +123,10 @@ class GreedyEvolution {
     std::vector<double> total;
     for (std::size_t i = 0; i < curve_.size(); ++i) {
       const ClosestPoint& here = curve_.snaxels[i];
-      const Vec3 normal = interpolated_normal(mesh_, normals_, here.point);
-      Vec3 tangent = curve_.position(curve_.next(i)) - curve_.position(curve_.previous(i));
-      Vec3 inward = sign * normal.cross(tangent);
-      if (inward.squaredNorm() == 0) continue;
-      inward.normalize();
-      const SnaxelContext context{curve_, i, normal, inward, options_.segment_length};
+      const SnaxelFrame frame = frame_at(curve_, i, mesh_, normals_, sign);
+      if (frame.inward.squaredNorm() == 0) continue;
+      const Vec3& inward = frame.inward;
+      const SnaxelContext context{curve_, i, frame.normal, inward, options_.segment_length};
       // An open snake's end on the mesh boundary slides along it.
       const bool sliding = !curve_.closed && (i == 0 || i + 1 == curve_.size()) &&
                            boundary_.contains(here.position, 1e-3 * options_.segment_length);
@@ -132,7 +140,8 @@ class GreedyEvolution {
         candidates.push_back(surface_.closest(sliding ? boundary_.nearest(target) : target));
       }
       total.assign(candidates.size(), 0.0);
-      for (const EnergyTerm* term : terms_) {
+      for (EnergyTerm* term : terms_) {
+        term->begin_snaxel(context);
         for (std::size_t c = 0; c < candidates.size(); ++c) {
           total[c] += term->weight() * term->energy(context, candidates[c]);
         }
@@ -171,19 +180,35 @@ class GreedyEvolution {
   const SurfaceMesh& mesh_;
   const ClosestPointQuery& surface_;
   const VertexData<Vec3>& normals_;
-  std::span<const EnergyTerm* const> terms_;
+  std::span<EnergyTerm* const> terms_;
   const EvolutionOptions& options_;
   double step_;
   MeshBoundary boundary_;
 };
 
+void check_side(const SnakeCurve& curve, SnakeSide side) {
+  if (!curve.closed && side == SnakeSide::Enclosed) {
+    throw InvalidInput("an open snake encloses nothing: give the side it moves into");
+  }
+}
+
 }  // namespace
+
+std::vector<SnaxelFrame> snaxel_frames(const SnakeCurve& curve, const SurfaceMesh& mesh,
+                                       const VertexData<Vec3>& vertex_normals, SnakeSide side) {
+  check_side(curve, side);
+  const double sign = side_sign(curve, mesh, vertex_normals, side);
+  std::vector<SnaxelFrame> frames;
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    frames.push_back(frame_at(curve, i, mesh, vertex_normals, sign));
+  }
+  return frames;
+}
 
 EvolutionReport evolve_snake(SnakeCurve& curve, const SurfaceMesh& mesh,
                              const ClosestPointQuery& surface,
                              const VertexData<Vec3>& vertex_normals,
-                             std::span<const EnergyTerm* const> terms,
-                             const EvolutionOptions& options) {
+                             std::span<EnergyTerm* const> terms, const EvolutionOptions& options) {
   if (!(options.segment_length > 0)) {
     throw InvalidInput(
         fmt::format("snake segment length {} is not positive", options.segment_length));
@@ -194,9 +219,7 @@ EvolutionReport evolve_snake(SnakeCurve& curve, const SurfaceMesh& mesh,
                                    curve.closed ? "closed" : "open", curve.closed ? 3 : 2,
                                    curve.size()));
   }
-  if (!curve.closed && options.side == SnakeSide::Enclosed) {
-    throw InvalidInput("an open snake encloses nothing: give the side it moves into");
-  }
+  check_side(curve, options.side);
   return GreedyEvolution(curve, mesh, surface, vertex_normals, terms, options).run();
 }
 

@@ -34,7 +34,7 @@ struct CoarseTerms {
   BendingEnergy bending{0.3};
   DeflationEnergy deflation{1};
   FieldEnergy feature;
-  std::vector<const EnergyTerm*> all{&tension, &bending, &deflation, &feature};
+  std::vector<EnergyTerm*> all{&tension, &bending, &deflation, &feature};
   explicit CoarseTerms(const DiscScene& s) : feature(3, s.mesh, s.field) {}
 };
 
@@ -69,7 +69,7 @@ TEST(SnakeEvolution, AnOpenSnakeMovesToItsSideUpToAStraightBoundary) {
   BendingEnergy bending{0.3};
   DeflationEnergy deflation{1};
   FieldEnergy feature{3, s.mesh, field};
-  const std::vector<const EnergyTerm*> terms{&tension, &bending, &deflation, &feature};
+  const std::vector<EnergyTerm*> terms{&tension, &bending, &deflation, &feature};
   const Curve line{.closed = false, .points = {Vec3(0, 0.1, 0), Vec3(1, 0.1, 0)}};
   SnakeCurve snake = initial_snake(s.mesh, s.surface, line, 0.04);
   const EvolutionReport report = evolve_snake(snake, s.mesh, s.surface, s.normals, terms,
@@ -85,7 +85,7 @@ TEST(SnakeEvolution, AnOpenSnakeMovesToItsSideUpToAStraightBoundary) {
 TEST(SnakeEvolution, RefusesUnusableOptions) {
   const DiscScene s;
   SnakeCurve snake = initial_snake(s.mesh, s.surface, test::circle(0.5, 0.5, 0.3, 8), 0.05);
-  const std::vector<const EnergyTerm*> none;
+  const std::vector<EnergyTerm*> none;
   EXPECT_THROW(evolve_snake(snake, s.mesh, s.surface, s.normals, none, {}), InvalidInput);
   EXPECT_THROW(evolve_snake(snake, s.mesh, s.surface, s.normals, none,
                             {.segment_length = 0.05, .candidates = 0}),

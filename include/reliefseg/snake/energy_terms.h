@@ -24,6 +24,8 @@ class EnergyTerm {
  public:
   explicit EnergyTerm(double weight) : weight_(weight) {}
   virtual ~EnergyTerm() = default;
+  /// Called once per snaxel visit, before its candidates are assessed.
+  virtual void begin_snaxel(const SnaxelContext&) {}
   virtual double energy(const SnaxelContext& at, const ClosestPoint& candidate) const = 0;
   double weight() const { return weight_; }
 
@@ -68,6 +70,37 @@ class FieldEnergy : public EnergyTerm {
   const SurfaceMesh& mesh_;
   const VertexData<double>& field_;
 };
+
+/// Attraction E_a (paper 000 eq. 16): q is the point of greatest planarity P within distance
+/// `reach` across the curve (sampled along the snaxel's inward direction, both ways, on the
+/// surface); every candidate on q's side of the snaxel gets -(P(snaxel) - P(q))^2, the others
+/// 0, so snaxels are pulled towards q while it is markedly more planar-peaked than where they
+/// are. P is a per-vertex field (here the normalised integral planarity), interpolated in faces.
+class AttractionEnergy : public EnergyTerm {
+ public:
+  AttractionEnergy(double weight, const SurfaceMesh& mesh, const ClosestPointQuery& surface,
+                   const VertexData<double>& planarity, double reach, double spacing)
+      : EnergyTerm(weight),
+        mesh_(mesh),
+        surface_(surface),
+        planarity_(planarity),
+        reach_(reach),
+        spacing_(spacing) {}
+  void begin_snaxel(const SnaxelContext& at) override;
+  double energy(const SnaxelContext& at, const ClosestPoint& candidate) const override;
+
+ private:
+  const SurfaceMesh& mesh_;
+  const ClosestPointQuery& surface_;
+  const VertexData<double>& planarity_;
+  double reach_, spacing_;
+  Vec3 towards_ = Vec3::Zero();  // from the snaxel to q; zero when q is the snaxel
+  double pull_ = 0;              // (P(snaxel) - P(q))^2
+};
+
+/// A per-vertex field interpolated at a surface point.
+double interpolate(const SurfaceMesh& mesh, const VertexData<double>& field,
+                   const SurfacePoint& point);
 
 /// The per-vertex field of eq. 14 from 0/1 classification labels: 0.5 for relief, -0.5 for
 /// background. \throw InvalidInput if there is not one 0/1 label per vertex.

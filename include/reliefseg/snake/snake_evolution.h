@@ -13,6 +13,18 @@ enum class SnakeSide {
   Right,
 };
 
+/// Where a snaxel stands: the unit surface normal (interpolated vertex normals) and the unit
+/// direction across the curve, in the tangent plane, towards the side; zero where the curve
+/// has no tangent.
+struct SnaxelFrame {
+  Vec3 normal = Vec3::Zero();
+  Vec3 inward = Vec3::Zero();
+};
+
+/// The frame of every snaxel. \throw InvalidInput if side is Enclosed for an open curve.
+std::vector<SnaxelFrame> snaxel_frames(const SnakeCurve& curve, const SurfaceMesh& mesh,
+                                       const VertexData<Vec3>& vertex_normals, SnakeSide side);
+
 struct EvolutionOptions {
   double segment_length = 0;  ///< target segment length, model units (> 0)
   double step = 0;            ///< spacing of candidate positions; 0 = segment_length / 2
@@ -40,7 +52,6 @@ struct EvolutionReport {
 EvolutionReport evolve_snake(SnakeCurve& curve, const SurfaceMesh& mesh,
                              const ClosestPointQuery& surface,
                              const VertexData<Vec3>& vertex_normals,
-                             std::span<const EnergyTerm* const> terms,
-                             const EvolutionOptions& options);
+                             std::span<EnergyTerm* const> terms, const EvolutionOptions& options);
 
 }  // namespace reliefseg

@@ -1,0 +1,176 @@
+#include "reliefseg/relief/relief_boundary.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "reliefseg/core/dijkstra.h"
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/relief/relief_height.h"
+#include "reliefseg/texture/texture_features.h"
+
+namespace reliefseg {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+class BoundaryTracer {
+ public:
+  BoundaryTracer(const SurfaceMesh& mesh, std::span<const int> labels, double radius,
+                 const ReliefBoundaryOptions& options)
+      : mesh_(mesh),
+        labels_(labels),
+        radius_(radius),
+        options_(options),
+        surface_(mesh),
+        normals_(vertex_normals(mesh)),
+        classification_(classification_energy(mesh, labels)),
+        edge_(mean_edge_length(mesh)) {}
+
+  ReliefBoundary run(const std::vector<Curve>& contours) {
+    auto start = Clock::now();
+    coarse_segment_ = options_.coarse_segment > 0  ? options_.coarse_segment
+                      : options_.relief_height > 0 ? 0.9 * options_.relief_height
+                                                   : 0.5 * radius_;
+    for (const Curve& contour : contours) coarse(contour, coarse_segment_);
+    result_.coarse_seconds = seconds_since(start);
+    start = Clock::now();
+    result_.relief_height = options_.relief_height > 0 ? options_.relief_height : estimate_height();
+    result_.height_estimated = !(options_.relief_height > 0);
+    optimise();
+    result_.optimisation_seconds = seconds_since(start);
+    return std::move(result_);
+  }
+
+ private:
+  void coarse(const Curve& contour, double segment) {
+    SnakeCurve snake = initial_snake(mesh_, surface_, contour, segment);
+    const SnakeSide side = contour.closed ? SnakeSide::Enclosed : relief_side(snake);
+    TensionEnergy tension(options_.tension);
+    BendingEnergy bending(options_.bending);
+    DeflationEnergy deflation(options_.deflation);
+    FieldEnergy feature(options_.classification, mesh_, classification_);
+    const std::vector<EnergyTerm*> terms{&tension, &bending, &deflation, &feature};
+    result_.coarse_reports.push_back(evolve_snake(
+        snake, mesh_, surface_, normals_, terms,
+        {.segment_length = segment, .side = side, .max_iterations = options_.max_iterations}));
+    result_.coarse.push_back(std::move(snake));
+    result_.sides.push_back(side);
+  }
+
+  /// The side of an open snake with more relief, by the classification sampled across it at
+  /// 1, 2, 4 and 8 texture radii.
+  SnakeSide relief_side(const SnakeCurve& snake) const {
+    const std::vector<SnaxelFrame> frames = snaxel_frames(snake, mesh_, normals_, SnakeSide::Left);
+    double left = 0;
+    for (std::size_t i = 0; i < snake.size(); ++i) {
+      for (double k : {1.0, 2.0, 4.0, 8.0}) {
+        for (double side : {1.0, -1.0}) {
+          const ClosestPoint q =
+              surface_.closest(snake.position(i) + side * k * radius_ * frames[i].inward);
+          left += side * interpolate(mesh_, classification_, q.point);
+        }
+      }
+    }
+    return left >= 0 ? SnakeSide::Left : SnakeSide::Right;
+  }
+
+  double estimate_height() const {
+    std::vector<double> heights;
+    for (const SnakeCurve& snake : result_.coarse) {
+      try {
+        heights.push_back(estimate_relief_height(snake, mesh_, labels_, normals_, 2 * radius_));
+      } catch (const InvalidInput&) {  // this contour sees one class only; others may do
+      }
+    }
+    if (heights.empty()) {
+      throw InvalidInput(
+          "the relief height cannot be estimated: no coarse contour ends near both classes "
+          "(give --relief-height)");
+    }
+    std::sort(heights.begin(), heights.end());
+    return std::abs(heights[heights.size() / 2]);
+  }
+
+  /// E_f^o = -sign(P) P^2 and P itself, normalised, near the coarse contours (0 elsewhere).
+  void planarity_fields(double h, VertexData<double>& p, VertexData<double>& energy) const {
+    std::vector<Vertex> seeds;
+    for (const SnakeCurve& snake : result_.coarse) {
+      for (const ClosestPoint& s : snake.snaxels)
+        seeds.push_back(mesh_.face_vertices(s.point.face)[0]);
+    }
+    BoundedDijkstra dijkstra(mesh_);
+    std::vector<Vertex> band;
+    for (const Reached& r : dijkstra.run(seeds, 2 * h + coarse_segment_)) band.push_back(r.vertex);
+    const FeatureMatrix f = texture_features(
+        mesh_, {.radius = h,
+                .features = {FeatureId{Measure::Integral, LocalProperty::Planarity, 2}},
+                .vertices = band});
+    std::vector<double> magnitudes(band.size());
+    for (std::size_t i = 0; i < band.size(); ++i)
+      magnitudes[i] = std::abs(f.values(Eigen::Index(i), 0));
+    const auto at = magnitudes.begin() + std::ptrdiff_t(0.99 * double(magnitudes.size() - 1));
+    std::nth_element(magnitudes.begin(), at, magnitudes.end());
+    const double scale = *at > 0 ? *at : 1.0;
+    for (std::size_t i = 0; i < band.size(); ++i) {
+      const double value = f.values(Eigen::Index(i), 0) / scale;
+      p[band[i]] = value;
+      energy[band[i]] = -(value > 0 ? 1 : -1) * value * value;
+    }
+  }
+
+  void optimise() {
+    const double h = result_.relief_height;
+    VertexData<double> p(mesh_.n_vertices(), 0.0), energy(mesh_.n_vertices(), 0.0);
+    planarity_fields(h, p, energy);
+    TensionEnergy tension(options_.tension);
+    BendingEnergy bending(options_.bending);
+    FieldEnergy feature(options_.planarity, mesh_, energy);
+    AttractionEnergy attraction(options_.attraction, mesh_, surface_, p, h, 0.5 * edge_);
+    const std::vector<EnergyTerm*> terms{&tension, &bending, &feature, &attraction};
+    for (std::size_t k = 0; k < result_.coarse.size(); ++k) {
+      SnakeCurve snake = resample(surface_, result_.coarse[k], edge_);
+      result_.final_reports.push_back(evolve_snake(snake, mesh_, surface_, normals_, terms,
+                                                   {.segment_length = edge_,
+                                                    .side = result_.sides[k],
+                                                    .max_iterations = options_.max_iterations}));
+      result_.final.push_back(std::move(snake));
+    }
+  }
+
+  const SurfaceMesh& mesh_;
+  std::span<const int> labels_;
+  double radius_;
+  const ReliefBoundaryOptions& options_;
+  ClosestPointQuery surface_;
+  VertexData<Vec3> normals_;
+  VertexData<double> classification_;
+  double edge_;
+  double coarse_segment_ = 0;
+  ReliefBoundary result_;
+};
+
+}  // namespace
+
+ReliefBoundary trace_relief_boundary(const SurfaceMesh& mesh, std::span<const int> labels,
+                                     double texture_radius, const std::vector<Curve>& contours,
+                                     const ReliefBoundaryOptions& options) {
+  if (!(texture_radius > 0)) {
+    throw InvalidInput(fmt::format("texture radius {} is not positive", texture_radius));
+  }
+  if (contours.empty()) throw InvalidInput("no initial contour");
+  if (options.relief_height < 0 || options.coarse_segment < 0) {
+    throw InvalidInput("the relief height and the coarse segment length must not be negative");
+  }
+  return BoundaryTracer(mesh, labels, texture_radius, options).run(contours);
+}
+
+}  // namespace reliefseg

@@ -1,0 +1,53 @@
+// The two snake phases on every synthetic scene, from its classification and its own rough
+// contours (label "slow").
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "reliefseg/eval/boundary_distance.h"
+#include "reliefseg/relief/relief_boundary.h"
+#include "reliefseg/relief/relief_classification.h"
+#include "reliefseg/synth/relief_scene.h"
+
+namespace reliefseg {
+namespace {
+
+/// Ceilings of the final contour's distance to the truth in mean edge lengths (predicted to
+/// truth mean and 95th percentile), 10-20% above what was measured (docs/classification.md);
+/// the target is a mean of 0.75 and a 95th percentile of 2.
+struct Ceiling {
+  const char* scene;
+  double mean, p95;
+};
+constexpr Ceiling kCeilings[] = {
+    {"bird-dimples", 0.75, 1.9},   {"figure-pits", 0.85, 1.6},   {"men-two-textures", 1.4, 2.2},
+    {"lady-weak-step", 1.15, 5.0}, {"letters-knurl", 4.3, 30.0}, {"vase-bird", 6.2, 9.5},
+};
+
+TEST(ReliefBoundaryScenes, ClassificationApproachOnEveryClosedContourScene) {
+  for (const Ceiling& ceiling : kCeilings) {
+    const ReliefScene scene = make_scene(find_scene(ceiling.scene));
+    const ReliefClassification c =
+        classify_relief(scene.mesh, resolve_spots(scene.mesh, scene.spots));
+    const ReliefBoundary b = trace_relief_boundary(scene.mesh, c.labels, c.radius, scene.contours);
+    std::vector<Curve> coarse, final;
+    for (const SnakeCurve& s : b.coarse) coarse.push_back(to_curve(s));
+    for (const SnakeCurve& s : b.final) final.push_back(to_curve(s));
+    const double e = scene.mean_edge_length;
+    const BoundaryDistance dc = boundary_distance(coarse, scene.boundary, 0.25 * e, e);
+    const BoundaryDistance df = boundary_distance(final, scene.boundary, 0.25 * e, e);
+    std::printf(
+        "%-18s h %.2f (true %.2f)  coarse %.2f/%.2f  final %.2f/%.2f (truth to final %.2f/%.2f) "
+        " %.2f + %.2f s\n",
+        ceiling.scene, b.relief_height, scene.relief_height, dc.predicted_to_truth.mean,
+        dc.predicted_to_truth.p95, df.predicted_to_truth.mean, df.predicted_to_truth.p95,
+        df.truth_to_predicted.mean, df.truth_to_predicted.p95, b.coarse_seconds,
+        b.optimisation_seconds);
+    EXPECT_LE(df.predicted_to_truth.mean, ceiling.mean) << ceiling.scene;
+    EXPECT_LE(df.predicted_to_truth.p95, ceiling.p95) << ceiling.scene;
+    EXPECT_NEAR(b.relief_height, scene.relief_height, 0.25 * scene.relief_height) << ceiling.scene;
+  }
+}
+
+}  // namespace
+}  // namespace reliefseg

@@ -1,0 +1,71 @@
+#include "reliefseg/relief/relief_boundary.h"
+
+#include <gtest/gtest.h>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/synth/primitives.h"
+#include "snake/snake_test_support.h"
+
+namespace reliefseg {
+namespace {
+
+/// A plane with a raised disc of radius 0.25 and height 0.06 (a 0.03-wide smooth wall
+/// outside it), the disc and its wall labelled relief as a classifier would roughly do.
+struct DiscRelief {
+  SurfaceMesh mesh = make_plane({.nx = 100, .ny = 100, .jitter = 0.3});
+  std::vector<int> labels;
+  static constexpr double kRadius = 0.25, kHeight = 0.06, kWall = 0.03;
+  DiscRelief() {
+    for (Vertex v : mesh.vertices()) {
+      Vec3& p = mesh.position(v);
+      const double r = std::hypot(p.x() - 0.5, p.y() - 0.5);
+      const double t = std::clamp((kRadius + kWall - r) / kWall, 0.0, 1.0);
+      p.z() = kHeight * t * t * (3 - 2 * t);
+      labels.push_back(r < kRadius + 0.5 * kWall);
+    }
+  }
+};
+
+TEST(ReliefBoundary, TwoPhasesFindTheFootOfARaisedDisc) {
+  const DiscRelief scene;
+  const ReliefBoundary b =
+      trace_relief_boundary(scene.mesh, scene.labels, 0.08, {test::circle(0.5, 0.5, 0.45, 16)});
+  ASSERT_EQ(b.final.size(), 1u);
+  EXPECT_TRUE(b.height_estimated);
+  EXPECT_NEAR(b.relief_height, DiscRelief::kHeight, 0.1 * DiscRelief::kHeight);
+  EXPECT_TRUE(b.coarse_reports[0].converged);
+  // Within a mean edge length (0.01) of the foot on average (measured: 0.72, inwards: the peak
+  // of the integral planarity over a ball of radius h lies a little up a wall narrower than h),
+  // 1.5 at most.
+  const double foot = DiscRelief::kRadius + DiscRelief::kWall;
+  double sum = 0;
+  for (const ClosestPoint& s : b.final[0].snaxels) {
+    const double off = std::abs(std::hypot(s.position.x() - 0.5, s.position.y() - 0.5) - foot);
+    EXPECT_LT(off, 0.015);
+    sum += off;
+  }
+  EXPECT_LT(sum / double(b.final[0].size()), 0.01);
+  // A given height is used as it is.
+  const ReliefBoundary given = trace_relief_boundary(
+      scene.mesh, scene.labels, 0.08, {test::circle(0.5, 0.5, 0.45, 16)}, {.relief_height = 0.05});
+  EXPECT_FALSE(given.height_estimated);
+  EXPECT_DOUBLE_EQ(given.relief_height, 0.05);
+}
+
+TEST(ReliefBoundary, RefusesUnusableInput) {
+  const DiscRelief scene;
+  const std::vector<Curve> contour{test::circle(0.5, 0.5, 0.45, 16)};
+  EXPECT_THROW(trace_relief_boundary(scene.mesh, scene.labels, 0.08, {}), InvalidInput);
+  EXPECT_THROW(trace_relief_boundary(scene.mesh, scene.labels, 0, contour), InvalidInput);
+  EXPECT_THROW(trace_relief_boundary(scene.mesh, std::vector<int>{0, 1}, 0.08, contour),
+               InvalidInput);
+  EXPECT_THROW(
+      trace_relief_boundary(scene.mesh, scene.labels, 0.08, contour, {.relief_height = -1}),
+      InvalidInput);
+  // Nothing but background: no step to measure.
+  const std::vector<int> background(scene.mesh.n_vertices(), 0);
+  EXPECT_THROW(trace_relief_boundary(scene.mesh, background, 0.08, contour), InvalidInput);
+}
+
+}  // namespace
+}  // namespace reliefseg
