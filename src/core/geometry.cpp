@@ -65,28 +65,6 @@ VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighti
   return normals;
 }
 
-VertexData<Vec3> smoothed_vertex_normals(const SurfaceMesh& mesh, double radius) {
-  if (!(radius >= 0))
-    throw InvalidInput(fmt::format("normal smoothing radius {} is negative", radius));
-  VertexData<Vec3> normals = vertex_normals(mesh, NormalWeighting::Area);
-  if (radius == 0 || mesh.n_faces() == 0) return normals;
-  const double ratio = radius / mean_edge_length(mesh);
-  const int steps = int(std::min(std::ceil(ratio * ratio), 10000.0));
-  VertexData<Vec3> next(mesh, Vec3::Zero());
-  for (int step = 0; step < steps; ++step) {
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < std::int64_t(mesh.n_vertices()); ++i) {
-      const Vertex v(static_cast<Index>(i));
-      Vec3 sum = normals[v];
-      for (Halfedge h : mesh.outgoing_halfedges(v)) sum += normals[mesh.to_vertex(h)];
-      const double length = sum.norm();
-      next[v] = length > 0 ? Vec3(sum / length) : Vec3::Zero();
-    }
-    std::swap(normals, next);
-  }
-  return normals;
-}
-
 EdgeData<double> edge_lengths(const SurfaceMesh& mesh) {
   EdgeData<double> lengths(mesh);
   for (Edge e : mesh.edges()) {

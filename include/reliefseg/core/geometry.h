@@ -24,13 +24,6 @@ enum class NormalWeighting {
 VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh,
                                 NormalWeighting weighting = NormalWeighting::Angle);
 
-/// Unit vertex normals smoothed at the scale `radius` (model units): area-weighted vertex
-/// normals diffused by repeated 1-ring averaging, ceil((radius / mean edge length)^2) times (a
-/// diffusion whose spread grows as the square root of the steps). The large-scale orientation
-/// of the surface, for frames that must not tilt at a relief's wall.
-/// \throw InvalidInput if radius is negative.
-VertexData<Vec3> smoothed_vertex_normals(const SurfaceMesh& mesh, double radius);
-
 /// Euclidean length of every edge.
 EdgeData<double> edge_lengths(const SurfaceMesh& mesh);
 /// Checks caller-given edge lengths: one per edge, finite and non-negative.
