@@ -42,7 +42,10 @@ double estimate_relief_height(const SnakeCurve& snake, const SurfaceMesh& mesh,
   BoundedDijkstra dijkstra(mesh);
   std::vector<double> steps, relief;
   std::vector<Vertex> background;
-  for (const ClosestPoint& snaxel : snake.snaxels) {
+  // At most 64 snaxels, evenly spread: the median needs no more.
+  const std::size_t stride = std::max<std::size_t>(1, snake.size() / 64);
+  for (std::size_t k = 0; k < snake.size(); k += stride) {
+    const ClosestPoint& snaxel = snake.snaxels[k];
     background.clear();
     std::vector<Vertex> relief_vertices;
     for (const Reached& r : dijkstra.run(std::array{nearest_corner(mesh, snaxel)}, radius)) {

@@ -12,7 +12,8 @@ namespace reliefseg {
 /// their classification label; a least-squares plane is fitted to the background ones (its
 /// normal oriented like their vertex `normals`), and the snaxel's step is the 90th percentile
 /// of the relief vertices' offsets from that plane (its top rather than its wall; the 10th
-/// for an engraving). h is the median step over the snaxels whose balls hold at least 10
+/// for an engraving). h is the median step over the snaxels (at most 64, evenly spread) whose
+/// balls hold at least 10
 /// vertices of each class; signed, negative for an engraving. On a curved base the plane's
 /// sagitta over `radius` biases it.
 /// \throw InvalidInput if radius is not positive, there is not one 0/1 label per vertex, or no
