@@ -28,6 +28,7 @@ add_executable(reliefseg_tests
   relief/marked_regions_test.cpp
   relief/relief_height_test.cpp
   relief/relief_boundary_test.cpp
+  relief/contour_region_test.cpp
   relief/relief_classification_test.cpp
   eval/label_scores_test.cpp
   eval/boundary_distance_test.cpp

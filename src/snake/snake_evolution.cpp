@@ -19,11 +19,30 @@ Vec3 interpolated_normal(const SurfaceMesh& mesh, const VertexData<Vec3>& normal
   return n.normalized();
 }
 
-double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
-  const Vec3 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
+/// Distance between segments pq and rs (Ericson, Real-Time Collision Detection, §5.1.9).
+double segment_distance(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s) {
+  const Vec3 d1 = q - p, d2 = s - r, w = p - r;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(w);
+  double t1 = 0, t2 = 0;
+  if (a <= 1e-300 && e <= 1e-300) return w.norm();
+  if (a <= 1e-300) {
+    t2 = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(w);
+    if (e <= 1e-300) {
+      t1 = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      t1 = denom > 0 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t2 = (b * t1 + f) / e;
+      if (t2 < 0) {
+        t2 = 0, t1 = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t2 > 1) {
+        t2 = 1, t1 = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p + t1 * d1) - (r + t2 * d2)).norm();
 }
 
 /// +1 if n x t points to the side the snake moves into, -1 otherwise.
@@ -101,11 +120,18 @@ class GreedyEvolution {
 
   EvolutionReport run() {
     EvolutionReport report;
+    int stalled = 0;
     while (report.iterations < options_.max_iterations) {
       ++report.iterations;
+      advance_ = 0;
       report.moves = iterate();
+      const std::size_t snaxels = curve_.size();
       curve_ = resample(surface_, curve_, options_.segment_length);
-      if (double(report.moves) <= options_.converged_moves * double(curve_.size())) {
+      // Converged when (almost) nothing moves, or when the moves have cancelled out (a few
+      // snaxels stepping back and forth) for kStallIterations iterations in a row.
+      stalled = std::abs(advance_) < 0.02 * step_ * double(snaxels) ? stalled + 1 : 0;
+      if (double(report.moves) <= options_.converged_moves * double(snaxels) ||
+          stalled >= kStallIterations) {
         report.converged = true;
         break;
       }
@@ -151,6 +177,7 @@ class GreedyEvolution {
         if (total[c] < total[best] && keeps_simple(i, candidates[c].position)) best = c;
       }
       if (best != std::size_t(k_max)) {
+        advance_ += (candidates[best].position - here.position).dot(inward);
         curve_.snaxels[i] = candidates[best];
         ++moves;
       }
@@ -158,19 +185,24 @@ class GreedyEvolution {
     return moves;
   }
 
-  /// Whether moving snaxel i to p keeps every non-adjacent snaxel a quarter segment away from
-  /// its two new segments.
+  /// Whether moving snaxel i to p keeps its two new segments a quarter segment away from
+  /// every segment of the curve that does not share a snaxel with them.
   bool keeps_simple(std::size_t i, const Vec3& p) const {
     const std::size_t n = curve_.size();
-    const Vec3& a = curve_.position(curve_.previous(i));
-    const Vec3& b = curve_.position(curve_.next(i));
+    const std::size_t prev = curve_.previous(i), next = curve_.next(i);
+    const Vec3& a = curve_.position(prev);
+    const Vec3& b = curve_.position(next);
     const double clearance = 0.25 * options_.segment_length;
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t gap = std::min((j + n - i) % n, (i + n - j) % n);
-      if (curve_.closed ? gap <= 2 : (j + 2 >= i && j <= i + 2)) continue;
+    const double reach = (a - p).norm() + (b - p).norm() + clearance;
+    const std::size_t segments = curve_.closed ? n : n - 1;
+    for (std::size_t j = 0; j < segments; ++j) {
+      const std::size_t k = (j + 1) % n;
+      // Segments (prev, i) and (i, next) and those touching prev or next are adjacent.
+      if (j == prev || j == i || k == i || k == prev || j == next || k == next) continue;
       const Vec3& q = curve_.position(j);
-      if (point_segment_distance(q, a, p) < clearance ||
-          point_segment_distance(q, p, b) < clearance)
+      const Vec3& r = curve_.position(k);
+      if ((q - p).norm() > reach + (r - q).norm()) continue;  // too far to come close
+      if (segment_distance(a, p, q, r) < clearance || segment_distance(p, b, q, r) < clearance)
         return false;
     }
     return true;
@@ -184,6 +216,8 @@ class GreedyEvolution {
   const EvolutionOptions& options_;
   double step_;
   MeshBoundary boundary_;
+  double advance_ = 0;  // sum of the moves' inward components in this iteration
+  static constexpr int kStallIterations = 10;
 };
 
 void check_side(const SnakeCurve& curve, SnakeSide side) {

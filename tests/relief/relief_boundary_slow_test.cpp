@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "reliefseg/eval/boundary_distance.h"
+#include "reliefseg/eval/label_scores.h"
+#include "reliefseg/relief/contour_region.h"
 #include "reliefseg/relief/relief_boundary.h"
 #include "reliefseg/relief/relief_classification.h"
 #include "reliefseg/synth/relief_scene.h"
@@ -18,10 +20,12 @@ namespace {
 struct Ceiling {
   const char* scene;
   double mean, p95;
+  double kappa;  ///< floor of the region's kappa against the truth, 0.02 under the measured
 };
 constexpr Ceiling kCeilings[] = {
-    {"bird-dimples", 0.75, 1.9},   {"figure-pits", 0.85, 1.6},   {"men-two-textures", 1.4, 2.2},
-    {"lady-weak-step", 1.15, 5.0}, {"letters-knurl", 4.3, 30.0}, {"vase-bird", 6.2, 9.5},
+    {"bird-dimples", 0.75, 2.1, 0.89},     {"figure-pits", 0.95, 1.9, 0.94},
+    {"men-two-textures", 1.35, 2.1, 0.90}, {"lady-weak-step", 1.1, 5.0, 0.88},
+    {"letters-knurl", 1.3, 4.0, 0.82},     {"vase-bird", 6.2, 9.2, 0.63},
 };
 
 TEST(ReliefBoundaryScenes, ClassificationApproachOnEveryClosedContourScene) {
@@ -36,13 +40,16 @@ TEST(ReliefBoundaryScenes, ClassificationApproachOnEveryClosedContourScene) {
     const double e = scene.mean_edge_length;
     const BoundaryDistance dc = boundary_distance(coarse, scene.boundary, 0.25 * e, e);
     const BoundaryDistance df = boundary_distance(final, scene.boundary, 0.25 * e, e);
+    const std::vector<int> truth(scene.labels.begin(), scene.labels.end());
+    const double kappa = score_labels(truth, contour_region(scene.mesh, b.final, b.sides)).kappa;
     std::printf(
         "%-18s h %.2f (true %.2f)  coarse %.2f/%.2f  final %.2f/%.2f (truth to final %.2f/%.2f) "
-        " %.2f + %.2f s\n",
+        " %.2f + %.2f s  region kappa %.3f (classification %.3f)\n",
         ceiling.scene, b.relief_height, scene.relief_height, dc.predicted_to_truth.mean,
         dc.predicted_to_truth.p95, df.predicted_to_truth.mean, df.predicted_to_truth.p95,
         df.truth_to_predicted.mean, df.truth_to_predicted.p95, b.coarse_seconds,
-        b.optimisation_seconds);
+        b.optimisation_seconds, kappa, score_labels(truth, c.labels).kappa);
+    EXPECT_GE(kappa, ceiling.kappa) << ceiling.scene;
     EXPECT_LE(df.predicted_to_truth.mean, ceiling.mean) << ceiling.scene;
     EXPECT_LE(df.predicted_to_truth.p95, ceiling.p95) << ceiling.scene;
     // The plane fitted to the background sags on the vase's curved base: -25% there, 3-14%

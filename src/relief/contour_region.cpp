@@ -1,0 +1,98 @@
+#include "reliefseg/relief/contour_region.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/core/kd_tree.h"
+
+namespace reliefseg {
+
+namespace {
+
+/// Every contour's snaxels in one list, with each segment's unit direction across the curve.
+struct ContourSegments {
+  std::vector<Vec3> points;
+  std::vector<std::size_t> contour, index;  // per point: its contour and index in it
+  std::vector<std::vector<Vec3>> across;    // per contour and segment i (i to i + 1)
+};
+
+ContourSegments segments(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
+                         std::span<const SnakeSide> sides) {
+  const VertexData<Vec3> normals = vertex_normals(mesh);
+  ContourSegments s;
+  for (std::size_t k = 0; k < contours.size(); ++k) {
+    const SnakeCurve& c = contours[k];
+    const std::vector<SnaxelFrame> frames = snaxel_frames(c, mesh, normals, sides[k]);
+    std::vector<Vec3> across;
+    const std::size_t count = c.closed ? c.size() : c.size() - 1;
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t j = (i + 1) % c.size();
+      const Vec3 direction = (c.position(j) - c.position(i)).normalized();
+      Vec3 a = frames[i].inward + frames[j].inward;
+      a -= a.dot(direction) * direction;
+      across.push_back(a.squaredNorm() > 0 ? Vec3(a.normalized()) : Vec3::Zero());
+    }
+    s.across.push_back(std::move(across));
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      s.points.push_back(c.position(i));
+      s.contour.push_back(k);
+      s.index.push_back(i);
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
+                                std::span<const SnakeSide> sides) {
+  if (contours.empty()) throw InvalidInput("no contour bounds a relief region");
+  if (sides.size() != contours.size()) {
+    throw InvalidInput(fmt::format("{} sides for {} contours", sides.size(), contours.size()));
+  }
+  for (const SnakeCurve& c : contours) {
+    if (c.size() < 2) throw InvalidInput("a contour of fewer than 2 snaxels bounds nothing");
+  }
+  const ContourSegments s = segments(mesh, contours, sides);
+  const VertexKdTree tree(s.points);
+  std::vector<int> labels(mesh.n_vertices(), 0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t vi = 0; vi < std::int64_t(mesh.n_vertices()); ++vi) {
+    const Vec3& p = mesh.position(Vertex(static_cast<Index>(vi)));
+    double best = std::numeric_limits<double>::infinity(), side = 0;
+    for (const Neighbour& n : tree.k_nearest(p, 8)) {
+      const std::size_t point = n.vertex.idx(), k = s.contour[point], i = s.index[point];
+      const SnakeCurve& c = contours[k];
+      // The segments at snaxel i: before it (i - 1 to i) and after it (i to i + 1).
+      for (const bool after : {false, true}) {
+        if (!c.closed && ((!after && i == 0) || (after && i + 1 == c.size()))) continue;
+        const std::size_t segment = after ? i : (i + c.size() - 1) % c.size();
+        const Vec3& a = c.position(segment);
+        const Vec3& b = c.position((segment + 1) % c.size());
+        const Vec3 ab = b - a;
+        const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+        const Vec3 q = a + t * ab;
+        const double d = (p - q).norm();
+        Vec3 across = s.across[k][segment];
+        // At a snaxel, the pseudo-normal of both of its segments.
+        if (t == 0 || t == 1) {
+          const std::size_t corner = t == 0 ? segment : (segment + 1) % c.size();
+          const bool has_before = c.closed || corner > 0;
+          const bool has_after = c.closed || corner + 1 < c.size();
+          across = Vec3::Zero();
+          if (has_before) across += s.across[k][(corner + c.size() - 1) % c.size()];
+          if (has_after) across += s.across[k][corner % s.across[k].size()];
+        }
+        if (d < best - 1e-12) best = d, side = (p - q).dot(across);
+      }
+    }
+    labels[std::size_t(vi)] = side > 0;
+  }
+  return labels;
+}
+
+}  // namespace reliefseg

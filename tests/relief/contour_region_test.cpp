@@ -1,0 +1,85 @@
+#include "reliefseg/relief/contour_region.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/synth/primitives.h"
+#include "snake/snake_test_support.h"
+
+namespace reliefseg {
+namespace {
+
+/// Even-odd point in polygon in the xy plane, and the distance to its edges.
+bool inside_polygon(const std::vector<Vec3>& polygon, const Vec3& p, double& edge_distance) {
+  bool inside = false;
+  edge_distance = 1e300;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Vec3 &a = polygon[i], &b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+      inside = !inside;
+    }
+    const Vec3 ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    edge_distance = std::min(edge_distance, (p - (a + t * ab)).norm());
+  }
+  return inside;
+}
+
+SnakeCurve snake_of(const ClosestPointQuery& surface, const Curve& curve) {
+  SnakeCurve snake{.closed = curve.closed};
+  for (const Vec3& p : curve.points) snake.snaxels.push_back(surface.closest(p));
+  return snake;
+}
+
+TEST(ContourRegion, AClosedContourBoundsWhatItEnclosesWhicheverItsOrientation) {
+  const SurfaceMesh mesh = make_plane({.nx = 50, .ny = 50, .jitter = 0.3});
+  const ClosestPointQuery surface(mesh);
+  for (bool reversed : {false, true}) {
+    Curve circle = test::circle(0.5, 0.5, 0.3, 40);
+    // A dent, so that some points are nearest a concave corner.
+    circle.points[10] = Vec3(0.5, 0.65, 0);
+    if (reversed) std::reverse(circle.points.begin(), circle.points.end());
+    const std::vector<SnakeCurve> contours{snake_of(surface, circle)};
+    const std::vector<SnakeSide> sides{SnakeSide::Enclosed};
+    const std::vector<int> labels = contour_region(mesh, contours, sides);
+    int wrong = 0;
+    for (Vertex v : mesh.vertices()) {
+      double edge = 0;
+      const bool inside = inside_polygon(circle.points, mesh.position(v), edge);
+      if (edge < 1e-6) continue;  // on the contour itself
+      wrong += labels[v.idx()] != (inside ? 1 : 0);
+    }
+    EXPECT_EQ(wrong, 0) << reversed;
+  }
+}
+
+TEST(ContourRegion, OpenContoursBoundTheSideTheyMovedInto) {
+  const SurfaceMesh mesh = make_plane({.nx = 40, .ny = 40});
+  const ClosestPointQuery surface(mesh);
+  Curve lower{.closed = false}, upper{.closed = false};
+  for (int k = 0; k <= 20; ++k) {
+    lower.points.push_back(Vec3(0.05 * k, 0.3, 0));
+    upper.points.push_back(Vec3(1 - 0.05 * k, 0.7, 0));
+  }
+  const std::vector<SnakeCurve> contours{snake_of(surface, lower), snake_of(surface, upper)};
+  // Both travel with the band on their left.
+  const std::vector<SnakeSide> sides{SnakeSide::Left, SnakeSide::Left};
+  const std::vector<int> labels = contour_region(mesh, contours, sides);
+  for (Vertex v : mesh.vertices()) {
+    const double y = mesh.position(v).y();
+    if (std::abs(y - 0.3) < 1e-9 || std::abs(y - 0.7) < 1e-9) continue;
+    EXPECT_EQ(labels[v.idx()], y > 0.3 && y < 0.7 ? 1 : 0) << y;
+  }
+  EXPECT_THROW(contour_region(mesh, contours, std::vector<SnakeSide>{SnakeSide::Left}),
+               InvalidInput);
+  EXPECT_THROW(contour_region(mesh, {}, std::vector<SnakeSide>{}), InvalidInput);
+  EXPECT_THROW(
+      contour_region(mesh, contours, std::vector<SnakeSide>{SnakeSide::Enclosed, SnakeSide::Left}),
+      InvalidInput);
+}
+
+}  // namespace
+}  // namespace reliefseg
