@@ -1,5 +1,9 @@
 #include "reliefseg/core/topology.h"
 
+#include <fmt/format.h>
+
+#include "reliefseg/core/errors.h"
+
 namespace reliefseg {
 
 std::vector<std::vector<Halfedge>> boundary_loops(const SurfaceMesh& mesh) {
@@ -19,26 +23,38 @@ std::vector<std::vector<Halfedge>> boundary_loops(const SurfaceMesh& mesh) {
   return loops;
 }
 
-Components connected_components(const SurfaceMesh& mesh) {
-  Components result{.vertex_component = VertexData<Index>(mesh, kInvalidIndex),
-                    .face_component = FaceData<Index>(mesh, kInvalidIndex)};
+Regions label_regions(const SurfaceMesh& mesh, std::span<const int> labels) {
+  if (labels.size() != mesh.n_vertices()) {
+    throw InvalidInput(
+        fmt::format("{} labels for a mesh of {} vertices", labels.size(), mesh.n_vertices()));
+  }
+  Regions result{.vertex_region = VertexData<Index>(mesh, kInvalidIndex)};
   std::vector<Vertex> stack;
   for (Vertex seed : mesh.vertices()) {
-    if (result.vertex_component[seed] != kInvalidIndex) continue;
+    if (result.vertex_region[seed] != kInvalidIndex) continue;
     const Index id = result.count++;
-    result.vertex_component[seed] = id;
+    result.vertex_region[seed] = id;
     stack.push_back(seed);
     while (!stack.empty()) {
       const Vertex v = stack.back();
       stack.pop_back();
       for (Halfedge h : mesh.outgoing_halfedges(v)) {
         const Vertex w = mesh.to_vertex(h);
-        if (result.vertex_component[w] != kInvalidIndex) continue;
-        result.vertex_component[w] = id;
+        if (result.vertex_region[w] != kInvalidIndex || labels[w.idx()] != labels[v.idx()])
+          continue;
+        result.vertex_region[w] = id;
         stack.push_back(w);
       }
     }
   }
+  return result;
+}
+
+Components connected_components(const SurfaceMesh& mesh) {
+  Regions regions = label_regions(mesh, std::vector<int>(mesh.n_vertices(), 0));
+  Components result{.vertex_component = std::move(regions.vertex_region),
+                    .face_component = FaceData<Index>(mesh, kInvalidIndex),
+                    .count = regions.count};
   for (Face f : mesh.faces()) {
     result.face_component[f] = result.vertex_component[mesh.to_vertex(mesh.halfedge(f))];
   }

@@ -3,39 +3,9 @@
 #include <fmt/format.h>
 
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/topology.h"
 
 namespace reliefseg {
-
-namespace {
-
-/// Relabels background every relief region that no seed reaches.
-void drop_unmarked(const SurfaceMesh& mesh, std::vector<int>& labels,
-                   std::span<const Vertex> seeds) {
-  constexpr int label = 1;
-  std::vector<char> reached(labels.size(), 0);
-  std::vector<Vertex> stack;
-  for (Vertex seed : seeds) {
-    if (labels[seed.idx()] != label || reached[seed.idx()]) continue;
-    reached[seed.idx()] = 1;
-    stack.push_back(seed);
-    while (!stack.empty()) {
-      const Vertex v = stack.back();
-      stack.pop_back();
-      for (Halfedge h : mesh.outgoing_halfedges(v)) {
-        const Vertex w = mesh.to_vertex(h);
-        if (labels[w.idx()] == label && !reached[w.idx()]) {
-          reached[w.idx()] = 1;
-          stack.push_back(w);
-        }
-      }
-    }
-  }
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (labels[i] == label && !reached[i]) labels[i] = 0;
-  }
-}
-
-}  // namespace
 
 std::vector<int> keep_marked_regions(const SurfaceMesh& mesh, std::span<const int> labels,
                                      std::span<const Vertex> relief_spots) {
@@ -51,8 +21,15 @@ std::vector<int> keep_marked_regions(const SurfaceMesh& mesh, std::span<const in
       throw InvalidInput(fmt::format("spot vertex {} is not on the mesh", v.idx()));
     }
   }
+  const Regions regions = label_regions(mesh, labels);
+  std::vector<char> marked(regions.count, 0);
+  for (Vertex v : relief_spots) {
+    if (labels[v.idx()] == 1) marked[regions.vertex_region[v]] = 1;
+  }
   std::vector<int> kept(labels.begin(), labels.end());
-  drop_unmarked(mesh, kept, relief_spots);
+  for (Vertex v : mesh.vertices()) {
+    if (kept[v.idx()] == 1 && !marked[regions.vertex_region[v]]) kept[v.idx()] = 0;
+  }
   return kept;
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "reliefseg/core/errors.h"
 #include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/synth/primitives.h"
 
@@ -34,6 +35,24 @@ TEST(Topology, ConnectedComponentsOfTwoSheetsAndAnIsolatedVertex) {
   EXPECT_EQ(components.vertex_component[Vertex(0)], components.vertex_component[Vertex(2)]);
   EXPECT_NE(components.vertex_component[Vertex(0)], components.vertex_component[Vertex(3)]);
   EXPECT_EQ(components.face_component[Face(1)], components.vertex_component[Vertex(4)]);
+}
+
+TEST(Topology, LabelRegionsSplitAtLabelChanges) {
+  const SurfaceMesh plane = make_plane({.nx = 10, .ny = 10});
+  // Three vertical stripes labelled 0, 1, 0: three regions.
+  std::vector<int> labels;
+  for (Vertex v : plane.vertices()) {
+    const double x = plane.position(v).x();
+    labels.push_back(x > 0.35 && x < 0.65);
+  }
+  const Regions regions = label_regions(plane, labels);
+  EXPECT_EQ(regions.count, 3u);
+  for (Halfedge h : plane.halfedges()) {
+    const Vertex a = plane.from_vertex(h), b = plane.to_vertex(h);
+    EXPECT_EQ(regions.vertex_region[a] == regions.vertex_region[b],
+              labels[a.idx()] == labels[b.idx()]);
+  }
+  EXPECT_THROW(label_regions(plane, std::vector<int>{0}), InvalidInput);
 }
 
 }  // namespace

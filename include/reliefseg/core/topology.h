@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "reliefseg/core/surface_mesh.h"
@@ -17,5 +18,13 @@ struct Components {
   Index count = 0;
 };
 Components connected_components(const SurfaceMesh& mesh);
+
+/// Connected regions of equal label: vertices joined by edges whose ends carry the same label.
+struct Regions {
+  VertexData<Index> vertex_region;  ///< 0 .. count-1
+  Index count = 0;
+};
+/// \throw InvalidInput if there is not one label per vertex.
+Regions label_regions(const SurfaceMesh& mesh, std::span<const int> labels);
 
 }  // namespace reliefseg
