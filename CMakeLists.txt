@@ -80,6 +80,7 @@ add_library(reliefseg
   src/relief/relief_height.cpp
   src/relief/relief_boundary.cpp
   src/relief/contour_region.cpp
+  src/relief/cut_mesh.cpp
   src/eval/label_scores.cpp
   src/eval/boundary_distance.cpp
   src/eval/part_scores.cpp

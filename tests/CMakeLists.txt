@@ -29,6 +29,7 @@ add_executable(reliefseg_tests
   relief/relief_height_test.cpp
   relief/relief_boundary_test.cpp
   relief/contour_region_test.cpp
+  relief/cut_mesh_test.cpp
   relief/relief_classification_test.cpp
   eval/label_scores_test.cpp
   eval/boundary_distance_test.cpp

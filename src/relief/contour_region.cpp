@@ -48,8 +48,9 @@ ContourSegments segments(const SurfaceMesh& mesh, const std::vector<SnakeCurve>&
 
 }  // namespace
 
-std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
-                                std::span<const SnakeSide> sides) {
+VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
+                                           const std::vector<SnakeCurve>& contours,
+                                           std::span<const SnakeSide> sides) {
   if (contours.empty()) throw InvalidInput("no contour bounds a relief region");
   if (sides.size() != contours.size()) {
     throw InvalidInput(fmt::format("{} sides for {} contours", sides.size(), contours.size()));
@@ -59,7 +60,7 @@ std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<Snake
   }
   const ContourSegments s = segments(mesh, contours, sides);
   const VertexKdTree tree(s.points);
-  std::vector<int> labels(mesh.n_vertices(), 0);
+  VertexData<double> distance(mesh.n_vertices(), 0.0);
 #pragma omp parallel for schedule(static)
   for (std::int64_t vi = 0; vi < std::int64_t(mesh.n_vertices()); ++vi) {
     const Vec3& p = mesh.position(Vertex(static_cast<Index>(vi)));
@@ -90,8 +91,16 @@ std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<Snake
         if (d < best - 1e-12) best = d, side = (p - q).dot(across);
       }
     }
-    labels[std::size_t(vi)] = side > 0;
+    distance[Vertex(static_cast<Index>(vi))] = side > 0 ? best : -best;
   }
+  return distance;
+}
+
+std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
+                                std::span<const SnakeSide> sides) {
+  const VertexData<double> distance = signed_contour_distance(mesh, contours, sides);
+  std::vector<int> labels(mesh.n_vertices());
+  for (Vertex v : mesh.vertices()) labels[v.idx()] = distance[v] > 0;
   return labels;
 }
 

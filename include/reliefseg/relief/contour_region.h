@@ -7,14 +7,20 @@
 
 namespace reliefseg {
 
-/// The relief region the contours bound (paper 000 §4.3's output): 1 for every vertex on the
-/// relief side of its nearest contour, 0 elsewhere. The side of a point is that of the
-/// nearest point on the contour's segments, by the segment's direction across the curve
-/// towards `sides[k]` (the side snake k moved into), averaged over the two segments at a
-/// snaxel (a pseudo-normal, so points nearest a corner are placed right). Closed contours
-/// thus bound what they enclose; open ones, with the mesh boundary, the part on their side.
+/// Signed distance of every vertex to its nearest contour, positive on the relief side. The
+/// side of a point is that of the nearest point on the contour's segments, by the segment's
+/// direction across the curve towards `sides[k]` (the side snake k moved into), averaged over
+/// the two segments at a snaxel (a pseudo-normal, so points nearest a corner are placed
+/// right). Closed contours thus bound what they enclose; open ones, with the mesh boundary,
+/// the part on their side.
 /// \throw InvalidInput if there are no contours, a contour has fewer than 2 snaxels, the side
 ///        count differs, or a side is Enclosed for an open contour.
+VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
+                                           const std::vector<SnakeCurve>& contours,
+                                           std::span<const SnakeSide> sides);
+
+/// The relief region the contours bound (paper 000 §4.3's output): 1 where the signed contour
+/// distance is positive, 0 elsewhere. \throw InvalidInput as signed_contour_distance.
 std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
                                 std::span<const SnakeSide> sides);
 
