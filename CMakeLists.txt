@@ -81,6 +81,7 @@ add_library(reliefseg
   src/relief/relief_boundary.cpp
   src/relief/contour_region.cpp
   src/relief/cut_mesh.cpp
+  src/relief/relief_extraction.cpp
   src/eval/label_scores.cpp
   src/eval/boundary_distance.cpp
   src/eval/part_scores.cpp
@@ -105,6 +106,7 @@ add_executable(reliefseg_cli
   apps/reliefseg/features.cpp
   apps/reliefseg/classify.cpp
   apps/reliefseg/kappa_table.cpp
+  apps/reliefseg/extract.cpp
   apps/reliefseg/score.cpp
   apps/reliefseg/score_parts.cpp
 )

@@ -70,7 +70,8 @@ TEST_F(Cli, HelpForEverySubcommand) {
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.out.find("--non-manifold"), std::string::npos) << r.out;
   }
-  for (const char* sub : {"synth", "score", "score-parts", "features", "classify", "kappa-table"})
+  for (const char* sub :
+       {"synth", "score", "score-parts", "features", "classify", "kappa-table", "extract"})
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0);
 }
 
@@ -293,6 +294,50 @@ TEST_F(Cli, KappaTablePrintsTheNineByNineGrid) {
   for (const auto& f : table["features"]) {
     EXPECT_LE(f["kappa_cv"].get<double>(), 1.0);
     EXPECT_GE(f["kappa_cv"].get<double>(), -1.0);
+  }
+}
+
+TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
+  const fs::path scene = dir_ / "figure";
+  ASSERT_EQ(run("-q synth figure-pits --vertices 15000 -o " + quoted(scene)).code, 0);
+  const fs::path out = dir_ / "out";
+  const std::string inputs =
+      quoted(scene / "mesh.ply") + " --spots " + quoted(scene / "spots.json");
+  const CliRun r = run("extract " + inputs + " --contour " + quoted(scene / "contour.json") +
+                       " -o " + quoted(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* file : {"labels.txt", "boundary.json", "relief.ply", "background.ply",
+                           "segmentation.ply", "snake.json", "report.json"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  const auto report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["relief_components"], 1);
+  EXPECT_GT(report["relief_height"].get<double>(), 0);  // quality: the slow scene tests, at 60k
+  EXPECT_TRUE(report["relief_height_estimated"].get<bool>());
+  const CliRun info = run("info --json " + quoted(out / "relief.ply"));
+  ASSERT_EQ(info.code, 0) << info.err;
+  const auto relief = nlohmann::json::parse(info.out);
+  EXPECT_EQ(relief["components"], 1);
+  EXPECT_EQ(relief["boundary_loops"], 1);
+  const CliRun score = run("score --truth " + quoted(scene / "gt_labels.txt") + " --labels " +
+                           quoted(out / "labels.txt") + " --mesh " + quoted(scene / "mesh.ply") +
+                           " --truth-boundary " + quoted(scene / "gt_boundary.json") +
+                           " --boundary " + quoted(out / "boundary.json"));
+  ASSERT_EQ(score.code, 0) << score.err;
+  // A contour far off the mesh, and one on the background away from the relief (it
+  // collapses): exit 3, nothing written.
+  const fs::path off = dir_ / "off.json", lost = dir_ / "lost.json";
+  std::ofstream(off)
+      << R"({"contours": [{"closed": true, "points": [[0,0,50],[10,0,50],[0,10,50]]}]})";
+  std::ofstream(lost)
+      << R"({"contours": [{"closed": true, "points": [[3,3,0],[9,3,0],[9,9,0],[3,9,0]]}]})";
+  for (const fs::path& contour : {off, lost}) {
+    const fs::path nowhere = dir_ / ("out-" + contour.stem().string());
+    const CliRun bad =
+        run("extract " + inputs + " --contour " + quoted(contour) + " -o " + quoted(nowhere));
+    EXPECT_EQ(bad.code, 3) << contour << bad.err;
+    EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+    EXPECT_FALSE(fs::exists(nowhere));
   }
 }
 
