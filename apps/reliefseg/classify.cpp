@@ -2,7 +2,6 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
@@ -18,13 +17,6 @@ struct ClassifyCommand {
   ClassificationOptions options;
   bool svm_search = false;
 };
-
-const std::map<std::string, FeatureStrategy>& strategy_names() {
-  static const std::map<std::string, FeatureStrategy> names{{"all", FeatureStrategy::All},
-                                                            {"sffs", FeatureStrategy::Sffs},
-                                                            {"kappa", FeatureStrategy::Kappa}};
-  return names;
-}
 
 nlohmann::json to_json(const ConfusionMatrix& c) {
   return {{"true_relief", c.true_relief},
@@ -116,22 +108,7 @@ void register_classify(CLI::App& app, const GlobalOptions& global) {
   command->add_option("MESH", c->mesh, "mesh file")->required();
   command->add_option("--spots", c->spots, "training spots (spots.json)")->required();
   command->add_option("-o,--out", c->out, "output folder")->required();
-  command
-      ->add_option("--select", c->options.strategy,
-                   "features: all 81, chosen by SFFS, or those with single-feature kappa > 0.75")
-      ->transform(CLI::CheckedTransformer(strategy_names(), CLI::ignore_case))
-      ->default_str("sffs");
-  const std::map<std::string, RegionFilter> regions{{"all", RegionFilter::None},
-                                                    {"marked", RegionFilter::Marked}};
-  command
-      ->add_option("--regions", c->options.regions,
-                   "only relief regions holding a relief spot, or every region the SVM finds")
-      ->transform(CLI::CheckedTransformer(regions, CLI::ignore_case))
-      ->default_str("marked");
-  command->add_flag("--svm-search", c->svm_search,
-                    "choose (C, gamma) by cross-validated grid search (default C = 1, "
-                    "gamma = 1/#features)");
-  add_training_options(*command, c->options);
+  add_classifier_options(*command, c->options, c->svm_search);
   command->callback([c, &global] {
     const auto start = std::chrono::steady_clock::now();
     ProgressBar progress(global, 6);
@@ -143,10 +120,7 @@ void register_classify(CLI::App& app, const GlobalOptions& global) {
     options.progress = [&](std::string_view stage) { progress.stage(std::string(stage)); };
     const ReliefClassification r = classify_relief(built.mesh, spots, options);
     progress.stage("writing " + c->out);
-    std::string strategy;
-    for (const auto& [name, value] : strategy_names()) {
-      if (value == options.strategy) strategy = name;
-    }
+    const std::string strategy = strategy_name(options.strategy);
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     write_outputs(*c, built.mesh, r, report(*c, strategy, r, built.mesh.n_vertices(), total));

@@ -52,6 +52,43 @@ void add_training_options(CLI::App& command, ClassificationOptions& options) {
       ->capture_default_str();
 }
 
+namespace {
+
+const std::map<std::string, FeatureStrategy>& strategy_names() {
+  static const std::map<std::string, FeatureStrategy> names{{"all", FeatureStrategy::All},
+                                                            {"sffs", FeatureStrategy::Sffs},
+                                                            {"kappa", FeatureStrategy::Kappa}};
+  return names;
+}
+
+}  // namespace
+
+void add_classifier_options(CLI::App& command, ClassificationOptions& options, bool& svm_search) {
+  command
+      .add_option("--select", options.strategy,
+                  "features: all 81, chosen by SFFS, or those with single-feature kappa > 0.75")
+      ->transform(CLI::CheckedTransformer(strategy_names(), CLI::ignore_case))
+      ->default_str("sffs");
+  const std::map<std::string, RegionFilter> regions{{"all", RegionFilter::None},
+                                                    {"marked", RegionFilter::Marked}};
+  command
+      .add_option("--regions", options.regions,
+                  "only relief regions holding a relief spot, or every region the SVM finds")
+      ->transform(CLI::CheckedTransformer(regions, CLI::ignore_case))
+      ->default_str("marked");
+  command.add_flag("--svm-search", svm_search,
+                   "choose (C, gamma) by cross-validated grid search (default C = 1, "
+                   "gamma = 1/#features)");
+  add_training_options(command, options);
+}
+
+std::string strategy_name(FeatureStrategy strategy) {
+  for (const auto& [name, value] : strategy_names()) {
+    if (value == strategy) return name;
+  }
+  return "?";
+}
+
 void create_output_folder(const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);

@@ -35,6 +35,13 @@ void add_texture_options(CLI::App& command, TextureFeatureOptions& options);
 /// Adds the texture options and `--seed`, `--folds`, `--search-samples`.
 void add_training_options(CLI::App& command, ClassificationOptions& options);
 
+/// Adds `--select all|sffs|kappa`, `--regions marked|all`, `--svm-search` (sets `svm_search`)
+/// and the training options: what `classify` and `extract` share.
+void add_classifier_options(CLI::App& command, ClassificationOptions& options, bool& svm_search);
+
+/// "all", "sffs" or "kappa".
+std::string strategy_name(FeatureStrategy strategy);
+
 /// Creates `dir` (and its parents) if needed. \throw IoError if it cannot.
 void create_output_folder(const std::filesystem::path& dir);
 

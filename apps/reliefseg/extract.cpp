@@ -2,7 +2,6 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
@@ -68,7 +67,9 @@ nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const Re
           {"radius", k.radius},
           {"relief_height", b.relief_height},
           {"relief_height_estimated", b.height_estimated},
-          {"selection", features},
+          {"selection", strategy_name(c.options.classification.strategy)},
+          {"features", features},
+          {"regions", c.options.classification.regions == RegionFilter::Marked ? "marked" : "all"},
           {"svm", {{"c", k.svm.c}, {"gamma", k.svm.gamma}}},
           {"kappa", {{"training", k.training_kappa}, {"cross_validation", k.cv_kappa}}},
           {"coarse", phase_json(b.coarse_reports)},
@@ -130,16 +131,7 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       ->add_option("--relief-height", c->options.boundary.relief_height,
                    "relief height h (default: estimated from the coarse contour)")
       ->check(CLI::PositiveNumber);
-  const std::map<std::string, FeatureStrategy> strategies{{"all", FeatureStrategy::All},
-                                                          {"sffs", FeatureStrategy::Sffs},
-                                                          {"kappa", FeatureStrategy::Kappa}};
-  command
-      ->add_option("--select", c->options.classification.strategy, "features: all, sffs or kappa")
-      ->transform(CLI::CheckedTransformer(strategies, CLI::ignore_case))
-      ->default_str("sffs");
-  command->add_flag("--svm-search", c->svm_search,
-                    "choose (C, gamma) by cross-validated grid search");
-  add_training_options(*command, c->options.classification);
+  add_classifier_options(*command, c->options.classification, c->svm_search);
   command->callback([c, &global] {
     const auto start = std::chrono::steady_clock::now();
     ProgressBar progress(global, 9);
