@@ -174,7 +174,10 @@ class GreedyEvolution {
       }
       std::size_t best = std::size_t(k_max);  // stay, unless a candidate is strictly better
       for (std::size_t c = 0; c < candidates.size(); ++c) {
-        if (total[c] < total[best] && keeps_simple(i, candidates[c].position)) best = c;
+        if (total[c] < total[best] && keeps_simple(i, candidates[c].position) &&
+            (!sliding || follows(i, candidates[c].position))) {
+          best = c;
+        }
       }
       if (best != std::size_t(k_max)) {
         advance_ += (candidates[best].position - here.position).dot(inward);
@@ -183,6 +186,16 @@ class GreedyEvolution {
       }
     }
     return moves;
+  }
+
+  /// Whether an end sliding to p stays behind its neighbour along the slide: ends follow the
+  /// curve and do not lead it (the mesh boundary, where features are cut short, must not
+  /// drag an open snake past the relief).
+  bool follows(std::size_t i, const Vec3& p) const {
+    const Vec3 slide = p - curve_.position(i);
+    if (slide.squaredNorm() == 0) return true;
+    const std::size_t neighbour = i == 0 ? 1 : i - 1;
+    return (p - curve_.position(neighbour)).dot(slide.normalized()) <= step_;
   }
 
   /// Whether moving snaxel i to p keeps its two new segments a quarter segment away from

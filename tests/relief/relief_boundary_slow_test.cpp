@@ -1,5 +1,5 @@
 // The two snake phases on every synthetic scene, from its classification and its own rough
-// contours (label "slow").
+// contours, closed or open (label "slow").
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -26,9 +26,10 @@ constexpr Ceiling kCeilings[] = {
     {"bird-dimples", 0.75, 2.1, 0.89},     {"figure-pits", 0.95, 1.9, 0.94},
     {"men-two-textures", 1.35, 2.1, 0.90}, {"lady-weak-step", 1.1, 5.0, 0.88},
     {"letters-knurl", 1.3, 4.0, 0.82},     {"vase-bird", 6.2, 9.2, 0.63},
+    {"band-grooves", 1.7, 2.4, 0.94},  // two open contours
 };
 
-TEST(ReliefBoundaryScenes, ClassificationApproachOnEveryClosedContourScene) {
+TEST(ReliefBoundaryScenes, ClassificationApproachOnEveryScene) {
   for (const Ceiling& ceiling : kCeilings) {
     const ReliefScene scene = make_scene(find_scene(ceiling.scene));
     const ReliefClassification c =
@@ -52,8 +53,8 @@ TEST(ReliefBoundaryScenes, ClassificationApproachOnEveryClosedContourScene) {
     EXPECT_GE(kappa, ceiling.kappa) << ceiling.scene;
     EXPECT_LE(df.predicted_to_truth.mean, ceiling.mean) << ceiling.scene;
     EXPECT_LE(df.predicted_to_truth.p95, ceiling.p95) << ceiling.scene;
-    // The plane fitted to the background sags on the vase's curved base: -25% there, 3-14%
-    // elsewhere.
+    // Measured: -25% on the vase (the plane fitted to the background sags on its curved base),
+    // -22% on band-grooves, 1-14% elsewhere.
     EXPECT_NEAR(b.relief_height, scene.relief_height, 0.3 * scene.relief_height) << ceiling.scene;
   }
 }
