@@ -324,19 +324,24 @@ TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
                            " --truth-boundary " + quoted(scene / "gt_boundary.json") +
                            " --boundary " + quoted(out / "boundary.json"));
   ASSERT_EQ(score.code, 0) << score.err;
-  // A contour far off the mesh, and one on the background away from the relief (it
-  // collapses): exit 3, nothing written.
+  // A contour far off the mesh, and one on the bird scene's flat background away from the
+  // bird (it collapses): exit 3 with one line saying so, nothing written.
+  const fs::path bird = dir_ / "bird";
+  ASSERT_EQ(run("-q synth bird-dimples --vertices 15000 -o " + quoted(bird)).code, 0);
   const fs::path off = dir_ / "off.json", lost = dir_ / "lost.json";
   std::ofstream(off)
       << R"({"contours": [{"closed": true, "points": [[0,0,50],[10,0,50],[0,10,50]]}]})";
   std::ofstream(lost)
       << R"({"contours": [{"closed": true, "points": [[3,3,0],[9,3,0],[9,9,0],[3,9,0]]}]})";
-  for (const fs::path& contour : {off, lost}) {
+  for (const auto& [contour, expected] :
+       {std::pair{off, "from the mesh"}, std::pair{lost, "collapsed"}}) {
     const fs::path nowhere = dir_ / ("out-" + contour.stem().string());
     const CliRun bad =
-        run("extract " + inputs + " --contour " + quoted(contour) + " -o " + quoted(nowhere));
+        run("extract " + quoted(bird / "mesh.ply") + " --spots " + quoted(bird / "spots.json") +
+            " --contour " + quoted(contour) + " -o " + quoted(nowhere));
     EXPECT_EQ(bad.code, 3) << contour << bad.err;
     EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+    EXPECT_NE(bad.err.find(expected), std::string::npos) << bad.err;
     EXPECT_FALSE(fs::exists(nowhere));
   }
 }
