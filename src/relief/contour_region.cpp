@@ -100,7 +100,7 @@ std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<Snake
                                 std::span<const SnakeSide> sides) {
   const VertexData<double> distance = signed_contour_distance(mesh, contours, sides);
   std::vector<int> labels(mesh.n_vertices());
-  for (Vertex v : mesh.vertices()) labels[v.idx()] = distance[v] > 0;
+  for (Vertex v : mesh.vertices()) labels[v.idx()] = distance[v] >= 0;
   return labels;
 }
 

@@ -22,7 +22,7 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const SpotVertices& spo
   const VertexData<double> distance =
       signed_contour_distance(mesh, result.boundary.final, result.boundary.sides);
   result.labels.resize(mesh.n_vertices());
-  for (Vertex v : mesh.vertices()) result.labels[v.idx()] = distance[v] > 0;
+  for (Vertex v : mesh.vertices()) result.labels[v.idx()] = distance[v] >= 0;  // as the cut
   const std::size_t inside = std::size_t(std::count(result.labels.begin(), result.labels.end(), 1));
   if (inside == 0) {
     throw InvalidInput(

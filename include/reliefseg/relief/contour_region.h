@@ -20,7 +20,8 @@ VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
                                            std::span<const SnakeSide> sides);
 
 /// The relief region the contours bound (paper 000 §4.3's output): 1 where the signed contour
-/// distance is positive, 0 elsewhere. \throw InvalidInput as signed_contour_distance.
+/// distance is not negative (a vertex on a contour counts as relief, as in cut_along_zero_set),
+/// 0 elsewhere. \throw InvalidInput as signed_contour_distance.
 std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
                                 std::span<const SnakeSide> sides);
 
