@@ -8,6 +8,15 @@ Vec3 position(const SurfaceMesh& mesh, const SurfacePoint& point) {
          point.bary[2] * mesh.position(c);
 }
 
+Vertex nearest_vertex(const SurfaceMesh& mesh, const SurfacePoint& point) {
+  const auto corners = mesh.face_vertices(point.face);
+  int best = 0;
+  for (int k = 1; k < 3; ++k) {
+    if (point.bary[k] > point.bary[best]) best = k;
+  }
+  return corners[std::size_t(best)];
+}
+
 SurfacePoint surface_point(const SurfaceMesh& mesh, Vertex v) {
   for (Halfedge h : mesh.outgoing_halfedges(v)) {
     if (mesh.is_boundary(h)) continue;

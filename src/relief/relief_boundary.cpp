@@ -104,8 +104,7 @@ class BoundaryTracer {
   void planarity_fields(double h, VertexData<double>& p, VertexData<double>& energy) const {
     std::vector<Vertex> seeds;
     for (const SnakeCurve& snake : result_.coarse) {
-      for (const ClosestPoint& s : snake.snaxels)
-        seeds.push_back(mesh_.face_vertices(s.point.face)[0]);
+      for (const ClosestPoint& s : snake.snaxels) seeds.push_back(nearest_vertex(mesh_, s.point));
     }
     BoundedDijkstra dijkstra(mesh_);
     std::vector<Vertex> band;

@@ -20,13 +20,6 @@ double quantile(std::vector<double>& values, double q) {
   return *at;
 }
 
-Vertex nearest_corner(const SurfaceMesh& mesh, const ClosestPoint& p) {
-  const auto corners = mesh.face_vertices(p.point.face);
-  int best = 0;
-  for (int k = 1; k < 3; ++k) best = p.point.bary[k] > p.point.bary[best] ? k : best;
-  return corners[std::size_t(best)];
-}
-
 }  // namespace
 
 double estimate_relief_height(const SnakeCurve& snake, const SurfaceMesh& mesh,
@@ -48,7 +41,7 @@ double estimate_relief_height(const SnakeCurve& snake, const SurfaceMesh& mesh,
     const ClosestPoint& snaxel = snake.snaxels[k];
     background.clear();
     std::vector<Vertex> relief_vertices;
-    for (const Reached& r : dijkstra.run(std::array{nearest_corner(mesh, snaxel)}, radius)) {
+    for (const Reached& r : dijkstra.run(std::array{nearest_vertex(mesh, snaxel.point)}, radius)) {
       const int label = labels[r.vertex.idx()];
       if (label != 0 && label != 1) {
         throw InvalidInput(

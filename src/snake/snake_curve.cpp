@@ -14,16 +14,6 @@ namespace reliefseg {
 
 namespace {
 
-/// The nearest corner of the face a point lies in.
-Vertex nearest_corner(const SurfaceMesh& mesh, const SurfacePoint& point) {
-  const auto corners = mesh.face_vertices(point.face);
-  int best = 0;
-  for (int k = 1; k < 3; ++k) {
-    if (point.bary[k] > point.bary[best]) best = k;
-  }
-  return corners[std::size_t(best)];
-}
-
 /// Shortest edge paths between vertices, searched within a few times their straight distance.
 class EdgePaths {
  public:
@@ -98,7 +88,7 @@ SnakeCurve initial_snake(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
     const ClosestPoint& a = snapped[k];
     const ClosestPoint& b = snapped[(k + 1) % snapped.size()];
     const std::vector<Vertex> path =
-        edge_path(nearest_corner(mesh, a.point), nearest_corner(mesh, b.point));
+        edge_path(nearest_vertex(mesh, a.point), nearest_vertex(mesh, b.point));
     if (path.empty()) {
       throw InvalidInput(
           fmt::format("contour points {} and {} lie on parts of the mesh that are not connected", k,

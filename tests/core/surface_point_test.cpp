@@ -25,7 +25,10 @@ TEST(SurfacePoint, VertexPointsSitOnTheirVertex) {
     const SurfacePoint point = surface_point(mesh, v);
     ASSERT_TRUE(point.face.is_valid());
     EXPECT_NEAR((position(mesh, point) - mesh.position(v)).norm(), 0, 1e-15);
+    EXPECT_EQ(nearest_vertex(mesh, point), v);
   }
+  const Face f(0);
+  EXPECT_EQ(nearest_vertex(mesh, {f, Vec3(0.2, 0.5, 0.3)}), mesh.face_vertices(f)[1]);
 }
 
 TEST(SurfacePoint, DegenerateTriangleGivesTheCentroidWeights) {

@@ -15,6 +15,8 @@ struct SurfacePoint {
 /// The point in R^3.
 Vec3 position(const SurfaceMesh& mesh, const SurfacePoint& point);
 
+/// The corner of the point's face with the largest barycentric coordinate.
+Vertex nearest_vertex(const SurfaceMesh& mesh, const SurfacePoint& point);
 /// The surface point at vertex v, in one of its faces; invalid face for an isolated vertex.
 SurfacePoint surface_point(const SurfaceMesh& mesh, Vertex v);
 
