@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "relief_detail.h"
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
@@ -17,10 +18,7 @@ namespace reliefseg {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using detail::seconds_since;
 
 class BoundaryTracer {
  public:
@@ -116,9 +114,8 @@ class BoundaryTracer {
     std::vector<double> magnitudes(band.size());
     for (std::size_t i = 0; i < band.size(); ++i)
       magnitudes[i] = std::abs(f.values(Eigen::Index(i), 0));
-    const auto at = magnitudes.begin() + std::ptrdiff_t(0.99 * double(magnitudes.size() - 1));
-    std::nth_element(magnitudes.begin(), at, magnitudes.end());
-    const double scale = *at > 0 ? *at : 1.0;
+    const double p99 = detail::quantile(magnitudes, 0.99);
+    const double scale = p99 > 0 ? p99 : 1.0;
     for (std::size_t i = 0; i < band.size(); ++i) {
       const double value = f.values(Eigen::Index(i), 0) / scale;
       p[band[i]] = value;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "relief_detail.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/learn/cross_validation.h"
 #include "reliefseg/learn/svm_grid_search.h"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "relief_detail.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/topology.h"
 #include "reliefseg/relief/contour_region.h"
@@ -41,8 +42,7 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const SpotVertices& spo
     }
   }
   result.cut = cut_along_zero_set(mesh, distance);
-  result.region_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.region_seconds = detail::seconds_since(start);
   return result;
 }
 

@@ -6,21 +6,11 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "relief_detail.h"
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
 
 namespace reliefseg {
-
-namespace {
-
-/// The q-quantile (0-1) of the values (reordered).
-double quantile(std::vector<double>& values, double q) {
-  const auto at = values.begin() + std::ptrdiff_t(q * double(values.size() - 1));
-  std::nth_element(values.begin(), at, values.end());
-  return *at;
-}
-
-}  // namespace
 
 double estimate_relief_height(const SnakeCurve& snake, const SurfaceMesh& mesh,
                               std::span<const int> labels, const VertexData<Vec3>& normals,
@@ -64,8 +54,8 @@ double estimate_relief_height(const SnakeCurve& snake, const SurfaceMesh& mesh,
     relief.clear();
     for (Vertex v : relief_vertices) relief.push_back((mesh.position(v) - centroid).dot(normal));
     // The relief's top, not its wall: its 90th percentile (10th for an engraving).
-    const bool raised = quantile(relief, 0.5) >= 0;
-    steps.push_back(quantile(relief, raised ? 0.9 : 0.1));
+    const bool raised = detail::quantile(relief, 0.5) >= 0;
+    steps.push_back(detail::quantile(relief, raised ? 0.9 : 0.1));
   }
   if (steps.empty()) {
     throw InvalidInput(fmt::format(
@@ -73,7 +63,7 @@ double estimate_relief_height(const SnakeCurve& snake, const SurfaceMesh& mesh,
         "from the relief to estimate its height",
         radius));
   }
-  return quantile(steps, 0.5);
+  return detail::quantile(steps, 0.5);
 }
 
 }  // namespace reliefseg

@@ -68,8 +68,4 @@ SearchSample search_sample(const Eigen::MatrixXd& x, std::span<const int> labels
   return sample;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 }  // namespace reliefseg::detail

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <chrono>
 #include <span>
 #include <vector>
 
@@ -32,8 +31,5 @@ struct SearchSample {
 
 SearchSample search_sample(const Eigen::MatrixXd& x, std::span<const int> labels,
                            const ClassificationOptions& options);
-
-/// Seconds since `start`.
-double seconds_since(std::chrono::steady_clock::time_point start);
 
 }  // namespace reliefseg::detail
