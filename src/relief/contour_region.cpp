@@ -71,9 +71,9 @@ VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
       // The segments at snaxel i: before it (i - 1 to i) and after it (i to i + 1).
       for (const bool after : {false, true}) {
         if (!c.closed && ((!after && i == 0) || (after && i + 1 == c.size()))) continue;
-        const std::size_t segment = after ? i : (i + c.size() - 1) % c.size();
+        const std::size_t segment = after ? i : c.previous(i);
         const Vec3& a = c.position(segment);
-        const Vec3& b = c.position((segment + 1) % c.size());
+        const Vec3& b = c.position(c.next(segment));
         const Vec3 ab = b - a;
         const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
         const Vec3 q = a + t * ab;
@@ -81,12 +81,10 @@ VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
         Vec3 across = s.across[k][segment];
         // At a snaxel, the pseudo-normal of both of its segments.
         if (t == 0 || t == 1) {
-          const std::size_t corner = t == 0 ? segment : (segment + 1) % c.size();
-          const bool has_before = c.closed || corner > 0;
-          const bool has_after = c.closed || corner + 1 < c.size();
+          const std::size_t corner = t == 0 ? segment : c.next(segment);
           across = Vec3::Zero();
-          if (has_before) across += s.across[k][(corner + c.size() - 1) % c.size()];
-          if (has_after) across += s.across[k][corner % s.across[k].size()];
+          if (c.closed || corner > 0) across += s.across[k][c.previous(corner)];
+          if (c.closed || corner + 1 < c.size()) across += s.across[k][corner];
         }
         if (d < best - 1e-12) best = d, side = (p - q).dot(across);
       }
