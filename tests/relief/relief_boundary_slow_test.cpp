@@ -54,7 +54,7 @@ TEST(ReliefBoundaryScenes, ClassificationApproachOnEveryScene) {
     EXPECT_LE(df.predicted_to_truth.mean, ceiling.mean) << ceiling.scene;
     EXPECT_LE(df.predicted_to_truth.p95, ceiling.p95) << ceiling.scene;
     // Measured: -25% on the vase (the plane fitted to the background sags on its curved base),
-    // -22% on band-grooves, 1-14% elsewhere.
+    // -22% on band-grooves, 1-14% on the other five.
     EXPECT_NEAR(b.relief_height, scene.relief_height, 0.3 * scene.relief_height) << ceiling.scene;
   }
 }
