@@ -78,6 +78,8 @@ add_library(reliefseg
   src/relief/feature_kappa_table.cpp
   src/relief/marked_regions.cpp
   src/relief/relief_height.cpp
+  src/relief/mesh_smoothing.cpp
+  src/relief/smoothed_boundary.cpp
   src/relief/relief_boundary.cpp
   src/relief/contour_region.cpp
   src/relief/cut_mesh.cpp

@@ -1,9 +1,12 @@
 // The two snake phases of the classification approach on the 60k bird scene, from its
-// classification and its rough contour (issue 6: under 0.5 s per contour).
+// classification and its rough contour (issue 6: under 0.5 s per contour), and the smoothing
+// approach's stages on the same scene (issue 7: the whole `extract --method smooth` under
+// 1.5 s, timed by scripts/bench-cli).
 #include <benchmark/benchmark.h>
 
 #include "reliefseg/relief/relief_boundary.h"
 #include "reliefseg/relief/relief_classification.h"
+#include "reliefseg/relief/smoothed_boundary.h"
 #include "reliefseg/synth/relief_scene.h"
 
 namespace {
@@ -37,5 +40,28 @@ void BM_TraceReliefBoundary60k(benchmark::State& state) {
   state.counters["final_snaxels"] = double(b.final[0].size());
 }
 BENCHMARK(BM_TraceReliefBoundary60k)->Unit(benchmark::kSecond)->Iterations(3);
+
+void BM_SmoothMesh60k(benchmark::State& state) {
+  const SurfaceMesh& mesh = input().scene.mesh;
+  for (auto _ : state) {
+    SurfaceMesh smoothed = smooth_mesh(mesh, {.iterations = 8});
+    benchmark::DoNotOptimize(smoothed.positions().raw().data());
+  }
+  state.counters["vertices"] = double(mesh.n_vertices());
+}
+BENCHMARK(BM_SmoothMesh60k)->Unit(benchmark::kMillisecond);
+
+void BM_TraceSmoothedBoundary60k(benchmark::State& state) {
+  SmoothedBoundary s;
+  for (auto _ : state) {
+    s = trace_smoothed_boundary(input().scene.mesh, input().scene.contours);
+    benchmark::DoNotOptimize(s.boundary.final.data());
+  }
+  state.counters["smoothing_s"] = s.smoothing_seconds;
+  state.counters["smoothed_snake_s"] = s.boundary.coarse_seconds - s.smoothing_seconds;
+  state.counters["optimisation_s"] = s.boundary.optimisation_seconds;
+  state.counters["final_snaxels"] = double(s.boundary.final[0].size());
+}
+BENCHMARK(BM_TraceSmoothedBoundary60k)->Unit(benchmark::kSecond)->Iterations(3);
 
 }  // namespace

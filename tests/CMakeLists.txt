@@ -24,10 +24,13 @@ add_executable(reliefseg_tests
   learn/cross_validation_test.cpp
   learn/feature_selection_test.cpp
   snake/snake_curve_test.cpp
+  snake/energy_terms_test.cpp
   snake/snake_evolution_test.cpp
   relief/marked_regions_test.cpp
   relief/relief_height_test.cpp
+  relief/mesh_smoothing_test.cpp
   relief/relief_boundary_test.cpp
+  relief/smoothed_boundary_test.cpp
   relief/contour_region_test.cpp
   relief/cut_mesh_test.cpp
   relief/relief_classification_test.cpp
@@ -50,7 +53,7 @@ gtest_discover_tests(reliefseg_tests)
 # End-to-end checks that take tens of seconds: label "slow", run by `make test`, left out of the
 # sanitizer build.
 add_executable(reliefseg_slow_tests relief/relief_classification_slow_test.cpp
-  relief/relief_boundary_slow_test.cpp)
+  relief/relief_boundary_slow_test.cpp relief/smoothed_boundary_slow_test.cpp)
 target_include_directories(reliefseg_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reliefseg_slow_tests PRIVATE reliefseg GTest::gtest GTest::gtest_main)
 target_compile_options(reliefseg_slow_tests PRIVATE ${RELIEFSEG_WARNINGS})

@@ -16,6 +16,13 @@ enum ExitCode : int {
   kFailure = 1,   ///< an unexpected failure: a solver, an output that cannot be written
   kUsage = 2,     ///< bad command line
   kBadInput = 3,  ///< an unusable input file or user input
+  kNoResult = 4,  ///< the method ran but its result failed its checks (the report says why)
+};
+
+/// Thrown by a subcommand whose method failed its checks after writing its report.
+class NoResult : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// Options shared by every subcommand.

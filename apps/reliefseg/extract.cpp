@@ -13,10 +13,23 @@ namespace reliefseg::cli {
 namespace {
 
 struct ExtractCommand {
-  std::string mesh, spots, contour, out, method = "classify";
+  std::string mesh, spots, contour, out;
   ExtractionOptions options;
   bool svm_search = false;
+  double relief_height = 0;
 };
+
+std::string method_name(ExtractionMethod method) {
+  switch (method) {
+    case ExtractionMethod::Classify:
+      return "classify";
+    case ExtractionMethod::Smooth:
+      return "smooth";
+    case ExtractionMethod::Auto:
+      return "auto";
+  }
+  return "";
+}
 
 nlohmann::json curves_json(const std::vector<SnakeCurve>& snakes) {
   nlohmann::json curves = nlohmann::json::array();
@@ -39,73 +52,120 @@ nlohmann::json phase_json(const std::vector<EvolutionReport>& reports) {
   return phases;
 }
 
-nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const ReliefExtraction& x,
-                      double total) {
-  const ReliefClassification& k = x.classification;
-  const ReliefBoundary& b = x.boundary;
+nlohmann::json classification_json(const ExtractCommand& c, const ReliefClassification& k) {
   nlohmann::json features = nlohmann::json::array();
   for (const FeatureId& id : k.features) features.push_back(id.name());
+  return {{"radius", k.radius},
+          {"selection", strategy_name(c.options.classification.strategy)},
+          {"features", features},
+          {"regions", c.options.classification.regions == RegionFilter::Marked ? "marked" : "all"},
+          {"svm", {{"c", k.svm.c}, {"gamma", k.svm.gamma}}},
+          {"kappa", {{"training", k.training_kappa}, {"cross_validation", k.cv_kappa}}},
+          {"seconds",
+           {{"features", k.seconds.training_features + k.seconds.mesh_features},
+            {"selection", k.seconds.selection},
+            {"svm", k.seconds.training + k.seconds.prediction}}}};
+}
+
+nlohmann::json smoothing_json(const ExtractCommand& c, const SmoothedBoundary& s) {
+  return {
+      {"scheme", c.options.smoothing.scheme == SmoothingScheme::Laplacian ? "laplacian" : "taubin"},
+      {"iterations", s.smoothing_iterations},
+      {"step_support", s.step_support},
+      {"step_height", s.step.height},
+      {"texture_height", s.step.texture},
+      {"smoothed_phase", phase_json(s.boundary.coarse_reports)},
+      {"failure", s.failure},
+      {"seconds", {{"smoothing", s.smoothing_seconds}}}};
+}
+
+nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const ReliefExtraction& x,
+                      double total) {
+  const ReliefBoundary& b = x.boundary;
   nlohmann::json problems = nlohmann::json::array();
-  if (x.relief_components != 1) {
-    problems.push_back(
-        fmt::format("the relief region has {} connected parts, not one", x.relief_components));
+  // One part per closed contour (each bounds a relief), or one between open contours.
+  const auto closed = std::size_t(
+      std::count_if(b.final.begin(), b.final.end(), [](const SnakeCurve& s) { return s.closed; }));
+  if (x.failure.empty() && x.relief_components != std::max<std::size_t>(1, closed)) {
+    problems.push_back(fmt::format("the relief region has {} connected parts for {} contours",
+                                   x.relief_components, b.final.size()));
   }
   for (std::size_t i = 0; i < b.final_reports.size(); ++i) {
     if (!b.coarse_reports[i].converged || !b.final_reports[i].converged) {
       problems.push_back(fmt::format("contour {} did not converge", i));
     }
   }
-  return {{"mesh", c.mesh},
-          {"spots", c.spots},
-          {"contour", c.contour},
-          {"method", c.method},
-          {"vertices", mesh.n_vertices()},
-          {"relief_vertices", std::count(x.labels.begin(), x.labels.end(), 1)},
-          {"relief_components", x.relief_components},
-          {"relief_faces", x.cut.relief.mesh.n_faces()},
-          {"background_faces", x.cut.background.mesh.n_faces()},
-          {"radius", k.radius},
-          {"relief_height", b.relief_height},
-          {"relief_height_estimated", b.height_estimated},
-          {"selection", strategy_name(c.options.classification.strategy)},
-          {"features", features},
-          {"regions", c.options.classification.regions == RegionFilter::Marked ? "marked" : "all"},
-          {"svm", {{"c", k.svm.c}, {"gamma", k.svm.gamma}}},
-          {"kappa", {{"training", k.training_kappa}, {"cross_validation", k.cv_kappa}}},
-          {"coarse", phase_json(b.coarse_reports)},
-          {"optimisation", phase_json(b.final_reports)},
-          {"problems", problems},
-          {"seconds",
-           {{"features", k.seconds.training_features + k.seconds.mesh_features},
-            {"selection", k.seconds.selection},
-            {"svm", k.seconds.training + k.seconds.prediction},
-            {"coarse", b.coarse_seconds},
-            {"optimisation", b.optimisation_seconds},
-            {"region_and_cut", x.region_seconds},
-            {"total", total}}}};
+  nlohmann::json json = {{"mesh", c.mesh},
+                         {"spots", c.spots},
+                         {"contour", c.contour},
+                         {"method_requested", method_name(c.options.method)},
+                         {"method", x.failure.empty() ? method_name(x.method) : "none"},
+                         {"vertices", mesh.n_vertices()},
+                         {"relief_height", b.relief_height},
+                         {"relief_height_estimated", b.height_estimated},
+                         {"coarse", phase_json(b.coarse_reports)},
+                         {"optimisation", phase_json(b.final_reports)},
+                         {"problems", problems},
+                         {"seconds",
+                          {{"coarse", b.coarse_seconds},
+                           {"optimisation", b.optimisation_seconds},
+                           {"region_and_cut", x.region_seconds},
+                           {"total", total}}}};
+  if (!x.failure.empty()) json["failure"] = x.failure;
+  if (!x.fallback.empty()) json["fallback"] = x.fallback;
+  if (x.failure.empty()) {
+    json["relief_vertices"] = std::count(x.labels.begin(), x.labels.end(), 1);
+    json["relief_components"] = x.relief_components;
+    json["speck_vertices"] = x.speck_vertices;
+    json["relief_faces"] = x.cut.relief.mesh.n_faces();
+    json["background_faces"] = x.cut.background.mesh.n_faces();
+  }
+  if (x.classification) json["classification"] = classification_json(c, *x.classification);
+  if (x.smoothing) json["smoothing"] = smoothing_json(c, *x.smoothing);
+  return json;
+}
+
+void write_snakes(const std::filesystem::path& dir, const ReliefExtraction& x) {
+  nlohmann::json snakes = {{"coarse", curves_json(x.boundary.coarse)},
+                           {"final", curves_json(x.boundary.final)}};
+  if (x.smoothing) snakes["on_smoothed"] = curves_json(x.smoothing->on_smoothed);
+  write_file_atomically(dir / "snake.json", snakes.dump(1) + "\n");
 }
 
 void write_outputs(const ExtractCommand& c, const SurfaceMesh& mesh, const ReliefExtraction& x,
                    const nlohmann::json& json) {
   const std::filesystem::path dir = c.out;
   create_output_folder(dir);
-  std::vector<Rgb> colours(x.labels.size());
-  for (std::size_t i = 0; i < colours.size(); ++i) {
-    colours[i] = x.labels[i] ? Rgb{230, 140, 40} : Rgb{170, 170, 170};
+  if (x.smoothing) write_mesh(dir / "smoothed.ply", x.smoothing->smoothed);
+  if (x.failure.empty()) {
+    std::vector<Rgb> colours(x.labels.size());
+    for (std::size_t i = 0; i < colours.size(); ++i) {
+      colours[i] = x.labels[i] ? Rgb{230, 140, 40} : Rgb{170, 170, 170};
+    }
+    write_labels(dir / "labels.txt", x.labels);
+    std::vector<Curve> boundary;
+    for (const SnakeCurve& s : x.boundary.final) boundary.push_back(to_curve(s));
+    write_curves(dir / "boundary.json", boundary);
+    write_mesh(dir / "relief.ply", x.cut.relief.mesh);
+    write_mesh(dir / "background.ply", x.cut.background.mesh);
+    write_mesh(dir / "segmentation.ply", mesh,
+               {.vertex_colors = colours, .vertex_labels = x.labels});
   }
-  write_labels(dir / "labels.txt", x.labels);
-  std::vector<Curve> boundary;
-  for (const SnakeCurve& s : x.boundary.final) boundary.push_back(to_curve(s));
-  write_curves(dir / "boundary.json", boundary);
-  write_mesh(dir / "relief.ply", x.cut.relief.mesh);
-  write_mesh(dir / "background.ply", x.cut.background.mesh);
-  write_mesh(dir / "segmentation.ply", mesh, {.vertex_colors = colours, .vertex_labels = x.labels});
-  write_file_atomically(dir / "snake.json",
-                        nlohmann::json{{"coarse", curves_json(x.boundary.coarse)},
-                                       {"final", curves_json(x.boundary.final)}}
-                                .dump(1) +
-                            "\n");
+  write_snakes(dir, x);
   write_file_atomically(dir / "report.json", json.dump(1) + "\n");
+}
+
+void add_smoothing_options(CLI::App& command, SmoothedBoundaryOptions& options) {
+  command
+      .add_option("--smooth-iterations", options.smoothing_iterations,
+                  "smoothing iterations (default: from the texture radius, 5-40)")
+      ->check(CLI::PositiveNumber);
+  command
+      .add_option("--smoothing", options.scheme,
+                  "smoothing scheme: laplacian (paper 000 eq. 17) or taubin (less shrinkage)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, SmoothingScheme>{
+          {"laplacian", SmoothingScheme::Laplacian}, {"taubin", SmoothingScheme::Taubin}}))
+      ->default_str("laplacian");
 }
 
 }  // namespace
@@ -114,33 +174,47 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
   auto c = std::make_shared<ExtractCommand>();
   CLI::App* command = app.add_subcommand(
       "extract",
-      "Cut the relief out of a scanned mesh (paper 000 §4): classify the vertices from the "
-      "training spots, move the rough contour to the relief's foot (coarse evolution on the "
-      "classification, optimisation on integral planarity), cut the mesh along it");
+      "Cut the relief out of a scanned mesh (paper 000 §4, §5): move the rough contour to the "
+      "relief's foot and cut the mesh along it. classify: classify the vertices from the "
+      "training spots, coarse evolution on the classification, optimisation on integral "
+      "planarity. smooth: smooth the texture away, find the step on the smoothed mesh, map "
+      "back and optimise. auto: smooth, and classify if its checks fail (needs --spots). A "
+      "failed smooth or auto run writes report.json saying why and exits with 4");
   command->add_option("MESH", c->mesh, "mesh file")->required();
-  command->add_option("--spots", c->spots, "training spots (spots.json)")->required();
+  command->add_option("--spots", c->spots,
+                      "training spots (spots.json); needed by classify, optional for auto");
   command
       ->add_option("--contour", c->contour,
                    "rough initial contour(s) on the background (contour.json)")
       ->required();
   command->add_option("-o,--out", c->out, "output folder")->required();
-  command->add_option("--method", c->method, "segmentation approach (classify; smooth comes later)")
-      ->check(CLI::IsMember({"classify"}))
-      ->capture_default_str();
+  command->add_option("--method", c->options.method, "segmentation approach")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, ExtractionMethod>{{"classify", ExtractionMethod::Classify},
+                                                  {"smooth", ExtractionMethod::Smooth},
+                                                  {"auto", ExtractionMethod::Auto}}))
+      ->default_str("auto");
   command
-      ->add_option("--relief-height", c->options.boundary.relief_height,
-                   "relief height h (default: estimated from the coarse contour)")
+      ->add_option("--relief-height", c->relief_height,
+                   "relief height h (default: estimated from the step across the contour)")
       ->check(CLI::PositiveNumber);
+  add_smoothing_options(*command, c->options.smoothing);
   add_classifier_options(*command, c->options.classification, c->svm_search);
   command->callback([c, &global] {
     const auto start = std::chrono::steady_clock::now();
     ProgressBar progress(global, 9);
     progress.stage("reading " + c->mesh);
     const BuiltMesh built = read_mesh(c->mesh);
-    const SpotVertices spots = resolve_spots(built.mesh, read_spots(c->spots));
+    if (c->spots.empty() && c->options.method == ExtractionMethod::Classify) {
+      throw InvalidInput("extract --method classify needs --spots (or try --method smooth)");
+    }
+    std::optional<SpotVertices> spots;
+    if (!c->spots.empty()) spots = resolve_spots(built.mesh, read_spots(c->spots));
     const std::vector<Curve> contours = read_curves(c->contour);
     check_curves(built.mesh, contours);
     ExtractionOptions options = c->options;
+    options.boundary.relief_height = options.smoothing.relief_height = c->relief_height;
+    options.smoothing.texture_radius = options.classification.texture.radius;
     options.classification.tuning = c->svm_search ? SvmTuning::GridSearch : SvmTuning::Defaults;
     options.classification.progress = [&](std::string_view s) { progress.stage(std::string(s)); };
     const ReliefExtraction x = extract_relief(built.mesh, spots, contours, options);
@@ -149,11 +223,15 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const nlohmann::json json = report(*c, built.mesh, x, total);
     write_outputs(*c, built.mesh, x, json);
+    if (!x.failure.empty()) {
+      throw NoResult(fmt::format("{}: no relief written (report in {})", x.failure, c->out));
+    }
+    if (!x.fallback.empty()) spdlog::warn("smoothing failed ({}); used classification", x.fallback);
     for (const auto& problem : json["problems"]) spdlog::warn("{}", problem.get<std::string>());
     spdlog::info(
-        "relief: {} of {} vertices, {} faces after the cut; h = {:.3g}{}; {:.1f} s; "
+        "relief ({}): {} of {} vertices, {} faces after the cut; h = {:.3g}{}; {:.1f} s; "
         "written to {}",
-        std::count(x.labels.begin(), x.labels.end(), 1), x.labels.size(),
+        method_name(x.method), std::count(x.labels.begin(), x.labels.end(), 1), x.labels.size(),
         x.cut.relief.mesh.n_faces(), x.boundary.relief_height,
         x.boundary.height_estimated ? " (estimated)" : "", total, c->out);
   });

@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     error(fmt::format("{} (see --help)", e.what()).c_str());
     return cli::kUsage;
+  } catch (const cli::NoResult& e) {
+    error(e.what());
+    return cli::kNoResult;
   } catch (const InvalidInput& e) {
     error(e.what());
     return cli::kBadInput;

@@ -20,6 +20,33 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using detail::seconds_since;
 
+/// The normalised integral planarity P over balls of radius h, and E_f^o = -sign(P) P^2, within
+/// `reach` of the snakes (0 elsewhere).
+void planarity_fields(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& snakes, double h,
+                      double reach, VertexData<double>& p, VertexData<double>& energy) {
+  std::vector<Vertex> seeds;
+  for (const SnakeCurve& snake : snakes) {
+    for (const ClosestPoint& s : snake.snaxels) seeds.push_back(nearest_vertex(mesh, s.point));
+  }
+  BoundedDijkstra dijkstra(mesh);
+  std::vector<Vertex> band;
+  for (const Reached& r : dijkstra.run(seeds, reach)) band.push_back(r.vertex);
+  const FeatureMatrix f = texture_features(
+      mesh, {.radius = h,
+             .features = {FeatureId{Measure::Integral, LocalProperty::Planarity, 2}},
+             .vertices = band});
+  std::vector<double> magnitudes(band.size());
+  for (std::size_t i = 0; i < band.size(); ++i)
+    magnitudes[i] = std::abs(f.values(Eigen::Index(i), 0));
+  const double p99 = detail::quantile(magnitudes, 0.99);
+  const double scale = p99 > 0 ? p99 : 1.0;
+  for (std::size_t i = 0; i < band.size(); ++i) {
+    const double value = f.values(Eigen::Index(i), 0) / scale;
+    p[band[i]] = value;
+    energy[band[i]] = -(value > 0 ? 1 : -1) * value * value;
+  }
+}
+
 class BoundaryTracer {
  public:
   BoundaryTracer(const SurfaceMesh& mesh, std::span<const int> labels, double radius,
@@ -30,15 +57,14 @@ class BoundaryTracer {
         options_(options),
         surface_(mesh),
         normals_(vertex_normals(mesh)),
-        classification_(classification_energy(mesh, labels)),
-        edge_(mean_edge_length(mesh)) {}
+        classification_(classification_energy(mesh, labels)) {}
 
   ReliefBoundary run(const std::vector<Curve>& contours) {
     auto start = Clock::now();
-    coarse_segment_ = options_.coarse_segment > 0  ? options_.coarse_segment
-                      : options_.relief_height > 0 ? 0.9 * options_.relief_height
-                                                   : 0.5 * radius_;
-    for (const Curve& contour : contours) coarse(contour, coarse_segment_);
+    const double segment = options_.coarse_segment > 0  ? options_.coarse_segment
+                           : options_.relief_height > 0 ? 0.9 * options_.relief_height
+                                                        : 0.5 * radius_;
+    for (const Curve& contour : contours) coarse(contour, segment);
     result_.coarse_seconds = seconds_since(start);
     start = Clock::now();
     result_.relief_height = options_.relief_height > 0 ? options_.relief_height : estimate_height();
@@ -82,64 +108,22 @@ class BoundaryTracer {
   }
 
   double estimate_height() const {
-    std::vector<double> heights;
-    for (const SnakeCurve& snake : result_.coarse) {
-      try {
-        heights.push_back(estimate_relief_height(snake, mesh_, labels_, normals_, 2 * radius_));
-      } catch (const InvalidInput&) {  // this contour sees one class only; others may do
-      }
-    }
-    if (heights.empty()) {
+    try {
+      return std::abs(
+          estimate_relief_step(result_.coarse, mesh_, labels_, normals_, 2 * radius_).height);
+    } catch (const InvalidInput&) {
       throw InvalidInput(
           "the relief height cannot be estimated: no coarse contour ends near both classes "
           "(give --relief-height)");
     }
-    std::sort(heights.begin(), heights.end());
-    return std::abs(heights[heights.size() / 2]);
-  }
-
-  /// E_f^o = -sign(P) P^2 and P itself, normalised, near the coarse contours (0 elsewhere).
-  void planarity_fields(double h, VertexData<double>& p, VertexData<double>& energy) const {
-    std::vector<Vertex> seeds;
-    for (const SnakeCurve& snake : result_.coarse) {
-      for (const ClosestPoint& s : snake.snaxels) seeds.push_back(nearest_vertex(mesh_, s.point));
-    }
-    BoundedDijkstra dijkstra(mesh_);
-    std::vector<Vertex> band;
-    for (const Reached& r : dijkstra.run(seeds, 2 * h + coarse_segment_)) band.push_back(r.vertex);
-    const FeatureMatrix f = texture_features(
-        mesh_, {.radius = h,
-                .features = {FeatureId{Measure::Integral, LocalProperty::Planarity, 2}},
-                .vertices = band});
-    std::vector<double> magnitudes(band.size());
-    for (std::size_t i = 0; i < band.size(); ++i)
-      magnitudes[i] = std::abs(f.values(Eigen::Index(i), 0));
-    const double p99 = detail::quantile(magnitudes, 0.99);
-    const double scale = p99 > 0 ? p99 : 1.0;
-    for (std::size_t i = 0; i < band.size(); ++i) {
-      const double value = f.values(Eigen::Index(i), 0) / scale;
-      p[band[i]] = value;
-      energy[band[i]] = -(value > 0 ? 1 : -1) * value * value;
-    }
   }
 
   void optimise() {
-    const double h = result_.relief_height;
-    VertexData<double> p(mesh_.n_vertices(), 0.0), energy(mesh_.n_vertices(), 0.0);
-    planarity_fields(h, p, energy);
-    TensionEnergy tension(options_.tension);
-    BendingEnergy bending(options_.bending);
-    FieldEnergy feature(options_.planarity, mesh_, energy);
-    AttractionEnergy attraction(options_.attraction, mesh_, surface_, p, h, 0.5 * edge_);
-    const std::vector<EnergyTerm*> terms{&tension, &bending, &feature, &attraction};
-    for (std::size_t k = 0; k < result_.coarse.size(); ++k) {
-      SnakeCurve snake = resample(surface_, result_.coarse[k], edge_);
-      result_.final_reports.push_back(evolve_snake(snake, mesh_, surface_, normals_, terms,
-                                                   {.segment_length = edge_,
-                                                    .side = result_.sides[k],
-                                                    .max_iterations = options_.max_iterations}));
-      result_.final.push_back(std::move(snake));
-    }
+    OptimisedContours optimised =
+        optimise_contours(mesh_, surface_, normals_, result_.coarse, result_.sides,
+                          result_.relief_height, options_.optimisation);
+    result_.final = std::move(optimised.curves);
+    result_.final_reports = std::move(optimised.reports);
   }
 
   const SurfaceMesh& mesh_;
@@ -149,12 +133,44 @@ class BoundaryTracer {
   ClosestPointQuery surface_;
   VertexData<Vec3> normals_;
   VertexData<double> classification_;
-  double edge_;
-  double coarse_segment_ = 0;
   ReliefBoundary result_;
 };
 
 }  // namespace
+
+OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQuery& surface,
+                                    const VertexData<Vec3>& normals,
+                                    const std::vector<SnakeCurve>& snakes,
+                                    std::span<const SnakeSide> sides, double relief_height,
+                                    const ContourOptimisationOptions& options) {
+  const double h = relief_height;
+  if (!(h > 0)) throw InvalidInput(fmt::format("relief height {} is not positive", h));
+  if (sides.size() != snakes.size()) {
+    throw InvalidInput(fmt::format("{} sides for {} snakes", sides.size(), snakes.size()));
+  }
+  double segment = 0;  // the snakes' longest mean segment
+  for (const SnakeCurve& snake : snakes) {
+    segment =
+        std::max(segment, curve_length(snake) / double(std::max<std::size_t>(1, snake.size())));
+  }
+  const double edge = mean_edge_length(mesh);
+  VertexData<double> p(mesh.n_vertices(), 0.0), energy(mesh.n_vertices(), 0.0);
+  planarity_fields(mesh, snakes, h, 2 * h + segment, p, energy);
+  TensionEnergy tension(options.tension);
+  BendingEnergy bending(options.bending);
+  FieldEnergy feature(options.planarity, mesh, energy);
+  AttractionEnergy attraction(options.attraction, mesh, surface, p, h, 0.5 * edge);
+  const std::vector<EnergyTerm*> terms{&tension, &bending, &feature, &attraction};
+  OptimisedContours result;
+  for (std::size_t k = 0; k < snakes.size(); ++k) {
+    SnakeCurve snake = resample(surface, snakes[k], edge);
+    result.reports.push_back(evolve_snake(
+        snake, mesh, surface, normals, terms,
+        {.segment_length = edge, .side = sides[k], .max_iterations = options.max_iterations}));
+    result.curves.push_back(std::move(snake));
+  }
+  return result;
+}
 
 ReliefBoundary trace_relief_boundary(const SurfaceMesh& mesh, std::span<const int> labels,
                                      double texture_radius, const std::vector<Curve>& contours,

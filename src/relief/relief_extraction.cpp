@@ -1,7 +1,10 @@
 #include "reliefseg/relief/relief_extraction.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "relief_detail.h"
 #include "reliefseg/core/errors.h"
@@ -10,18 +13,49 @@
 
 namespace reliefseg {
 
-ReliefExtraction extract_relief(const SurfaceMesh& mesh, const SpotVertices& spots,
-                                const std::vector<Curve>& contours,
-                                const ExtractionOptions& options) {
-  ReliefExtraction result;
+namespace {
+
+void progress(const ExtractionOptions& options, std::string_view stage) {
+  if (options.classification.progress) options.classification.progress(stage);
+}
+
+void classify_and_trace(const SurfaceMesh& mesh, const SpotVertices& spots,
+                        const std::vector<Curve>& contours, const ExtractionOptions& options,
+                        ReliefExtraction& result) {
+  result.method = ExtractionMethod::Classify;
   result.classification = classify_relief(mesh, spots, options.classification);
-  if (options.classification.progress) options.classification.progress("moving the snakes");
-  result.boundary = trace_relief_boundary(mesh, result.classification.labels,
-                                          result.classification.radius, contours, options.boundary);
-  if (options.classification.progress) options.classification.progress("cutting the relief out");
+  progress(options, "moving the snakes");
+  result.boundary =
+      trace_relief_boundary(mesh, result.classification->labels, result.classification->radius,
+                            contours, options.boundary);
+}
+
+/// Regions of either side with fewer vertices than this are specks of a contour's wiggle (a
+/// vertex just across it): they join the side around them, so the cut leaves no crumbs.
+constexpr std::size_t kSpeckVertices = 10;
+
+/// Moves the vertices of every speck to the other side of the zero set; returns how many.
+std::size_t absorb_specks(const SurfaceMesh& mesh, VertexData<double>& distance) {
+  std::vector<int> side(mesh.n_vertices());
+  for (Vertex v : mesh.vertices()) side[v.idx()] = distance[v] >= 0;
+  const Regions regions = label_regions(mesh, side);
+  std::vector<std::size_t> size(regions.count, 0);
+  for (Vertex v : mesh.vertices()) ++size[regions.vertex_region[v]];
+  std::size_t moved = 0;
+  for (Vertex v : mesh.vertices()) {
+    if (size[regions.vertex_region[v]] >= kSpeckVertices) continue;
+    distance[v] = side[v.idx()] ? -std::max(std::abs(distance[v]), 1e-12) : std::abs(distance[v]);
+    ++moved;
+  }
+  return moved;
+}
+
+/// The region the final contours bound and the cut along them.
+void cut_out(const SurfaceMesh& mesh, ReliefExtraction& result) {
   const auto start = std::chrono::steady_clock::now();
-  const VertexData<double> distance =
+  VertexData<double> distance =
       signed_contour_distance(mesh, result.boundary.final, result.boundary.sides);
+  result.speck_vertices = absorb_specks(mesh, distance);
   result.labels.resize(mesh.n_vertices());
   for (Vertex v : mesh.vertices()) result.labels[v.idx()] = distance[v] >= 0;  // as the cut
   const std::size_t inside = std::size_t(std::count(result.labels.begin(), result.labels.end(), 1));
@@ -43,6 +77,37 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const SpotVertices& spo
   }
   result.cut = cut_along_zero_set(mesh, distance);
   result.region_seconds = detail::seconds_since(start);
+}
+
+}  // namespace
+
+ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<SpotVertices>& spots,
+                                const std::vector<Curve>& contours,
+                                const ExtractionOptions& options) {
+  ReliefExtraction result;
+  if (options.method == ExtractionMethod::Classify) {
+    if (!spots) throw InvalidInput("the classification approach needs training spots");
+    classify_and_trace(mesh, *spots, contours, options, result);
+  } else {
+    progress(options, "smoothing and moving the snakes");
+    result.method = ExtractionMethod::Smooth;
+    result.smoothing = trace_smoothed_boundary(mesh, contours, options.smoothing);
+    const std::string& failure = result.smoothing->failure;
+    result.boundary = result.smoothing->boundary;
+    if (failure.empty()) {
+    } else if (options.method == ExtractionMethod::Auto && spots) {
+      result.fallback = failure;
+      classify_and_trace(mesh, *spots, contours, options, result);
+    } else {
+      result.failure =
+          options.method == ExtractionMethod::Auto
+              ? fmt::format("{} (no training spots to fall back on classification)", failure)
+              : failure;
+      return result;
+    }
+  }
+  progress(options, "cutting the relief out");
+  cut_out(mesh, result);
   return result;
 }
 

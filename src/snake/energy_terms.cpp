@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "reliefseg/core/errors.h"
 
 namespace reliefseg {
@@ -26,8 +28,44 @@ double BendingEnergy::energy(const SnaxelContext& at, const ClosestPoint& candid
          (at.segment_length * at.segment_length);
 }
 
+namespace {
+
+/// The balancing rise of the deflation, at most this times its weight: without a bound it
+/// drives the curve over every feature (paper 000 §2.5 balances, not overpowers).
+constexpr double kMaxBoost = 0.5;
+
+/// The candidate's displacement towards the inward side, in segment lengths.
+double inward_displacement(const SnaxelContext& at, const ClosestPoint& candidate) {
+  return (candidate.position - at.curve.position(at.index)).dot(at.inward) / at.segment_length;
+}
+
+}  // namespace
+
+DeflationEnergy::DeflationEnergy(double weight, std::vector<const EnergyTerm*> balanced_against)
+    : EnergyTerm(weight), internal_(std::move(balanced_against)) {
+  if (!internal_.empty() && !(weight > 0)) {
+    throw InvalidInput(fmt::format("a balanced deflation needs a positive weight, not {}", weight));
+  }
+}
+
+void DeflationEnergy::begin_snaxel(const SnaxelContext& at) {
+  boost_ = 0;
+  if (internal_.empty()) return;
+  const auto internal = [&](const ClosestPoint& c) {
+    double e = 0;
+    for (const EnergyTerm* term : internal_) e += term->weight() * term->energy(at, c);
+    return e;
+  };
+  const double here = internal(at.curve.snaxels[at.index]);
+  for (const ClosestPoint& c : at.candidates) {
+    const double d = inward_displacement(at, c);
+    if (d > 0) boost_ = std::max(boost_, (internal(c) - here) / d);
+  }
+  boost_ = std::min(boost_ / weight(), kMaxBoost);
+}
+
 double DeflationEnergy::energy(const SnaxelContext& at, const ClosestPoint& candidate) const {
-  return -(candidate.position - at.curve.position(at.index)).dot(at.inward) / at.segment_length;
+  return -(1 + boost_) * inward_displacement(at, candidate);
 }
 
 double interpolate(const SurfaceMesh& mesh, const VertexData<double>& field,

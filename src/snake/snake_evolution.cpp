@@ -152,7 +152,6 @@ class GreedyEvolution {
       const SnaxelFrame frame = frame_at(curve_, i, mesh_, normals_, sign);
       if (frame.inward.squaredNorm() == 0) continue;
       const Vec3& inward = frame.inward;
-      const SnaxelContext context{curve_, i, frame.normal, inward, options_.segment_length};
       // An open snake's end on the mesh boundary slides along it.
       const bool sliding = !curve_.closed && (i == 0 || i + 1 == curve_.size()) &&
                            boundary_.contains(here.position, 1e-3 * options_.segment_length);
@@ -165,6 +164,8 @@ class GreedyEvolution {
         const Vec3 target = here.position + k * step_ * inward;
         candidates.push_back(surface_.closest(sliding ? boundary_.nearest(target) : target));
       }
+      const SnaxelContext context{curve_,    i, frame.normal, inward, options_.segment_length,
+                                  candidates};
       total.assign(candidates.size(), 0.0);
       for (EnergyTerm* term : terms_) {
         term->begin_snaxel(context);

@@ -304,7 +304,7 @@ TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
   const std::string inputs =
       quoted(scene / "mesh.ply") + " --spots " + quoted(scene / "spots.json");
   const CliRun r = run("extract " + inputs + " --contour " + quoted(scene / "contour.json") +
-                       " -o " + quoted(out));
+                       " --method classify -o " + quoted(out));
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* file : {"labels.txt", "boundary.json", "relief.ply", "background.ply",
                            "segmentation.ply", "snake.json", "report.json"}) {
@@ -344,6 +344,55 @@ TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
     EXPECT_NE(bad.err.find(expected), std::string::npos) << bad.err;
     EXPECT_FALSE(fs::exists(nowhere));
   }
+}
+
+TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
+  const fs::path figure = dir_ / "figure", lady = dir_ / "lady";
+  ASSERT_EQ(run("-q synth figure-pits --vertices 15000 -o " + quoted(figure)).code, 0);
+  ASSERT_EQ(run("-q synth lady-weak-step --vertices 15000 -o " + quoted(lady)).code, 0);
+  const auto extract = [&](const fs::path& scene, const std::string& options, const fs::path& out) {
+    return run("extract " + quoted(scene / "mesh.ply") + " --contour " +
+               quoted(scene / "contour.json") + " " + options + " -o " + quoted(out));
+  };
+  // A clear step, no spots: the relief, and the smoothed mesh beside it.
+  const fs::path smooth = dir_ / "smooth";
+  const CliRun ok = extract(figure, "--method smooth", smooth);
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  for (const char* file : {"labels.txt", "boundary.json", "relief.ply", "background.ply",
+                           "segmentation.ply", "smoothed.ply", "snake.json", "report.json"}) {
+    EXPECT_TRUE(fs::exists(smooth / file)) << file;
+  }
+  const auto report = nlohmann::json::parse(slurp(smooth / "report.json"));
+  EXPECT_EQ(report["method"], "smooth");
+  EXPECT_GT(report["smoothing"]["step_height"].get<double>(),
+            1.5 * report["smoothing"]["texture_height"].get<double>());
+  EXPECT_EQ(report["relief_components"], 1);
+  // The weak step: smoothing says why it failed (exit 4, one line), writes its report and
+  // smoothed mesh, and no relief.
+  const fs::path failed = dir_ / "failed";
+  const CliRun no = extract(lady, "--method smooth", failed);
+  EXPECT_EQ(no.code, 4) << no.err;
+  EXPECT_EQ(lines(no.err), 1u) << no.err;
+  EXPECT_FALSE(fs::exists(failed / "relief.ply"));
+  EXPECT_FALSE(fs::exists(failed / "labels.txt"));
+  EXPECT_TRUE(fs::exists(failed / "smoothed.ply"));
+  const auto why = nlohmann::json::parse(slurp(failed / "report.json"));
+  EXPECT_EQ(why["method"], "none");
+  EXPECT_NE(no.err.find(why["failure"].get<std::string>()), std::string::npos);
+  // auto with spots falls back on classification, and says why; without spots it cannot.
+  const fs::path fallback = dir_ / "fallback";
+  const CliRun classified =
+      extract(lady, "--method auto --spots " + quoted(lady / "spots.json"), fallback);
+  ASSERT_EQ(classified.code, 0) << classified.err;
+  const auto used = nlohmann::json::parse(slurp(fallback / "report.json"));
+  EXPECT_EQ(used["method"], "classify");
+  EXPECT_EQ(used["fallback"], why["failure"]);
+  EXPECT_TRUE(fs::exists(fallback / "relief.ply"));
+  EXPECT_EQ(extract(lady, "--method auto", dir_ / "auto").code, 4);
+  const CliRun no_spots = extract(lady, "--method classify", dir_ / "classify");
+  EXPECT_EQ(no_spots.code, 3);
+  EXPECT_NE(no_spots.err.find("needs --spots"), std::string::npos) << no_spots.err;
+  EXPECT_EQ(extract(lady, "--method smooth --smooth-iterations 0", dir_ / "zero").code, 2);
 }
 
 TEST_F(Cli, ScorePartsOnTheBenchmark) {

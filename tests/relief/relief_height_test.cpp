@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/synth/primitives.h"
@@ -9,47 +11,61 @@
 namespace reliefseg {
 namespace {
 
-/// A plane with a step of height `h` for x > 0.5 (a 0.05-wide ramp), labelled by the step.
+/// A plane with a step of height `h` for x > 0.5 (a 0.05-wide ramp), labelled by the step,
+/// and a texture of ridges z = a sin(2 pi y / 0.1) on the background.
 struct StepScene {
-  SurfaceMesh mesh = make_plane({.nx = 60, .ny = 60, .jitter = 0.3});
+  SurfaceMesh mesh = make_plane({.nx = 80, .ny = 80, .jitter = 0.3});
   std::vector<int> labels;
-  explicit StepScene(double h) {
+  explicit StepScene(double h, double a = 0) {
     for (Vertex v : mesh.vertices()) {
       Vec3& p = mesh.position(v);
       p.z() = h * std::clamp((p.x() - 0.5) / 0.05, 0.0, 1.0);
+      if (p.x() < 0.5) p.z() += a * std::sin(2 * std::numbers::pi * p.y() / 0.1);
       labels.push_back(p.x() > 0.5);
     }
   }
 };
 
-SnakeCurve line_at(const SurfaceMesh& mesh, double x) {
+std::vector<SnakeCurve> line_at(const SurfaceMesh& mesh, double x) {
   const ClosestPointQuery surface(mesh);
   SnakeCurve snake{.closed = false};
   for (int k = 1; k < 10; ++k) snake.snaxels.push_back(surface.closest(Vec3(x, 0.1 * k, 0)));
-  return snake;
+  return {snake};
 }
 
 TEST(ReliefHeight, MeasuresTheStepOfARaisedOrEngravedRelief) {
   for (double h : {0.1, -0.05}) {
     const StepScene scene(h);
     const VertexData<Vec3> normals = vertex_normals(scene.mesh);
-    const double estimate =
-        estimate_relief_height(line_at(scene.mesh, 0.45), scene.mesh, scene.labels, normals, 0.25);
-    EXPECT_NEAR(estimate, h, 0.05 * std::abs(h)) << h;
+    const ReliefStep step =
+        estimate_relief_step(line_at(scene.mesh, 0.45), scene.mesh, scene.labels, normals, 0.25);
+    EXPECT_NEAR(step.height, h, 0.05 * std::abs(h)) << h;
+    EXPECT_LT(step.texture, 0.02 * std::abs(h)) << h;  // a flat background
   }
+}
+
+TEST(ReliefHeight, MeasuresTheBackgroundTexture) {
+  // Ridges of amplitude a: the background's offsets spread over about 2 a.
+  const double a = 0.01;
+  const StepScene scene(0.1, a);
+  const VertexData<Vec3> normals = vertex_normals(scene.mesh);
+  const ReliefStep step =
+      estimate_relief_step(line_at(scene.mesh, 0.45), scene.mesh, scene.labels, normals, 0.25);
+  EXPECT_NEAR(step.height, 0.1, 0.01);
+  EXPECT_NEAR(step.texture, 2 * a, 0.2 * a);
 }
 
 TEST(ReliefHeight, RefusesASnakeThatSeesOneClass) {
   const StepScene scene(0.1);
   const VertexData<Vec3> normals = vertex_normals(scene.mesh);
   EXPECT_THROW(
-      estimate_relief_height(line_at(scene.mesh, 0.1), scene.mesh, scene.labels, normals, 0.1),
+      estimate_relief_step(line_at(scene.mesh, 0.1), scene.mesh, scene.labels, normals, 0.1),
       InvalidInput);
   EXPECT_THROW(
-      estimate_relief_height(line_at(scene.mesh, 0.45), scene.mesh, scene.labels, normals, 0),
+      estimate_relief_step(line_at(scene.mesh, 0.45), scene.mesh, scene.labels, normals, 0),
       InvalidInput);
-  EXPECT_THROW(estimate_relief_height(line_at(scene.mesh, 0.45), scene.mesh, std::vector<int>{1, 0},
-                                      normals, 0.1),
+  EXPECT_THROW(estimate_relief_step(line_at(scene.mesh, 0.45), scene.mesh, std::vector<int>{1, 0},
+                                    normals, 0.1),
                InvalidInput);
 }
 

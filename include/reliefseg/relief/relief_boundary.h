@@ -3,23 +3,52 @@
 #include <span>
 #include <vector>
 
+#include "reliefseg/relief/relief_height.h"
 #include "reliefseg/snake/snake_evolution.h"
 
 namespace reliefseg {
 
+/// Weights of the contour optimisation's energy terms (snake/energy_terms.h).
+struct ContourOptimisationOptions {
+  double tension = 1;
+  double bending = 0.3;
+  double planarity = 1;   ///< E_f^o, eq. 15
+  double attraction = 1;  ///< E_a, eq. 16
+  int max_iterations = 400;
+};
+
+/// The contours after the optimisation phase, with one report per contour.
+struct OptimisedContours {
+  std::vector<SnakeCurve> curves;
+  std::vector<EvolutionReport> reports;
+};
+
+/// Contour optimisation (paper 000 §4.3.2, and §5.3 for the smoothing approach): each snake,
+/// lying near the relief's foot, is resampled to the mean edge length and evolved towards
+/// `sides[k]` with tension, bending, E_f^o = -sign(P) P^2 (eq. 15) on the integral planarity P
+/// over geodesic balls of radius h (texture/texture_features.h, computed only within 2 h plus
+/// a segment of the snakes, normalised by its 99th percentile of |P|) and the attraction E_a
+/// (eq. 16) with reach h; no deflation.
+/// \throw InvalidInput if h is not positive, or as evolve_snake.
+OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQuery& surface,
+                                    const VertexData<Vec3>& normals,
+                                    const std::vector<SnakeCurve>& snakes,
+                                    std::span<const SnakeSide> sides, double relief_height,
+                                    const ContourOptimisationOptions& options = {});
+
 struct ReliefBoundaryOptions {
   double relief_height = 0;   ///< h, model units; 0 = estimated from the coarse contours
   double coarse_segment = 0;  ///< coarse segment length; 0 = 0.9 h if h is given, else r / 2
-  double tension = 1;         ///< weights of the energy terms (snake/energy_terms.h)
+  double tension = 1;         ///< coarse weights of the energy terms (snake/energy_terms.h)
   double bending = 0.3;
-  double deflation = 1;       ///< coarse phase only
-  double classification = 3;  ///< eq. 14, coarse phase
-  double planarity = 1;       ///< eq. 15, optimisation phase
-  double attraction = 1;      ///< eq. 16, optimisation phase
-  int max_iterations = 400;   ///< per phase and contour
+  double deflation = 1;
+  double classification = 3;  ///< eq. 14
+  int max_iterations = 400;   ///< coarse phase, per contour
+  ContourOptimisationOptions optimisation;
 };
 
-/// The relief boundary found by the two snake phases of the classification approach.
+/// The relief boundary found by the two snake phases of the classification approach (or, for
+/// the smoothing approach, its coarse contours mapped back and optimised).
 struct ReliefBoundary {
   std::vector<SnakeCurve> coarse;  ///< after the coarse evolution, one per contour
   std::vector<SnakeCurve> final;   ///< after the contour optimisation
@@ -34,12 +63,9 @@ struct ReliefBoundary {
 /// and joined on the surface (snake/snake_curve.h); the coarse evolution uses the
 /// classification energy E_f^c (eq. 14) with deflation, tension and bending, at the coarse
 /// segment length; h is then estimated from the step across the coarse contours
-/// (relief/relief_height.h) unless given; the contour optimisation resamples to the mean edge
-/// length and uses E_f^o (eq. 15) on the integral planarity P over geodesic balls of radius h
-/// (texture/texture_features.h, computed only within 2 h plus a segment of the coarse contours,
-/// normalised by its 99th percentile of |P|) and the attraction E_a (eq. 16) with reach h,
-/// without deflation. A closed contour moves into the side it encloses; an open one into the
-/// side where the classification finds more relief. Vertex normals are angle weighted.
+/// (relief/relief_height.h, within 2 r) unless given; then optimise_contours. A closed contour
+/// moves into the side it encloses; an open one into the side where the classification finds
+/// more relief. Vertex normals are angle weighted.
 /// \throw InvalidInput for an unusable contour (snake/snake_curve.h), labels that are not one
 ///        0/1 per vertex, a non-positive texture radius, or a height that cannot be estimated.
 ReliefBoundary trace_relief_boundary(const SurfaceMesh& mesh, std::span<const int> labels,

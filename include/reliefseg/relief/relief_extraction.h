@@ -1,35 +1,56 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "reliefseg/relief/cut_mesh.h"
 #include "reliefseg/relief/relief_boundary.h"
 #include "reliefseg/relief/relief_classification.h"
+#include "reliefseg/relief/smoothed_boundary.h"
 
 namespace reliefseg {
 
-struct ExtractionOptions {
-  ClassificationOptions classification;
-  ReliefBoundaryOptions boundary;
+/// Which of paper 000's approaches finds the boundary.
+enum class ExtractionMethod {
+  Classify,  ///< §4: classification from training spots, then the two snake phases
+  Smooth,    ///< §5: Laplacian smoothing, the smooth-background snake, optimisation
+  Auto,      ///< smoothing first; the classification approach if smoothing's checks fail
 };
 
-/// The relief cut out of its scan by the classification approach (paper 000 §4).
+struct ExtractionOptions {
+  ExtractionMethod method = ExtractionMethod::Auto;
+  ClassificationOptions classification;
+  ReliefBoundaryOptions boundary;
+  SmoothedBoundaryOptions smoothing;
+};
+
+/// The relief cut out of its scan (paper 000's output), or why it could not be.
 struct ReliefExtraction {
-  ReliefClassification classification;
-  ReliefBoundary boundary;
+  ExtractionMethod method = ExtractionMethod::Classify;  ///< the approach that gave the result
+  std::string failure;   ///< empty on success; else why there is no relief (nothing below is set)
+  std::string fallback;  ///< Auto falling back on classification: why smoothing's was not used
+  std::optional<ReliefClassification> classification;  ///< when the classification ran
+  std::optional<SmoothedBoundary> smoothing;           ///< when the smoothing approach ran
+  ReliefBoundary boundary;            ///< the boundary of the approach that gave the result
   std::vector<int> labels;            ///< per vertex: 1 = inside the relief region
   CutMeshes cut;                      ///< the mesh cut along the final contours
   std::size_t relief_components = 0;  ///< connected parts of the relief region (1 expected)
+  std::size_t speck_vertices = 0;     ///< vertices of specks moved to the side around them
   double region_seconds = 0;          ///< the region and the cut
 };
 
-/// Classifies the vertices from the spots (relief/relief_classification.h), moves each initial
-/// contour to the relief boundary (relief/relief_boundary.h), takes the region the final
-/// contours bound (relief/contour_region.h) and cuts the mesh along them (relief/cut_mesh.h).
-/// \throw InvalidInput as those, or if the region is empty (the contours collapsed) or is the
-///        whole mesh.
-ReliefExtraction extract_relief(const SurfaceMesh& mesh, const SpotVertices& spots,
+/// Finds the relief boundary by `options.method` and cuts the relief out: Classify classifies
+/// the vertices from the spots (relief/relief_classification.h) and moves each initial
+/// contour to the relief boundary (relief/relief_boundary.h); Smooth runs
+/// relief/smoothed_boundary.h and, if its checks fail, returns the failure instead of a relief;
+/// Auto runs Smooth and falls back on Classify when its checks fail and spots are given. Then
+/// the region the final contours bound (relief/contour_region.h) is cut out along them
+/// (relief/cut_mesh.h), after moving specks (regions of either side under 10 vertices, left by
+/// a contour's wiggle) to the side around them.
+/// \throw InvalidInput as those, if Classify has no spots, or if the region is empty (the
+///        contours collapsed) or is the whole mesh.
+ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<SpotVertices>& spots,
                                 const std::vector<Curve>& contours,
                                 const ExtractionOptions& options = {});
 

@@ -6,20 +6,27 @@
 
 namespace reliefseg {
 
-/// Estimates the relief height h from the step across a snake lying near the relief's foot
+/// The step across contours lying near a relief's foot, and the background texture beside it.
+struct ReliefStep {
+  double height = 0;   ///< h: signed, negative for an engraving (model units)
+  double texture = 0;  ///< the background's relief: 2nd to 98th percentile of its offsets
+};
+
+/// Estimates the relief height h from the step across snakes lying near the relief's foot
 /// (paper 000 §4.3.2 uses h for the segment length, the planarity ball and the attraction
-/// reach). Around each snaxel, the vertices within geodesic distance `radius` are split by
-/// their classification label; a least-squares plane is fitted to the background ones (its
-/// normal oriented like their vertex `normals`), and the snaxel's step is the 90th percentile
-/// of the relief vertices' offsets from that plane (its top rather than its wall; the 10th
-/// for an engraving). h is the median step over the snaxels (at most 64, evenly spread) whose
-/// balls hold at least 10
-/// vertices of each class; signed, negative for an engraving. On a curved base the plane's
-/// sagitta over `radius` biases it.
+/// reach), and the height of the background texture beside them (paper 000 §5: the smoothing
+/// approach needs a step higher than the texture). Around each snaxel (at most 64 per snake,
+/// evenly spread), the vertices within geodesic distance `radius` are split by their label; a
+/// least-squares plane is fitted to the background ones (its normal oriented like their vertex
+/// `normals`), the snaxel's step is the 90th percentile of the relief vertices' offsets from
+/// that plane (its top rather than its wall; the 10th for an engraving), and its texture the
+/// spread of the background vertices' offsets (98th minus 2nd percentile). Both are medians
+/// over the snaxels whose balls hold at least 10 vertices of each class. On a curved base the
+/// plane's sagitta over `radius` biases both.
 /// \throw InvalidInput if radius is not positive, there is not one 0/1 label per vertex, or no
 ///        snaxel sees both classes.
-double estimate_relief_height(const SnakeCurve& snake, const SurfaceMesh& mesh,
-                              std::span<const int> labels, const VertexData<Vec3>& normals,
-                              double radius);
+ReliefStep estimate_relief_step(std::span<const SnakeCurve> snakes, const SurfaceMesh& mesh,
+                                std::span<const int> labels, const VertexData<Vec3>& normals,
+                                double radius);
 
 }  // namespace reliefseg

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "reliefseg/core/closest_point.h"
 #include "reliefseg/snake/snake_curve.h"
@@ -15,6 +16,8 @@ struct SnaxelContext {
   Vec3 inward;            ///< unit direction in the tangent plane, across the curve, to the side
                           ///< the snake moves into
   double segment_length;  ///< the phase's target segment length
+  std::span<const ClosestPoint> candidates;  ///< the positions about to be assessed, the
+                                             ///< snaxel's own among them
 };
 
 /// One term of the snake energy (paper 000 §4.3): the energy of moving a snaxel to a candidate
@@ -48,13 +51,23 @@ class BendingEnergy : public EnergyTerm {
   double energy(const SnaxelContext& at, const ClosestPoint& candidate) const override;
 };
 
-/// Deflation E_d: minus the displacement towards the inward side, in segment lengths: a constant
-/// pull that drives the snake on where the feature energy is flat; its weight sets the pull
-/// against the internal terms.
+/// Deflation E_d: minus the displacement towards the inward side, in segment lengths, a pull
+/// that drives the snake on where the feature energy is flat. Given the internal terms, its
+/// strength is balanced dynamically against them (the authors' smooth-background snake, paper
+/// 000 §2.5): for each snaxel it is raised by the largest rise of the weighted internal energy
+/// per unit of inward displacement among the snaxel's candidates, up to half its weight, so that
+/// the internal terms hold the curve back less where it must bend into a concavity; otherwise
+/// the weight alone sets the pull against them.
+/// 	hrow InvalidInput if balanced with a weight that is not positive.
 class DeflationEnergy : public EnergyTerm {
  public:
-  using EnergyTerm::EnergyTerm;
+  explicit DeflationEnergy(double weight, std::vector<const EnergyTerm*> balanced_against = {});
+  void begin_snaxel(const SnaxelContext& at) override;
   double energy(const SnaxelContext& at, const ClosestPoint& candidate) const override;
+
+ private:
+  std::vector<const EnergyTerm*> internal_;
+  double boost_ = 0;  // the balancing rise, in units of the weight
 };
 
 /// A feature energy given per vertex and interpolated linearly inside faces: E_f^c = 0.5 Label

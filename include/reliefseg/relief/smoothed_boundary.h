@@ -1,0 +1,67 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "reliefseg/relief/mesh_smoothing.h"
+#include "reliefseg/relief/relief_boundary.h"
+
+namespace reliefseg {
+
+struct SmoothedBoundaryOptions {
+  SmoothingScheme scheme = SmoothingScheme::Laplacian;
+  int smoothing_iterations = 0;  ///< 0 = default_smoothing_iterations(r, mean edge length)
+  double texture_radius = 0;     ///< r, the texture's scale; 0 = 8 x mean edge length
+  double relief_height = 0;      ///< h; 0 = estimated from the step across the contours
+  double segment = 0;            ///< coarse segment length on the smoothed mesh; 0 = r / 2
+  int refinements = 1;           ///< refinement phases: each halves the segment length
+  double tension = 1;            ///< weights of the smoothed mesh's energy terms
+  double bending = 0.3;
+  double deflation = 1;           ///< balanced against tension and bending (snake/energy_terms.h)
+  double step = 10;               ///< the step energy E_f = -sign(P) P^2 on the smoothed mesh
+  int max_iterations = 400;       ///< per phase and contour
+  double min_step_ratio = 1.5;    ///< fail unless h is at least this times the texture height
+  double min_step_support = 0.5;  ///< fail unless this fraction of the contour lies on a step
+  ContourOptimisationOptions optimisation;
+};
+
+/// The relief boundary found by the smoothing approach, or why it was not.
+struct SmoothedBoundary {
+  SurfaceMesh smoothed;  ///< the input, smoothed (same topology)
+  int smoothing_iterations = 0;
+  std::vector<SnakeCurve> on_smoothed;  ///< the contours after the evolution on the smoothed mesh
+  /// coarse: on_smoothed mapped back onto the input; final: optimised there; the coarse
+  /// seconds include the smoothing and the evolution on the smoothed mesh.
+  ReliefBoundary boundary;
+  ReliefStep step;          ///< across the final contours, on the input mesh
+  double step_support = 0;  ///< fraction of the smoothed contours' snaxels on a concave step
+  std::string failure;      ///< empty when the result passed the checks; else why it failed
+  double smoothing_seconds = 0;
+};
+
+/// The smoothing approach to the relief boundary (paper 000 §3.2, §5), for raised reliefs:
+/// 1. the mesh is smoothed (relief/mesh_smoothing.h) until the texture is gone;
+/// 2. on the smoothed mesh, the authors' smooth-background snake (§2.5): each contour, snapped
+///    and joined on the input, moves at the coarse segment length with tension, bending, a
+///    deflation balanced against them, and the step energy -sign(P) P^2 on the smoothed mesh's
+///    1-ring planarity P (eq. 1, normalised by its 99th percentile of |P|), whose well is the
+///    concave foot of the smoothed step; then each refinement phase halves the segment length
+///    (to no less than 2 mean edge lengths) and moves on, so that the snake explores
+///    concavities narrower than a coarse segment;
+/// 3. the snaxels keep their faces and barycentric coordinates on the input mesh (§5.3);
+///    h is estimated from the step across them (relief/relief_height.h, within 2 r, the region
+///    they bound taken as relief) unless given, and they are optimised there exactly as in the
+///    classification approach (optimise_contours).
+/// A closed contour moves into what it encloses, an open one towards the side that rises.
+/// Checks, the first to fail named in `failure`: the contours collapsed (their region holds
+/// no vertex); a phase on the smoothed mesh ran out of iterations (nothing held the snake);
+/// fewer than min_step_support of the smoothed contours' snaxels lie on a concave
+/// step (P at least a quarter of its 99th percentile): no step survived the smoothing; the
+/// region is not raised; the step across the final contours is under min_step_ratio times the
+/// texture beside them (the step is no higher than the texture).
+/// \throw InvalidInput for an unusable contour (snake/snake_curve.h) or option.
+SmoothedBoundary trace_smoothed_boundary(const SurfaceMesh& mesh,
+                                         const std::vector<Curve>& contours,
+                                         const SmoothedBoundaryOptions& options = {});
+
+}  // namespace reliefseg

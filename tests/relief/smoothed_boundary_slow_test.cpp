@@ -1,0 +1,79 @@
+// The smoothing approach on every synthetic scene, and the automatic choice on the weak step
+// (label "slow").
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "reliefseg/eval/boundary_distance.h"
+#include "reliefseg/eval/label_scores.h"
+#include "reliefseg/relief/relief_extraction.h"
+#include "reliefseg/synth/relief_scene.h"
+
+namespace reliefseg {
+namespace {
+
+/// Floors of the region's kappa (0.02 under the measured, docs/snakes.md) and ceilings of the
+/// final contour's distance to the truth in mean edge lengths (mean and 95th percentile, about
+/// 15% over the measured); the target is a kappa of 0.95 and a mean of 0.75.
+struct Expected {
+  const char* scene;
+  double kappa, mean, p95;
+};
+constexpr Expected kClearSteps[] = {
+    {"bird-dimples", 0.93, 0.6, 1.6},    {"men-two-textures", 0.93, 0.66, 1.35},
+    {"letters-knurl", 0.86, 0.75, 1.15}, {"band-grooves", 0.96, 0.9, 1.4},
+    {"vase-bird", 0.90, 0.6, 1.25},      {"figure-pits", 0.95, 0.56, 1.1},
+};
+
+std::vector<int> truth_of(const ReliefScene& scene) {
+  return {scene.labels.begin(), scene.labels.end()};
+}
+
+TEST(SmoothedBoundaryScenes, SmoothingApproachOnEveryClearStep) {
+  for (const Expected& expected : kClearSteps) {
+    const ReliefScene scene = make_scene(find_scene(expected.scene));
+    const ReliefExtraction x = extract_relief(scene.mesh, std::nullopt, scene.contours,
+                                              {.method = ExtractionMethod::Smooth});
+    ASSERT_TRUE(x.failure.empty()) << expected.scene << ": " << x.failure;
+    std::vector<Curve> final;
+    for (const SnakeCurve& s : x.boundary.final) final.push_back(to_curve(s));
+    const double e = scene.mean_edge_length;
+    const BoundaryDistance d = boundary_distance(final, scene.boundary, 0.25 * e, e);
+    const double kappa = score_labels(truth_of(scene), x.labels).kappa;
+    const SmoothedBoundary& s = *x.smoothing;
+    std::printf(
+        "%-18s %d iterations, step %.2f (true %.2f) over texture %.2f, support %.2f  final "
+        "%.2f/%.2f (truth to final %.2f/%.2f)  %.2f + %.2f + %.2f s  kappa %.3f\n",
+        expected.scene, s.smoothing_iterations, s.step.height, scene.relief_height, s.step.texture,
+        s.step_support, d.predicted_to_truth.mean, d.predicted_to_truth.p95,
+        d.truth_to_predicted.mean, d.truth_to_predicted.p95, s.smoothing_seconds,
+        x.boundary.coarse_seconds - s.smoothing_seconds, x.boundary.optimisation_seconds, kappa);
+    EXPECT_GE(kappa, expected.kappa) << expected.scene;
+    EXPECT_LE(d.predicted_to_truth.mean, expected.mean) << expected.scene;
+    EXPECT_LE(d.predicted_to_truth.p95, expected.p95) << expected.scene;
+    // Measured: +15% on letters-knurl (the plane fitted across the cylinder's curve), +8% on
+    // band-grooves, within 5% on the others.
+    EXPECT_NEAR(x.boundary.relief_height, scene.relief_height, 0.2 * scene.relief_height)
+        << expected.scene;
+  }
+}
+
+TEST(SmoothedBoundaryScenes, TheWeakStepFailsBySmoothingAndAutoFallsBackOnClassification) {
+  const ReliefScene scene = make_scene(find_scene("lady-weak-step"));
+  const ReliefExtraction smooth = extract_relief(scene.mesh, std::nullopt, scene.contours,
+                                                 {.method = ExtractionMethod::Smooth});
+  std::printf("smooth: %s\n", smooth.failure.c_str());
+  EXPECT_FALSE(smooth.failure.empty());
+  EXPECT_TRUE(smooth.labels.empty());
+  const ReliefExtraction x = extract_relief(scene.mesh, resolve_spots(scene.mesh, scene.spots),
+                                            scene.contours, {.method = ExtractionMethod::Auto});
+  ASSERT_TRUE(x.failure.empty()) << x.failure;
+  EXPECT_EQ(x.method, ExtractionMethod::Classify);
+  EXPECT_EQ(x.fallback, smooth.failure);
+  const double kappa = score_labels(truth_of(scene), x.labels).kappa;
+  std::printf("auto: kappa %.3f\n", kappa);
+  EXPECT_GE(kappa, 0.88);  // the classification approach's floor (relief_boundary_slow_test)
+}
+
+}  // namespace
+}  // namespace reliefseg

@@ -1,0 +1,128 @@
+#include "reliefseg/relief/smoothed_boundary.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/relief/contour_region.h"
+#include "reliefseg/synth/primitives.h"
+#include "snake/snake_test_support.h"
+
+namespace reliefseg {
+namespace {
+
+/// A raised disc of radius 0.25 and height h (a 0.03-wide smooth wall outside it) on a plane
+/// whose background carries egg-box texture of amplitude a and period 0.08 (8 mean edges).
+struct TexturedDisc {
+  static constexpr double kRadius = 0.25, kWall = 0.03, kPeriod = 0.08;
+  static constexpr PlaneOptions kGrid{.nx = 100, .ny = 100, .jitter = 0.3};
+  SurfaceMesh mesh = make_plane(kGrid);
+  explicit TexturedDisc(double h, double a = 0.01) {
+    for (Vertex v : mesh.vertices()) {
+      Vec3& p = mesh.position(v);
+      const double r = std::hypot(p.x() - 0.5, p.y() - 0.5);
+      const double t = std::clamp((kRadius + kWall - r) / kWall, 0.0, 1.0);
+      const double w = 2 * std::numbers::pi / kPeriod;
+      p.z() = h * t * t * (3 - 2 * t) + (1 - t) * a * std::sin(w * p.x()) * std::sin(w * p.y());
+    }
+  }
+  bool inside(const Vec3& p) const {
+    return std::hypot(p.x() - 0.5, p.y() - 0.5) < kRadius + kWall;
+  }
+};
+
+const SmoothedBoundaryOptions kOptions{.texture_radius = TexturedDisc::kPeriod};
+
+TEST(SmoothedBoundary, FindsTheFootOfADiscOnATexturedPlane) {
+  const TexturedDisc scene(0.06);
+  const SmoothedBoundary s =
+      trace_smoothed_boundary(scene.mesh, {test::circle(0.5, 0.5, 0.45, 16)}, kOptions);
+  ASSERT_TRUE(s.failure.empty()) << s.failure;
+  EXPECT_EQ(s.smoothing_iterations,
+            default_smoothing_iterations(TexturedDisc::kPeriod, mean_edge_length(scene.mesh)));
+  EXPECT_EQ(s.smoothed.n_vertices(), scene.mesh.n_vertices());
+  const ReliefBoundary& b = s.boundary;
+  ASSERT_EQ(b.final.size(), 1u);
+  EXPECT_TRUE(b.height_estimated);
+  EXPECT_NEAR(b.relief_height, 0.06, 0.006);
+  EXPECT_NEAR(s.step.height, 0.06, 0.006);
+  EXPECT_GT(s.step_support, 0.9);
+  // The egg box spreads its offsets over 2 a = 0.02 (a little less, sampled on vertices).
+  EXPECT_NEAR(s.step.texture, 0.02, 0.004);
+  // Distances to the foot (grid cell 0.01): the coarse contour mapped back from the smoothed
+  // mesh (measured: mean 0.012, worst 0.094), the final one (0.0044, 0.026).
+  const double foot = TexturedDisc::kRadius + TexturedDisc::kWall;
+  const auto off_foot = [&](const SnakeCurve& snake) {
+    double sum = 0, worst = 0;
+    for (const ClosestPoint& p : snake.snaxels) {
+      const double off = std::abs(std::hypot(p.position.x() - 0.5, p.position.y() - 0.5) - foot);
+      sum += off, worst = std::max(worst, off);
+    }
+    return std::pair{sum / double(snake.size()), worst};
+  };
+  EXPECT_LT(off_foot(b.coarse[0]).first, 0.02);
+  EXPECT_LT(off_foot(b.final[0]).first, 0.006);
+  EXPECT_LT(off_foot(b.final[0]).second, 0.035);
+  // The region the final contour bounds: measured 88 of 10,201 vertices on the wrong side.
+  const std::vector<int> region = contour_region(scene.mesh, b.final, b.sides);
+  std::size_t wrong = 0;
+  for (Vertex v : scene.mesh.vertices()) {
+    wrong += region[v.idx()] != int(scene.inside(scene.mesh.position(v)));
+  }
+  EXPECT_LT(wrong, scene.mesh.n_vertices() / 70);
+}
+
+TEST(SmoothedBoundary, SaysSoWhenTheStepIsNoHigherThanTheTexture) {
+  const std::vector<Curve> contour{test::circle(0.5, 0.5, 0.45, 16)};
+  // A step no higher than the texture (0.012 against 0.02): the snake finds nothing that holds
+  // it (measured: it runs out of iterations).
+  const TexturedDisc weak(0.012, 0.01);
+  EXPECT_FALSE(trace_smoothed_boundary(weak.mesh, contour, kOptions).failure.empty());
+  // No relief at all.
+  const TexturedDisc flat(0, 0.01);
+  EXPECT_FALSE(trace_smoothed_boundary(flat.mesh, contour, kOptions).failure.empty());
+  // The clear step (0.06 over 0.02) against a demand of 4 times the texture.
+  const TexturedDisc clear(0.06);
+  SmoothedBoundaryOptions demanding = kOptions;
+  demanding.min_step_ratio = 4;
+  const std::string failure = trace_smoothed_boundary(clear.mesh, contour, demanding).failure;
+  EXPECT_NE(failure.find("is not 4 times higher than the texture"), std::string::npos) << failure;
+}
+
+TEST(SmoothedBoundary, OpenContoursMoveTowardsTheRisingSide) {
+  // A band 0.3 < y < 0.7 raised by 0.06 across the plane, two open contours beside it.
+  SurfaceMesh mesh = make_plane({.nx = 100, .ny = 100, .jitter = 0.3});
+  for (Vertex v : mesh.vertices()) {
+    Vec3& p = mesh.position(v);
+    const double d = std::min(p.y() - 0.3, 0.7 - p.y());  // > 0 inside the band
+    const double t = std::clamp(d / 0.03 + 1, 0.0, 1.0);
+    p.z() = 0.06 * t * t * (3 - 2 * t);
+  }
+  const Curve below{.closed = false, .points = {Vec3(0, 0.15, 0), Vec3(1, 0.15, 0)}};
+  const Curve above{.closed = false, .points = {Vec3(1, 0.85, 0), Vec3(0, 0.85, 0)}};
+  const SmoothedBoundary s = trace_smoothed_boundary(mesh, {below, above}, kOptions);
+  ASSERT_TRUE(s.failure.empty()) << s.failure;
+  // Each moves up to the band's foot, y = 0.27 below and 0.73 above (measured 0.2665, 0.7337).
+  for (std::size_t k = 0; k < 2; ++k) {
+    double mean_y = 0;
+    for (const ClosestPoint& p : s.boundary.final[k].snaxels) mean_y += p.position.y();
+    EXPECT_NEAR(mean_y / double(s.boundary.final[k].size()), k == 0 ? 0.27 : 0.73, 0.006);
+  }
+}
+
+TEST(SmoothedBoundary, RefusesUnusableInput) {
+  const TexturedDisc scene(0.06);
+  const std::vector<Curve> contour{test::circle(0.5, 0.5, 0.45, 16)};
+  EXPECT_THROW(trace_smoothed_boundary(scene.mesh, {}), InvalidInput);
+  EXPECT_THROW(trace_smoothed_boundary(scene.mesh, contour, {.relief_height = -1}), InvalidInput);
+  EXPECT_THROW(trace_smoothed_boundary(scene.mesh, contour, {.smoothing_iterations = -2}),
+               InvalidInput);
+  EXPECT_THROW(trace_smoothed_boundary(scene.mesh, {test::circle(0.5, 0.5, 0.45, 2)}),
+               InvalidInput);
+}
+
+}  // namespace
+}  // namespace reliefseg
