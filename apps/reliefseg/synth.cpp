@@ -62,6 +62,7 @@ void write_scene(const SynthOptions& options, const SceneSpec& spec, const Relie
       {"wall_slope_deg", spec.wall_slope_deg},
       {"relief_vertices", std::count(labels.begin(), labels.end(), 1)},
       {"boundary_curves", scene.boundary.size()},
+      {"hole_contours", scene.hole_contours},
   };
   write_file_atomically(dir / "scene.json", info.dump(2) + "\n");
 }

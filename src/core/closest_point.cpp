@@ -1,6 +1,7 @@
 #include "reliefseg/core/closest_point.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -60,6 +61,8 @@ ClosestPointQuery::ClosestPointQuery(const SurfaceMesh& mesh) : mesh_(mesh) {
   nodes_.reserve(2 * mesh.n_faces() / kLeafSize + 2);
   nodes_.emplace_back();
   build(0, 0, Index(faces_.size()), centroids);
+  corners_.reserve(faces_.size());
+  for (Face f : faces_) corners_.push_back(mesh.face_vertices(f));
 }
 
 void ClosestPointQuery::build(Index node, Index begin, Index end,
@@ -91,27 +94,29 @@ void ClosestPointQuery::build(Index node, Index begin, Index end,
 ClosestPoint ClosestPointQuery::closest(const Vec3& p) const {
   ClosestPoint best;
   double best_squared = std::numeric_limits<double>::infinity();
-  // Depth-first, nearer child first, each entry with its box's squared distance.
-  std::vector<std::pair<double, Index>> stack{{nodes_[0].box.squaredExteriorDistance(p), 0}};
-  while (!stack.empty()) {
-    const auto [box_squared, index] = stack.back();
-    stack.pop_back();
+  // Depth-first, nearer child first, each entry with its box's squared distance. The tree is
+  // balanced (median splits), so the stack holds at most one entry per level plus one.
+  std::array<std::pair<double, Index>, 128> stack;
+  std::size_t top = 0;
+  stack[top++] = {nodes_[0].box.squaredExteriorDistance(p), 0};
+  while (top > 0) {
+    const auto [box_squared, index] = stack[--top];
     if (box_squared >= best_squared) continue;
     const Node& node = nodes_[index];
     if (node.count == 0) {
       const double left = nodes_[node.first].box.squaredExteriorDistance(p);
       const double right = nodes_[node.first + 1].box.squaredExteriorDistance(p);
       if (left <= right) {
-        stack.emplace_back(right, node.first + 1);
-        stack.emplace_back(left, node.first);
+        stack[top++] = {right, node.first + 1};
+        stack[top++] = {left, node.first};
       } else {
-        stack.emplace_back(left, node.first);
-        stack.emplace_back(right, node.first + 1);
+        stack[top++] = {left, node.first};
+        stack[top++] = {right, node.first + 1};
       }
       continue;
     }
     for (Index i = node.first; i < node.first + node.count; ++i) {
-      const auto [a, b, c] = mesh_.face_vertices(faces_[i]);
+      const auto [a, b, c] = corners_[i];
       const Vec3& pa = mesh_.position(a);
       const Vec3& pb = mesh_.position(b);
       const Vec3& pc = mesh_.position(c);

@@ -20,9 +20,9 @@ struct ContourSegments {
   std::vector<std::vector<Vec3>> across;    // per contour and segment i (i to i + 1)
 };
 
-ContourSegments segments(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
+ContourSegments segments(const SurfaceMesh& mesh, const VertexData<Vec3>& normals,
+                         const std::vector<SnakeCurve>& contours,
                          std::span<const SnakeSide> sides) {
-  const VertexData<Vec3> normals = vertex_normals(mesh);
   ContourSegments s;
   for (std::size_t k = 0; k < contours.size(); ++k) {
     const SnakeCurve& c = contours[k];
@@ -46,6 +46,38 @@ ContourSegments segments(const SurfaceMesh& mesh, const std::vector<SnakeCurve>&
   return s;
 }
 
+/// The signed distance of p to its nearest contour segment (among those at its 8 nearest
+/// snaxels), positive on the segment's side.
+double signed_distance(const ContourSegments& s, const VertexKdTree& tree,
+                       const std::vector<SnakeCurve>& contours, const Vec3& p) {
+  double best = std::numeric_limits<double>::infinity(), side = 0;
+  for (const Neighbour& n : tree.k_nearest(p, 8)) {
+    const std::size_t point = n.vertex.idx(), k = s.contour[point], i = s.index[point];
+    const SnakeCurve& c = contours[k];
+    // The segments at snaxel i: before it (i - 1 to i) and after it (i to i + 1).
+    for (const bool after : {false, true}) {
+      if (!c.closed && ((!after && i == 0) || (after && i + 1 == c.size()))) continue;
+      const std::size_t segment = after ? i : c.previous(i);
+      const Vec3& a = c.position(segment);
+      const Vec3& b = c.position(c.next(segment));
+      const Vec3 ab = b - a;
+      const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+      const Vec3 q = a + t * ab;
+      const double d = (p - q).norm();
+      Vec3 across = s.across[k][segment];
+      // At a snaxel, the pseudo-normal of both of its segments.
+      if (t == 0 || t == 1) {
+        const std::size_t corner = t == 0 ? segment : c.next(segment);
+        across = Vec3::Zero();
+        if (c.closed || corner > 0) across += s.across[k][c.previous(corner)];
+        if (c.closed || corner + 1 < c.size()) across += s.across[k][corner];
+      }
+      if (d < best - 1e-12) best = d, side = (p - q).dot(across);
+    }
+  }
+  return side > 0 ? best : -best;
+}
+
 }  // namespace
 
 VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
@@ -58,38 +90,13 @@ VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
   for (const SnakeCurve& c : contours) {
     if (c.size() < 2) throw InvalidInput("a contour of fewer than 2 snaxels bounds nothing");
   }
-  const ContourSegments s = segments(mesh, contours, sides);
+  const ContourSegments s = segments(mesh, vertex_normals(mesh), contours, sides);
   const VertexKdTree tree(s.points);
   VertexData<double> distance(mesh.n_vertices(), 0.0);
 #pragma omp parallel for schedule(static)
   for (std::int64_t vi = 0; vi < std::int64_t(mesh.n_vertices()); ++vi) {
-    const Vec3& p = mesh.position(Vertex(static_cast<Index>(vi)));
-    double best = std::numeric_limits<double>::infinity(), side = 0;
-    for (const Neighbour& n : tree.k_nearest(p, 8)) {
-      const std::size_t point = n.vertex.idx(), k = s.contour[point], i = s.index[point];
-      const SnakeCurve& c = contours[k];
-      // The segments at snaxel i: before it (i - 1 to i) and after it (i to i + 1).
-      for (const bool after : {false, true}) {
-        if (!c.closed && ((!after && i == 0) || (after && i + 1 == c.size()))) continue;
-        const std::size_t segment = after ? i : c.previous(i);
-        const Vec3& a = c.position(segment);
-        const Vec3& b = c.position(c.next(segment));
-        const Vec3 ab = b - a;
-        const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-        const Vec3 q = a + t * ab;
-        const double d = (p - q).norm();
-        Vec3 across = s.across[k][segment];
-        // At a snaxel, the pseudo-normal of both of its segments.
-        if (t == 0 || t == 1) {
-          const std::size_t corner = t == 0 ? segment : c.next(segment);
-          across = Vec3::Zero();
-          if (c.closed || corner > 0) across += s.across[k][c.previous(corner)];
-          if (c.closed || corner + 1 < c.size()) across += s.across[k][corner];
-        }
-        if (d < best - 1e-12) best = d, side = (p - q).dot(across);
-      }
-    }
-    distance[Vertex(static_cast<Index>(vi))] = side > 0 ? best : -best;
+    const Vertex v(static_cast<Index>(vi));
+    distance[v] = signed_distance(s, tree, contours, mesh.position(v));
   }
   return distance;
 }
@@ -100,6 +107,27 @@ std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<Snake
   std::vector<int> labels(mesh.n_vertices());
   for (Vertex v : mesh.vertices()) labels[v.idx()] = distance[v] >= 0;
   return labels;
+}
+
+std::vector<bool> hole_contours(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours) {
+  std::vector<int> depth(contours.size(), 0);
+  const auto closed =
+      std::count_if(contours.begin(), contours.end(), [](const SnakeCurve& c) { return c.closed; });
+  if (closed < 2) return std::vector<bool>(contours.size(), false);
+  const VertexData<Vec3> normals = vertex_normals(mesh);
+  for (std::size_t k = 0; k < contours.size(); ++k) {
+    if (!contours[k].closed || contours[k].size() < 2) continue;
+    const std::vector<SnakeCurve> outer{contours[k]};
+    const ContourSegments s = segments(mesh, normals, outer, std::array{SnakeSide::Enclosed});
+    const VertexKdTree tree(s.points);
+    for (std::size_t j = 0; j < contours.size(); ++j) {
+      if (j == k || !contours[j].closed || contours[j].snaxels.empty()) continue;
+      depth[j] += signed_distance(s, tree, outer, contours[j].position(0)) > 0;
+    }
+  }
+  std::vector<bool> holes(contours.size());
+  for (std::size_t k = 0; k < contours.size(); ++k) holes[k] = depth[k] % 2 == 1;
+  return holes;
 }
 
 }  // namespace reliefseg

@@ -81,7 +81,7 @@ int default_smoothing_iterations(double texture_radius, double mean_edge) {
                                    texture_radius, mean_edge));
   }
   const double ratio = texture_radius / mean_edge;
-  return std::clamp(int(std::lround(ratio * ratio / 8)), 5, 40);
+  return std::clamp(int(std::lround(ratio * ratio / 12.5)), 5, 40);
 }
 
 }  // namespace reliefseg

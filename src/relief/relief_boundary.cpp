@@ -10,6 +10,7 @@
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
+#include "reliefseg/relief/contour_region.h"
 #include "reliefseg/relief/relief_height.h"
 #include "reliefseg/texture/texture_features.h"
 
@@ -64,7 +65,17 @@ class BoundaryTracer {
     const double segment = options_.coarse_segment > 0  ? options_.coarse_segment
                            : options_.relief_height > 0 ? 0.9 * options_.relief_height
                                                         : 0.5 * radius_;
-    for (const Curve& contour : contours) coarse(contour, segment);
+    std::vector<SnakeCurve> snakes;
+    for (const Curve& contour : contours) {
+      snakes.push_back(initial_snake(mesh_, surface_, contour, segment));
+    }
+    const std::vector<bool> holes = hole_contours(mesh_, snakes);
+    for (std::size_t k = 0; k < snakes.size(); ++k) {
+      const SnakeSide side = !snakes[k].closed ? relief_side(snakes[k])
+                             : holes[k]        ? SnakeSide::Outside
+                                               : SnakeSide::Enclosed;
+      coarse(std::move(snakes[k]), side, segment);
+    }
     result_.coarse_seconds = seconds_since(start);
     start = Clock::now();
     result_.relief_height = options_.relief_height > 0 ? options_.relief_height : estimate_height();
@@ -75,9 +86,7 @@ class BoundaryTracer {
   }
 
  private:
-  void coarse(const Curve& contour, double segment) {
-    SnakeCurve snake = initial_snake(mesh_, surface_, contour, segment);
-    const SnakeSide side = contour.closed ? SnakeSide::Enclosed : relief_side(snake);
+  void coarse(SnakeCurve snake, SnakeSide side, double segment) {
     TensionEnergy tension(options_.tension);
     BendingEnergy bending(options_.bending);
     DeflationEnergy deflation(options_.deflation);

@@ -77,7 +77,19 @@ class SmoothedTracer {
     const SmoothedSurface smoothed(smooth_mesh(
         mesh_, {.scheme = options_.scheme, .iterations = result_.smoothing_iterations}));
     result_.smoothing_seconds = seconds_since(start);
-    for (const Curve& contour : contours) evolve_on(smoothed, contour);
+    const double segment = options_.segment > 0 ? options_.segment : 0.5 * radius_;
+    std::vector<SnakeCurve> snakes;
+    for (const Curve& contour : contours) {
+      snakes.push_back(initial_snake(mesh_, surface_, contour, segment));
+    }
+    const std::vector<bool> holes = hole_contours(mesh_, snakes);
+    for (std::size_t k = 0; k < snakes.size(); ++k) {
+      SnakeCurve snake = resample(smoothed.surface, carried_to(smoothed.mesh, snakes[k]), segment);
+      const SnakeSide side = !snake.closed ? rising_side(smoothed, snake)
+                             : holes[k]    ? SnakeSide::Outside
+                                           : SnakeSide::Enclosed;
+      evolve_on(smoothed, std::move(snake), side, segment);
+    }
     ReliefBoundary& b = result_.boundary;
     for (const SnakeCurve& s : result_.on_smoothed) b.coarse.push_back(carried_to(mesh_, s));
     result_.step_support = step_support(smoothed);
@@ -91,12 +103,8 @@ class SmoothedTracer {
 
  private:
   /// The smooth-background snake's coarse and refinement phases for one contour.
-  void evolve_on(const SmoothedSurface& smoothed, const Curve& contour) {
-    double segment = options_.segment > 0 ? options_.segment : 0.5 * radius_;
-    SnakeCurve snake = resample(
-        smoothed.surface,
-        carried_to(smoothed.mesh, initial_snake(mesh_, surface_, contour, segment)), segment);
-    const SnakeSide side = contour.closed ? SnakeSide::Enclosed : rising_side(smoothed, snake);
+  void evolve_on(const SmoothedSurface& smoothed, SnakeCurve snake, SnakeSide side,
+                 double segment) {
     TensionEnergy tension(options_.tension);
     BendingEnergy bending(options_.bending);
     DeflationEnergy deflation(options_.deflation, {&tension, &bending});

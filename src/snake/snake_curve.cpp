@@ -14,7 +14,8 @@ namespace reliefseg {
 
 namespace {
 
-/// Shortest edge paths between vertices, searched within a few times their straight distance.
+/// Shortest edge paths between vertices, searched within 1.5 times their straight distance
+/// first (enough on a surface that does not fold between them), then without bound.
 class EdgePaths {
  public:
   explicit EdgePaths(const SurfaceMesh& mesh)
@@ -24,7 +25,7 @@ class EdgePaths {
   /// not connected.
   std::vector<Vertex> operator()(Vertex from, Vertex to) {
     const double straight = (mesh_.position(from) - mesh_.position(to)).norm();
-    for (double bound : {4 * straight + 1e-9, std::numeric_limits<double>::infinity()}) {
+    for (double bound : {1.5 * straight + 1e-9, std::numeric_limits<double>::infinity()}) {
       // Dijkstra from `to`, then down the distances from `from`.
       const std::vector<Reached>& reached = dijkstra_.run(std::array{to}, bound);
       for (const Reached& r : reached) distance_[r.vertex.idx()] = r.distance;

@@ -51,7 +51,7 @@ double side_sign(const SnakeCurve& curve, const SurfaceMesh& mesh, const VertexD
   if (side == SnakeSide::Left) return 1;
   if (side == SnakeSide::Right) return -1;
   // Enclosed: the sign of the curve's area about its mean normal (positive when it turns
-  // counter-clockwise, seen from outside, so that its left is inside).
+  // counter-clockwise, seen from outside, so that its left is inside); Outside the opposite.
   Vec3 mean_normal = Vec3::Zero(), centre = Vec3::Zero();
   for (const ClosestPoint& s : curve.snaxels) {
     mean_normal += interpolated_normal(mesh, normals, s.point);
@@ -62,7 +62,8 @@ double side_sign(const SnakeCurve& curve, const SurfaceMesh& mesh, const VertexD
   for (std::size_t i = 0; i < curve.size(); ++i) {
     area += (curve.position(i) - centre).cross(curve.position(curve.next(i)) - centre);
   }
-  return area.dot(mean_normal) >= 0 ? 1 : -1;
+  const double enclosed = area.dot(mean_normal) >= 0 ? 1 : -1;
+  return side == SnakeSide::Enclosed ? enclosed : -enclosed;
 }
 
 /// The mesh boundary as segments, for the ends of open snakes to slide along.
@@ -235,7 +236,7 @@ class GreedyEvolution {
 };
 
 void check_side(const SnakeCurve& curve, SnakeSide side) {
-  if (!curve.closed && side == SnakeSide::Enclosed) {
+  if (!curve.closed && (side == SnakeSide::Enclosed || side == SnakeSide::Outside)) {
     throw InvalidInput("an open snake encloses nothing: give the side it moves into");
   }
 }

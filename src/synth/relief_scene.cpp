@@ -300,19 +300,28 @@ ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options) {
   const double cell = 0.2;
   scene.boundary =
       to_curves(field, synth_detail::iso_contours(distance, kPatchWidth, kPatchHeight, cell), 0);
-  // The user's rough contour: the outline pushed out by 3 h onto the background.
-  const double offset = 3 * spec.step_height;
-  const auto outside = [&](const Vec2& p) { return field.distance(p) - offset; };
-  std::vector<synth_detail::Polyline2d> outlines =
-      synth_detail::iso_contours(outside, kPatchWidth, kPatchHeight, cell);
-  // A user draws around the relief, not around the holes of the pushed-out outline: a closed
-  // loop whose outside (beyond its leftmost point) lies within the outline is such a hole.
-  std::erase_if(outlines, [&](const synth_detail::Polyline2d& line) {
+  // The user's rough contours: the outline pushed out by 3 h onto the background, and a loop
+  // inside each hole of the relief (the background it encloses), h / 2 off its wall.
+  const auto offset_by = [&](double offset) {
+    return [&field, offset](const Vec2& p) { return field.distance(p) - offset; };
+  };
+  // A closed loop of an offset outline whose outside (beyond its leftmost point) lies within
+  // the outline goes round a hole of it.
+  const auto goes_round_a_hole = [&](const synth_detail::Polyline2d& line, double offset) {
     if (!line.closed) return false;
     const Vec2 left = *std::min_element(line.points.begin(), line.points.end(),
                                         [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
-    return outside(left - Vec2(cell, 0)) < 0;
-  });
+    return offset_by(offset)(left - Vec2(cell, 0)) < 0;
+  };
+  const double around = 3 * spec.step_height, in_holes = 0.5 * spec.step_height;
+  std::vector<synth_detail::Polyline2d> outlines =
+      synth_detail::iso_contours(offset_by(around), kPatchWidth, kPatchHeight, cell);
+  std::erase_if(outlines, [&](const auto& line) { return goes_round_a_hole(line, around); });
+  std::vector<synth_detail::Polyline2d> holes =
+      synth_detail::iso_contours(offset_by(in_holes), kPatchWidth, kPatchHeight, cell);
+  std::erase_if(holes, [&](const auto& line) { return !goes_round_a_hole(line, in_holes); });
+  scene.hole_contours = holes.size();
+  outlines.insert(outlines.end(), holes.begin(), holes.end());
   scene.contours = to_curves(field, outlines, 32);
   scene.spots = make_spots(spec, field, scene.mean_edge_length);
   return scene;

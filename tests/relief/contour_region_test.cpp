@@ -81,5 +81,30 @@ TEST(ContourRegion, OpenContoursBoundTheSideTheyMovedInto) {
       InvalidInput);
 }
 
+TEST(ContourRegion, AContourInsideAnotherIsAHoleOfTheRelief) {
+  const SurfaceMesh mesh = make_plane({.nx = 50, .ny = 50, .jitter = 0.3});
+  const ClosestPointQuery surface(mesh);
+  // Around a ring, in its hole, inside an island in that hole, elsewhere, and an open one.
+  const std::vector<SnakeCurve> contours{
+      snake_of(surface, test::circle(0.35, 0.5, 0.3, 40)),
+      snake_of(surface, test::circle(0.35, 0.5, 0.15, 30)),
+      snake_of(surface, test::circle(0.35, 0.5, 0.05, 12)),
+      snake_of(surface, test::circle(0.85, 0.5, 0.1, 12)),
+      snake_of(surface, {.closed = false, .points = {Vec3(0.7, 0.02, 0), Vec3(0.98, 0.1, 0)}})};
+  EXPECT_EQ(hole_contours(mesh, contours), (std::vector<bool>{false, true, false, false, false}));
+  // Moving outwards, the hole's contour leaves its inside out of the region.
+  const std::vector<SnakeCurve> ring(contours.begin(), contours.begin() + 2);
+  const std::vector<int> region =
+      contour_region(mesh, ring, std::vector<SnakeSide>{SnakeSide::Enclosed, SnakeSide::Outside});
+  for (Vertex v : mesh.vertices()) {
+    const double r = (mesh.position(v) - Vec3(0.35, 0.5, 0)).norm();
+    if (std::abs(r - 0.3) < 0.02 || std::abs(r - 0.15) < 0.02) continue;  // on a polygon's chord
+    EXPECT_EQ(region[v.idx()], r < 0.3 && r > 0.15) << r;
+  }
+  // One closed contour, or none: nothing to be a hole of.
+  EXPECT_EQ(hole_contours(mesh, {contours[1]}), std::vector<bool>{false});
+  EXPECT_TRUE(hole_contours(mesh, {}).empty());
+}
+
 }  // namespace
 }  // namespace reliefseg

@@ -85,8 +85,8 @@ TEST(MeshSmoothing, TaubinShrinksASphereFarLessThanLaplacian) {
 }
 
 TEST(MeshSmoothing, DefaultIterationsFollowTheTextureScaleAndRefuseBadInput) {
-  EXPECT_EQ(default_smoothing_iterations(8, 1), 8);
-  EXPECT_EQ(default_smoothing_iterations(12, 1), 18);
+  EXPECT_EQ(default_smoothing_iterations(8, 1), 5);
+  EXPECT_EQ(default_smoothing_iterations(12, 1), 12);
   EXPECT_EQ(default_smoothing_iterations(1, 1), 5);
   EXPECT_EQ(default_smoothing_iterations(100, 1), 40);
   EXPECT_THROW(default_smoothing_iterations(0, 1), InvalidInput);

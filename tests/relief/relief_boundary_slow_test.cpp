@@ -15,7 +15,7 @@ namespace reliefseg {
 namespace {
 
 /// Ceilings of the final contour's distance to the truth in mean edge lengths (predicted to
-/// truth mean and 95th percentile), 10-20% above what was measured (docs/classification.md);
+/// truth mean and 95th percentile), 10-20% above what was measured (docs/snakes.md);
 /// the target is a mean of 0.75 and a 95th percentile of 2.
 struct Ceiling {
   const char* scene;
@@ -23,9 +23,9 @@ struct Ceiling {
   double kappa;  ///< floor of the region's kappa against the truth, 0.02 under the measured
 };
 constexpr Ceiling kCeilings[] = {
-    {"bird-dimples", 0.75, 2.1, 0.89},     {"figure-pits", 0.95, 1.9, 0.94},
+    {"bird-dimples", 0.8, 2.1, 0.92},      {"figure-pits", 0.95, 1.9, 0.94},
     {"men-two-textures", 1.35, 2.1, 0.90}, {"lady-weak-step", 1.1, 5.0, 0.88},
-    {"letters-knurl", 1.3, 4.0, 0.82},     {"vase-bird", 6.2, 9.2, 0.63},
+    {"letters-knurl", 1.25, 2.5, 0.91},    {"vase-bird", 6.6, 9.2, 0.62},
     {"band-grooves", 1.7, 2.4, 0.94},  // two open contours
 };
 
@@ -53,9 +53,10 @@ TEST(ReliefBoundaryScenes, ClassificationApproachOnEveryScene) {
     EXPECT_GE(kappa, ceiling.kappa) << ceiling.scene;
     EXPECT_LE(df.predicted_to_truth.mean, ceiling.mean) << ceiling.scene;
     EXPECT_LE(df.predicted_to_truth.p95, ceiling.p95) << ceiling.scene;
-    // Measured: -25% on the vase (the plane fitted to the background sags on its curved base),
-    // -22% on band-grooves, 1-14% on the other five.
-    EXPECT_NEAR(b.relief_height, scene.relief_height, 0.3 * scene.relief_height) << ceiling.scene;
+    // Measured: -31% on the vase (the plane fitted to the background sags on its curved base,
+    // and its coarse contours stop in the classifier's halo), -23% on band-grooves, 1-14% on
+    // the other five.
+    EXPECT_NEAR(b.relief_height, scene.relief_height, 0.35 * scene.relief_height) << ceiling.scene;
   }
 }
 

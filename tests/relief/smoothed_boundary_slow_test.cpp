@@ -12,17 +12,17 @@
 namespace reliefseg {
 namespace {
 
-/// Floors of the region's kappa (0.02 under the measured, docs/snakes.md) and ceilings of the
+/// Floors of the region's kappa (0.02 under the measured, docs/smoothing.md) and ceilings of the
 /// final contour's distance to the truth in mean edge lengths (mean and 95th percentile, about
-/// 15% over the measured); the target is a kappa of 0.95 and a mean of 0.75.
+/// 15% over the measured), and the targets: a kappa of 0.95 and a mean of 0.75.
 struct Expected {
   const char* scene;
   double kappa, mean, p95;
 };
 constexpr Expected kClearSteps[] = {
-    {"bird-dimples", 0.93, 0.6, 1.6},    {"men-two-textures", 0.93, 0.66, 1.35},
-    {"letters-knurl", 0.86, 0.75, 1.15}, {"band-grooves", 0.96, 0.9, 1.4},
-    {"vase-bird", 0.90, 0.6, 1.25},      {"figure-pits", 0.95, 0.56, 1.1},
+    {"bird-dimples", 0.95, 0.52, 1.16}, {"men-two-textures", 0.94, 0.61, 1.0},
+    {"letters-knurl", 0.95, 0.72, 1.0}, {"band-grooves", 0.96, 0.74, 1.14},
+    {"vase-bird", 0.95, 0.53, 1.0},     {"figure-pits", 0.96, 0.53, 1.04},
 };
 
 std::vector<int> truth_of(const ReliefScene& scene) {
@@ -49,6 +49,8 @@ TEST(SmoothedBoundaryScenes, SmoothingApproachOnEveryClearStep) {
         d.truth_to_predicted.mean, d.truth_to_predicted.p95, s.smoothing_seconds,
         x.boundary.coarse_seconds - s.smoothing_seconds, x.boundary.optimisation_seconds, kappa);
     EXPECT_GE(kappa, expected.kappa) << expected.scene;
+    EXPECT_GE(kappa, 0.95) << expected.scene;  // the targets
+    EXPECT_LE(d.predicted_to_truth.mean, 0.75) << expected.scene;
     EXPECT_LE(d.predicted_to_truth.mean, expected.mean) << expected.scene;
     EXPECT_LE(d.predicted_to_truth.p95, expected.p95) << expected.scene;
     // Measured: +15% on letters-knurl (the plane fitted across the cylinder's curve), +8% on

@@ -92,6 +92,32 @@ TEST(SmoothedBoundary, SaysSoWhenTheStepIsNoHigherThanTheTexture) {
   EXPECT_NE(failure.find("is not 4 times higher than the texture"), std::string::npos) << failure;
 }
 
+TEST(SmoothedBoundary, AContourInAHoleMovesOutToItsWall) {
+  // A ring 0.15 < r < 0.3 raised by 0.06, its walls (0.03 wide) outside it: feet at 0.12 and
+  // 0.33. One contour around it, one in its hole 0.04 off the inner foot: a growing snake's
+  // tension and bending hold it back, so it starts near the wall (from r = 0.04, 0.08 off, it
+  // stays where it is, measured).
+  SurfaceMesh mesh = make_plane(TexturedDisc::kGrid);
+  for (Vertex v : mesh.vertices()) {
+    Vec3& p = mesh.position(v);
+    const double r = std::hypot(p.x() - 0.5, p.y() - 0.5);
+    const double d = std::min(r - 0.15, 0.3 - r);  // > 0 on the ring's top
+    const double t = std::clamp(d / 0.03 + 1, 0.0, 1.0);
+    p.z() = 0.06 * t * t * (3 - 2 * t);
+  }
+  const SmoothedBoundary s = trace_smoothed_boundary(
+      mesh, {test::circle(0.5, 0.5, 0.45, 16), test::circle(0.5, 0.5, 0.08, 12)}, kOptions);
+  ASSERT_TRUE(s.failure.empty()) << s.failure;
+  EXPECT_EQ(s.boundary.sides, (std::vector<SnakeSide>{SnakeSide::Enclosed, SnakeSide::Outside}));
+  for (std::size_t k = 0; k < 2; ++k) {
+    double mean_r = 0;
+    for (const ClosestPoint& p : s.boundary.final[k].snaxels) {
+      mean_r += std::hypot(p.position.x() - 0.5, p.position.y() - 0.5);
+    }
+    EXPECT_NEAR(mean_r / double(s.boundary.final[k].size()), k == 0 ? 0.33 : 0.12, 0.006) << k;
+  }
+}
+
 TEST(SmoothedBoundary, OpenContoursMoveTowardsTheRisingSide) {
   // A band 0.3 < y < 0.7 raised by 0.06 across the plane, two open contours beside it.
   SurfaceMesh mesh = make_plane({.nx = 100, .ny = 100, .jitter = 0.3});

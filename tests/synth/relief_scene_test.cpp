@@ -107,11 +107,19 @@ TEST_P(Scenes, GroundTruthMatchesTheGeometry) {
   EXPECT_GE(scene.spots.relief.size(), 3u);
   EXPECT_GE(scene.spots.background.size(), 4u);
   check_curves(mesh, scene.contours);
-  for (const Curve& c : scene.contours) {
+  // One contour inside each hole of the relief (one fewer than its closed boundary curves per
+  // part): the bird's gap between legs and branch, the counter of the 'R'.
+  const bool holed = spec.shape == ReliefShape::Bird || spec.shape == ReliefShape::Letters;
+  EXPECT_EQ(scene.hole_contours, holed ? 1u : 0u);
+  for (std::size_t k = 0; k < scene.contours.size(); ++k) {
+    const Curve& c = scene.contours[k];
+    const bool in_hole = k + scene.hole_contours >= scene.contours.size();
     EXPECT_EQ(c.closed, spec.shape != ReliefShape::Band);
     for (const Vec3& p : c.points) {
       EXPECT_EQ(scene.labels[vertices.nearest(p).vertex.idx()], 0);
-      EXPECT_GT(boundary_tree.nearest(p).distance, 2 * scene.relief_height);
+      // Around the relief 3 h off it, in a hole h / 2 off its wall (the iso-line's sampling
+      // and the base's curvature take a little of either).
+      EXPECT_GT(boundary_tree.nearest(p).distance, (in_hole ? 0.4 : 2) * scene.relief_height);
     }
   }
 }

@@ -34,6 +34,7 @@ class ClosestPointQuery {
 
   const SurfaceMesh& mesh_;
   std::vector<Face> faces_;
+  std::vector<std::array<Vertex, 3>> corners_;  ///< of faces_[i], for the leaves' tests
   std::vector<Node> nodes_;
 };
 

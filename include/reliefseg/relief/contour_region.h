@@ -14,7 +14,7 @@ namespace reliefseg {
 /// right). Closed contours thus bound what they enclose; open ones, with the mesh boundary,
 /// the part on their side.
 /// \throw InvalidInput if there are no contours, a contour has fewer than 2 snaxels, the side
-///        count differs, or a side is Enclosed for an open contour.
+///        count differs, or a side is Enclosed or Outside for an open contour.
 VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
                                            const std::vector<SnakeCurve>& contours,
                                            std::span<const SnakeSide> sides);
@@ -24,5 +24,12 @@ VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
 /// 0 elsewhere. \throw InvalidInput as signed_contour_distance.
 std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
                                 std::span<const SnakeSide> sides);
+
+/// Which contours are holes of the relief: the closed ones inside an odd number of the other
+/// closed contours (the counter of a letter, the gap between a figure's legs and the ground it
+/// stands on), whose relief lies outside them, so their snakes move outwards
+/// (SnakeSide::Outside). Nesting is tested at each contour's first snaxel, by the signed
+/// distance above. Open contours are not holes.
+std::vector<bool> hole_contours(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours);
 
 }  // namespace reliefseg

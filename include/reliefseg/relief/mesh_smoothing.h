@@ -24,8 +24,9 @@ SurfaceMesh smooth_mesh(const SurfaceMesh& mesh, const SmoothingOptions& options
 
 /// The default number of smoothing iterations for texture of scale `texture_radius` on a mesh
 /// of mean edge length `mean_edge`: the umbrella step spreads a vertex over about
-/// mean_edge * sqrt(iterations / 2), and (r / mean_edge)^2 / 8 iterations spread it over r / 4
-/// (10 iterations when r is 9 edges), clamped to [5, 40].
+/// mean_edge * sqrt(iterations / 2), and (r / mean_edge)^2 / 12.5 iterations spread it over
+/// r / 5 (5 iterations for the default r of 8 mean edges, the low end of the paper's 5-10),
+/// clamped to [5, 40]. \throw InvalidInput unless both are positive.
 int default_smoothing_iterations(double texture_radius, double mean_edge);
 
 }  // namespace reliefseg

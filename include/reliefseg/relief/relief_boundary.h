@@ -64,8 +64,9 @@ struct ReliefBoundary {
 /// classification energy E_f^c (eq. 14) with deflation, tension and bending, at the coarse
 /// segment length; h is then estimated from the step across the coarse contours
 /// (relief/relief_height.h, within 2 r) unless given; then optimise_contours. A closed contour
-/// moves into the side it encloses; an open one into the side where the classification finds
-/// more relief. Vertex normals are angle weighted.
+/// moves into the side it encloses, or outwards if it is a hole (relief/contour_region.h); an
+/// open one into the side where the classification finds more relief. Vertex normals are
+/// angle weighted.
 /// \throw InvalidInput for an unusable contour (snake/snake_curve.h), labels that are not one
 ///        0/1 per vertex, a non-positive texture radius, or a height that cannot be estimated.
 ReliefBoundary trace_relief_boundary(const SurfaceMesh& mesh, std::span<const int> labels,

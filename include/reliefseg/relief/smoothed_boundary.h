@@ -52,7 +52,8 @@ struct SmoothedBoundary {
 ///    h is estimated from the step across them (relief/relief_height.h, within 2 r, the region
 ///    they bound taken as relief) unless given, and they are optimised there exactly as in the
 ///    classification approach (optimise_contours).
-/// A closed contour moves into what it encloses, an open one towards the side that rises.
+/// A closed contour moves into what it encloses, or outwards if it is a hole
+/// (relief/contour_region.h); an open one towards the side that rises.
 /// Checks, the first to fail named in `failure`: the contours collapsed (their region holds
 /// no vertex); a phase on the smoothed mesh ran out of iterations (nothing held the snake);
 /// fewer than min_step_support of the smoothed contours' snaxels lie on a concave

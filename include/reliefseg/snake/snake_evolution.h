@@ -9,6 +9,7 @@ namespace reliefseg {
 /// Which side of the curve a snake moves into.
 enum class SnakeSide {
   Enclosed,  ///< closed curves: the side they enclose (about the mean surface normal)
+  Outside,   ///< closed curves: the side outside them (a contour in a hole of the relief)
   Left,      ///< the left of the direction of travel, seen from outside the surface
   Right,
 };
@@ -21,7 +22,8 @@ struct SnaxelFrame {
   Vec3 inward = Vec3::Zero();
 };
 
-/// The frame of every snaxel. \throw InvalidInput if side is Enclosed for an open curve.
+/// The frame of every snaxel. \throw InvalidInput if side is Enclosed or Outside for an open
+///        curve.
 std::vector<SnaxelFrame> snaxel_frames(const SnakeCurve& curve, const SurfaceMesh& mesh,
                                        const VertexData<Vec3>& vertex_normals, SnakeSide side);
 
@@ -50,7 +52,8 @@ struct EvolutionReport {
 /// resampled to the segment length after every iteration. Stops when at most `converged_moves` of
 /// the snaxels moved, or after `max_iterations`. \throw InvalidInput if segment_length is not
 /// positive, candidates < 1, the curve has fewer
-///        than 3 (closed) or 2 (open) snaxels, or side is Enclosed for an open curve.
+///        than 3 (closed) or 2 (open) snaxels, or side is Enclosed or Outside for an open
+///        curve.
 EvolutionReport evolve_snake(SnakeCurve& curve, const SurfaceMesh& mesh,
                              const ClosestPointQuery& surface,
                              const VertexData<Vec3>& vertex_normals,

@@ -48,7 +48,9 @@ struct ReliefScene {
   std::vector<std::uint8_t> labels;  ///< per vertex: 1 = relief, 0 = background
   std::vector<Curve> boundary;       ///< the true relief boundary (the wall's foot), on the surface
   TrainingSpots spots;               ///< spots well inside each class
-  std::vector<Curve> contours;       ///< rough initial contours on the background
+  std::vector<Curve> contours;       ///< rough initial contours on the background: around the
+                                     ///< relief, then one inside each of its holes
+  std::size_t hole_contours = 0;     ///< how many of the contours (the last) lie in holes
   double mean_edge_length = 0;
   double relief_height = 0;   ///< h
   double texture_radius = 0;  ///< suggested r for the texture features: one period
