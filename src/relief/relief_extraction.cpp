@@ -92,13 +92,12 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<Spo
     progress(options, "smoothing and moving the snakes");
     result.method = ExtractionMethod::Smooth;
     result.smoothing = trace_smoothed_boundary(mesh, contours, options.smoothing);
-    const std::string& failure = result.smoothing->failure;
     result.boundary = result.smoothing->boundary;
-    if (failure.empty()) {
-    } else if (options.method == ExtractionMethod::Auto && spots) {
+    const std::string& failure = result.smoothing->failure;
+    if (!failure.empty() && options.method == ExtractionMethod::Auto && spots) {
       result.fallback = failure;
       classify_and_trace(mesh, *spots, contours, options, result);
-    } else {
+    } else if (!failure.empty()) {
       result.failure =
           options.method == ExtractionMethod::Auto
               ? fmt::format("{} (no training spots to fall back on classification)", failure)

@@ -77,7 +77,7 @@ class SmoothedTracer {
     const SmoothedSurface smoothed(smooth_mesh(
         mesh_, {.scheme = options_.scheme, .iterations = result_.smoothing_iterations}));
     result_.smoothing_seconds = seconds_since(start);
-    const double segment = options_.segment > 0 ? options_.segment : 0.5 * radius_;
+    const double segment = options_.coarse_segment > 0 ? options_.coarse_segment : 0.5 * radius_;
     std::vector<SnakeCurve> snakes;
     for (const Curve& contour : contours) {
       snakes.push_back(initial_snake(mesh_, surface_, contour, segment));
@@ -235,7 +235,7 @@ SmoothedBoundary trace_smoothed_boundary(const SurfaceMesh& mesh,
                                          const std::vector<Curve>& contours,
                                          const SmoothedBoundaryOptions& options) {
   if (contours.empty()) throw InvalidInput("no initial contour");
-  if (options.texture_radius < 0 || options.relief_height < 0 || options.segment < 0 ||
+  if (options.texture_radius < 0 || options.relief_height < 0 || options.coarse_segment < 0 ||
       options.smoothing_iterations < 0 || options.refinements < 0) {
     throw InvalidInput(
         "the texture radius, relief height, segment length, smoothing iterations and refinements "

@@ -13,7 +13,7 @@ struct SmoothedBoundaryOptions {
   int smoothing_iterations = 0;  ///< 0 = default_smoothing_iterations(r, mean edge length)
   double texture_radius = 0;     ///< r, the texture's scale; 0 = 8 x mean edge length
   double relief_height = 0;      ///< h; 0 = estimated from the step across the contours
-  double segment = 0;            ///< coarse segment length on the smoothed mesh; 0 = r / 2
+  double coarse_segment = 0;     ///< segment length on the smoothed mesh; 0 = r / 2
   int refinements = 1;           ///< refinement phases: each halves the segment length
   double tension = 1;            ///< weights of the smoothed mesh's energy terms
   double bending = 0.3;

@@ -58,7 +58,7 @@ class BendingEnergy : public EnergyTerm {
 /// per unit of inward displacement among the snaxel's candidates, up to half its weight, so that
 /// the internal terms hold the curve back less where it must bend into a concavity; otherwise
 /// the weight alone sets the pull against them.
-/// 	hrow InvalidInput if balanced with a weight that is not positive.
+/// \throw InvalidInput if balanced with a weight that is not positive.
 class DeflationEnergy : public EnergyTerm {
  public:
   explicit DeflationEnergy(double weight, std::vector<const EnergyTerm*> balanced_against = {});
