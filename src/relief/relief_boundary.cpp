@@ -102,18 +102,11 @@ class BoundaryTracer {
   /// The side of an open snake with more relief, by the classification sampled across it at
   /// 1, 2, 4 and 8 texture radii.
   SnakeSide relief_side(const SnakeCurve& snake) const {
-    const std::vector<SnaxelFrame> frames = snaxel_frames(snake, mesh_, normals_, SnakeSide::Left);
-    double left = 0;
-    for (std::size_t i = 0; i < snake.size(); ++i) {
-      for (double k : {1.0, 2.0, 4.0, 8.0}) {
-        for (double side : {1.0, -1.0}) {
-          const ClosestPoint q =
-              surface_.closest(snake.position(i) + side * k * radius_ * frames[i].inward);
-          left += side * interpolate(mesh_, classification_, q.point);
-        }
-      }
-    }
-    return left >= 0 ? SnakeSide::Left : SnakeSide::Right;
+    const double r = radius_;
+    return detail::side_scoring_more(snake, mesh_, surface_, normals_, {r, 2 * r, 4 * r, 8 * r},
+                                     [&](std::size_t, const SnaxelFrame&, const ClosestPoint& q) {
+                                       return interpolate(mesh_, classification_, q.point);
+                                     });
   }
 
   double estimate_height() const {

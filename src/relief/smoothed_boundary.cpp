@@ -130,20 +130,12 @@ class SmoothedTracer {
   /// The side of an open snake towards which the smoothed surface rises, sampled across it at
   /// 1, 2 and 4 texture radii, heights along the snaxel's normal.
   SnakeSide rising_side(const SmoothedSurface& smoothed, const SnakeCurve& snake) const {
-    const std::vector<SnaxelFrame> frames =
-        snaxel_frames(snake, smoothed.mesh, smoothed.normals, SnakeSide::Left);
-    double left = 0;
-    for (std::size_t i = 0; i < snake.size(); ++i) {
-      for (double k : {1.0, 2.0, 4.0}) {
-        for (double side : {1.0, -1.0}) {
-          const Vec3 q =
-              smoothed.surface.closest(snake.position(i) + side * k * radius_ * frames[i].inward)
-                  .position;
-          left += side * (q - snake.position(i)).dot(frames[i].normal);
-        }
-      }
-    }
-    return left >= 0 ? SnakeSide::Left : SnakeSide::Right;
+    const double r = radius_;
+    return detail::side_scoring_more(
+        snake, smoothed.mesh, smoothed.surface, smoothed.normals, {r, 2 * r, 4 * r},
+        [&](std::size_t i, const SnaxelFrame& frame, const ClosestPoint& q) {
+          return (q.position - snake.position(i)).dot(frame.normal);
+        });
   }
 
   double step_support(const SmoothedSurface& smoothed) const {
