@@ -83,12 +83,13 @@ nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const Re
                       double total) {
   const ReliefBoundary& b = x.boundary;
   nlohmann::json problems = nlohmann::json::array();
-  // One part per closed contour (each bounds a relief), or one between open contours.
-  const auto closed = std::size_t(
-      std::count_if(b.final.begin(), b.final.end(), [](const SnakeCurve& s) { return s.closed; }));
-  if (x.failure.empty() && x.relief_components != std::max<std::size_t>(1, closed)) {
-    problems.push_back(fmt::format("the relief region has {} connected parts for {} contours",
-                                   x.relief_components, b.final.size()));
+  // One part per closed contour around a relief (not those in its holes), or one between open
+  // contours.
+  const auto around = std::size_t(std::count(b.sides.begin(), b.sides.end(), SnakeSide::Enclosed));
+  const std::size_t expected = std::max<std::size_t>(1, around);
+  if (x.failure.empty() && x.relief_components != expected) {
+    problems.push_back(fmt::format("the relief region has {} connected parts, {} expected",
+                                   x.relief_components, expected));
   }
   for (std::size_t i = 0; i < b.final_reports.size(); ++i) {
     if (!b.coarse_reports[i].converged || !b.final_reports[i].converged) {
