@@ -84,6 +84,12 @@ add_library(reliefseg
   src/relief/contour_region.cpp
   src/relief/cut_mesh.cpp
   src/relief/relief_extraction.cpp
+  src/parts/editable_mesh.cpp
+  src/parts/input_surface.cpp
+  src/parts/fs_embedding.cpp
+  src/parts/fs_remeshing.cpp
+  src/parts/fs_quality.cpp
+  src/parts/fs_hierarchy.cpp
   src/eval/label_scores.cpp
   src/eval/boundary_distance.cpp
   src/eval/part_scores.cpp
@@ -109,6 +115,7 @@ add_executable(reliefseg_cli
   apps/reliefseg/classify.cpp
   apps/reliefseg/kappa_table.cpp
   apps/reliefseg/extract.cpp
+  apps/reliefseg/remesh.cpp
   apps/reliefseg/score.cpp
   apps/reliefseg/score_parts.cpp
 )

@@ -34,6 +34,9 @@ add_executable(reliefseg_tests
   relief/contour_region_test.cpp
   relief/cut_mesh_test.cpp
   relief/relief_classification_test.cpp
+  parts/fs_embedding_test.cpp
+  parts/fs_remeshing_test.cpp
+  parts/fs_hierarchy_test.cpp
   eval/label_scores_test.cpp
   eval/boundary_distance_test.cpp
   eval/part_scores_test.cpp

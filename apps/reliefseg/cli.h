@@ -76,5 +76,6 @@ void register_score_parts(CLI::App& app, const GlobalOptions& global);
 void register_classify(CLI::App& app, const GlobalOptions& global);
 void register_kappa_table(CLI::App& app, const GlobalOptions& global);
 void register_extract(CLI::App& app, const GlobalOptions& global);
+void register_remesh(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace reliefseg::cli

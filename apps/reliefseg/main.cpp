@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   cli::register_classify(app, global);
   cli::register_kappa_table(app, global);
   cli::register_extract(app, global);
+  cli::register_remesh(app, global);
   cli::register_score(app, global);
   cli::register_score_parts(app, global);
   app.parse_complete_callback([&] { cli::setup_logging(global); });

@@ -92,8 +92,21 @@ void ClosestPointQuery::build(Index node, Index begin, Index end,
 }
 
 ClosestPoint ClosestPointQuery::closest(const Vec3& p) const {
-  ClosestPoint best;
-  double best_squared = std::numeric_limits<double>::infinity();
+  return search(p, {.distance = std::numeric_limits<double>::infinity()});
+}
+
+ClosestPoint ClosestPointQuery::closest(const Vec3& p, Face hint) const {
+  const auto [a, b, c] = mesh_.face_vertices(hint);
+  const Vec3& pa = mesh_.position(a);
+  const Vec3& pb = mesh_.position(b);
+  const Vec3& pc = mesh_.position(c);
+  const Vec3 bary = closest_on_triangle(p, pa, pb, pc);
+  const Vec3 q = bary[0] * pa + bary[1] * pb + bary[2] * pc;
+  return search(p, {{hint, bary}, q, (q - p).norm()});
+}
+
+ClosestPoint ClosestPointQuery::search(const Vec3& p, ClosestPoint best) const {
+  double best_squared = best.distance * best.distance;
   // Depth-first, nearer child first, each entry with its box's squared distance. The tree is
   // balanced (median splits), so the stack holds at most one entry per level plus one.
   std::array<std::pair<double, Index>, 128> stack;
@@ -131,6 +144,18 @@ ClosestPoint ClosestPointQuery::closest(const Vec3& p) const {
   }
   best.distance = std::sqrt(best_squared);
   return best;
+}
+
+std::vector<Index> closest_faces(const SurfaceMesh& from, const SurfaceMesh& onto) {
+  const ClosestPointQuery query(onto);
+  std::vector<Index> out(from.n_faces());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < from.n_faces(); ++i) {
+    const auto [a, b, c] = from.face_vertices(Face(i));
+    const Vec3 centroid = (from.position(a) + from.position(b) + from.position(c)) / 3.0;
+    out[i] = query.closest(centroid).point.face.idx();
+  }
+  return out;
 }
 
 }  // namespace reliefseg

@@ -1,25 +1,14 @@
 #pragma once
 
 #include <algorithm>
-#include <chrono>
 #include <initializer_list>
 #include <vector>
 
+#include "../core/detail/statistics.h"
+#include "../core/detail/timing.h"
 #include "reliefseg/snake/snake_evolution.h"
 
 namespace reliefseg::detail {
-
-/// Seconds since `start`.
-inline double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-/// The q-quantile (0-1) of non-empty `values`, which it reorders.
-inline double quantile(std::vector<double>& values, double q) {
-  const auto at = values.begin() + std::ptrdiff_t(q * double(values.size() - 1));
-  std::nth_element(values.begin(), at, values.end());
-  return *at;
-}
 
 /// The side of an open snake on which `score(i, frame, q)` sums larger, over the surface points
 /// q at each of `distances` across every snaxel i, both ways (Left when they tie).

@@ -70,8 +70,8 @@ TEST_F(Cli, HelpForEverySubcommand) {
     EXPECT_EQ(r.code, 0) << sub;
     EXPECT_NE(r.out.find("--non-manifold"), std::string::npos) << r.out;
   }
-  for (const char* sub :
-       {"synth", "score", "score-parts", "features", "classify", "kappa-table", "extract"})
+  for (const char* sub : {"synth", "score", "score-parts", "features", "classify", "kappa-table",
+                          "extract", "remesh"})
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0);
 }
 
@@ -403,6 +403,50 @@ TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
   EXPECT_EQ(no_spots.code, 3);
   EXPECT_NE(no_spots.err.find("needs --spots"), std::string::npos) << no_spots.err;
   EXPECT_EQ(extract(lady, "--method smooth --smooth-iterations 0", dir_ / "zero").code, 2);
+}
+
+TEST_F(Cli, RemeshWritesLevelsMapsAndAReport) {
+  const fs::path mesh = test::data_dir() / "meshes" / "fandisk.off", out = dir_ / "fs";
+  const CliRun r =
+      run("-q remesh " + quoted(mesh) + " --faces 800 --levels 2 -w 0.06 -o " + quoted(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  ASSERT_EQ(report["levels"].size(), 3u);
+  EXPECT_EQ(report["parameters"]["sensitivity"], 0.06);
+  const std::size_t input_faces = report["input"]["faces"];
+  for (std::size_t l = 0; l < 3; ++l) {
+    const nlohmann::json& level = report["levels"][l];
+    const std::size_t faces = level["faces"];
+    EXPECT_NEAR(double(faces), 800.0 * double(1 << (2 * l)), 60.0 * double(1 << (2 * l)));
+    EXPECT_GT(level["quality_r6"]["mean"].get<double>(), 0.9);
+    EXPECT_LE(level["hausdorff"].get<double>(),
+              1.05 * report["levels"][0]["hausdorff"].get<double>());
+    EXPECT_GT(level["map_agreement"].get<double>(), 0.9);
+    const std::string n = std::to_string(l);
+    EXPECT_EQ(lines(slurp(out / ("level" + n + "_to_input.txt"))), faces);
+    EXPECT_EQ(lines(slurp(out / ("input_to_level" + n + ".txt"))), input_faces);
+    if (l > 0) {
+      EXPECT_EQ(lines(slurp(out / ("level" + n + "_parents.txt"))), faces);
+    }
+    const CliRun info = run("info --json " + quoted(out / ("level" + n + ".ply")));
+    ASSERT_EQ(info.code, 0) << info.err;
+    EXPECT_EQ(nlohmann::json::parse(info.out)["faces"], faces);
+  }
+  EXPECT_FALSE(fs::exists(out / "level0_parents.txt"));
+}
+
+TEST_F(Cli, RemeshRefusesBadInputWithoutWritingAnything) {
+  const fs::path out = dir_ / "fs";
+  const fs::path bad = *fs::directory_iterator(test::test_data_dir() / "malformed");
+  CliRun r = run("remesh " + quoted(bad) + " --faces 100 -o " + quoted(out));
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  r = run("remesh " + quoted(test::data_dir() / "meshes" / "fandisk.off") + " --faces 2 -o " +
+          quoted(out));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(Cli, ScorePartsOnTheBenchmark) {

@@ -45,6 +45,35 @@ TEST(ClosestPoint, AgreesWithBruteForceOnAPerturbedSphereAndAPlane) {
   }
 }
 
+TEST(ClosestPoint, AHintChangesNothingButTheSearch) {
+  const SurfaceMesh mesh = make_sphere(3);
+  const ClosestPointQuery query(mesh);
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> coordinate(-1.5, 1.5);
+  std::uniform_int_distribution<Index> face(0, Index(mesh.n_faces() - 1));
+  for (int q = 0; q < 300; ++q) {
+    const Vec3 p(coordinate(random), coordinate(random), coordinate(random));
+    const ClosestPoint plain = query.closest(p);
+    const ClosestPoint hinted = query.closest(p, Face(face(random)));  // near or not
+    EXPECT_NEAR(hinted.distance, plain.distance, 1e-12);
+    EXPECT_NEAR((hinted.position - plain.position).norm(), 0, 1e-9);
+  }
+}
+
+TEST(ClosestPoint, ClosestFacesMapsAMeshOntoItselfAndAFinerCopy) {
+  const SurfaceMesh coarse = make_sphere(2), fine = make_sphere(3);
+  const std::vector<Index> self = closest_faces(coarse, coarse);
+  for (Face f : coarse.faces()) EXPECT_EQ(self[f.idx()], f.idx());
+  const std::vector<Index> down = closest_faces(fine, coarse);
+  ASSERT_EQ(down.size(), fine.n_faces());
+  const ClosestPointQuery query(coarse);
+  for (Face f : fine.faces()) {
+    const auto [a, b, c] = fine.face_vertices(f);
+    const Vec3 centre = (fine.position(a) + fine.position(b) + fine.position(c)) / 3.0;
+    EXPECT_EQ(down[f.idx()], query.closest(centre).point.face.idx());
+  }
+}
+
 TEST(ClosestPoint, PointsOnTheSurfaceSnapToThemselves) {
   const SurfaceMesh mesh = make_sphere(3);
   const ClosestPointQuery query(mesh);

@@ -23,6 +23,9 @@ class ClosestPointQuery {
   explicit ClosestPointQuery(const SurfaceMesh& mesh);
 
   ClosestPoint closest(const Vec3& p) const;
+  /// Same, starting from face `hint` (a face near p, such as the last answer for a point that
+  /// moved a little): the search then prunes most of the tree at once.
+  ClosestPoint closest(const Vec3& p, Face hint) const;
 
  private:
   struct Node {
@@ -32,10 +35,16 @@ class ClosestPointQuery {
   };
   void build(Index node, Index begin, Index end, const std::vector<Vec3>& centroids);
 
+  ClosestPoint search(const Vec3& p, ClosestPoint best) const;
+
   const SurfaceMesh& mesh_;
   std::vector<Face> faces_;
   std::vector<std::array<Vertex, 3>> corners_;  ///< of faces_[i], for the leaves' tests
   std::vector<Node> nodes_;
 };
+
+/// For each face of `from`, the face of `onto` nearest its centroid: how faces of one mesh of
+/// a surface map to another mesh of it. \throw InvalidInput if `onto` has no faces.
+std::vector<Index> closest_faces(const SurfaceMesh& from, const SurfaceMesh& onto);
 
 }  // namespace reliefseg

@@ -120,7 +120,8 @@ class VertexHalfedgeRange {
 
 namespace detail {
 struct MeshAssembler;
-}
+class EditableMesh;
+}  // namespace detail
 
 /// Index-based halfedge triangle mesh with boundary (the pmp-library layout): edge e owns the
 /// halfedges 2e and 2e+1, boundary halfedges have no face, and the halfedge of a boundary vertex
@@ -184,6 +185,7 @@ class SurfaceMesh {
 
  private:
   friend struct detail::MeshAssembler;
+  friend class detail::EditableMesh;  // remeshing's editable copy (src/parts)
 
   std::vector<Vertex> to_vertex_;
   std::vector<Halfedge> next_;

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "reliefseg/parts/fs_embedding.h"
+
+namespace reliefseg {
+
+/// A mesh on the input surface with R^6 coordinates: one level of the feature-sensitive
+/// hierarchy (paper 001 §3-4). Positions are in the input's units.
+struct FsMesh {
+  SurfaceMesh mesh;
+  VertexData<SurfacePoint> on_input;  ///< where each vertex lies on the input mesh
+  VertexData<Vec6> points;            ///< its R^6 point (FsEmbedding::point of on_input)
+};
+
+struct FsRemeshingOptions {
+  std::size_t target_faces = 10000;  ///< triangles wanted (met within a few percent)
+  FsEmbeddingOptions embedding;      ///< w and the normal estimate
+  int iterations = 10;               ///< rounds of split, collapse, flip and relaxation
+  /// Called after each round with (round, iterations); the library never prints.
+  std::function<void(int, int)> progress;
+};
+
+struct FsRemeshing {
+  FsMesh mesh;
+  FsEmbedding embedding;     ///< of the input mesh
+  double target_length = 0;  ///< final target edge length in R^6 (scaled model units)
+  double seconds = 0;        ///< embedding and remeshing
+};
+
+/// Isotropic remeshing in the feature-sensitive metric (paper 001 §3): every length is measured
+/// in R^6, so the result is near-equilateral in R^6, that is small and elongated along sharp
+/// features and large on flat parts. The paper uses a particle method (Lai et al. 2006); this is
+/// the equivalent edge-based method of Botsch & Kobbelt (2004): split edges longer than 4/3 L,
+/// collapse those shorter than 4/5 L, flip towards valence 6 (4 on the boundary), relax every
+/// interior vertex towards the R^6 centroid of its neighbours within the input face's linear
+/// map, and project it back onto the input surface. L follows from the input's R^6 area and the
+/// target count, corrected during the first half of the rounds to meet the count. Boundary
+/// vertices stay on the input's boundary; topology (genus, boundary loops) is kept.
+/// \throw InvalidInput if the mesh has no faces or target_faces < 4, or as fs_embedding.
+FsRemeshing fs_remesh(const SurfaceMesh& input, const FsRemeshingOptions& options = {});
+
+}  // namespace reliefseg

@@ -1,0 +1,115 @@
+#include "reliefseg/parts/fs_embedding.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <vector>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+
+namespace reliefseg {
+
+namespace {
+
+/// The vertices within two edges of v, v excluded; `mark` is all -1 on entry and on return.
+void two_ring(const SurfaceMesh& mesh, Vertex v, std::vector<Vertex>& ring,
+              std::vector<Index>& mark) {
+  ring.clear();
+  mark[v.idx()] = v.idx();
+  for (Vertex a : mesh.one_ring(v)) {
+    if (mark[a.idx()] != v.idx()) ring.push_back(a), mark[a.idx()] = v.idx();
+  }
+  const std::size_t first = ring.size();
+  for (std::size_t i = 0; i < first; ++i) {
+    for (Vertex b : mesh.one_ring(ring[i])) {
+      if (mark[b.idx()] != v.idx()) ring.push_back(b), mark[b.idx()] = v.idx();
+    }
+  }
+  mark[v.idx()] = kInvalidIndex;
+  for (Vertex a : ring) mark[a.idx()] = kInvalidIndex;
+}
+
+/// The normal at v of the quadric z = a u^2 + b uv + c v^2 + d u + e v fitted to the 2-ring in
+/// the frame of the 1-ring normal; the 1-ring normal where the fit is under-determined.
+Vec3 quadric_normal(const SurfaceMesh& mesh, Vertex v, const Vec3& n0,
+                    const std::vector<Vertex>& ring) {
+  if (ring.size() < 6 || n0.isZero()) return n0;
+  const Vec3 t1 = n0.unitOrthogonal(), t2 = n0.cross(t1);
+  Eigen::MatrixXd a(ring.size(), 5);
+  Eigen::VectorXd z(ring.size());
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec3 d = mesh.position(ring[i]) - mesh.position(v);
+    const double u = d.dot(t1), w = d.dot(t2);
+    a.row(Eigen::Index(i)) << u * u, u * w, w * w, u, w;
+    z[Eigen::Index(i)] = d.dot(n0);
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+  if (qr.rank() < 5) return n0;
+  const Eigen::VectorXd c = qr.solve(z);
+  const Vec3 n = n0 - c[3] * t1 - c[4] * t2;
+  return n.normalized();
+}
+
+}  // namespace
+
+Vec6 FsEmbedding::point(const SurfaceMesh& mesh, const SurfacePoint& p) const {
+  const auto [a, b, c] = mesh.face_vertices(p.face);
+  return p.bary[0] * points[a] + p.bary[1] * points[b] + p.bary[2] * points[c];
+}
+
+Vec6 FsEmbedding::point(const Vec3& position, const Vec3& normal) const {
+  Vec6 x;
+  x << scale * (position - origin), sensitivity * normal;
+  return x;
+}
+
+FsEmbedding fs_embedding(const SurfaceMesh& mesh, const FsEmbeddingOptions& options) {
+  if (mesh.n_faces() == 0) throw InvalidInput("feature-sensitive embedding: the mesh has no faces");
+  if (!(options.sensitivity >= 0) || !std::isfinite(options.sensitivity)) {
+    throw InvalidInput(
+        fmt::format("feature-sensitive embedding: sensitivity w = {} must be finite and >= 0",
+                    options.sensitivity));
+  }
+  const Eigen::AlignedBox3d box = bounding_box(mesh);
+  const double side = box.sizes().maxCoeff();
+  if (!(side > 0)) throw InvalidInput("feature-sensitive embedding: the mesh has zero extent");
+
+  FsEmbedding e;
+  e.origin = box.min();
+  e.scale = 1.0 / side;
+  e.sensitivity = options.sensitivity;
+  e.normals = vertex_normals(mesh, NormalWeighting::Angle);
+  if (options.normals == FsNormals::QuadricFit) {
+    VertexData<Vec3> fitted(mesh, Vec3::Zero());
+    std::vector<Vertex> ring;
+    std::vector<Index> mark(mesh.n_vertices(), kInvalidIndex);
+    for (Vertex v : mesh.vertices()) {
+      two_ring(mesh, v, ring, mark);
+      fitted[v] = quadric_normal(mesh, v, e.normals[v], ring);
+    }
+    e.normals = std::move(fitted);
+  }
+  e.points = VertexData<Vec6>(mesh);
+  for (Vertex v : mesh.vertices()) e.points[v] = e.point(mesh.position(v), e.normals[v]);
+  return e;
+}
+
+EdgeData<double> fs_edge_lengths(const SurfaceMesh& mesh, const FsEmbedding& embedding) {
+  EdgeData<double> lengths(mesh);
+  for (Edge e : mesh.edges()) {
+    const Halfedge h = mesh.halfedge(e, 0);
+    lengths[e] =
+        (embedding.points[mesh.to_vertex(h)] - embedding.points[mesh.from_vertex(h)]).norm();
+  }
+  return lengths;
+}
+
+double triangle_area(const Vec6& a, const Vec6& b, const Vec6& c) {
+  const Vec6 u = b - a, w = c - a;
+  const double gram = u.squaredNorm() * w.squaredNorm() - std::pow(u.dot(w), 2);
+  return 0.5 * std::sqrt(std::max(gram, 0.0));
+}
+
+}  // namespace reliefseg

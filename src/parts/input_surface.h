@@ -1,0 +1,38 @@
+#pragma once
+
+#include <vector>
+
+#include "reliefseg/core/closest_point.h"
+#include "reliefseg/core/kd_tree.h"
+#include "reliefseg/parts/fs_embedding.h"
+
+namespace reliefseg::detail {
+
+/// The input surface a feature-sensitive mesh lives on: projection of points onto it (and onto
+/// its boundary, for vertices of boundary edges) and the R^6 point of any surface point. Holds
+/// references to the mesh and embedding, which must outlive it; queries are thread-safe.
+class InputSurface {
+ public:
+  InputSurface(const SurfaceMesh& mesh, const FsEmbedding& embedding);
+
+  const SurfaceMesh& mesh() const { return mesh_; }
+  const FsEmbedding& embedding() const { return embedding_; }
+  bool has_boundary() const { return !boundary_.empty(); }
+
+  /// The closest point of the surface to p; `hint` is a face near p (see ClosestPointQuery).
+  SurfacePoint project(const Vec3& p, Face hint) const { return query_.closest(p, hint).point; }
+  /// The closest point to p on the boundary segments next to the few boundary vertices
+  /// nearest p; requires has_boundary().
+  SurfacePoint project_to_boundary(const Vec3& p) const;
+  Vec3 position(const SurfacePoint& p) const { return reliefseg::position(mesh_, p); }
+  Vec6 point(const SurfacePoint& p) const { return embedding_.point(mesh_, p); }
+
+ private:
+  const SurfaceMesh& mesh_;
+  const FsEmbedding& embedding_;
+  ClosestPointQuery query_;
+  std::vector<Halfedge> boundary_;  ///< the outgoing boundary halfedge of each boundary vertex
+  VertexKdTree boundary_tree_;      ///< over the from-vertices of boundary_
+};
+
+}  // namespace reliefseg::detail
