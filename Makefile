@@ -34,10 +34,13 @@ fuzz: setup
 	@cmake --build build/fuzz -j $(JOBS) --target fuzz_off fuzz_obj fuzz_ply fuzz_stl
 	@scripts/fuzz build/fuzz $(FUZZ_SECONDS)
 
-bench: setup
+# Benchmarks, then CGAL's isotropic remeshing beside ours, then the CLI's timings.
+bench:
+	@scripts/setup --bench
 	@cmake -S . -B build/bench $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON -DRELIEFSEG_TESTS=OFF >/dev/null
 	@cmake --build build/bench -j $(JOBS)
 	@build/bench/bench/reliefseg_bench
+	@build/bench/bench/reliefseg_remesh_vs_cgal $(DATA)
 	@cmake --build build/bench --target reliefseg_cli -j $(JOBS) >/dev/null
 	@scripts/bench-cli build/bench/reliefseg
 

@@ -132,7 +132,7 @@ void register_remesh(CLI::App& app, const GlobalOptions&) {
   command->add_option("-o,--out", c->out, "output folder (created if missing)")->required();
   command->add_option("--faces", c->remeshing.target_faces, "triangles of the coarsest level")
       ->required()
-      ->check(CLI::Range(std::size_t(4), std::size_t(50'000'000)));
+      ->check(CLI::Range(kMinTargetFaces, std::size_t(50'000'000)));
   command->add_option("--levels", c->hierarchy.levels, "finer levels, each 4x the faces")
       ->default_val(0)
       ->check(CLI::Range(0, 5));

@@ -109,6 +109,11 @@ bool EditableMesh::is_collapse_ok(Halfedge v0v1) const {
     if (is_boundary(opposite(h1)) && is_boundary(opposite(h2))) return false;
   }
   if (vl == vr) return false;
+  // An interior vertex beside the edge must keep valence 3 or more (no collapsing a
+  // tetrahedron into a two-faced pillow).
+  for (Vertex v : {vl, vr}) {
+    if (v.is_valid() && !is_boundary(v) && valence(v) < 4) return false;
+  }
   if (is_boundary(v0) && is_boundary(v1) && !is_boundary(v0v1) && !is_boundary(v1v0)) {
     return false;
   }

@@ -43,7 +43,7 @@ class EditableMesh : private SurfaceMesh {
   void split(Edge e, Vertex v);
   /// Whether collapsing h (its from-vertex merged into its to-vertex) keeps the mesh manifold:
   /// the link condition, no face left with two boundary edges, no interior edge joining two
-  /// boundary vertices.
+  /// boundary vertices, no interior vertex left with valence 2.
   bool is_collapse_ok(Halfedge h) const;
   /// Removes from_vertex(h), moving its edges to to_vertex(h); requires is_collapse_ok.
   void collapse(Halfedge h);

@@ -43,6 +43,7 @@ class Remesher {
       const auto& p = surface.embedding().points;
       area += triangle_area(p[a], p[b], p[c]);
     }
+    if (!(area > 0)) throw InvalidInput("remeshing: the mesh has zero area");
     set_target_length(std::sqrt(4 * area / (std::sqrt(3.0) * double(options.target_faces))));
   }
 
@@ -55,7 +56,7 @@ class Remesher {
       collect_garbage();
       equalize_valences();
       relax();
-      if (2 * round < options_.iterations) {
+      if (round + 2 < options_.iterations) {
         const double ratio = double(mesh_.n_live_faces()) / double(options_.target_faces);
         if (std::abs(ratio - 1) > 0.01) set_target_length(target_ * std::sqrt(ratio));
       }
@@ -277,9 +278,9 @@ class Remesher {
 }  // namespace
 
 FsRemeshing fs_remesh(const SurfaceMesh& input, const FsRemeshingOptions& options) {
-  if (options.target_faces < 4) {
-    throw InvalidInput(
-        fmt::format("remeshing: target of {} faces is under 4", options.target_faces));
+  if (options.target_faces < kMinTargetFaces) {
+    throw InvalidInput(fmt::format("remeshing: target of {} faces is under {}",
+                                   options.target_faces, kMinTargetFaces));
   }
   if (options.iterations < 1) {
     throw InvalidInput(fmt::format("remeshing: {} iterations (at least 1)", options.iterations));

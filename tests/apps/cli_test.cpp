@@ -442,7 +442,7 @@ TEST_F(Cli, RemeshRefusesBadInputWithoutWritingAnything) {
   CliRun r = run("remesh " + quoted(bad) + " --faces 100 -o " + quoted(out));
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_EQ(lines(r.err), 1u) << r.err;
-  r = run("remesh " + quoted(test::data_dir() / "meshes" / "fandisk.off") + " --faces 2 -o " +
+  r = run("remesh " + quoted(test::data_dir() / "meshes" / "fandisk.off") + " --faces 99 -o " +
           quoted(out));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(lines(r.err), 1u) << r.err;

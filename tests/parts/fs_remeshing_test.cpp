@@ -10,6 +10,7 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/io.h"
+#include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/core/topology.h"
 #include "reliefseg/parts/fs_quality.h"
 #include "reliefseg/synth/primitives.h"
@@ -205,9 +206,23 @@ TEST(FsRemeshing, WorksOnTheSharedMeshes) {
 
 TEST(FsRemeshing, RefusesBadOptions) {
   const SurfaceMesh sphere = make_sphere(2);
-  EXPECT_THROW(fs_remesh(sphere, {.target_faces = 2}), InvalidInput);
+  EXPECT_THROW(fs_remesh(sphere, {.target_faces = kMinTargetFaces - 1}), InvalidInput);
   EXPECT_THROW(fs_remesh(sphere, {.iterations = 0}), InvalidInput);
   EXPECT_THROW(fs_remesh(SurfaceMesh()), InvalidInput);
+  // Collinear points: faces, but no area to tile.
+  const SurfaceMesh line = make_mesh({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}},
+                                     std::vector<std::array<Index, 3>>{{0, 1, 2}, {2, 1, 3}});
+  EXPECT_THROW(fs_remesh(line), InvalidInput);
+}
+
+TEST(FsRemeshing, TheSmallestTargetGivesAValidMeshOnTheSurface) {
+  const SurfaceMesh input = read_mesh(test::data_dir() / "meshes" / "fandisk.off").mesh;
+  const FsRemeshing r = fs_remesh(input, {.target_faces = kMinTargetFaces});
+  test::expect_valid_connectivity(r.mesh.mesh);
+  EXPECT_EQ(test::euler_characteristic(r.mesh.mesh), test::euler_characteristic(input));
+  EXPECT_NEAR(double(r.mesh.mesh.n_faces()), double(kMinTargetFaces), 20);
+  const FsMeshQuality q = fs_mesh_quality(input, r.mesh);
+  EXPECT_LT(q.hausdorff, q.mean_edge_length);
 }
 
 }  // namespace

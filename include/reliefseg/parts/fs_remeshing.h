@@ -16,6 +16,9 @@ struct FsMesh {
   VertexData<Vec6> points;            ///< its R^6 point (FsEmbedding::point of on_input)
 };
 
+/// Fewer triangles cannot follow a surface: relaxation draws them together.
+inline constexpr std::size_t kMinTargetFaces = 100;
+
 struct FsRemeshingOptions {
   std::size_t target_faces = 10000;  ///< triangles wanted (met within a few percent)
   FsEmbeddingOptions embedding;      ///< w and the normal estimate
@@ -38,9 +41,10 @@ struct FsRemeshing {
 /// collapse those shorter than 4/5 L, flip towards valence 6 (4 on the boundary), relax every
 /// interior vertex towards the R^6 centroid of its neighbours within the input face's linear
 /// map, and project it back onto the input surface. L follows from the input's R^6 area and the
-/// target count, corrected during the first half of the rounds to meet the count. Boundary
+/// target count, corrected after every round but the last two to meet the count. Boundary
 /// vertices stay on the input's boundary; topology (genus, boundary loops) is kept.
-/// \throw InvalidInput if the mesh has no faces or target_faces < 4, or as fs_embedding.
+/// \throw InvalidInput if the mesh has no faces or zero area, target_faces < kMinTargetFaces or
+///        iterations < 1, or as fs_embedding.
 FsRemeshing fs_remesh(const SurfaceMesh& input, const FsRemeshingOptions& options = {});
 
 }  // namespace reliefseg
