@@ -11,8 +11,7 @@ namespace {
 using namespace reliefseg;
 
 const SurfaceMesh& bird200k() {
-  static const SurfaceMesh mesh =
-      make_scene(find_scene("bird-dimples"), {.vertices = 100000}).mesh;
+  static const SurfaceMesh mesh = make_scene(find_scene("bird-dimples"), {.vertices = 100000}).mesh;
   return mesh;
 }
 

@@ -47,7 +47,8 @@ double best_seconds(int repeat, F&& run) {
   for (int i = 0; i < repeat; ++i) {
     const auto start = std::chrono::steady_clock::now();
     run();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    best = std::min(
+        best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   return best;
 }
@@ -57,9 +58,8 @@ void compare(const std::string& name, const SurfaceMesh& mesh, std::size_t targe
   for (Face f : mesh.faces()) area += face_area(mesh, f);
   const double length = std::sqrt(4 * area / (std::sqrt(3.0) * double(target)));
   std::size_t ours = 0, theirs = 0;
-  const double ours_s = best_seconds(repeat, [&] {
-    ours = fs_remesh(mesh, {.target_faces = target}).mesh.mesh.n_faces();
-  });
+  const double ours_s = best_seconds(
+      repeat, [&] { ours = fs_remesh(mesh, {.target_faces = target}).mesh.mesh.n_faces(); });
   const CgalMesh input = to_cgal(mesh);
   double theirs_s = 1e300;
   for (int i = 0; i < repeat; ++i) {
@@ -80,8 +80,9 @@ void compare(const std::string& name, const SurfaceMesh& mesh, std::size_t targe
 int main(int argc, char** argv) {
   const int repeat = std::getenv("REPEAT") ? std::atoi(std::getenv("REPEAT")) : 3;
   const std::string data = argc > 1 ? argv[1] : RELIEFSEG_DATA_DIR;
-  std::printf("| input | faces | target | reliefseg fs_remesh (R^6, w = 0.05) | "
-              "CGAL isotropic_remeshing (R^3) | CGAL / reliefseg |\n|---|---|---|---|---|---|\n");
+  std::printf(
+      "| input | faces | target | reliefseg fs_remesh (R^6, w = 0.05) | "
+      "CGAL isotropic_remeshing (R^3) | CGAL / reliefseg |\n|---|---|---|---|---|---|\n");
   for (const char* scene : {"bird-dimples", "vase-bird"}) {
     compare(std::string(scene) + " (synthetic, 100k vertices)",
             make_scene(find_scene(scene), {.vertices = 100000}).mesh, 10000, repeat);
