@@ -68,7 +68,7 @@ TEST_F(FandiskHierarchy, EachLevelSplitsEveryTriangleIntoFour) {
       ASSERT_EQ(fine.position(v), coarse.position(v));
     }
     for (Face f : fine.faces()) ASSERT_EQ(levels[l].parent[f.idx()], f.idx() / 4);
-    // Each corner of a child is a corner of its parent or on one of its edges.
+    // The first child keeps the parent's first corner; the middle child's corners are all new.
     for (Face f : coarse.faces()) {
       const auto corners = coarse.face_vertices(f);
       const auto child = fine.face_vertices(Face(4 * f.idx()));
@@ -138,7 +138,7 @@ TEST_F(FandiskHierarchy, MapsThroughTheLevelsAgreeWithDirectProjection) {
                           3.0;
       const auto [x, y, z] = input_->face_vertices(Face(level.input_face[f.idx()]));
       const Vec3 under = (input_->position(x) + input_->position(y) + input_->position(z)) / 3.0;
-      ASSERT_LT((centre - under).norm(), 2 * edge + 0.05);
+      ASSERT_LT((centre - under).norm(), 2 * edge);
     }
   }
 }
