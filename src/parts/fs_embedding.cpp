@@ -2,18 +2,19 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Dense>
 #include <cmath>
 #include <vector>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
+#include "reliefseg/texture/local_properties.h"
 
 namespace reliefseg {
 
 namespace {
 
-/// The vertices within two edges of v, v excluded; `mark` is all -1 on entry and on return.
+/// The vertices within two edges of v, v excluded; `mark` is all kInvalidIndex on entry and on
+/// return.
 void two_ring(const SurfaceMesh& mesh, Vertex v, std::vector<Vertex>& ring,
               std::vector<Index>& mark) {
   ring.clear();
@@ -29,27 +30,6 @@ void two_ring(const SurfaceMesh& mesh, Vertex v, std::vector<Vertex>& ring,
   }
   mark[v.idx()] = kInvalidIndex;
   for (Vertex a : ring) mark[a.idx()] = kInvalidIndex;
-}
-
-/// The normal at v of the quadric z = a u^2 + b uv + c v^2 + d u + e v fitted to the 2-ring in
-/// the frame of the 1-ring normal; the 1-ring normal where the fit is under-determined.
-Vec3 quadric_normal(const SurfaceMesh& mesh, Vertex v, const Vec3& n0,
-                    const std::vector<Vertex>& ring) {
-  if (ring.size() < 6 || n0.isZero()) return n0;
-  const Vec3 t1 = n0.unitOrthogonal(), t2 = n0.cross(t1);
-  Eigen::MatrixXd a(ring.size(), 5);
-  Eigen::VectorXd z(ring.size());
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Vec3 d = mesh.position(ring[i]) - mesh.position(v);
-    const double u = d.dot(t1), w = d.dot(t2);
-    a.row(Eigen::Index(i)) << u * u, u * w, w * w, u, w;
-    z[Eigen::Index(i)] = d.dot(n0);
-  }
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
-  if (qr.rank() < 5) return n0;
-  const Eigen::VectorXd c = qr.solve(z);
-  const Vec3 n = n0 - c[3] * t1 - c[4] * t2;
-  return n.normalized();
 }
 
 }  // namespace
@@ -86,8 +66,12 @@ FsEmbedding fs_embedding(const SurfaceMesh& mesh, const FsEmbeddingOptions& opti
     std::vector<Vertex> ring;
     std::vector<Index> mark(mesh.n_vertices(), kInvalidIndex);
     for (Vertex v : mesh.vertices()) {
+      // The normal of the paraboloid fitted to the 2-ring at its apex; the 1-ring normal where
+      // the fit has no linear terms (fewer than 6 neighbours) or fails.
       two_ring(mesh, v, ring, mark);
-      fitted[v] = quadric_normal(mesh, v, e.normals[v], ring);
+      const std::optional<Paraboloid> f = fit_paraboloid(mesh, e.normals, v, ring);
+      fitted[v] =
+          f ? Vec3((e.normals[v] - f->d * f->t1 - f->e * f->t2).normalized()) : e.normals[v];
     }
     e.normals = std::move(fitted);
   }

@@ -37,13 +37,13 @@ double normal_difference(const VertexData<Vec3>& normals, Vertex v,
   return 1 - sum / double(neighbours.size());
 }
 
-double mean_curvature(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, Vertex v,
-                      std::span<const Vertex> neighbours) {
+std::optional<Paraboloid> fit_paraboloid(const SurfaceMesh& mesh, const VertexData<Vec3>& normals,
+                                         Vertex v, std::span<const Vertex> neighbours) {
   const Vec3& n = normals[v];
-  if (n.squaredNorm() == 0) return 0;
-  // A tangent frame (t1, t2, n).
-  const Vec3 t1 = (std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(n).normalized();
-  const Vec3 t2 = n.cross(t1);
+  if (n.squaredNorm() == 0) return std::nullopt;
+  Paraboloid fit;
+  fit.t1 = (std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(n).normalized();
+  fit.t2 = n.cross(fit.t1);
   const Vec3& p = mesh.position(v);
   const auto others =
       std::count_if(neighbours.begin(), neighbours.end(), [v](Vertex w) { return w != v; });
@@ -60,12 +60,12 @@ double mean_curvature(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, 
     scale += (mesh.position(w) - p).norm();
     ++used;
   }
-  if (used < 4 || !(scale > 0)) return 0;  // 3 points fit any quadric exactly: no estimate
+  if (used < 4 || !(scale > 0)) return std::nullopt;  // 3 points fit any quadric exactly
   scale /= used;
   for (Vertex w : neighbours) {
     if (w == v) continue;
     const Vec3 q = (mesh.position(w) - p) / scale;
-    const double x = q.dot(t1), y = q.dot(t2), z = q.dot(n);
+    const double x = q.dot(fit.t1), y = q.dot(fit.t2), z = q.dot(n);
     Eigen::Matrix<double, 5, 1> row;
     row << x * x, x * y, y * y, x, y;
     AtA.topLeftCorner(k, k) += row.head(k) * row.head(k).transpose();
@@ -74,12 +74,23 @@ double mean_curvature(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, 
   // A tiny ridge keeps nearly degenerate neighbour layouts (points close to a conic) stable.
   AtA.topLeftCorner(k, k).diagonal().array() += 1e-9 * AtA.topLeftCorner(k, k).trace();
   const Eigen::VectorXd c = AtA.topLeftCorner(k, k).ldlt().solve(Atz.head(k));
-  if (!c.allFinite()) return 0;
-  const double a = c[0] / scale, b = c[1] / scale, cc = c[2] / scale;
-  const double d = linear ? c[3] : 0, e = linear ? c[4] : 0;
+  if (!c.allFinite()) return std::nullopt;
+  fit.a = c[0] / scale;
+  fit.b = c[1] / scale;
+  fit.c = c[2] / scale;
+  fit.d = linear ? c[3] : 0;
+  fit.e = linear ? c[4] : 0;
+  return fit;
+}
+
+double mean_curvature(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, Vertex v,
+                      std::span<const Vertex> neighbours) {
+  const std::optional<Paraboloid> f = fit_paraboloid(mesh, normals, v, neighbours);
+  if (!f) return 0;
   // Mean curvature of the graph z(x, y) at the origin; the sign makes a sphere positive.
-  const double g = 1 + d * d + e * e;
-  return -((1 + e * e) * 2 * a - 2 * d * e * b + (1 + d * d) * 2 * cc) / (2 * std::pow(g, 1.5));
+  const double g = 1 + f->d * f->d + f->e * f->e;
+  return -((1 + f->e * f->e) * 2 * f->a - 2 * f->d * f->e * f->b + (1 + f->d * f->d) * 2 * f->c) /
+         (2 * std::pow(g, 1.5));
 }
 
 LocalProperties local_properties(const SurfaceMesh& mesh) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include "reliefseg/core/surface_mesh.h"
@@ -30,10 +31,19 @@ double planarity(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, Verte
 /// Normal difference (eq. 2) of v over the given neighbours.
 double normal_difference(const VertexData<Vec3>& normals, Vertex v,
                          std::span<const Vertex> neighbours);
-/// Mean curvature at v by a least-squares fit of z = a x^2 + b xy + c y^2 + d x + e y to the
-/// neighbours in the frame of the normal at v (Meek & Walton's paraboloid fit, the paper's
-/// [35]); with fewer than 6 neighbours the linear terms are dropped, with fewer than 4 (a boundary
-/// vertex of two faces) there is no over-determined fit and it is 0.
+/// The height field z = a x^2 + b xy + c y^2 + d x + e y over the tangent frame (t1, t2) of the
+/// normal at a vertex, in model units.
+struct Paraboloid {
+  Vec3 t1, t2;
+  double a = 0, b = 0, c = 0, d = 0, e = 0;
+};
+/// Least-squares paraboloid through v fitted to the neighbours in the frame of the normal at v
+/// (Meek & Walton's fit, the paper's [35]); with fewer than 6 neighbours the linear terms are
+/// dropped (0); none with fewer than 4 (a boundary vertex of two faces: no over-determined fit)
+/// or a zero normal.
+std::optional<Paraboloid> fit_paraboloid(const SurfaceMesh& mesh, const VertexData<Vec3>& normals,
+                                         Vertex v, std::span<const Vertex> neighbours);
+/// Mean curvature at v of its fit_paraboloid; 0 where there is none.
 double mean_curvature(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, Vertex v,
                       std::span<const Vertex> neighbours);
 
