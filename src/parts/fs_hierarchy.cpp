@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Dense>
 #include <chrono>
 
 #include "../core/detail/timing.h"
@@ -84,9 +83,9 @@ class SpringRelaxation {
   }
 
  private:
-  double energy(Vertex v, const Vec6& x) const {
+  static double energy(const std::vector<Vec6>& neighbours, const Vec6& x) {
     double e = 0;
-    for (Vertex w : mesh_.mesh.one_ring(v)) e += (x - mesh_.points[w]).squaredNorm();
+    for (const Vec6& y : neighbours) e += (x - y).squaredNorm();
     return e;
   }
 
@@ -95,31 +94,26 @@ class SpringRelaxation {
   SurfacePoint step(Vertex v) const {
     const SurfacePoint& p = mesh_.on_input[v];
     if (mesh_.mesh.is_boundary(v)) return p;  // stays on the input's boundary
-    const SurfaceMesh& input = surface_.mesh();
-    const auto& x6 = surface_.embedding().points;
-    const auto [a, b, c] = input.face_vertices(p.face);
-    Eigen::Matrix<double, 6, 2> f;
-    f << x6[b] - x6[a], x6[c] - x6[a];
-    const Eigen::Matrix2d gram = f.transpose() * f;
-    if (!(gram.determinant() > 1e-12 * gram.squaredNorm())) return p;
-    Vec6 sum = Vec6::Zero();
-    double n = 0;
-    for (Vertex w : mesh_.mesh.one_ring(v)) sum += mesh_.points[w], ++n;
+    std::vector<Vec6> neighbours;
+    Vec6 centroid = Vec6::Zero();
+    for (Vertex w : mesh_.mesh.one_ring(v)) {
+      neighbours.push_back(mesh_.points[w]);
+      centroid += mesh_.points[w];
+    }
+    centroid /= double(neighbours.size());
+    const auto target = surface_.nearest_in_face_plane(p, centroid);
+    if (!target) return p;
+    // The energy n |x - centroid|^2 + const falls along the step at the rate slope.
     const Vec6& x = mesh_.points[v];
-    const Eigen::Vector2d gradient = 2 * f.transpose() * (n * x - sum);
-    const Eigen::Vector2d direction = -gram.ldlt().solve(gradient) / (2 * n);
-    const double slope = gradient.dot(direction);
+    const double slope = -2 * double(neighbours.size()) * (target->point - x).squaredNorm();
     if (!(slope < 0)) return p;
-    const double e0 = energy(v, x);
-    const Vec3& xa = input.position(a);
-    const Eigen::Matrix<double, 3, 2> tangent =
-        (Eigen::Matrix<double, 3, 2>() << input.position(b) - xa, input.position(c) - xa)
-            .finished();
-    const Vec3 here = mesh_.mesh.position(v);
+    const double e0 = energy(neighbours, x);
+    const Vec3& here = mesh_.mesh.position(v);
+    const Vec3 direction = target->position - here;
     double t = 1;
     for (int k = 0; k < kMaxHalvings; ++k, t *= 0.5) {
-      const SurfacePoint q = surface_.project(here + tangent * (t * direction), p.face);
-      if (energy(v, surface_.point(q)) <= e0 + kArmijo * t * slope) return q;
+      const SurfacePoint q = surface_.project(here + t * direction, p.face);
+      if (energy(neighbours, surface_.point(q)) <= e0 + kArmijo * t * slope) return q;
     }
     return p;
   }

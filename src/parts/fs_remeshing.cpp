@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -236,17 +235,9 @@ class Remesher {
     }
     centroid /= double(n);
     const SurfacePoint& p = on_input_[v.idx()];
-    const SurfaceMesh& input = surface_.mesh();
-    const auto [a, b, c] = input.face_vertices(p.face);
-    const auto& x6 = surface_.embedding().points;
-    Eigen::Matrix<double, 6, 2> f;
-    f << x6[b] - x6[a], x6[c] - x6[a];
-    const Eigen::Matrix2d gram = f.transpose() * f;
-    if (!(gram.determinant() > 1e-12 * gram.squaredNorm())) return p;
-    const Eigen::Vector2d u = gram.ldlt().solve(f.transpose() * (centroid - x6[a]));
-    const Vec3& xa = input.position(a);
-    const Vec3 target = xa + u[0] * (input.position(b) - xa) + u[1] * (input.position(c) - xa);
-    const SurfacePoint q = surface_.project(target, p.face);
+    const auto target = surface_.nearest_in_face_plane(p, centroid);
+    if (!target) return p;
+    const SurfacePoint q = surface_.project(target->position, p.face);
     // A move that jumps onto another sheet (a thin wall, the normal turned round) or farther
     // than an edge in R^6 is refused.
     if ((surface_.point(q) - point_[v.idx()]).norm() > target_) return p;

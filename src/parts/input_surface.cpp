@@ -1,5 +1,6 @@
 #include "input_surface.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <limits>
 
@@ -62,6 +63,20 @@ SurfacePoint InputSurface::project_to_boundary(const Vec3& p) const {
     }
   }
   return best;
+}
+
+std::optional<InputSurface::PlanePoint> InputSurface::nearest_in_face_plane(
+    const SurfacePoint& p, const Vec6& target) const {
+  const auto [a, b, c] = mesh_.face_vertices(p.face);
+  const auto& x6 = embedding_.points;
+  Eigen::Matrix<double, 6, 2> f;
+  f << x6[b] - x6[a], x6[c] - x6[a];
+  const Eigen::Matrix2d gram = f.transpose() * f;
+  if (!(gram.determinant() > 1e-12 * gram.squaredNorm())) return std::nullopt;
+  const Eigen::Vector2d u = gram.ldlt().solve(f.transpose() * (target - x6[a]));
+  const Vec3& xa = mesh_.position(a);
+  return PlanePoint{xa + u[0] * (mesh_.position(b) - xa) + u[1] * (mesh_.position(c) - xa),
+                    x6[a] + f * u};
 }
 
 }  // namespace reliefseg::detail

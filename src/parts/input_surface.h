@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "reliefseg/core/closest_point.h"
@@ -17,15 +18,23 @@ class InputSurface {
 
   const SurfaceMesh& mesh() const { return mesh_; }
   const FsEmbedding& embedding() const { return embedding_; }
-  bool has_boundary() const { return !boundary_.empty(); }
 
   /// The closest point of the surface to p; `hint` is a face near p (see ClosestPointQuery).
   SurfacePoint project(const Vec3& p, Face hint) const { return query_.closest(p, hint).point; }
   /// The closest point to p on the boundary segments next to the few boundary vertices
-  /// nearest p; requires has_boundary().
+  /// nearest p; requires the mesh to have a boundary.
   SurfacePoint project_to_boundary(const Vec3& p) const;
   Vec3 position(const SurfacePoint& p) const { return reliefseg::position(mesh_, p); }
   Vec6 point(const SurfacePoint& p) const { return embedding_.point(mesh_, p); }
+
+  /// A point of the plane of p's face and its image under the face's linear map to R^6.
+  struct PlanePoint {
+    Vec3 position;
+    Vec6 point;
+  };
+  /// The point of the plane of p's face whose R^6 image (by the face's linear map) is nearest
+  /// `target`: the Gauss-Newton step of the relaxations. None for a degenerate face.
+  std::optional<PlanePoint> nearest_in_face_plane(const SurfacePoint& p, const Vec6& target) const;
 
  private:
   const SurfaceMesh& mesh_;
