@@ -147,7 +147,10 @@ ClosestPoint ClosestPointQuery::search(const Vec3& p, ClosestPoint best) const {
 }
 
 std::vector<Index> closest_faces(const SurfaceMesh& from, const SurfaceMesh& onto) {
-  const ClosestPointQuery query(onto);
+  return closest_faces(from, ClosestPointQuery(onto));
+}
+
+std::vector<Index> closest_faces(const SurfaceMesh& from, const ClosestPointQuery& query) {
   std::vector<Index> out(from.n_faces());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < from.n_faces(); ++i) {

@@ -150,7 +150,9 @@ FsHierarchy fs_hierarchy(const SurfaceMesh& input, const FsRemeshing& coarsest,
     out.levels.push_back(std::move(level));
     if (options.progress) options.progress(l, options.levels);
   }
-  for (FsLevel& level : out.levels) level.input_face = closest_faces(level.mesh.mesh, input);
+  for (FsLevel& level : out.levels) {
+    level.input_face = closest_faces(level.mesh.mesh, surface.query());
+  }
   std::vector<Index> face = closest_faces(input, out.levels.back().mesh.mesh);
   for (std::size_t l = out.levels.size(); l-- > 0;) {
     if (l + 1 < out.levels.size()) {

@@ -18,6 +18,7 @@ class InputSurface {
 
   const SurfaceMesh& mesh() const { return mesh_; }
   const FsEmbedding& embedding() const { return embedding_; }
+  const ClosestPointQuery& query() const { return query_; }
 
   /// The closest point of the surface to p; `hint` is a face near p (see ClosestPointQuery).
   SurfacePoint project(const Vec3& p, Face hint) const { return query_.closest(p, hint).point; }

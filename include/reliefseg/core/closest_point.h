@@ -46,5 +46,7 @@ class ClosestPointQuery {
 /// For each face of `from`, the face of `onto` nearest its centroid: how faces of one mesh of
 /// a surface map to another mesh of it. \throw InvalidInput if `onto` has no faces.
 std::vector<Index> closest_faces(const SurfaceMesh& from, const SurfaceMesh& onto);
+/// Same with the query of the mesh mapped onto, for a caller that has one already.
+std::vector<Index> closest_faces(const SurfaceMesh& from, const ClosestPointQuery& onto);
 
 }  // namespace reliefseg
