@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
 
 namespace reliefseg {
 
@@ -55,8 +56,7 @@ ClosestPointQuery::ClosestPointQuery(const SurfaceMesh& mesh) : mesh_(mesh) {
   std::vector<Vec3> centroids(mesh.n_faces());
   for (Face f : mesh.faces()) {
     faces_.push_back(f);
-    const auto [a, b, c] = mesh.face_vertices(f);
-    centroids[f.idx()] = (mesh.position(a) + mesh.position(b) + mesh.position(c)) / 3.0;
+    centroids[f.idx()] = face_centroid(mesh, f);
   }
   nodes_.reserve(2 * mesh.n_faces() / kLeafSize + 2);
   nodes_.emplace_back();
@@ -154,9 +154,7 @@ std::vector<Index> closest_faces(const SurfaceMesh& from, const ClosestPointQuer
   std::vector<Index> out(from.n_faces());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < from.n_faces(); ++i) {
-    const auto [a, b, c] = from.face_vertices(Face(i));
-    const Vec3 centroid = (from.position(a) + from.position(b) + from.position(c)) / 3.0;
-    out[i] = query.closest(centroid).point.face.idx();
+    out[i] = query.closest(face_centroid(from, Face(i))).point.face.idx();
   }
   return out;
 }

@@ -36,6 +36,11 @@ double face_area(const SurfaceMesh& mesh, Face f) {
   return 0.5 * face_cross(mesh, f).norm();
 }
 
+Vec3 face_centroid(const SurfaceMesh& mesh, Face f) {
+  const auto [a, b, c] = mesh.face_vertices(f);
+  return (mesh.position(a) + mesh.position(b) + mesh.position(c)) / 3.0;
+}
+
 FaceData<Vec3> face_normals(const SurfaceMesh& mesh) {
   FaceData<Vec3> normals(mesh);
   for (Face f : mesh.faces()) normals[f] = face_normal(mesh, f);

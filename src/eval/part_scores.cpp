@@ -88,8 +88,7 @@ double average_radius(const SurfaceMesh& mesh) {
   Vec3 centroid = Vec3::Zero();
   std::vector<std::pair<Vec3, double>> faces;
   for (Face f : mesh.faces()) {
-    const auto [a, b, c] = mesh.face_vertices(f);
-    const Vec3 centre = (mesh.position(a) + mesh.position(b) + mesh.position(c)) / 3;
+    const Vec3 centre = face_centroid(mesh, f);
     const double w = face_area(mesh, f);
     faces.emplace_back(centre, w);
     centroid += w * centre;

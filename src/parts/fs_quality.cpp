@@ -30,27 +30,24 @@ double triangle_quality(const V& a, const V& b, const V& c, double area) {
   return sum > 0 ? 4 * std::sqrt(3.0) * area / sum : 0.0;
 }
 
-/// Largest distance from the samples of `mesh` (vertices, edge midpoints, centroids) to the
-/// surface searched by `query`.
-double sampled_distance(const SurfaceMesh& mesh, const ClosestPointQuery& query,
-                        bool vertices_only) {
-  std::vector<Vec3> samples;
-  for (Vertex v : mesh.vertices()) samples.push_back(mesh.position(v));
-  if (!vertices_only) {
-    for (Edge e : mesh.edges()) {
-      const Halfedge h = mesh.halfedge(e, 0);
-      samples.push_back(0.5 *
-                        (mesh.position(mesh.from_vertex(h)) + mesh.position(mesh.to_vertex(h))));
-    }
-    for (Face f : mesh.faces()) {
-      const auto [a, b, c] = mesh.face_vertices(f);
-      samples.push_back((mesh.position(a) + mesh.position(b) + mesh.position(c)) / 3.0);
-    }
+/// The vertices, edge midpoints and face centroids of the mesh.
+std::vector<Vec3> surface_samples(const SurfaceMesh& mesh) {
+  std::vector<Vec3> samples(mesh.positions().raw());
+  for (Edge e : mesh.edges()) {
+    const Halfedge h = mesh.halfedge(e, 0);
+    samples.push_back(0.5 *
+                      (mesh.position(mesh.from_vertex(h)) + mesh.position(mesh.to_vertex(h))));
   }
+  for (Face f : mesh.faces()) samples.push_back(face_centroid(mesh, f));
+  return samples;
+}
+
+/// Largest distance from the points to the surface searched by `query`.
+double largest_distance(const std::vector<Vec3>& points, const ClosestPointQuery& query) {
   double worst = 0;
 #pragma omp parallel for reduction(max : worst) schedule(static)
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    worst = std::max(worst, query.closest(samples[i]).distance);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    worst = std::max(worst, query.closest(points[i]).distance);
   }
   return worst;
 }
@@ -78,8 +75,8 @@ FsMeshQuality fs_mesh_quality(const SurfaceMesh& input, const FsMesh& fs) {
   out.quality_r3 = distribution(std::move(q3));
   out.edge_length_r6 = distribution(std::move(lengths));
   out.mean_edge_length = mean_edge_length(mesh);
-  out.hausdorff = sampled_distance(mesh, ClosestPointQuery(input), false);
-  out.hausdorff_input_to_mesh = sampled_distance(input, ClosestPointQuery(mesh), true);
+  out.hausdorff = largest_distance(surface_samples(mesh), ClosestPointQuery(input));
+  out.hausdorff_input_to_mesh = largest_distance(input.positions().raw(), ClosestPointQuery(mesh));
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
 #include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/synth/primitives.h"
 
@@ -68,9 +69,7 @@ TEST(ClosestPoint, ClosestFacesMapsAMeshOntoItselfAndAFinerCopy) {
   ASSERT_EQ(down.size(), fine.n_faces());
   const ClosestPointQuery query(coarse);
   for (Face f : fine.faces()) {
-    const auto [a, b, c] = fine.face_vertices(f);
-    const Vec3 centre = (fine.position(a) + fine.position(b) + fine.position(c)) / 3.0;
-    EXPECT_EQ(down[f.idx()], query.closest(centre).point.face.idx());
+    EXPECT_EQ(down[f.idx()], query.closest(face_centroid(fine, f)).point.face.idx());
   }
 }
 

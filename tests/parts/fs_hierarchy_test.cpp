@@ -5,6 +5,7 @@
 #include "parts_fixtures.h"
 #include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
 #include "reliefseg/core/io.h"
 #include "reliefseg/core/topology.h"
 #include "reliefseg/parts/fs_quality.h"
@@ -132,12 +133,8 @@ TEST_F(FandiskHierarchy, MapsThroughTheLevelsAgreeWithDirectProjection) {
     // Every level face's input face is under it.
     const double edge = fs_mesh_quality(*input_, level.mesh).mean_edge_length;
     for (Face f : level.mesh.mesh.faces()) {
-      const auto [a, b, c] = level.mesh.mesh.face_vertices(f);
-      const Vec3 centre = (level.mesh.mesh.position(a) + level.mesh.mesh.position(b) +
-                           level.mesh.mesh.position(c)) /
-                          3.0;
-      const auto [x, y, z] = input_->face_vertices(Face(level.input_face[f.idx()]));
-      const Vec3 under = (input_->position(x) + input_->position(y) + input_->position(z)) / 3.0;
+      const Vec3 centre = face_centroid(level.mesh.mesh, f);
+      const Vec3 under = face_centroid(*input_, Face(level.input_face[f.idx()]));
       ASSERT_LT((centre - under).norm(), 2 * edge);
     }
   }

@@ -29,18 +29,13 @@ double angle(const Vec3& a, const Vec3& b) {
   return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
 }
 
-Vec3 centroid(const SurfaceMesh& m, Face f) {
-  const auto [a, b, c] = m.face_vertices(f);
-  return (m.position(a) + m.position(b) + m.position(c)) / 3.0;
-}
-
 /// Mean over the faces on the box's edge fillets of (extent along the fillet's axis) /
 /// (extent across it), and how many such faces there are.
 std::pair<double, std::size_t> fillet_elongation(const RoundedBox& box, const SurfaceMesh& m) {
   double sum = 0;
   std::size_t n = 0;
   for (Face f : m.faces()) {
-    const Vec3 c = centroid(m, f);
+    const Vec3 c = face_centroid(m, f);
     if (box.beyond(c) != 2) continue;
     int axis = 0;
     while (std::abs(c[axis]) > box.a) ++axis;
@@ -65,7 +60,7 @@ double normal_error(const RoundedBox& box, const SurfaceMesh& m) {
   double sum = 0, area = 0;
   for (Face f : m.faces()) {
     const double a = face_area(m, f);
-    sum += a * degrees(angle(face_normal(m, f), box.normal(centroid(m, f))));
+    sum += a * degrees(angle(face_normal(m, f), box.normal(face_centroid(m, f))));
     area += a;
   }
   return sum / area;

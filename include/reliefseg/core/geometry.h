@@ -11,6 +11,8 @@ namespace reliefseg {
 Vec3 face_normal(const SurfaceMesh& mesh, Face f);
 /// Area of f.
 double face_area(const SurfaceMesh& mesh, Face f);
+/// Centroid of f (the mean of its corners).
+Vec3 face_centroid(const SurfaceMesh& mesh, Face f);
 FaceData<Vec3> face_normals(const SurfaceMesh& mesh);
 FaceData<double> face_areas(const SurfaceMesh& mesh);
 
