@@ -70,14 +70,12 @@ void run(const RemeshCommand& c) {
   const double read_seconds = seconds_since(start);
   spdlog::info("{}: {} vertices, {} faces", c.mesh, input.n_vertices(), input.n_faces());
 
-  start = std::chrono::steady_clock::now();
   const FsRemeshing coarsest = fs_remesh(input, c.remeshing);
-  const double remesh_seconds = seconds_since(start);
   start = std::chrono::steady_clock::now();
   const FsHierarchy hierarchy = fs_hierarchy(input, coarsest, c.hierarchy);
   const double hierarchy_seconds = seconds_since(start);
   spdlog::info("remeshed to {} faces in {:.2f} s; {} finer levels in {:.2f} s",
-               coarsest.mesh.mesh.n_faces(), remesh_seconds, c.hierarchy.levels, hierarchy_seconds);
+               coarsest.mesh.mesh.n_faces(), coarsest.seconds, c.hierarchy.levels, hierarchy_seconds);
 
   start = std::chrono::steady_clock::now();
   nlohmann::json levels = nlohmann::json::array();
@@ -112,7 +110,7 @@ void run(const RemeshCommand& c) {
       {"levels", levels},
       {"seconds",
        {{"read", read_seconds},
-        {"remesh", remesh_seconds},
+        {"remesh", coarsest.seconds},
         {"hierarchy", hierarchy_seconds},
         {"quality", quality_seconds},
         {"write", seconds_since(start)}}}};
