@@ -53,13 +53,12 @@ nlohmann::json level_json(const SurfaceMesh& input, const FsLevel& level) {
           {"seconds", level.seconds}};
 }
 
-/// Ids as one integer per line; `to_input` maps triangle ids to the input's face ids.
+/// Ids as one integer per line, each first looked up in `map` when one is given (level faces'
+/// input triangles to the input file's faces, input polygons' first triangles to level faces).
 void write_ids(const std::filesystem::path& path, const std::vector<Index>& ids,
-               const std::vector<Index>& to_input = {}) {
+               const std::vector<Index>& map = {}) {
   std::vector<int> values(ids.size());
-  for (std::size_t i = 0; i < ids.size(); ++i) {
-    values[i] = int(to_input.empty() ? ids[i] : to_input[ids[i]]);
-  }
+  for (std::size_t i = 0; i < ids.size(); ++i) values[i] = int(map.empty() ? ids[i] : map[ids[i]]);
   write_labels(path, values);
 }
 
@@ -75,7 +74,8 @@ void run(const RemeshCommand& c) {
   const FsHierarchy hierarchy = fs_hierarchy(input, coarsest, c.hierarchy);
   const double hierarchy_seconds = seconds_since(start);
   spdlog::info("remeshed to {} faces in {:.2f} s; {} finer levels in {:.2f} s",
-               coarsest.mesh.mesh.n_faces(), coarsest.seconds, c.hierarchy.levels, hierarchy_seconds);
+               coarsest.mesh.mesh.n_faces(), coarsest.seconds, c.hierarchy.levels,
+               hierarchy_seconds);
 
   start = std::chrono::steady_clock::now();
   nlohmann::json levels = nlohmann::json::array();
