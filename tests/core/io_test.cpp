@@ -160,6 +160,31 @@ TEST(WriteMesh, PlyCarriesColoursAndLabels) {
   EXPECT_THROW(write_mesh(dir.path() / "y.ply", mesh, {.vertex_labels = labels}), InvalidInput);
 }
 
+TEST(WriteMesh, PlyCarriesFaceColoursAndLabels) {
+  const TempDir dir;
+  const SurfaceMesh mesh = make_plane({.nx = 3, .ny = 2});
+  std::vector<Rgb> colours(mesh.n_faces(), Rgb{1, 2, 3});
+  std::vector<int> labels(mesh.n_faces());
+  for (std::size_t f = 0; f < labels.size(); ++f) labels[f] = int(f % 3);
+  const fs::path path = dir.path() / "faces.ply";
+  write_mesh(path, mesh, {.face_colors = colours, .face_labels = labels});
+  const std::string bytes = read_file(path);
+  const std::string header = bytes.substr(0, bytes.find("end_header"));
+  // The face element carries the colours and the label after its corner list.
+  EXPECT_NE(header.find("vertex_indices\nproperty uchar red\nproperty uchar green\n"
+                        "property uchar blue\nproperty int label\n"),
+            std::string::npos);
+  const BuiltMesh back = read_mesh(path);
+  ASSERT_EQ(back.mesh.n_faces(), mesh.n_faces());
+  for (Face f : mesh.faces()) EXPECT_EQ(back.mesh.face_vertices(f), mesh.face_vertices(f));
+  // Per face: 1 count byte, 3 ints, 3 colour bytes, 1 int.
+  EXPECT_EQ(bytes.size(), bytes.find("end_header\n") + 11 + mesh.n_vertices() * 24 +
+                              mesh.n_faces() * (1 + 12 + 3 + 4));
+  EXPECT_THROW(write_mesh(dir.path() / "x.obj", mesh, {.face_labels = labels}), InvalidInput);
+  colours.pop_back();
+  EXPECT_THROW(write_mesh(dir.path() / "y.ply", mesh, {.face_colors = colours}), InvalidInput);
+}
+
 TEST(WriteMesh, FailuresLeaveNothingBehind) {
   const TempDir dir;
   const SurfaceMesh mesh = make_sphere(0);

@@ -42,6 +42,8 @@ struct Rgb {
 struct WriteOptions {
   std::span<const Rgb> vertex_colors;  ///< empty, or one per vertex (PLY only)
   std::span<const int> vertex_labels;  ///< empty, or one per vertex (PLY only, property `label`)
+  std::span<const Rgb> face_colors;    ///< empty, or one per face (PLY only)
+  std::span<const int> face_labels;    ///< empty, or one per face (PLY only, property `label`)
 };
 
 /// Writes a mesh in the format of the path's extension, atomically (temp file + rename):

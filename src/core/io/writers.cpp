@@ -25,8 +25,12 @@ std::string ply(const SurfaceMesh& mesh, const WriteOptions& options) {
     out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   }
   if (!options.vertex_labels.empty()) out += "property int label\n";
-  out += fmt::format("element face {}\nproperty list uchar int vertex_indices\nend_header\n",
-                     mesh.n_faces());
+  out += fmt::format("element face {}\nproperty list uchar int vertex_indices\n", mesh.n_faces());
+  if (!options.face_colors.empty()) {
+    out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  }
+  if (!options.face_labels.empty()) out += "property int label\n";
+  out += "end_header\n";
   out.reserve(out.size() + mesh.n_vertices() * 31 + mesh.n_faces() * 13);
   for (Vertex v : mesh.vertices()) {
     for (int k = 0; k < 3; ++k) append_binary(out, mesh.position(v)[k]);
@@ -42,6 +46,14 @@ std::string ply(const SurfaceMesh& mesh, const WriteOptions& options) {
   for (Face f : mesh.faces()) {
     out.push_back(char(3));
     for (Vertex v : mesh.face_vertices(f)) append_binary(out, std::int32_t(v.idx()));
+    if (!options.face_colors.empty()) {
+      const Rgb& c = options.face_colors[f.idx()];
+      out.push_back(char(c.r));
+      out.push_back(char(c.g));
+      out.push_back(char(c.b));
+    }
+    if (!options.face_labels.empty())
+      append_binary(out, std::int32_t(options.face_labels[f.idx()]));
   }
   return out;
 }
@@ -74,11 +86,11 @@ std::string obj(const SurfaceMesh& mesh) {
   return fmt::to_string(out);
 }
 
-void check_attribute(std::size_t size, const SurfaceMesh& mesh, const char* what,
+void check_attribute(std::size_t size, std::size_t elements, const char* what,
                      const std::filesystem::path& path) {
-  if (size != 0 && size != mesh.n_vertices()) {
-    throw InvalidInput(fmt::format("{}: {} {} given for {} vertices", path.string(), size, what,
-                                   mesh.n_vertices()));
+  if (size != 0 && size != elements) {
+    throw InvalidInput(
+        fmt::format("{}: {} {} given for {} elements", path.string(), size, what, elements));
   }
 }
 
@@ -87,12 +99,15 @@ void check_attribute(std::size_t size, const SurfaceMesh& mesh, const char* what
 void write_mesh(const std::filesystem::path& path, const SurfaceMesh& mesh,
                 const WriteOptions& options) {
   const MeshFormat format = format_from_path(path);
-  check_attribute(options.vertex_colors.size(), mesh, "colours", path);
-  check_attribute(options.vertex_labels.size(), mesh, "labels", path);
-  const bool attributes = !options.vertex_colors.empty() || !options.vertex_labels.empty();
+  check_attribute(options.vertex_colors.size(), mesh.n_vertices(), "vertex colours", path);
+  check_attribute(options.vertex_labels.size(), mesh.n_vertices(), "vertex labels", path);
+  check_attribute(options.face_colors.size(), mesh.n_faces(), "face colours", path);
+  check_attribute(options.face_labels.size(), mesh.n_faces(), "face labels", path);
+  const bool attributes = !options.vertex_colors.empty() || !options.vertex_labels.empty() ||
+                          !options.face_colors.empty() || !options.face_labels.empty();
   if (attributes && format != MeshFormat::Ply) {
     throw InvalidInput(
-        fmt::format("{}: vertex colours and labels can only be written to PLY", path.string()));
+        fmt::format("{}: colours and labels can only be written to PLY", path.string()));
   }
   switch (format) {
     case MeshFormat::Ply:
