@@ -98,6 +98,7 @@ add_library(reliefseg
   src/synth/textures.cpp
   src/synth/iso_contours.cpp
   src/synth/relief_scene.cpp
+  src/synth/texture_bands.cpp
 )
 target_include_directories(reliefseg PUBLIC include)
 target_link_libraries(reliefseg PUBLIC Eigen3::Eigen fmt::fmt

@@ -116,33 +116,6 @@ std::string_view to_string(TextureKind texture) {
 
 namespace {
 
-/// The base surface over the parameter patch: a point and its unit normal.
-struct BasePoint {
-  Vec3 position, normal;
-};
-
-BasePoint base_point(SceneBase base, const Vec2& p) {
-  const double u = p.x() - kPatchWidth / 2, v = p.y();
-  switch (base) {
-    case SceneBase::Plane:
-      return {Vec3(p.x(), v, 0), Vec3(0, 0, 1)};
-    case SceneBase::Cylinder: {  // a pen holder of radius 35, unrolled isometrically
-      const double radius = 35, angle = u / radius;
-      const Vec3 n(std::sin(angle), 0, std::cos(angle));
-      return {radius * n + Vec3(0, v, 0), n};
-    }
-    case SceneBase::Vase: {  // radius 30 +- 6 along the axis y
-      const double w = std::numbers::pi * v / kPatchHeight;
-      const double rho = 30 + 6 * std::sin(1.4 * w + 0.3);
-      const double slope = 6 * std::cos(1.4 * w + 0.3) * 1.4 * std::numbers::pi / kPatchHeight;
-      const double angle = u / 30;
-      const Vec3 radial(std::sin(angle), 0, std::cos(angle));
-      return {rho * radial + Vec3(0, v, 0), Vec3(radial - slope * Vec3(0, 1, 0)).normalized()};
-    }
-  }
-  return {};
-}
-
 /// Scene geometry as functions of the parameter point.
 class SceneField {
  public:
@@ -169,7 +142,7 @@ class SceneField {
   }
 
   Vec3 surface(const Vec2& p) const {
-    const BasePoint b = base_point(spec_.base, p);
+    const synth_detail::BasePoint b = synth_detail::base_point(spec_.base, p);
     return b.position + height(p) * b.normal;
   }
 
@@ -287,7 +260,7 @@ ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options) {
   scene.labels.resize(scene.mesh.n_vertices());
   for (Vertex v : scene.mesh.vertices()) {
     const Vec2 p = scene.mesh.position(v).head<2>();
-    const BasePoint b = base_point(spec.base, p);
+    const synth_detail::BasePoint b = synth_detail::base_point(spec.base, p);
     scene.labels[v.idx()] = field.distance(p) < 0 ? 1 : 0;
     scene.mesh.position(v) =
         b.position + (field.height(p) + (options.noise > 0 ? noise(random) : 0.0)) * b.normal;

@@ -98,6 +98,28 @@ double band(const Vec2& p) {
 
 }  // namespace
 
+BasePoint base_point(SceneBase base, const Vec2& p) {
+  const double u = p.x() - kPatchWidth / 2, v = p.y();
+  switch (base) {
+    case SceneBase::Plane:
+      return {Vec3(p.x(), v, 0), Vec3(0, 0, 1)};
+    case SceneBase::Cylinder: {  // a pen holder of radius 35, unrolled isometrically
+      const double radius = 35, angle = u / radius;
+      const Vec3 n(std::sin(angle), 0, std::cos(angle));
+      return {radius * n + Vec3(0, v, 0), n};
+    }
+    case SceneBase::Vase: {  // radius 30 +- 6 along the axis y
+      const double w = std::numbers::pi * v / kPatchHeight;
+      const double rho = 30 + 6 * std::sin(1.4 * w + 0.3);
+      const double slope = 6 * std::cos(1.4 * w + 0.3) * 1.4 * std::numbers::pi / kPatchHeight;
+      const double angle = u / 30;
+      const Vec3 radial(std::sin(angle), 0, std::cos(angle));
+      return {rho * radial + Vec3(0, v, 0), Vec3(radial - slope * Vec3(0, 1, 0)).normalized()};
+    }
+  }
+  return {};
+}
+
 double shape_distance(ReliefShape shape, const Vec2& p) {
   switch (shape) {
     case ReliefShape::Bird:

@@ -12,6 +12,15 @@ using Vec2 = Eigen::Vector2d;
 inline constexpr double kPatchWidth = 100.0;
 inline constexpr double kPatchHeight = 70.0;
 
+/// The base surface over the parameter patch: a point and its unit normal.
+struct BasePoint {
+  Vec3 position, normal;
+};
+
+/// The base surface at parameter point p: the plane z = 0, a cylinder of radius 35 about y
+/// (unrolled isometrically), or a vase of radius 30 +- 6 along y.
+BasePoint base_point(SceneBase base, const Vec2& p);
+
 /// Signed distance (approximate away from the outline) from p to the relief outline in the
 /// parameter plane: negative inside the relief.
 double shape_distance(ReliefShape shape, const Vec2& p);
