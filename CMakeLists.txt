@@ -90,9 +90,15 @@ add_library(reliefseg
   src/parts/fs_remeshing.cpp
   src/parts/fs_quality.cpp
   src/parts/fs_hierarchy.cpp
+  src/parts/mapping_distortion.cpp
+  src/parts/triangle_distance.cpp
+  src/parts/kmeans_segmentation.cpp
+  src/parts/boundary_smoothing.cpp
+  src/parts/partition.cpp
   src/eval/label_scores.cpp
   src/eval/boundary_distance.cpp
   src/eval/part_scores.cpp
+  src/eval/psb_dataset.cpp
   src/synth/primitives.cpp
   src/synth/shapes.cpp
   src/synth/textures.cpp
@@ -117,6 +123,7 @@ add_executable(reliefseg_cli
   apps/reliefseg/kappa_table.cpp
   apps/reliefseg/extract.cpp
   apps/reliefseg/remesh.cpp
+  apps/reliefseg/partition.cpp
   apps/reliefseg/score.cpp
   apps/reliefseg/score_parts.cpp
 )

@@ -38,9 +38,15 @@ add_executable(reliefseg_tests
   parts/fs_embedding_test.cpp
   parts/fs_remeshing_test.cpp
   parts/fs_hierarchy_test.cpp
+  parts/mapping_distortion_test.cpp
+  parts/triangle_distance_test.cpp
+  parts/kmeans_segmentation_test.cpp
+  parts/boundary_smoothing_test.cpp
+  parts/partition_test.cpp
   eval/label_scores_test.cpp
   eval/boundary_distance_test.cpp
   eval/part_scores_test.cpp
+  eval/psb_dataset_test.cpp
   apps/cli_test.cpp
 )
 target_include_directories(reliefseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -57,7 +63,8 @@ gtest_discover_tests(reliefseg_tests)
 # End-to-end checks that take tens of seconds: label "slow", run by `make test`, left out of the
 # sanitizer build.
 add_executable(reliefseg_slow_tests relief/relief_classification_slow_test.cpp
-  relief/relief_boundary_slow_test.cpp relief/smoothed_boundary_slow_test.cpp)
+  relief/relief_boundary_slow_test.cpp relief/smoothed_boundary_slow_test.cpp
+  parts/partition_slow_test.cpp)
 target_include_directories(reliefseg_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reliefseg_slow_tests PRIVATE reliefseg GTest::gtest GTest::gtest_main)
 target_compile_options(reliefseg_slow_tests PRIVATE ${RELIEFSEG_WARNINGS})

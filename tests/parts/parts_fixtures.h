@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "reliefseg/core/surface_mesh.h"
+#include "reliefseg/parts/fs_remeshing.h"
 #include "reliefseg/synth/primitives.h"
 
 namespace reliefseg::test {
@@ -42,6 +43,21 @@ struct RoundedBox {
     return m;
   }
 };
+
+/// A mesh as its own FS mesh (every vertex on itself), with sensitivity w.
+inline FsMesh as_fs_mesh(const SurfaceMesh& mesh, double w = 0.05) {
+  FsMesh fs{mesh, VertexData<SurfacePoint>(mesh.n_vertices()), {}};
+  fs.points = fs_embedding(mesh, {.sensitivity = w}).points;
+  for (Face f : mesh.faces()) {
+    const auto corners = mesh.face_vertices(f);
+    for (int i = 0; i < 3; ++i) {
+      Vec3 b = Vec3::Zero();
+      b[i] = 1;
+      fs.on_input[corners[i]] = {f, b};
+    }
+  }
+  return fs;
+}
 
 /// Euler characteristic V - E + F.
 inline long euler_characteristic(const SurfaceMesh& m) {

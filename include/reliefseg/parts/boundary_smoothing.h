@@ -1,0 +1,39 @@
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "reliefseg/parts/fs_embedding.h"
+
+namespace reliefseg {
+
+struct BoundarySmoothingOptions {
+  int rounds = 1;               ///< passes over all boundaries; 0 = no smoothing
+  int band_rings = 3;           ///< vertex rings either side of a boundary it may move within
+  double bending_weight = 0.5;  ///< beta, the bending term's weight against tension (1)
+};
+
+struct BoundarySmoothingResult {
+  std::vector<int> labels;   ///< per face, after smoothing
+  std::size_t segments = 0;  ///< boundary pieces smoothed (per round)
+  std::size_t branching_vertices = 0;
+  std::size_t faces_changed = 0;  ///< faces whose region changed
+};
+
+/// Feature-sensitive smoothing of region boundaries (paper 001 §5.3) on a per-face segmentation.
+/// Boundaries are split at branching vertices (three or more regions, or a boundary meeting the
+/// mesh's border), which stay fixed; a closed boundary without any is split at two vertices far
+/// apart along it. Each piece between regions a and b is replaced by the edge path between its
+/// ends that minimises a discrete spline-in-tension energy measured in R^6,
+///   E = sum |e_i| + beta l^2 sum |t_{i+1} - t_i|^2 / ((|e_i| + |e_{i+1}|) / 2),
+/// (t the unit R^6 directions of consecutive edges, l the mean R^6 edge length), found exactly
+/// by Dijkstra over directed edges inside the band of faces of a and b within band_rings rings
+/// of the piece. Being short in R^6, the path runs along creases and valleys. The band's faces
+/// then take the region of the side of the new path they lie on; a band the path does not
+/// separate is left as it was.
+/// \throw InvalidInput if labels are not one per face, or an option is negative.
+BoundarySmoothingResult smooth_boundaries(const SurfaceMesh& mesh, const FsEmbedding& embedding,
+                                          std::span<const int> labels,
+                                          const BoundarySmoothingOptions& options = {});
+
+}  // namespace reliefseg

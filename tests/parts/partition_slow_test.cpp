@@ -1,0 +1,71 @@
+// End-to-end checks of `partition`: the Princeton benchmark models and the texture bands.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <set>
+
+#include "reliefseg/core/io.h"
+#include "reliefseg/eval/part_scores.h"
+#include "reliefseg/eval/psb_dataset.h"
+#include "reliefseg/parts/partition.h"
+#include "reliefseg/synth/texture_bands.h"
+#include "test_support.h"
+
+namespace reliefseg {
+namespace {
+
+TEST(PartitionOnPsb, RandIndexErrorAveragedOverTheModelsIsAtMost015) {
+  const std::vector<PsbModel> models = read_psb_dataset(test::data_dir() / "psb-dev");
+  ASSERT_EQ(models.size(), 19u);
+  std::vector<PartScores> per_model;
+  for (const PsbModel& model : models) {
+    const SurfaceMesh mesh = read_mesh(model.mesh).mesh;
+    PartitionOptions options;
+    options.k = model.most_common_count();
+    const PartitionResult r = partition(mesh, options);
+    std::vector<PartScores> scores;
+    for (const auto& truth : model.truths) {
+      scores.push_back(compare_segmentations(mesh, r.labels, truth));
+    }
+    per_model.push_back(average(scores));
+    RecordProperty(fmt::format("rand_index_{}", model.id),
+                   fmt::format("{:.4f}", per_model.back().rand_index));
+  }
+  const PartScores mean = average(per_model);
+  EXPECT_LE(mean.rand_index, 0.15);
+  RecordProperty("rand_index_mean", fmt::format("{:.4f}", mean.rand_index));
+}
+
+TEST(PartitionOnTextureBands, ThreeTexturesWithoutAStepSplitIntoTheirBands) {
+  const TextureBands bands = make_texture_bands({.vertices = 40000});
+  PartitionOptions options;
+  options.k = 3;
+  options.coarse_faces = 10000;
+  // Paper 001 Fig. 5(b): the texture term emphasised, c1 = c2 = 0.1; statistics over a disk
+  // larger than the period (8 mm).
+  options.distance.geodesic_weight = 0.1;
+  options.distance.curvature_weight = 0.1;
+  options.distance.texture_radius = 10;
+  const PartitionResult r = partition(bands.mesh, options);
+  // Per region, its faces by band (a face's band is its first corner's).
+  std::map<int, std::array<std::size_t, 3>> counts;
+  for (Face f : bands.mesh.faces()) {
+    ++counts[r.labels[f.idx()]][bands.band[bands.mesh.face_vertices(f)[0].idx()]];
+  }
+  ASSERT_EQ(counts.size(), 3u);
+  std::set<int> majority;
+  for (const auto& [label, c] : counts) {
+    const std::size_t total = c[0] + c[1] + c[2];
+    const std::size_t best = std::max({c[0], c[1], c[2]});
+    majority.insert(int(std::max_element(c.begin(), c.end()) - c.begin()));
+    EXPECT_GT(double(best) / double(total), 0.9) << "region " << label;
+  }
+  EXPECT_EQ(majority.size(), 3u) << "one region per band";
+}
+
+}  // namespace
+}  // namespace reliefseg
