@@ -37,14 +37,14 @@ struct KMeansResult {
 /// 2. each face joins the region of its nearest representative (one multi-source Dijkstra, so
 ///    regions are connected);
 /// 3. each representative moves to the face of its region minimising the sum of distances over
-///    the region, the sum estimated from `probes` faces sampled from the region (exact for
-///    smaller regions; distances are symmetric, so one Dijkstra per probe scores every face);
-/// 2-3 repeat until the representatives stop changing; the round of least sum of distances to
-/// them is kept (the sampled update can overshoot).
+///    the region (paths inside the region), the sum estimated from `probes` faces sampled from
+///    the region (exact for smaller regions; distances are symmetric, so one Dijkstra per probe
+///    scores every face; on the 19 PSB models exact medoids give the same mean score);
+/// 2-3 repeat until the representatives stop changing or max_iterations.
 /// Automatic k (after Katz & Tal 2003): seeds are picked up to max_k + 1 and k is the count after
 /// which the next seed's distance drops by the largest factor. Faces of a component of the target
-/// that holds no representative (more components than regions) join region 0. \throw InvalidInput
-/// if the target is empty or names a face outside the graph, k exceeds the
+/// that holds no representative (more components than regions) join region 0.
+/// \throw InvalidInput if the target is empty or names a face outside the graph, k exceeds the
 ///        target's size, a user seed is not in the target or is repeated, max_k < 2,
 ///        max_iterations < 1 or probes < 1.
 KMeansResult kmeans_segmentation(const FaceGraph& graph, std::span<const Index> target,
