@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   cli::register_kappa_table(app, global);
   cli::register_extract(app, global);
   cli::register_remesh(app, global);
+  cli::register_partition(app, global);
   cli::register_score(app, global);
   cli::register_score_parts(app, global);
   app.parse_complete_callback([&] { cli::setup_logging(global); });

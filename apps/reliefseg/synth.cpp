@@ -9,6 +9,7 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/synth/relief_scene.h"
+#include "reliefseg/synth/texture_bands.h"
 
 namespace reliefseg::cli {
 
@@ -26,10 +27,46 @@ struct SynthOptions {
   bool top_detail = false;
 };
 
+/// The part-segmentation scene beside the relief catalogue.
+constexpr const char* kTextureBands = "texture-bands";
+
 void print_list() {
   for (const SceneSpec& spec : scene_catalogue()) {
     fmt::print("{:<18} {}\n", spec.name, spec.description);
   }
+  fmt::print("{:<18} {}\n", kTextureBands,
+             "three bands of bumps, grooves and knurl on a cylinder, no step between them (for "
+             "partition; ground truth per face in gt_faces.seg)");
+}
+
+/// Texture bands: mesh.ply coloured by band, gt_faces.seg (a face's band is the one most of its
+/// corners are in), scene.json.
+void write_texture_bands(const SynthOptions& options) {
+  const TextureBands bands = make_texture_bands(
+      {.vertices = options.vertices, .noise = options.noise, .seed = options.seed});
+  const std::filesystem::path dir = options.out;
+  create_output_folder(dir);
+  const Rgb palette[3] = {{230, 140, 40}, {60, 150, 220}, {120, 190, 90}};
+  std::vector<Rgb> colours(bands.band.size());
+  for (std::size_t i = 0; i < colours.size(); ++i) colours[i] = palette[bands.band[i]];
+  std::vector<int> faces(bands.mesh.n_faces());
+  for (Face f : bands.mesh.faces()) {
+    const auto [a, b, c] = bands.mesh.face_vertices(f);
+    const int x = bands.band[a.idx()], y = bands.band[b.idx()], z = bands.band[c.idx()];
+    faces[f.idx()] = (x == y || x == z) ? x : y;
+  }
+  write_mesh(dir / "mesh.ply", bands.mesh, {.vertex_colors = colours, .vertex_labels = bands.band});
+  write_labels(dir / "gt_faces.seg", faces);
+  const TextureBandsOptions defaults;
+  const nlohmann::json info = {{"scene", kTextureBands},
+                               {"vertices", bands.mesh.n_vertices()},
+                               {"faces", bands.mesh.n_faces()},
+                               {"seed", options.seed},
+                               {"noise", options.noise},
+                               {"textures", {"bumps", "grooves", "knurl"}},
+                               {"texture_period", defaults.texture_period},
+                               {"texture_depth", defaults.texture_depth}};
+  write_file_atomically(dir / "scene.json", info.dump(2) + "\n");
 }
 
 void write_scene(const SynthOptions& options, const SceneSpec& spec, const ReliefScene& scene) {
@@ -98,6 +135,10 @@ void register_synth(CLI::App& app, const GlobalOptions& global) {
     if (options->list) return print_list();
     if (options->scene.empty() || options->out.empty()) {
       throw CLI::ValidationError("synth", "needs SCENE and -o DIR (or --list)");
+    }
+    if (options->scene == kTextureBands) {
+      write_texture_bands(*options);
+      return spdlog::info("{}: written to {}/", kTextureBands, options->out);
     }
     SceneSpec spec = find_scene(options->scene);
     if (options->step_height) spec.step_height = *options->step_height;

@@ -71,7 +71,7 @@ TEST_F(Cli, HelpForEverySubcommand) {
     EXPECT_NE(r.out.find("--non-manifold"), std::string::npos) << r.out;
   }
   for (const char* sub : {"synth", "score", "score-parts", "features", "classify", "kappa-table",
-                          "extract", "remesh"})
+                          "extract", "remesh", "partition"})
     EXPECT_EQ(run(std::string(sub) + " --help").code, 0);
 }
 
@@ -154,7 +154,7 @@ TEST_F(Cli, ConvertWritesAtomicallyOrNothing) {
 TEST_F(Cli, SynthWritesASceneThatScoresPerfectlyAgainstItself) {
   const CliRun list = run("synth --list");
   EXPECT_EQ(list.code, 0);
-  EXPECT_EQ(lines(list.out), 7u);
+  EXPECT_EQ(lines(list.out), 8u);  // the seven relief scenes and texture-bands
   const fs::path scene = dir_ / "bird";
   const CliRun made = run("synth bird-dimples --vertices 5000 --seed 2 -o " + quoted(scene));
   ASSERT_EQ(made.code, 0) << made.err;
@@ -446,6 +446,75 @@ TEST_F(Cli, RemeshRefusesBadInputWithoutWritingAnything) {
           quoted(out));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, PartitionWritesSegmentationTreeAndReport) {
+  const fs::path psb = test::data_dir() / "psb-dev", mesh = psb / "off" / "241.off";
+  const fs::path out = dir_ / "parts";
+  const CliRun r = run("-q partition " + quoted(mesh) + " -k 5 --seed 3 -o " + quoted(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const std::string seg = slurp(out / "faces.seg");
+  EXPECT_EQ(lines(seg), 6952u);
+  const nlohmann::json tree = nlohmann::json::parse(slurp(out / "hierarchy.json"));
+  EXPECT_EQ(tree["regions"][0]["children"].size(), 5u);
+  EXPECT_EQ(tree["regions"][0]["segmented_on_fs_level"], 0);
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["parts"], 5);
+  EXPECT_EQ(report["parameters"]["k"], 5);
+  EXPECT_EQ(report["parameters"]["seed"], 3);
+  EXPECT_GT(report["seconds"]["partition"].get<double>(), 0);
+  const CliRun info = run("info --json " + quoted(out / "segmentation.ply"));
+  ASSERT_EQ(info.code, 0) << info.err;
+  EXPECT_EQ(nlohmann::json::parse(info.out)["faces"], 6952);
+  // Scored with the benchmark's tool against two of the people's segmentations.
+  const CliRun score =
+      run("score-parts --json " + quoted(mesh) + " --labels " + quoted(out / "faces.seg") +
+          " --truth " + quoted(psb / "seg" / "241" / "241_0.seg") + " --truth " +
+          quoted(psb / "seg" / "241" / "241_1.seg"));
+  ASSERT_EQ(score.code, 0) << score.err;
+  EXPECT_LT(nlohmann::json::parse(score.out)["average"]["rand_index"].get<double>(), 0.2);
+  // Deterministic for a seed.
+  ASSERT_EQ(
+      run("-q partition " + quoted(mesh) + " -k 5 --seed 3 -o " + quoted(dir_ / "again")).code, 0);
+  EXPECT_EQ(slurp(dir_ / "again" / "faces.seg"), seg);
+  // Without -k the count is chosen.
+  ASSERT_EQ(run("-q partition " + quoted(mesh) + " --auto-k -o " + quoted(dir_ / "auto")).code, 0);
+  const int parts = nlohmann::json::parse(slurp(dir_ / "auto" / "report.json"))["parts"];
+  EXPECT_GE(parts, 2);
+  EXPECT_LE(parts, 10);
+}
+
+TEST_F(Cli, SynthTextureBandsGivesAPerFaceTruthForPartition) {
+  const fs::path out = dir_ / "bands";
+  ASSERT_EQ(run("-q synth texture-bands --vertices 3000 -o " + quoted(out)).code, 0);
+  const CliRun info = run("info --json " + quoted(out / "mesh.ply"));
+  ASSERT_EQ(info.code, 0) << info.err;
+  const std::size_t faces = nlohmann::json::parse(info.out)["faces"];
+  const std::string truth = slurp(out / "gt_faces.seg");
+  EXPECT_EQ(lines(truth), faces);
+  for (const char* band : {"0\n", "1\n", "2\n"}) EXPECT_NE(truth.find(band), std::string::npos);
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "scene.json"))["scene"], "texture-bands");
+  EXPECT_NE(run("synth --list").out.find("texture-bands"), std::string::npos);
+}
+
+TEST_F(Cli, PartitionRefusesContradictoryOptionsAndBadInput) {
+  const std::string mesh = quoted(test::data_dir() / "psb-dev" / "off" / "241.off");
+  const fs::path out = dir_ / "parts";
+  for (const std::string args :
+       {"-k 3 --auto-k", "--weights 0.9,0.5", "--weights 0.5", "--levels 0", "--faces 50"}) {
+    const CliRun r = run("partition " + mesh + " " + args + " -o " + quoted(out));
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+  }
+  const CliRun many = run("-q partition " + mesh + " -k 900 --faces 500 -o " + quoted(out));
+  EXPECT_EQ(many.code, 3) << many.err;
+  EXPECT_EQ(lines(many.err), 1u) << many.err;
+  const fs::path bad = *fs::directory_iterator(test::test_data_dir() / "malformed");
+  const CliRun malformed = run("partition " + quoted(bad) + " -o " + quoted(out));
+  EXPECT_EQ(malformed.code, 3) << malformed.err;
+  EXPECT_EQ(lines(malformed.err), 1u) << malformed.err;
   EXPECT_FALSE(fs::exists(out));
 }
 

@@ -1,0 +1,213 @@
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "cli.h"
+#include "reliefseg/core/label_io.h"
+#include "reliefseg/parts/partition.h"
+
+namespace reliefseg::cli {
+
+namespace {
+
+struct PartitionCommand {
+  std::string mesh, out;
+  std::size_t k = 0;
+  bool auto_k = false;
+  std::vector<double> weights;
+  PartitionOptions options;
+  NonManifoldPolicy non_manifold = NonManifoldPolicy::Split;
+};
+
+/// Distinct colours for region ids (hues a golden angle apart).
+Rgb region_colour(int id) {
+  const double h = std::fmod(id * 137.508, 360.0) / 60.0, s = 0.65, v = 0.9;
+  const double c = v * s, x = c * (1 - std::abs(std::fmod(h, 2.0) - 1)), m = v - c;
+  double r = 0, g = 0, b = 0;
+  switch (int(h)) {
+    case 0: r = c, g = x; break;
+    case 1: r = x, g = c; break;
+    case 2: g = c, b = x; break;
+    case 3: g = x, b = c; break;
+    case 4: r = x, b = c; break;
+    default: r = c, b = x; break;
+  }
+  const auto byte = [m](double t) { return std::uint8_t(std::lround(255 * (t + m))); };
+  return {byte(r), byte(g), byte(b)};
+}
+
+/// The process's peak resident memory so far, in MiB.
+double peak_memory_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
+}
+
+nlohmann::json hierarchy_json(const PartitionResult& r) {
+  nlohmann::json regions = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.regions.size(); ++i) {
+    const PartRegion& region = r.regions[i];
+    nlohmann::json node = {{"id", i},
+                           {"parent", region.parent < 0 ? nlohmann::json() : nlohmann::json(region.parent)},
+                           {"depth", region.depth},
+                           {"fs_faces", region.fs_faces},
+                           {"children", region.children}};
+    if (region.segmented_on >= 0) node["segmented_on_fs_level"] = region.segmented_on;
+    if (region.label >= 0) {
+      node["label"] = region.label;
+      node["input_faces"] = region.input_faces;
+    }
+    regions.push_back(node);
+  }
+  return {{"fs_level_faces", r.fs_level_faces}, {"regions", regions}};
+}
+
+void run(PartitionCommand& c, const GlobalOptions& global) {
+  if (c.k > 0 && c.auto_k) throw CLI::ValidationError("partition", "give -k or --auto-k, not both");
+  if (!c.weights.empty()) {
+    if (c.weights.size() != 2 || c.weights[0] < 0 || c.weights[1] < 0 ||
+        c.weights[0] + c.weights[1] > 1) {
+      throw CLI::ValidationError("--weights", "needs c1,c2 >= 0 with c1 + c2 <= 1");
+    }
+    c.options.distance.geodesic_weight = c.weights[0];
+    c.options.distance.curvature_weight = c.weights[1];
+  }
+  c.options.k = c.k;
+  const auto start = std::chrono::steady_clock::now();
+  const BuiltMesh built = read_mesh(c.mesh, {.non_manifold = c.non_manifold});
+  const SurfaceMesh& input = built.mesh;
+  spdlog::info("{}: {} vertices, {} faces", c.mesh, input.n_vertices(), input.n_faces());
+  if (c.options.k > c.options.coarse_faces) {
+    throw InvalidInput(fmt::format("-k {} is more regions than the coarsest level's {} faces",
+                                   c.options.k, c.options.coarse_faces));
+  }
+  ProgressBar bar(global, 5);
+  c.options.progress = [&bar](std::string_view stage) { bar.stage(std::string(stage)); };
+  const PartitionResult r = partition(input, c.options);
+  spdlog::info("partitioned in {:.2f} s", r.seconds.total);
+
+  const std::filesystem::path dir = c.out;
+  create_output_folder(dir);
+  // One id per input face: a polygon takes its first triangle's.
+  std::vector<int> per_input(built.report.input_faces, 0);
+  for (std::size_t t = built.input_face.size(); t-- > 0;) per_input[built.input_face[t]] = r.labels[t];
+  std::vector<Rgb> colours(r.labels.size());
+  for (std::size_t f = 0; f < colours.size(); ++f) colours[f] = region_colour(r.labels[f]);
+  write_labels(dir / "faces.seg", per_input);
+  write_mesh(dir / "segmentation.ply", input, {.face_colors = colours, .face_labels = r.labels});
+  write_file_atomically(dir / "hierarchy.json", hierarchy_json(r).dump(1) + "\n");
+  std::size_t leaves = 0;
+  for (const PartRegion& region : r.regions) leaves += region.label >= 0;
+  nlohmann::json terms = nlohmann::json::array();
+  for (const TriangleDistanceTerms& t : r.mean_terms) {
+    terms.push_back({{"geodesic", t.geodesic}, {"curvature", t.curvature}, {"texture", t.texture}});
+  }
+  const TriangleDistanceOptions& d = c.options.distance;
+  const nlohmann::json report = {
+      {"mesh", c.mesh},
+      {"input", {{"vertices", input.n_vertices()}, {"faces", built.report.input_faces}}},
+      {"parameters",
+       {{"k", c.options.k == 0 ? nlohmann::json("auto") : nlohmann::json(c.options.k)},
+        {"max_k", c.options.kmeans.max_k},
+        {"levels", c.options.levels},
+        {"coarse_faces", c.options.coarse_faces},
+        {"max_region_faces", c.options.max_region_faces},
+        {"sensitivity", c.options.embedding.sensitivity},
+        {"weights", {{"c1", d.geodesic_weight}, {"c2", d.curvature_weight},
+                     {"texture", 1 - d.geodesic_weight - d.curvature_weight}}},
+        {"convex_weight", d.convex_weight},
+        {"sigmoid_threshold", d.sigmoid_threshold},
+        {"distortion_rings", d.distortion.rings},
+        {"texture_radius", d.texture_radius},
+        {"seed", c.options.kmeans.seed},
+        {"probes", c.options.kmeans.probes},
+        {"smoothing_rounds", c.options.smoothing.rounds},
+        {"band_rings", r.band_rings},
+        {"bending_weight", c.options.smoothing.bending_weight}}},
+      {"parts", leaves},
+      {"mean_distance_terms", terms},
+      {"smoothing",
+       {{"segments", r.smoothing.segments},
+        {"branching_vertices", r.smoothing.branching_vertices},
+        {"faces_changed", r.smoothing.faces_changed}}},
+      {"seconds",
+       {{"remeshing", r.seconds.remeshing},
+        {"distances", r.seconds.distances},
+        {"clustering", r.seconds.clustering},
+        {"mapping", r.seconds.mapping},
+        {"smoothing", r.seconds.smoothing},
+        {"partition", r.seconds.total},
+        {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}},
+      {"peak_memory_mib", peak_memory_mib()}};
+  write_file_atomically(dir / "report.json", report.dump(1) + "\n");
+  spdlog::info("wrote {} parts to {}", leaves, c.out);
+}
+
+}  // namespace
+
+void register_partition(CLI::App& app, const GlobalOptions& global) {
+  auto c = std::make_shared<PartitionCommand>();
+  CLI::App* command = app.add_subcommand(
+      "partition",
+      "Hierarchical k-means segmentation into parts with the feature-sensitive distance "
+      "(paper 001 §5): faces.seg, segmentation.ply, hierarchy.json, report.json");
+  command->add_option("MESH", c->mesh, "input mesh")->required();
+  command->add_option("-o,--out", c->out, "output folder (created if missing)")->required();
+  command->add_option("-k", c->k, "parts at the first level")->check(CLI::Range(1, 1000));
+  command->add_flag("--auto-k", c->auto_k,
+                    "choose k from the seeds' distances (Katz & Tal); the default without -k");
+  command->add_option("--max-k", c->options.kmeans.max_k, "the largest automatic k")
+      ->default_val(c->options.kmeans.max_k)
+      ->check(CLI::Range(2, 100));
+  command
+      ->add_option("--levels", c->options.levels,
+                   "segmentation levels: each further one splits every part again (automatic k)")
+      ->default_val(c->options.levels)
+      ->check(CLI::Range(1, 4));
+  command
+      ->add_option("--weights", c->weights,
+                   "c1,c2: weights of the geodesic and curvature distances; texture gets "
+                   "1 - c1 - c2 (default 0.15,0.8)")
+      ->delimiter(',')
+      ->expected(2);
+  command->add_option("--seed", c->options.kmeans.seed, "picks the first seed face")
+      ->default_val(c->options.kmeans.seed);
+  command->add_option("--faces", c->options.coarse_faces, "triangles of the coarsest FS mesh")
+      ->default_val(c->options.coarse_faces)
+      ->check(CLI::Range(kMinTargetFaces, std::size_t(10'000'000)));
+  command
+      ->add_option("--max-region-faces", c->options.max_region_faces,
+                   "refine a part on the finest FS level where it has fewer triangles")
+      ->default_val(c->options.max_region_faces)
+      ->check(CLI::Range(std::size_t(1), std::size_t(100'000'000)));
+  command
+      ->add_option("-w,--sensitivity", c->options.embedding.sensitivity,
+                   "feature sensitivity w, on the model scaled to a unit box")
+      ->default_val(c->options.embedding.sensitivity)
+      ->check(CLI::Range(0.0, 1.0));
+  command
+      ->add_option("--texture-radius", c->options.distance.texture_radius,
+                   "radius of the texture statistics each side of an edge, in the model's "
+                   "units (about a texture period); 0 = 4 edge lengths of the FS mesh")
+      ->default_val(c->options.distance.texture_radius)
+      ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--smoothing-rounds", c->options.smoothing.rounds,
+                   "boundary smoothing passes on the input mesh (0 = none)")
+      ->default_val(c->options.smoothing.rounds)
+      ->check(CLI::Range(0, 10));
+  command
+      ->add_option("--band-rings", c->options.smoothing.band_rings,
+                   "how far (vertex rings) a boundary may move when smoothed; 0 = twice the "
+                   "finest FS level's edge length")
+      ->default_val(c->options.smoothing.band_rings)
+      ->check(CLI::Range(0, 100));
+  add_non_manifold_option(*command, c->non_manifold);
+  command->callback([c, &global] { run(*c, global); });
+}
+
+}  // namespace reliefseg::cli
