@@ -29,12 +29,24 @@ Rgb region_colour(int id) {
   const double c = v * s, x = c * (1 - std::abs(std::fmod(h, 2.0) - 1)), m = v - c;
   double r = 0, g = 0, b = 0;
   switch (int(h)) {
-    case 0: r = c, g = x; break;
-    case 1: r = x, g = c; break;
-    case 2: g = c, b = x; break;
-    case 3: g = x, b = c; break;
-    case 4: r = x, b = c; break;
-    default: r = c, b = x; break;
+    case 0:
+      r = c, g = x;
+      break;
+    case 1:
+      r = x, g = c;
+      break;
+    case 2:
+      g = c, b = x;
+      break;
+    case 3:
+      g = x, b = c;
+      break;
+    case 4:
+      r = x, b = c;
+      break;
+    default:
+      r = c, b = x;
+      break;
   }
   const auto byte = [m](double t) { return std::uint8_t(std::lround(255 * (t + m))); };
   return {byte(r), byte(g), byte(b)};
@@ -51,11 +63,12 @@ nlohmann::json hierarchy_json(const PartitionResult& r) {
   nlohmann::json regions = nlohmann::json::array();
   for (std::size_t i = 0; i < r.regions.size(); ++i) {
     const PartRegion& region = r.regions[i];
-    nlohmann::json node = {{"id", i},
-                           {"parent", region.parent < 0 ? nlohmann::json() : nlohmann::json(region.parent)},
-                           {"depth", region.depth},
-                           {"fs_faces", region.fs_faces},
-                           {"children", region.children}};
+    nlohmann::json node = {
+        {"id", i},
+        {"parent", region.parent < 0 ? nlohmann::json() : nlohmann::json(region.parent)},
+        {"depth", region.depth},
+        {"fs_faces", region.fs_faces},
+        {"children", region.children}};
     if (region.segmented_on >= 0) node["segmented_on_fs_level"] = region.segmented_on;
     if (region.label >= 0) {
       node["label"] = region.label;
@@ -94,7 +107,8 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
   create_output_folder(dir);
   // One id per input face: a polygon takes its first triangle's.
   std::vector<int> per_input(built.report.input_faces, 0);
-  for (std::size_t t = built.input_face.size(); t-- > 0;) per_input[built.input_face[t]] = r.labels[t];
+  for (std::size_t t = built.input_face.size(); t-- > 0;)
+    per_input[built.input_face[t]] = r.labels[t];
   std::vector<Rgb> colours(r.labels.size());
   for (std::size_t f = 0; f < colours.size(); ++f) colours[f] = region_colour(r.labels[f]);
   write_labels(dir / "faces.seg", per_input);
@@ -117,8 +131,10 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
         {"coarse_faces", c.options.coarse_faces},
         {"max_region_faces", c.options.max_region_faces},
         {"sensitivity", c.options.embedding.sensitivity},
-        {"weights", {{"c1", d.geodesic_weight}, {"c2", d.curvature_weight},
-                     {"texture", 1 - d.geodesic_weight - d.curvature_weight}}},
+        {"weights",
+         {{"c1", d.geodesic_weight},
+          {"c2", d.curvature_weight},
+          {"texture", 1 - d.geodesic_weight - d.curvature_weight}}},
         {"convex_weight", d.convex_weight},
         {"sigmoid_threshold", d.sigmoid_threshold},
         {"distortion_rings", d.distortion.rings},
@@ -133,7 +149,8 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
       {"smoothing",
        {{"segments", r.smoothing.segments},
         {"branching_vertices", r.smoothing.branching_vertices},
-        {"faces_changed", r.smoothing.faces_changed}}},
+        {"faces_changed", r.smoothing.faces_changed},
+        {"island_faces", r.smoothing.island_faces}}},
       {"seconds",
        {{"remeshing", r.seconds.remeshing},
         {"distances", r.seconds.distances},
@@ -141,7 +158,8 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
         {"mapping", r.seconds.mapping},
         {"smoothing", r.seconds.smoothing},
         {"partition", r.seconds.total},
-        {"total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}},
+        {"total",
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}},
       {"peak_memory_mib", peak_memory_mib()}};
   write_file_atomically(dir / "report.json", report.dump(1) + "\n");
   spdlog::info("wrote {} parts to {}", leaves, c.out);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <queue>
 #include <vector>
 
@@ -34,8 +35,7 @@ class Smoother {
         vertex_mark_(mesh.n_vertices(), 0),
         face_mark_(mesh.n_faces(), 0),
         cut_(mesh.n_edges(), 0),
-        own_(mesh.n_edges(), 0),
-        visited_(mesh.n_faces(), 0) {
+        own_(mesh.n_edges(), 0) {
     double sum = 0;
     for (const Edge e : mesh.edges()) sum += length(mesh.halfedge(e, 0));
     mean_length_ = mesh.n_edges() > 0 ? sum / double(mesh.n_edges()) : 0;
@@ -234,7 +234,7 @@ class Smoother {
 
   /// The band's faces take the region of the side of the path they lie on. The other pieces'
   /// boundaries are walls too (a closed loop's other half, say); the piece's own old edges are
-  /// not. A relabelling that would split region a or b is undone.
+  /// not.
   void relabel(const std::vector<Edge>& path, const Piece& piece) {
     const int a = piece.a, b = piece.b;
     const auto own = [&](char value) {
@@ -278,38 +278,8 @@ class Smoother {
     }
     for (const Edge e : path) cut_[e] = 0;
     own(0);
-    if (changes.empty()) return;
-    const std::size_t pieces_a = components(a), pieces_b = components(b);
-    for (auto& [f, label] : changes) std::swap(labels_[f.idx()], label);
-    if (components(a) > pieces_a || components(b) > pieces_b) {
-      for (const auto& [f, label] : changes) labels_[f.idx()] = label;  // undo
-      return;
-    }
+    for (const auto& [f, label] : changes) labels_[f.idx()] = label;
     changed_ += changes.size();
-  }
-
-  /// Connected pieces of the faces labelled `label`.
-  std::size_t components(int label) {
-    ++visit_;
-    std::size_t count = 0;
-    std::vector<Face> stack;
-    for (const Face start : mesh_.faces()) {
-      if (labels_[start.idx()] != label || visited_[start] == visit_) continue;
-      ++count;
-      visited_[start] = visit_;
-      stack.assign({start});
-      while (!stack.empty()) {
-        const Face f = stack.back();
-        stack.pop_back();
-        for (const Face g : mesh_.face_neighbours(f)) {
-          if (g.is_valid() && labels_[g.idx()] == label && visited_[g] != visit_) {
-            visited_[g] = visit_;
-            stack.push_back(g);
-          }
-        }
-      }
-    }
-    return count;
   }
 
   const SurfaceMesh& mesh_;
@@ -325,11 +295,70 @@ class Smoother {
   unsigned mark_ = 0;
   std::size_t changed_ = 0;
   EdgeData<char> cut_, own_;
-  FaceData<unsigned> visited_;
-  unsigned visit_ = 0;
   std::vector<Face> band_faces_;
   std::vector<Vertex> interior_;
 };
+
+/// Leaves every region in one piece: each smaller piece of a region joins the neighbouring region
+/// it shares most edges with (islands a relabelled band may leave, or the mapping to the input).
+/// Returns the faces moved.
+std::size_t merge_islands(const SurfaceMesh& mesh, std::vector<int>& labels) {
+  std::vector<Index> piece(mesh.n_faces(), kInvalidIndex);
+  std::vector<std::size_t> size;
+  std::vector<int> label_of;
+  std::vector<Face> stack;
+  for (const Face start : mesh.faces()) {
+    if (piece[start.idx()] != kInvalidIndex) continue;
+    const Index id = Index(size.size());
+    size.push_back(0);
+    label_of.push_back(labels[start.idx()]);
+    piece[start.idx()] = id;
+    stack.assign({start});
+    while (!stack.empty()) {
+      const Face f = stack.back();
+      stack.pop_back();
+      ++size[id];
+      for (const Face g : mesh.face_neighbours(f)) {
+        if (g.is_valid() && piece[g.idx()] == kInvalidIndex && labels[g.idx()] == label_of[id]) {
+          piece[g.idx()] = id;
+          stack.push_back(g);
+        }
+      }
+    }
+  }
+  std::map<int, Index> largest;
+  for (Index id = 0; id < Index(size.size()); ++id) {
+    const auto [it, fresh] = largest.try_emplace(label_of[id], id);
+    if (!fresh && size[id] > size[it->second]) it->second = id;
+  }
+  // Smallest pieces first, each into the region it borders most (as it stands by then).
+  std::vector<Index> islands;
+  for (Index id = 0; id < Index(size.size()); ++id) {
+    if (largest[label_of[id]] != id) islands.push_back(id);
+  }
+  std::sort(islands.begin(), islands.end(), [&](Index x, Index y) { return size[x] < size[y]; });
+  std::vector<std::vector<Face>> faces(size.size());
+  for (const Face f : mesh.faces()) {
+    if (largest[label_of[piece[f.idx()]]] != piece[f.idx()]) faces[piece[f.idx()]].push_back(f);
+  }
+  std::size_t moved = 0;
+  for (const Index id : islands) {
+    std::map<int, std::size_t> border;
+    for (const Face f : faces[id]) {
+      for (const Face g : mesh.face_neighbours(f)) {
+        if (g.is_valid() && labels[g.idx()] != label_of[id]) ++border[labels[g.idx()]];
+      }
+    }
+    if (border.empty()) continue;  // a whole component of the mesh
+    const int into =
+        std::max_element(border.begin(), border.end(), [](const auto& x, const auto& y) {
+          return x.second < y.second;
+        })->first;
+    for (const Face f : faces[id]) labels[f.idx()] = into;
+    moved += faces[id].size();
+  }
+  return moved;
+}
 
 }  // namespace
 
@@ -350,6 +379,7 @@ BoundarySmoothingResult smooth_boundaries(const SurfaceMesh& mesh, const FsEmbed
     result.segments = smoother.round(result.branching_vertices);
   }
   result.faces_changed = smoother.changed();
+  if (options.rounds > 0) result.island_faces = merge_islands(mesh, result.labels);
   return result;
 }
 

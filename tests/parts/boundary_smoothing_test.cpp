@@ -117,6 +117,25 @@ TEST(BoundarySmoothing, AClosedLoopStaysOneRegionOfAboutItsArea) {
   EXPECT_NEAR(double(count(r.labels, 1)), double(count(disk, 1)), 0.15 * double(count(disk, 1)));
 }
 
+TEST(BoundarySmoothing, SmallerPiecesOfARegionJoinTheirNeighbour) {
+  const SurfaceMesh plane = make_plane({.nx = 30, .ny = 30});
+  // Left and right halves, with one stray face of the right's label on the left's border (its
+  // boundary, two edges from border to border, has no shorter path to take).
+  std::vector<int> labels = label_by(plane, [](const Vec3& c) { return c.x() > 0.5 ? 1 : 0; });
+  Face stray;
+  for (Face f : plane.faces()) {
+    const Vec3 c = face_centroid(plane, f);
+    if (c.x() > 0.18 && c.x() < 0.22 && c.y() < 0.02 && !stray.is_valid()) stray = f;
+  }
+  ASSERT_TRUE(stray.is_valid());
+  labels[stray.idx()] = 1;
+  ASSERT_EQ(pieces(plane, labels), (std::map<int, int>{{0, 1}, {1, 2}}));
+  const BoundarySmoothingResult r = smooth_boundaries(plane, fs_embedding(plane), labels);
+  EXPECT_EQ(pieces(plane, r.labels), (std::map<int, int>{{0, 1}, {1, 1}}));
+  EXPECT_EQ(r.island_faces, 1u);
+  EXPECT_EQ(r.labels[stray.idx()], 0);
+}
+
 TEST(BoundarySmoothing, ZeroRoundsChangeNothingAndBadInputIsRefused) {
   const SurfaceMesh plane = make_plane({.nx = 8, .ny = 8});
   const std::vector<int> labels =

@@ -17,7 +17,8 @@ struct BoundarySmoothingResult {
   std::vector<int> labels;   ///< per face, after smoothing
   std::size_t segments = 0;  ///< boundary pieces smoothed (per round)
   std::size_t branching_vertices = 0;
-  std::size_t faces_changed = 0;  ///< faces whose region changed
+  std::size_t faces_changed = 0;  ///< faces the smoothing moved to the other side
+  std::size_t island_faces = 0;   ///< faces of smaller pieces merged into a neighbour
 };
 
 /// Feature-sensitive smoothing of region boundaries (paper 001 §5.3) on a per-face segmentation.
@@ -30,8 +31,9 @@ struct BoundarySmoothingResult {
 /// by Dijkstra over directed edges inside the band of faces of a and b within band_rings rings
 /// of the piece. R^6 lengths grow across creases, so the path does not zigzag over them. The
 /// band's faces then take the region of the side of the new path they lie on (the other pieces
-/// are walls); a band the path does not separate, or a change that would split a region in
-/// two, is left as it was.
+/// are walls); a band the path does not separate is left as it was. Last, every region is left
+/// in one piece: its smaller pieces join the neighbouring region they share most edges with
+/// (not done when rounds = 0).
 /// \throw InvalidInput if labels are not one per face, rounds or the bending weight is negative,
 ///        or band_rings < 1.
 BoundarySmoothingResult smooth_boundaries(const SurfaceMesh& mesh, const FsEmbedding& embedding,
