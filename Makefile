@@ -34,15 +34,17 @@ fuzz: setup
 	@cmake --build build/fuzz -j $(JOBS) --target fuzz_off fuzz_obj fuzz_ply fuzz_stl
 	@scripts/fuzz build/fuzz $(FUZZ_SECONDS)
 
-# Benchmarks, then CGAL's isotropic remeshing beside ours, then the CLI's timings.
+# Benchmarks, then CGAL's isotropic remeshing beside ours, the Princeton benchmark's scores of
+# partition (with CGAL's shape-diameter segmentation beside them), then the CLI's timings.
 bench:
 	@scripts/setup --bench
 	@cmake -S . -B build/bench $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON -DRELIEFSEG_TESTS=OFF >/dev/null
 	@cmake --build build/bench -j $(JOBS)
 	@build/bench/bench/reliefseg_bench
 	@build/bench/bench/reliefseg_remesh_vs_cgal $(DATA)
+	@build/bench/bench/reliefseg_psb $(DATA)/psb-dev
 	@cmake --build build/bench --target reliefseg_cli -j $(JOBS) >/dev/null
-	@scripts/bench-cli build/bench/reliefseg
+	@scripts/bench-cli build/bench/reliefseg $(DATA)
 
 format:
 	@git ls-files '*.h' '*.cpp' | xargs clang-format -i

@@ -7,9 +7,11 @@ add_executable(reliefseg_bench
   bench_classify.cpp
   bench_snake.cpp
   bench_remesh.cpp
+  bench_partition.cpp
 )
 target_link_libraries(reliefseg_bench PRIVATE reliefseg benchmark::benchmark benchmark::benchmark_main)
 target_compile_options(reliefseg_bench PRIVATE ${RELIEFSEG_WARNINGS})
+target_compile_definitions(reliefseg_bench PRIVATE RELIEFSEG_DATA_DIR="${RELIEFSEG_DATA_DIR}")
 
 # The side-by-side comparison with CGAL's isotropic remeshing, where Debian's libcgal-dev is
 # installed (GPL, header-only; never part of the library).
@@ -20,4 +22,14 @@ if(CGAL_FOUND)
   target_compile_definitions(reliefseg_remesh_vs_cgal PRIVATE RELIEFSEG_DATA_DIR="${RELIEFSEG_DATA_DIR}")
 else()
   message(STATUS "CGAL not found: reliefseg_remesh_vs_cgal is not built (apt install libcgal-dev)")
+endif()
+
+# The Princeton benchmark run of `partition` (issue 9), with CGAL's shape-diameter segmentation
+# beside it where CGAL is installed.
+add_executable(reliefseg_psb psb_benchmark.cpp)
+target_link_libraries(reliefseg_psb PRIVATE reliefseg fmt::fmt)
+target_compile_options(reliefseg_psb PRIVATE ${RELIEFSEG_WARNINGS})
+if(CGAL_FOUND)
+  target_link_libraries(reliefseg_psb PRIVATE CGAL::CGAL)
+  target_compile_definitions(reliefseg_psb PRIVATE RELIEFSEG_WITH_CGAL)
 endif()

@@ -4,9 +4,7 @@
 // length is the one that tiles the input's area with the target count of equilateral
 // triangles. Prints a markdown table; the best of REPEAT (default 3) runs each.
 // Built only with -DRELIEFSEG_BENCH=ON where Debian's libcgal-dev is installed.
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <chrono>
 #include <cmath>
@@ -15,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cgal_mesh.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/io.h"
 #include "reliefseg/parts/fs_remeshing.h"
@@ -22,24 +21,10 @@
 
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using reliefseg::bench::CgalMesh;
+using reliefseg::bench::to_cgal;
 namespace PMP = CGAL::Polygon_mesh_processing;
 using namespace reliefseg;
-
-CgalMesh to_cgal(const SurfaceMesh& mesh) {
-  CgalMesh out;
-  std::vector<CgalMesh::Vertex_index> ids;
-  for (Vertex v : mesh.vertices()) {
-    const Vec3& p = mesh.position(v);
-    ids.push_back(out.add_vertex({p.x(), p.y(), p.z()}));
-  }
-  for (Face f : mesh.faces()) {
-    const auto [a, b, c] = mesh.face_vertices(f);
-    out.add_face(ids[a.idx()], ids[b.idx()], ids[c.idx()]);
-  }
-  return out;
-}
 
 template <class F>
 double best_seconds(int repeat, F&& run) {
