@@ -24,8 +24,8 @@ constexpr double kNegligible = 1e-9;
 class SideSampler {
  public:
   SideSampler(const SurfaceMesh& mesh, const FaceData<Vec3>& centroids,
-              const FaceData<Eigen::Vector2d>& values, const FaceData<double>& areas,
-              double radius, double deviation_weight)
+              const FaceData<Eigen::Vector2d>& values, const FaceData<double>& areas, double radius,
+              double deviation_weight)
       : mesh_(mesh),
         centroids_(centroids),
         values_(values),
