@@ -66,9 +66,10 @@ void print_row(const std::string& name, const PartScores& s, double seconds) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    fmt::print(stderr, "usage: reliefseg_psb DATA_DIR [--seed S] [--c1 X] [--c2 Y] [--eta E] "
-                       "[--c C] [--rings N] [-w W] [--faces N] [--texture-radius R] "
-                       "[--rounds R] [--skip-cgal 1]\n");
+    fmt::print(stderr,
+               "usage: reliefseg_psb DATA_DIR [--seed S] [--c1 X] [--c2 Y] [--eta E] "
+               "[--c C] [--rings N] [-w W] [--faces N] [--texture-radius R] "
+               "[--rounds R] [--skip-cgal 1]\n");
     return 2;
   }
   const fs::path dir = argv[1];
