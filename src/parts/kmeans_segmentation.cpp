@@ -180,20 +180,25 @@ Clustering lloyd(const LocalGraph& g, std::vector<Index> reps, const KMeansOptio
       }
       for (const Index p : sample) probes.push_back({int(r), p});
     }
-    std::vector<double> cost(n, 0);
+    // Each probe's distances to its region's faces, summed afterwards in probe order so that
+    // the result does not depend on how the threads shared the probes.
+    std::vector<std::vector<double>> reached(probes.size());
 #pragma omp parallel
     {
       Dijkstra dijkstra(g);
-      std::vector<double> local_cost(n, 0);
 #pragma omp for schedule(dynamic)
       for (std::size_t i = 0; i < probes.size(); ++i) {
         const int r = probes[i].first;
         dijkstra.run(
             std::span(&probes[i].second, 1), [&](Index f) { return labels[f] == r; }, sizes[r]);
-        for (const Index f : members[r]) local_cost[f] += dijkstra.distance()[f];
+        reached[i].reserve(members[r].size());
+        for (const Index f : members[r]) reached[i].push_back(dijkstra.distance()[f]);
       }
-#pragma omp critical
-      for (std::size_t f = 0; f < n; ++f) cost[f] += local_cost[f];
+    }
+    std::vector<double> cost(n, 0);
+    for (std::size_t i = 0; i < probes.size(); ++i) {
+      const std::vector<Index>& region = members[probes[i].first];
+      for (std::size_t j = 0; j < region.size(); ++j) cost[region[j]] += reached[i][j];
     }
     bool moved = false;
     for (std::size_t r = 0; r < k; ++r) {
