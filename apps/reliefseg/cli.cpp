@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -114,7 +115,7 @@ void ProgressBar::stage(const std::string& name) {
 void ProgressBar::draw() const {
   if (!enabled_) return;
   constexpr int kWidth = 24;
-  const int filled = kWidth * (done_ - 1) / std::max(stages_, 1);
+  const int filled = std::clamp(kWidth * (done_ - 1) / std::max(stages_, 1), 0, kWidth);
   std::fprintf(stderr, "\r\033[K[%s%s] %d/%d %s", std::string(filled, '#').c_str(),
                std::string(kWidth - filled, ' ').c_str(), done_, stages_, name_.c_str());
   std::fflush(stderr);

@@ -98,7 +98,7 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
     throw InvalidInput(fmt::format("-k {} is more regions than the coarsest level's {} faces",
                                    c.options.k, c.options.coarse_faces));
   }
-  ProgressBar bar(global, 5);
+  ProgressBar bar(global, 3 + 2 * c.options.levels);
   c.options.progress = [&bar](std::string_view stage) { bar.stage(std::string(stage)); };
   const PartitionResult r = partition(input, c.options);
   spdlog::info("partitioned in {:.2f} s", r.seconds.total);

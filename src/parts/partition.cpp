@@ -48,8 +48,11 @@ class Partitioner {
   }
 
  private:
-  void progress(std::string_view stage) const {
-    if (options_.progress) options_.progress(stage);
+  /// Reports a stage when it differs from the last one reported.
+  void progress(std::string_view stage) {
+    if (!options_.progress || stage == last_stage_) return;
+    last_stage_ = stage;
+    options_.progress(stage);
   }
 
   void build_hierarchy() {
@@ -174,6 +177,7 @@ class Partitioner {
   std::vector<std::vector<int>> region_of_;  // per FS level, per face: its current leaf region
   std::vector<int> labels_;
   PartitionResult result_;
+  std::string_view last_stage_;
 };
 
 }  // namespace

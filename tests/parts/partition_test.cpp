@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <set>
+#include <string>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/io.h"
@@ -78,7 +79,14 @@ TEST_F(PsbBird, SecondLevelSplitsEveryPartOnTheFinerMeshWhereItFits) {
   options.levels = 2;
   options.coarse_faces = 1000;
   options.max_region_faces = 1500;
+  std::vector<std::string> stages;
+  options.progress = [&stages](std::string_view s) { stages.emplace_back(s); };
   const PartitionResult r = partition(*mesh_, options);
+  ASSERT_GE(stages.size(), 5u);
+  EXPECT_EQ(stages.front(), "remeshing");
+  EXPECT_EQ(stages[stages.size() - 2], "mapping");
+  EXPECT_EQ(stages.back(), "smoothing");
+  for (std::size_t i = 1; i < stages.size(); ++i) EXPECT_NE(stages[i], stages[i - 1]);
   ASSERT_EQ(r.fs_level_faces.size(), 2u);
   EXPECT_EQ(r.fs_level_faces[1], 4 * r.fs_level_faces[0]);
   const std::vector<int>& root = r.regions[0].children;

@@ -23,7 +23,9 @@ struct PartitionOptions {
   /// Boundary smoothing on the input; band_rings 0 (the default here) = twice the finest FS
   /// level's mean edge length over the input's, at least 3.
   BoundarySmoothingOptions smoothing{.band_rings = 0};
-  /// Called with the name of each stage as it starts; the library never prints.
+  /// Called with the name of each stage as it starts: "remeshing", "distances" (each FS level's
+  /// first use) and "clustering" (repeats collapsed), "mapping", "smoothing"; the library never
+  /// prints.
   std::function<void(std::string_view)> progress;
 };
 
