@@ -10,7 +10,6 @@
 #include "iso_contours.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
-#include "reliefseg/synth/primitives.h"
 #include "shapes.h"
 #include "textures.h"
 
@@ -244,17 +243,8 @@ ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options) {
                     spec.name));
   }
   const SceneField field(spec, options.seed);
-  // A jittered grid with random diagonals, the usual range-scan triangulation.
-  const int nx = std::max(
-      2, int(std::lround(std::sqrt(double(options.vertices) * kPatchWidth / kPatchHeight))));
-  const int ny = std::max(2, int(std::lround(double(options.vertices) / nx)));
   ReliefScene scene;
-  scene.mesh = make_plane({.nx = nx - 1,
-                           .ny = ny - 1,
-                           .width = kPatchWidth,
-                           .height = kPatchHeight,
-                           .jitter = 0.3,
-                           .seed = options.seed});
+  scene.mesh = synth_detail::make_patch(options.vertices, options.seed);
   std::mt19937_64 random(options.seed * 0x9E3779B97F4A7C15ULL + 7);
   std::normal_distribution<double> noise(0.0, options.noise);
   scene.labels.resize(scene.mesh.n_vertices());

@@ -1,5 +1,7 @@
 #include "shapes.h"
 
+#include "reliefseg/synth/primitives.h"
+
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
@@ -97,6 +99,18 @@ double band(const Vec2& p) {
 }
 
 }  // namespace
+
+SurfaceMesh make_patch(std::size_t vertices, std::uint64_t seed) {
+  const int nx =
+      std::max(2, int(std::lround(std::sqrt(double(vertices) * kPatchWidth / kPatchHeight))));
+  const int ny = std::max(2, int(std::lround(double(vertices) / nx)));
+  return make_plane({.nx = nx - 1,
+                     .ny = ny - 1,
+                     .width = kPatchWidth,
+                     .height = kPatchHeight,
+                     .jitter = 0.3,
+                     .seed = seed});
+}
 
 BasePoint base_point(SceneBase base, const Vec2& p) {
   const double u = p.x() - kPatchWidth / 2, v = p.y();

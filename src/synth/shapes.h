@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
 
 #include "reliefseg/synth/relief_scene.h"
 
@@ -11,6 +13,10 @@ using Vec2 = Eigen::Vector2d;
 /// Width and height of every scene's parameter patch, in millimetres.
 inline constexpr double kPatchWidth = 100.0;
 inline constexpr double kPatchHeight = 70.0;
+
+/// The parameter patch [0, kPatchWidth] x [0, kPatchHeight] as a jittered grid of about
+/// `vertices` vertices with random diagonals (the usual range-scan triangulation), in z = 0.
+SurfaceMesh make_patch(std::size_t vertices, std::uint64_t seed);
 
 /// The base surface over the parameter patch: a point and its unit normal.
 struct BasePoint {

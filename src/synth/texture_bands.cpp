@@ -5,7 +5,6 @@
 #include <random>
 
 #include "reliefseg/core/errors.h"
-#include "reliefseg/synth/primitives.h"
 #include "shapes.h"
 #include "textures.h"
 
@@ -13,21 +12,12 @@ namespace reliefseg {
 
 TextureBands make_texture_bands(const TextureBandsOptions& options) {
   using synth_detail::kPatchHeight;
-  using synth_detail::kPatchWidth;
   if (options.vertices < 1000) throw InvalidInput("texture bands: at least 1000 vertices");
   if (!(options.texture_depth >= 0) || !(options.texture_period > 0) || !(options.noise >= 0)) {
     throw InvalidInput("texture bands: depth and noise must be >= 0, the period > 0");
   }
-  const int nx = std::max(
-      2, int(std::lround(std::sqrt(double(options.vertices) * kPatchWidth / kPatchHeight))));
-  const int ny = std::max(2, int(std::lround(double(options.vertices) / nx)));
   TextureBands bands;
-  bands.mesh = make_plane({.nx = nx - 1,
-                           .ny = ny - 1,
-                           .width = kPatchWidth,
-                           .height = kPatchHeight,
-                           .jitter = 0.3,
-                           .seed = options.seed});
+  bands.mesh = synth_detail::make_patch(options.vertices, options.seed);
   std::mt19937_64 random(options.seed);
   std::normal_distribution<double> noise(0.0, options.noise);
   bands.band.resize(bands.mesh.n_vertices());
