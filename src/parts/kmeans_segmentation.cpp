@@ -20,18 +20,20 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 struct LocalGraph {
   std::vector<Index> neighbours;  // 3 per face, kInvalidIndex where the target ends
   std::vector<double> lengths;
+  std::vector<Index> local;  // per graph face, its local id (kInvalidIndex outside)
   std::size_t size() const { return neighbours.size() / 3; }
 };
 
 LocalGraph local_graph(const FaceGraph& graph, std::span<const Index> target) {
-  std::vector<Index> local(graph.n_faces(), kInvalidIndex);
+  LocalGraph g;
+  std::vector<Index>& local = g.local;
+  local.assign(graph.n_faces(), kInvalidIndex);
   for (std::size_t i = 0; i < target.size(); ++i) {
     if (target[i] >= graph.n_faces())
       throw InvalidInput("k-means: a target face is not in the graph");
     if (local[target[i]] != kInvalidIndex) throw InvalidInput("k-means: a target face is repeated");
     local[target[i]] = Index(i);
   }
-  LocalGraph g;
   g.neighbours.assign(3 * target.size(), kInvalidIndex);
   g.lengths.assign(3 * target.size(), 0);
   for (std::size_t i = 0; i < target.size(); ++i) {
@@ -232,8 +234,7 @@ KMeansResult kmeans_segmentation(const FaceGraph& graph, std::span<const Index> 
   KMeansResult result;
   Clustering clustering;
   if (!options.seeds.empty()) {
-    std::vector<Index> local(graph.n_faces(), kInvalidIndex);
-    for (std::size_t i = 0; i < n; ++i) local[target[i]] = Index(i);
+    const std::vector<Index>& local = g.local;
     std::vector<Index> reps;
     for (const Index s : options.seeds) {
       if (s >= graph.n_faces() || local[s] == kInvalidIndex) {
