@@ -163,15 +163,14 @@ class Smoother {
         }
       }
     }
-    interior_.clear();
+    // Only face marks are read here, so marking interior vertices as they are found is safe.
     for (const Vertex v : reached) {
       if (mesh_.is_boundary(v)) continue;
       const std::vector<Face> faces = mesh_.incident_faces(v);
       if (std::all_of(faces.begin(), faces.end(), [&](Face f) { return face_mark_[f] == mark_; })) {
-        interior_.push_back(v);
+        vertex_mark_[v] = mark_ + 1;
       }
     }
-    for (const Vertex v : interior_) vertex_mark_[v] = mark_ + 1;
   }
 
   bool in_band(Face f) const { return f.is_valid() && face_mark_[f] == mark_; }
@@ -296,7 +295,6 @@ class Smoother {
   std::size_t changed_ = 0;
   EdgeData<char> cut_, own_;
   std::vector<Face> band_faces_;
-  std::vector<Vertex> interior_;
 };
 
 /// Leaves every region in one piece: each smaller piece of a region joins the neighbouring region
