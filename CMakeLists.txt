@@ -41,7 +41,9 @@ if(RELIEFSEG_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-add_library(reliefseg
+# The core (mesh, I/O, geometry, spatial search, geodesics) is its own library so that the
+# fuzzers build only what the readers need.
+add_library(reliefseg_core STATIC
   src/core/surface_mesh.cpp
   src/core/mesh_builder.cpp
   src/core/geometry.cpp
@@ -60,6 +62,13 @@ add_library(reliefseg
   src/core/annotations.cpp
   src/core/label_io.cpp
   src/core/npy.cpp
+)
+target_include_directories(reliefseg_core PUBLIC include)
+target_link_libraries(reliefseg_core PUBLIC Eigen3::Eigen fmt::fmt
+  PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+target_compile_options(reliefseg_core PRIVATE ${RELIEFSEG_WARNINGS})
+
+add_library(reliefseg STATIC
   src/texture/local_properties.cpp
   src/texture/neighbourhoods.cpp
   src/texture/ball_statistics.cpp
@@ -106,8 +115,7 @@ add_library(reliefseg
   src/synth/relief_scene.cpp
   src/synth/texture_bands.cpp
 )
-target_include_directories(reliefseg PUBLIC include)
-target_link_libraries(reliefseg PUBLIC Eigen3::Eigen fmt::fmt
+target_link_libraries(reliefseg PUBLIC reliefseg_core
   PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX ${LIBSVM_LIBRARY})
 target_include_directories(reliefseg SYSTEM PRIVATE ${LIBSVM_INCLUDE_DIR})
 target_compile_options(reliefseg PRIVATE ${RELIEFSEG_WARNINGS})
