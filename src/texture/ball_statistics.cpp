@@ -7,8 +7,11 @@
 
 namespace reliefseg {
 
-BallStatistics::BallStatistics(int bins)
-    : bins_(bins), histogram_(std::size_t(bins), 0), cooccurrence_(std::size_t(bins * bins), 0) {}
+BallStatistics::BallStatistics(int bins, bool histograms)
+    : bins_(bins),
+      histograms_(histograms),
+      histogram_(histograms ? std::size_t(bins) : 0, 0),
+      cooccurrence_(histograms ? std::size_t(bins * bins) : 0, 0) {}
 
 void BallStatistics::reset() {
   for (int b : touched_bins_) histogram_[std::size_t(b)] = 0;
@@ -23,6 +26,7 @@ void BallStatistics::add(double value, int bin, int partner_bin) {
   ++n_;
   sum_ += value;
   sum_sq_ += value * value;
+  if (!histograms_) return;
   if (histogram_[std::size_t(bin)]++ == 0) touched_bins_.push_back(bin);
   if (partner_bin < 0) return;
   ++pairs_;

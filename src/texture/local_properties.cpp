@@ -93,7 +93,8 @@ double mean_curvature(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, 
          (2 * std::pow(g, 1.5));
 }
 
-LocalProperties local_properties(const SurfaceMesh& mesh) {
+LocalProperties local_properties(const SurfaceMesh& mesh,
+                                 std::array<bool, kLocalPropertyCount> which) {
   LocalProperties props{.normals = vertex_normals(mesh, NormalWeighting::Angle),
                         .planarity = VertexData<double>(mesh, 0.0),
                         .mean_curvature = VertexData<double>(mesh, 0.0),
@@ -103,9 +104,9 @@ LocalProperties local_properties(const SurfaceMesh& mesh) {
   for (std::int64_t i = 0; i < n; ++i) {
     const Vertex v{Index(i)};
     const std::vector<Vertex> ring = mesh.one_ring(v);
-    props.planarity[v] = planarity(mesh, props.normals, v, ring);
-    props.mean_curvature[v] = mean_curvature(mesh, props.normals, v, ring);
-    props.normal_difference[v] = normal_difference(props.normals, v, ring);
+    if (which[0]) props.planarity[v] = planarity(mesh, props.normals, v, ring);
+    if (which[1]) props.mean_curvature[v] = mean_curvature(mesh, props.normals, v, ring);
+    if (which[2]) props.normal_difference[v] = normal_difference(props.normals, v, ring);
   }
   return props;
 }

@@ -64,43 +64,70 @@ std::vector<Index> partners(const SurfaceMesh& mesh, const Vec3& d) {
 /// What to compute: needed[property][ball] is a bit set of measures.
 using Needs = std::array<std::array<unsigned, 3>, kLocalPropertyCount>;
 
+/// Whether any measure asked of one property (on any ball) needs the histograms.
+bool histograms(const std::array<unsigned, 3>& needs) {
+  constexpr unsigned kMoments =
+      1U << int(Measure::Integral) | 1U << int(Measure::Mean) | 1U << int(Measure::Variance);
+  return ((needs[0] | needs[1] | needs[2]) & ~kMoments) != 0;
+}
+
 class FeatureComputer {
  public:
-  FeatureComputer(const SurfaceMesh& mesh, const TextureFeatureOptions& options, double radius)
-      : mesh_(mesh), options_(options), radius_(radius), props_(local_properties(mesh)) {
+  /// Prepares only what `features` need: their properties, the bins of those with histogram
+  /// measures, the co-occurrence partners if a second-order measure is asked.
+  FeatureComputer(const SurfaceMesh& mesh, const TextureFeatureOptions& options, double radius,
+                  std::span<const FeatureId> features)
+      : mesh_(mesh), options_(options), radius_(radius) {
+    for (const FeatureId& f : features) needs_[int(f.property)][f.ball] |= 1U << int(f.measure);
+    std::array<bool, kLocalPropertyCount> used{};
+    bool pairs = false;
+    for (int p = 0; p < kLocalPropertyCount; ++p) {
+      const unsigned all = needs_[p][0] | needs_[p][1] | needs_[p][2];
+      used[p] = all != 0;
+      pairs |= (all >> int(Measure::CoEnergy)) != 0;  // the second-order measures come last
+    }
+    props_ = local_properties(mesh, used);
     for (int p = 0; p < kLocalPropertyCount; ++p)
-      bins_[p] = bin_values(props_[LocalProperty(p)], options.bins);
-    const Eigen::AlignedBox3d box = bounding_box(mesh);
-    partner_ = partners(mesh, box.diagonal().normalized() * mean_edge_length(mesh));
+      if (histograms(needs_[p])) bins_[p] = bin_values(props_[LocalProperty(p)], options.bins);
+    if (pairs) {
+      const Eigen::AlignedBox3d box = bounding_box(mesh);
+      partner_ = partners(mesh, box.diagonal().normalized() * mean_edge_length(mesh));
+    }
   }
 
   FeatureMatrix run(std::vector<FeatureId> features, std::vector<Vertex> vertices) const {
-    Needs needs{};
+    const Needs& needs = needs_;
     int largest = 0;
-    for (const FeatureId& f : features) {
-      needs[int(f.property)][f.ball] |= 1U << int(f.measure);
-      largest = std::max(largest, f.ball);
-    }
+    for (const FeatureId& f : features) largest = std::max(largest, f.ball);
     FeatureMatrix result{
         .features = std::move(features), .vertices = std::move(vertices), .radius = radius_};
     result.values.resize(Eigen::Index(result.vertices.size()),
                          Eigen::Index(result.features.size()));
     // Only the largest ball asked for is traversed.
     const double traversal = radius_ * (largest == 2 ? 1.0 : largest == 1 ? 0.5 : 0.25);
-    const std::int64_t n = std::int64_t(result.vertices.size());
+    const std::vector<std::vector<std::size_t>> batches = nearby_batches(mesh_, result.vertices);
+    const std::int64_t n = std::int64_t(batches.size());
 #pragma omp parallel
     {
       BallCollector collector(mesh_, options_.neighbourhood, traversal);
-      std::vector<BallStatistics> accumulators(kLocalPropertyCount, BallStatistics(options_.bins));
+      std::vector<BallStatistics> accumulators;
+      for (int p = 0; p < kLocalPropertyCount; ++p)
+        accumulators.emplace_back(options_.bins, histograms(needs[std::size_t(p)]));
       std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount> values{};
-#pragma omp for schedule(dynamic, 256)
-      for (std::int64_t row = 0; row < n; ++row) {
-        const Balls& balls = collector.around(result.vertices[std::size_t(row)]);
-        evaluate(result.vertices[std::size_t(row)], balls, needs, 2 - largest, accumulators,
-                 values);
-        for (std::size_t c = 0; c < result.features.size(); ++c) {
-          const FeatureId& f = result.features[c];
-          result.values(row, Eigen::Index(c)) = values[int(f.property)][f.ball][int(f.measure)];
+      std::vector<Vertex> centres;
+#pragma omp for schedule(dynamic, 16)
+      for (std::int64_t b = 0; b < n; ++b) {
+        const std::vector<std::size_t>& batch = batches[std::size_t(b)];
+        centres.clear();
+        for (std::size_t row : batch) centres.push_back(result.vertices[row]);
+        const std::span<const Balls> balls = collector.around(centres);
+        for (std::size_t i = 0; i < batch.size(); ++i) {
+          evaluate(centres[i], balls[i], needs, 2 - largest, accumulators, values);
+          for (std::size_t c = 0; c < result.features.size(); ++c) {
+            const FeatureId& f = result.features[c];
+            result.values(Eigen::Index(batch[i]), Eigen::Index(c)) =
+                values[int(f.property)][f.ball][int(f.measure)];
+          }
         }
       }
     }
@@ -125,12 +152,16 @@ class FeatureComputer {
       const std::size_t end = balls.end[std::size_t(ball + shift)];
       for (; next < end; ++next) {
         const Vertex w = balls.vertices[next];
-        const Index partner = partner_[w.idx()];
+        const Index partner = partner_.empty() ? kInvalidIndex : partner_[w.idx()];
         for (int p = 0; p < kLocalPropertyCount; ++p) {
           if (!active[p]) continue;
           const auto& bins = bins_[p];
-          accumulators[std::size_t(p)].add(props_[LocalProperty(p)][w], bins[w.idx()],
-                                           partner == kInvalidIndex ? -1 : bins[partner]);
+          if (bins.empty()) {
+            accumulators[std::size_t(p)].add(props_[LocalProperty(p)][w], 0, -1);
+          } else {
+            accumulators[std::size_t(p)].add(props_[LocalProperty(p)][w], bins[w.idx()],
+                                             partner == kInvalidIndex ? -1 : bins[partner]);
+          }
         }
       }
       const std::span<const Vertex> members(balls.vertices.data() + 1, end > 0 ? end - 1 : 0);
@@ -161,8 +192,9 @@ class FeatureComputer {
   const SurfaceMesh& mesh_;
   const TextureFeatureOptions& options_;
   double radius_;
+  Needs needs_{};
   LocalProperties props_;
-  std::array<std::vector<std::uint8_t>, kLocalPropertyCount> bins_;
+  std::array<std::vector<std::uint8_t>, kLocalPropertyCount> bins_;  // empty: no histograms
   std::vector<Index> partner_;
 };
 
@@ -232,9 +264,9 @@ FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOpti
           fmt::format("vertex {} out of range (the mesh has {})", v.idx(), mesh.n_vertices()));
     }
   }
-  const FeatureComputer computer(mesh, options, radius);
-  return computer.run(options.features.empty() ? all_features() : options.features,
-                      std::move(vertices));
+  std::vector<FeatureId> features = options.features.empty() ? all_features() : options.features;
+  const FeatureComputer computer(mesh, options, radius, features);
+  return computer.run(std::move(features), std::move(vertices));
 }
 
 }  // namespace reliefseg

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
+#include <vector>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
@@ -74,6 +76,44 @@ TEST(BoundedDijkstra, RefusesBadLengthsAndSources) {
   EXPECT_THROW(BoundedDijkstra(plane, negative), InvalidInput);
   BoundedDijkstra dijkstra(plane);
   EXPECT_THROW(dijkstra.run(std::array{Vertex(99)}), InvalidInput);
+}
+
+TEST(BatchedBoundedDijkstra, GivesEachSourceItsOwnDijkstraBall) {
+  // Scattered and neighbouring sources, a repeated one, on a jittered grid with long paths.
+  const SurfaceMesh plane = make_plane({.nx = 40, .ny = 40, .jitter = 0.3});
+  const double radius = 8 * mean_edge_length(plane);
+  BoundedDijkstra single(plane);
+  BatchedBoundedDijkstra batched(plane);
+  for (const std::vector<Vertex>& sources :
+       {std::vector<Vertex>{Vertex(820)},
+        std::vector<Vertex>{Vertex(820), Vertex(821), Vertex(861), Vertex(779), Vertex(0),
+                            Vertex(1680), Vertex(821), Vertex(40)}}) {
+    batched.run(sources, radius);
+    const std::span<const Index> reached = batched.reached();
+    for (std::size_t lane = 0; lane < sources.size(); ++lane) {
+      VertexData<double> expected(plane, std::numeric_limits<double>::infinity());
+      for (const Reached& r : single.run(std::array{sources[lane]}, radius))
+        expected[r.vertex] = r.distance;
+      std::size_t inside = 0;
+      for (std::size_t i = 0; i < reached.size(); ++i) {
+        const double d = batched.distance(i, int(lane));
+        EXPECT_EQ(d, expected[Vertex(reached[i])]) << "lane " << lane << ", vertex " << reached[i];
+        inside += d <= radius;
+      }
+      EXPECT_EQ(inside, single.run(std::array{sources[lane]}, radius).size());
+    }
+  }
+}
+
+TEST(BatchedBoundedDijkstra, RefusesBadSourcesAndRadii) {
+  const SurfaceMesh plane = make_plane({.nx = 2, .ny = 2});
+  BatchedBoundedDijkstra dijkstra(plane);
+  EXPECT_THROW(dijkstra.run({}, 1.0), InvalidInput);
+  EXPECT_THROW(dijkstra.run(std::vector<Vertex>(9, Vertex(0)), 1.0), InvalidInput);
+  EXPECT_THROW(dijkstra.run(std::array{Vertex(99)}, 1.0), InvalidInput);
+  EXPECT_THROW(dijkstra.run(std::array{Vertex(0)}, 0.0), InvalidInput);
+  EXPECT_THROW(dijkstra.run(std::array{Vertex(0)}, std::numeric_limits<double>::infinity()),
+               InvalidInput);
 }
 
 }  // namespace

@@ -42,5 +42,15 @@ TEST(BallStatistics, HandBuiltCooccurrence) {
   EXPECT_DOUBLE_EQ(s.value(Measure::Mean), 5.0);
 }
 
+TEST(BallStatistics, MomentsOnlyKeepMeanAndVariance) {
+  BallStatistics s(4, /*histograms=*/false);
+  s.add(1, 0, 1);
+  s.add(3, 2, 3);
+  EXPECT_DOUBLE_EQ(s.value(Measure::Mean), 2.0);
+  EXPECT_DOUBLE_EQ(s.value(Measure::Variance), 1.0);
+  EXPECT_EQ(s.value(Measure::Energy), 0);
+  EXPECT_EQ(s.value(Measure::CoEnergy), 0);
+}
+
 }  // namespace
 }  // namespace reliefseg

@@ -7,9 +7,11 @@
 #include <cmath>
 
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
 #include "reliefseg/core/kd_tree.h"
 #include "reliefseg/synth/primitives.h"
 #include "reliefseg/synth/relief_scene.h"
+#include "reliefseg/texture/neighbourhoods.h"
 
 namespace reliefseg {
 namespace {
@@ -150,14 +152,54 @@ TEST(TextureFeatures, EuclideanBallsHoldTheGeodesicOnes) {
   BallCollector geodesic(sphere, Neighbourhood::Geodesic, 0.3),
       euclidean(sphere, Neighbourhood::Euclidean, 0.3);
   for (Vertex v : {Vertex(0), Vertex(77), Vertex(2000)}) {
-    const std::vector<Vertex> g = geodesic.around(v).vertices;
-    const Balls& e = euclidean.around(v);
+    const std::vector<Vertex> g = geodesic.around(std::array{v})[0].vertices;
+    const Balls& e = euclidean.around(std::array{v})[0];
     EXPECT_EQ(e.vertices.front(), v);
     for (Vertex w : g)
       EXPECT_NE(std::find(e.vertices.begin(), e.vertices.end(), w), e.vertices.end());
     EXPECT_LE(e.end[0], e.end[1]);
     EXPECT_LE(e.end[1], e.end[2]);
   }
+}
+
+TEST(TextureFeatures, BatchedBallsAreEachVertexsDijkstraBalls) {
+  const SurfaceMesh plane = make_plane({.nx = 30, .ny = 30, .jitter = 0.3});
+  const double radius = 6 * mean_edge_length(plane);
+  std::vector<Vertex> all;
+  for (Vertex v : plane.vertices()) all.push_back(v);
+  all.push_back(Vertex(17));  // asked for twice
+  const std::vector<std::vector<std::size_t>> batches = nearby_batches(plane, all);
+  std::vector<int> seen(all.size(), 0);
+  BallCollector collector(plane, Neighbourhood::Geodesic, radius);
+  BoundedDijkstra dijkstra(plane);
+  for (const std::vector<std::size_t>& batch : batches) {
+    ASSERT_GE(batch.size(), 1U);
+    ASSERT_LE(batch.size(), std::size_t(BallCollector::kBatch));
+    std::vector<Vertex> centres;
+    for (std::size_t i : batch) ++seen[i], centres.push_back(all[i]);
+    const std::span<const Balls> balls = collector.around(centres);
+    ASSERT_EQ(balls.size(), batch.size());
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      const Balls& b = balls[i];
+      EXPECT_EQ(b.vertices.front(), centres[i]);
+      // Each ring holds exactly the vertices whose Dijkstra distance falls in it.
+      std::array<std::vector<Index>, 3> expected, got;
+      for (const Reached& r : dijkstra.run(std::array{centres[i]}, radius)) {
+        const int k = r.distance <= 0.25 * radius ? 0 : r.distance <= 0.5 * radius ? 1 : 2;
+        expected[std::size_t(k)].push_back(r.vertex.idx());
+      }
+      for (std::size_t j = 0; j < b.vertices.size(); ++j)
+        got[j < b.end[0] ? 0 : j < b.end[1] ? 1 : 2].push_back(b.vertices[j].idx());
+      for (int k = 0; k < 3; ++k) {
+        std::sort(expected[std::size_t(k)].begin(), expected[std::size_t(k)].end());
+        std::sort(got[std::size_t(k)].begin(), got[std::size_t(k)].end());
+        EXPECT_EQ(got[std::size_t(k)], expected[std::size_t(k)]) << "ring " << k;
+      }
+    }
+  }
+  EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+  // Batches are nearly full and compact: most hold kBatch vertices.
+  EXPECT_LT(batches.size(), all.size() / 5);
 }
 
 TEST(TextureFeatures, RefusesBadOptions) {

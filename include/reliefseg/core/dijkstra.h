@@ -13,6 +13,20 @@ struct Reached {
   double distance = 0;
 };
 
+/// The vertex graph in compressed rows (the arcs out of v: arcs[offsets[v] .. offsets[v + 1]]),
+/// so traversals read contiguous memory instead of walking halfedges.
+struct VertexGraph {
+  struct Arc {
+    Index to;
+    double length;
+  };
+  /// \throw InvalidInput if there is not one finite, non-negative length per edge.
+  VertexGraph(const SurfaceMesh& mesh, const EdgeData<double>& edge_lengths);
+
+  std::vector<Index> offsets;
+  std::vector<Arc> arcs;
+};
+
 /// Shortest paths along mesh edges from a set of sources, stopped at a radius: the geodesic
 /// balls of paper 000 §4.1. Edge lengths are Euclidean or the caller's (e.g. the R^6
 /// feature-sensitive metric of paper 001 §3). Graph paths overestimate surface geodesics: by
@@ -38,18 +52,49 @@ class BoundedDijkstra {
                                   double max_distance = std::numeric_limits<double>::infinity());
 
  private:
-  void build_adjacency(const SurfaceMesh& mesh, const EdgeData<double>& lengths);
-
-  // The vertex graph in compressed rows (neighbours of v: offsets_[v] .. offsets_[v + 1]), so
-  // the inner loop reads contiguous memory instead of walking halfedges.
-  std::vector<Index> offsets_;
-  std::vector<Index> neighbours_;
-  std::vector<double> lengths_;
+  VertexGraph graph_;
   std::vector<double> distance_;
   std::vector<Index> stamp_;  // distance_[v] is valid when stamp_[v] == run_
   Index run_ = 0;
   std::vector<Reached> reached_;
   std::vector<std::pair<double, Index>> heap_;
+};
+
+/// The balls of radius `max_distance` around up to kLanes sources at once: one label-correcting
+/// pass over the union of their balls (a bucket queue of width max_distance / 32), with the
+/// sources' distances side by side in SIMD lanes, instead of one Dijkstra per source. The
+/// distances are BoundedDijkstra's (the same shortest-path sums); sources near each other
+/// share most of the work (about 3x less per source for 8 neighbouring vertices, balls of 8
+/// edge lengths; docs/geodesics.md). One instance per thread.
+class BatchedBoundedDijkstra {
+ public:
+  static constexpr int kLanes = 8;
+
+  explicit BatchedBoundedDijkstra(const SurfaceMesh& mesh);
+
+  /// Runs from 1-kLanes sources (lane i: sources[i]) up to a finite, positive `max_distance`.
+  /// \throw InvalidInput for an invalid source, too many sources or a bad distance.
+  void run(std::span<const Vertex> sources, double max_distance);
+
+  /// The vertices within max_distance of at least one source, in no particular order.
+  std::span<const Index> reached() const { return vertices_; }
+  /// Distance from source `lane` to reached()[i]; infinity when farther than max_distance.
+  double distance(std::size_t i, int lane) const { return lanes_[i].d[lane]; }
+
+ private:
+  struct alignas(64) Lanes {
+    double d[kLanes];
+  };
+  Index slot(Index v) { return stamp_[v] == run_ ? slot_[v] : new_slot(v); }
+  Index new_slot(Index v);
+
+  VertexGraph graph_;
+  std::vector<Index> stamp_, slot_;  // slot_[v] indexes vertices_ when stamp_[v] == run_
+  Index run_ = 0;
+  std::vector<Index> vertices_;
+  std::vector<Lanes> lanes_;
+  std::vector<int> bucket_of_;  // per slot: the bucket it waits in, -1 when not queued
+  std::vector<std::vector<Index>> buckets_;
 };
 
 }  // namespace reliefseg

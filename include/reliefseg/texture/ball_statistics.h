@@ -11,7 +11,8 @@ enum class Measure;
 /// vertex brings its value, its bin and its co-occurrence partner's bin.
 class BallStatistics {
  public:
-  explicit BallStatistics(int bins);
+  /// Without `histograms` only the mean and variance are kept (the other measures give 0).
+  explicit BallStatistics(int bins, bool histograms = true);
 
   void reset();
   /// Adds a vertex; partner_bin < 0 when it has no partner (no co-occurrence pair).
@@ -28,6 +29,7 @@ class BallStatistics {
   double second_order(Measure measure) const;
 
   int bins_;
+  bool histograms_;
   std::vector<int> histogram_, cooccurrence_;
   std::vector<int> touched_bins_, touched_cells_;
   double n_ = 0, pairs_ = 0, sum_ = 0, sum_sq_ = 0;

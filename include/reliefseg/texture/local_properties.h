@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <span>
 
@@ -22,8 +23,10 @@ struct LocalProperties {
   const VertexData<double>& operator[](LocalProperty p) const;
 };
 
-/// The three properties of every vertex from its 1-ring. Isolated vertices get 0.
-LocalProperties local_properties(const SurfaceMesh& mesh);
+/// The properties of every vertex from its 1-ring; those not in `which` are left at 0 (the
+/// normals are always computed). Isolated vertices get 0.
+LocalProperties local_properties(const SurfaceMesh& mesh,
+                                 std::array<bool, kLocalPropertyCount> which = {true, true, true});
 
 /// Planarity (eq. 1) of v over the given neighbours (v itself may be among them).
 double planarity(const SurfaceMesh& mesh, const VertexData<Vec3>& normals, Vertex v,

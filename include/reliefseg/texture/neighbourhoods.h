@@ -15,8 +15,8 @@ enum class Neighbourhood {
   Euclidean,  ///< vertices within a Euclidean distance, reached without leaving the ball
 };
 
-/// The balls of radius r/4, r/2 and r around a vertex from one traversal: the vertices sorted by
-/// distance, and where each smaller ball ends. The vertex itself comes first.
+/// The balls of radius r/4, r/2 and r around a vertex from one traversal: the vertex itself,
+/// the rest of ball r/4, then the vertices that ball r/2 adds, then those ball r adds.
 struct Balls {
   std::vector<Vertex> vertices;
   std::array<std::size_t, 3> end{};  ///< ball k is vertices[0, end[k]); k = 0: r/4, 1: r/2, 2: r
@@ -24,21 +24,35 @@ struct Balls {
   std::span<const Vertex> ball(int k) const { return {vertices.data(), end[k]}; }
 };
 
-/// Collects balls for many vertices, reusing its workspace (one instance per thread).
+/// Collects balls for many vertices, reusing its workspace (one instance per thread). Geodesic
+/// balls of up to kBatch vertices come from one shared traversal (BatchedBoundedDijkstra), so
+/// pass vertices that lie near each other together.
 class BallCollector {
  public:
+  static constexpr int kBatch = BatchedBoundedDijkstra::kLanes;
+
   BallCollector(const SurfaceMesh& mesh, Neighbourhood kind, double radius);
-  const Balls& around(Vertex v);
+  /// The balls around 1-kBatch centres, in their order.
+  std::span<const Balls> around(std::span<const Vertex> centres);
 
  private:
+  void euclidean(Vertex centre, Balls& balls);
+
   const SurfaceMesh& mesh_;
   Neighbourhood kind_;
   double radius_;
-  BoundedDijkstra dijkstra_;
+  BatchedBoundedDijkstra dijkstra_;
   std::vector<Index> stamp_;
   Index run_ = 0;
   std::vector<Reached> found_;
-  Balls balls_;
+  std::array<Balls, kBatch> balls_;
+  std::array<std::vector<Index>, 4> rings_;  // rings 0-2 of one ball, and the rest
 };
+
+/// Positions in `vertices` in groups of up to BallCollector::kBatch whose vertices lie near each
+/// other: each group grows breadth-first through mesh edges from its first vertex, among the
+/// given vertices only. Every position is in exactly one group.
+std::vector<std::vector<std::size_t>> nearby_batches(const SurfaceMesh& mesh,
+                                                     std::span<const Vertex> vertices);
 
 }  // namespace reliefseg
