@@ -115,6 +115,12 @@ add_library(reliefseg STATIC
   src/synth/relief_scene.cpp
   src/synth/texture_bands.cpp
 )
+# Sources that cannot share a unity-build translation unit (CMAKE_UNITY_BUILD, used by the
+# sanitizer build): a private type in a member (GCC's subobject-linkage warning) and a constant
+# of the same name as kmeans_segmentation.cpp's.
+set_source_files_properties(src/core/heat_geodesics.cpp src/parts/boundary_smoothing.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 target_link_libraries(reliefseg PUBLIC reliefseg_core
   PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX ${LIBSVM_LIBRARY})
 target_include_directories(reliefseg SYSTEM PRIVATE ${LIBSVM_INCLUDE_DIR})
