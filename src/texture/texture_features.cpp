@@ -96,7 +96,6 @@ class FeatureComputer {
   }
 
   FeatureMatrix run(std::vector<FeatureId> features, std::vector<Vertex> vertices) const {
-    const Needs& needs = needs_;
     int largest = 0;
     for (const FeatureId& f : features) largest = std::max(largest, f.ball);
     FeatureMatrix result{
@@ -112,7 +111,7 @@ class FeatureComputer {
       BallCollector collector(mesh_, options_.neighbourhood, traversal);
       std::vector<BallStatistics> accumulators;
       for (int p = 0; p < kLocalPropertyCount; ++p)
-        accumulators.emplace_back(options_.bins, histograms(needs[std::size_t(p)]));
+        accumulators.emplace_back(options_.bins, histograms(needs_[std::size_t(p)]));
       std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount> values{};
       std::vector<Vertex> centres;
 #pragma omp for schedule(dynamic, 16)
@@ -122,7 +121,7 @@ class FeatureComputer {
         for (std::size_t row : batch) centres.push_back(result.vertices[row]);
         const std::span<const Balls> balls = collector.around(centres);
         for (std::size_t i = 0; i < batch.size(); ++i) {
-          evaluate(centres[i], balls[i], needs, 2 - largest, accumulators, values);
+          evaluate(centres[i], balls[i], 2 - largest, accumulators, values);
           for (std::size_t c = 0; c < result.features.size(); ++c) {
             const FeatureId& f = result.features[c];
             result.values(Eigen::Index(batch[i]), Eigen::Index(c)) =
@@ -135,16 +134,15 @@ class FeatureComputer {
   }
 
  private:
-  /// Fills values[property][ball][measure] for what `needs` asks, growing the balls in one pass.
+  /// Fills values[property][ball][measure] for what needs_ asks, growing the balls in one pass.
   /// The collector's balls are r / 2^shift times smaller than the features' (it traversed only
   /// the largest ball asked for), so feature ball k is the collector's ball k + shift.
-  void evaluate(Vertex v, const Balls& balls, const Needs& needs, int shift,
-                std::vector<BallStatistics>& accumulators,
+  void evaluate(Vertex v, const Balls& balls, int shift, std::vector<BallStatistics>& accumulators,
                 std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount>&
                     values) const {
     std::array<bool, kLocalPropertyCount> active{};
     for (int p = 0; p < kLocalPropertyCount; ++p) {
-      active[p] = (needs[p][0] | needs[p][1] | needs[p][2]) != 0;
+      active[p] = (needs_[p][0] | needs_[p][1] | needs_[p][2]) != 0;
       if (active[p]) accumulators[std::size_t(p)].reset();
     }
     std::size_t next = 0;
@@ -156,17 +154,14 @@ class FeatureComputer {
         for (int p = 0; p < kLocalPropertyCount; ++p) {
           if (!active[p]) continue;
           const auto& bins = bins_[p];
-          if (bins.empty()) {
-            accumulators[std::size_t(p)].add(props_[LocalProperty(p)][w], 0, -1);
-          } else {
-            accumulators[std::size_t(p)].add(props_[LocalProperty(p)][w], bins[w.idx()],
-                                             partner == kInvalidIndex ? -1 : bins[partner]);
-          }
+          const bool binned = !bins.empty();
+          accumulators[std::size_t(p)].add(props_[LocalProperty(p)][w], binned ? bins[w.idx()] : 0,
+                                           binned && partner != kInvalidIndex ? bins[partner] : -1);
         }
       }
       const std::span<const Vertex> members(balls.vertices.data() + 1, end > 0 ? end - 1 : 0);
       for (int p = 0; p < kLocalPropertyCount; ++p) {
-        const unsigned wanted = needs[p][ball];
+        const unsigned wanted = needs_[p][ball];
         for (int m = 0; m < kMeasureCount; ++m) {
           if (!(wanted & (1U << m))) continue;
           values[p][ball][m] = m == int(Measure::Integral)
