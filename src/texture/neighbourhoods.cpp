@@ -25,10 +25,10 @@ std::span<const Balls> BallCollector::around(std::span<const Vertex> centres) {
   dijkstra_.run(centres, radius_);
   const std::span<const Index> reached = dijkstra_.reached();
   const std::array<double, 3> limits = {0.25 * radius_, 0.5 * radius_, radius_};
+  for (auto& ring : rings_) ring.resize(reached.size());
   for (std::size_t lane = 0; lane < n; ++lane) {
-    // Each vertex goes to ring 0-2, or 3 (outside the ball): one pass without branches, the
-    // centre (at 0) first.
-    for (auto& ring : rings_) ring.resize(reached.size());
+    // Each vertex goes to ring 0-2, or 3 (outside the ball), in one pass without branches;
+    // the centre is then put first.
     std::array<std::size_t, 4> count{};
     for (std::size_t i = 0; i < reached.size(); ++i) {
       const double d = dijkstra_.distance(i, int(lane));

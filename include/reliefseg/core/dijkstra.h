@@ -64,7 +64,7 @@ class BoundedDijkstra {
 /// pass over the union of their balls (a bucket queue of width max_distance / 32), with the
 /// sources' distances side by side in SIMD lanes, instead of one Dijkstra per source. The
 /// distances are BoundedDijkstra's (the same shortest-path sums); sources near each other
-/// share most of the work (about 3x less per source for 8 neighbouring vertices, balls of 8
+/// share most of the work (about 3x less time per source for 8 neighbouring vertices, balls of 8
 /// edge lengths; docs/geodesics.md). One instance per thread.
 class BatchedBoundedDijkstra {
  public:
