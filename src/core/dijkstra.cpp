@@ -91,9 +91,9 @@ Index BatchedBoundedDijkstra::new_slot(Index v) {
   const Index s = Index(vertices_.size());
   slot_[v] = s;
   vertices_.push_back(v);
-  if (lanes_.size() == s) lanes_.emplace_back();
+  if (lanes_.size() == s) lanes_.emplace_back(), bucket_of_.emplace_back();
   std::fill_n(lanes_[s].d, kLanes, std::numeric_limits<double>::infinity());
-  bucket_of_.push_back(-1);
+  bucket_of_[s] = -1;
   return s;
 }
 
@@ -108,7 +108,6 @@ void BatchedBoundedDijkstra::run(std::span<const Vertex> sources, double max_dis
     run_ = 1;
   }
   vertices_.clear();
-  bucket_of_.clear();
   for (std::size_t lane = 0; lane < sources.size(); ++lane) {
     const Vertex v = sources[lane];
     if (!v.is_valid() || v.idx() >= stamp_.size())
@@ -120,7 +119,7 @@ void BatchedBoundedDijkstra::run(std::span<const Vertex> sources, double max_dis
   // Delta-stepping: a vertex waits in the bucket of the smallest distance that improved since
   // it was last relaxed; relaxing it can only queue vertices in this bucket or later ones, so
   // the buckets are emptied in order, the current one until nothing more joins it.
-  const double width = max_distance / kBuckets;
+  const double per_bucket = kBuckets / max_distance;
   for (int b = 0; b <= kBuckets; ++b) {
     std::vector<Index>& bucket = buckets_[std::size_t(b)];
     for (std::size_t i = 0; i < bucket.size(); ++i) {
@@ -137,14 +136,15 @@ void BatchedBoundedDijkstra::run(std::span<const Vertex> sources, double max_dis
         double improved = kFar;
 #pragma omp simd reduction(min : improved)
         for (int lane = 0; lane < kLanes; ++lane) {
-          double d = from.d[lane] + length;
-          d = d <= max_distance ? d : kFar;
+          const double d = from.d[lane] + length;
           const double old = to.d[lane];
-          improved = std::min(improved, d < old ? d : kFar);
+          improved = std::min(improved, d + (d < old ? 0.0 : kFar));  // fewer ops than a select
           to.d[lane] = std::min(d, old);
         }
-        if (improved == kFar) continue;
-        const int into = std::min(kBuckets, int(improved / width));
+        // Distances beyond the radius are kept (they are upper bounds, and cheaper than a
+        // clamp), but only vertices improved within it are queued.
+        if (!(improved <= max_distance)) continue;
+        const int into = int(improved * per_bucket);
         if (bucket_of_[w] >= 0 && bucket_of_[w] <= into) continue;
         bucket_of_[w] = into;
         buckets_[std::size_t(into)].push_back(w);

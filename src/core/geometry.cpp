@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "reliefseg/core/errors.h"
 
@@ -55,7 +56,10 @@ FaceData<double> face_areas(const SurfaceMesh& mesh) {
 
 VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting) {
   VertexData<Vec3> normals(mesh, Vec3::Zero());
-  for (Vertex v : mesh.vertices()) {
+  const std::int64_t n = mesh.n_vertices();
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const Vertex v{Index(i)};
     Vec3 sum = Vec3::Zero();
     for (Halfedge h : mesh.outgoing_halfedges(v)) {
       if (mesh.is_boundary(h)) continue;

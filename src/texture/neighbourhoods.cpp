@@ -1,6 +1,7 @@
 #include "reliefseg/texture/neighbourhoods.h"
 
 #include <algorithm>
+#include <cassert>
 #include <utility>
 
 namespace reliefseg {
@@ -16,13 +17,16 @@ BallCollector::BallCollector(const SurfaceMesh& mesh, Neighbourhood kind, double
       dijkstra_(mesh),
       stamp_(kind == Neighbourhood::Euclidean ? mesh.n_vertices() : 0, 0) {}
 
-std::span<const Balls> BallCollector::around(std::span<const Vertex> centres) {
-  const std::size_t n = centres.size();
-  if (kind_ == Neighbourhood::Euclidean) {
-    for (std::size_t i = 0; i < n; ++i) euclidean(centres[i], balls_[i]);
-    return {balls_.data(), n};
-  }
-  dijkstra_.run(centres, radius_);
+void BallCollector::collect(std::span<const Vertex> centres) {
+  assert(!centres.empty() && centres.size() <= std::size_t(kBatch));
+  centres_.assign(centres.begin(), centres.end());
+  if (kind_ == Neighbourhood::Geodesic) return dijkstra_.run(centres, radius_);
+  for (std::size_t i = 0; i < centres.size(); ++i) euclidean(centres[i], balls_[i]);
+}
+
+std::span<const Balls> BallCollector::balls() {
+  const std::size_t n = centres_.size();
+  if (kind_ == Neighbourhood::Euclidean) return {balls_.data(), n};
   const std::span<const Index> reached = dijkstra_.reached();
   const std::array<double, 3> limits = {0.25 * radius_, 0.5 * radius_, radius_};
   for (auto& ring : rings_) ring.resize(reached.size());
@@ -31,19 +35,77 @@ std::span<const Balls> BallCollector::around(std::span<const Vertex> centres) {
     // the centre is then put first.
     std::array<std::size_t, 4> count{};
     for (std::size_t i = 0; i < reached.size(); ++i) {
-      const double d = dijkstra_.distance(i, int(lane));
+      const double d = dijkstra_.distances(i)[lane];
       const std::size_t ring = std::size_t(d > limits[0]) + (d > limits[1]) + (d > limits[2]);
       rings_[ring][count[ring]++] = reached[i];
     }
     Balls& balls = balls_[lane];
-    balls.vertices.assign(1, centres[lane]);
+    balls.vertices.assign(1, centres_[lane]);
     for (std::size_t k = 0; k < 3; ++k) {
       for (std::size_t i = 0; i < count[k]; ++i)
-        if (rings_[k][i] != centres[lane].idx()) balls.vertices.emplace_back(rings_[k][i]);
+        if (rings_[k][i] != centres_[lane].idx()) balls.vertices.emplace_back(rings_[k][i]);
       balls.end[k] = balls.vertices.size();
     }
   }
   return {balls_.data(), n};
+}
+
+void BallCollector::moments(const VertexData<double>& values, bool squares,
+                            std::span<Moments> out) {
+  const std::size_t n = centres_.size();
+  assert(out.size() >= n);
+  if (kind_ == Neighbourhood::Euclidean) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Balls& balls = balls_[i];
+      out[i] = {};
+      for (std::size_t j = 0; j < balls.vertices.size(); ++j) {
+        for (std::size_t k = 0; k < 3; ++k)
+          if (j < balls.end[k]) out[i][k].add(values[balls.vertices[j]]);
+      }
+    }
+    return;
+  }
+  const std::span<const Index> reached = dijkstra_.reached();
+  values_.resize(reached.size());
+  for (std::size_t i = 0; i < reached.size(); ++i) values_[i] = values.raw()[reached[i]];
+  const std::array<double, 3> limits = {0.25 * radius_, 0.5 * radius_, radius_};
+  for (std::size_t first = 0; first < n; first += kChunk) {
+    if (squares)
+      add_lanes<true>(first, limits, out.subspan(first, std::min(n - first, kChunk)));
+    else
+      add_lanes<false>(first, limits, out.subspan(first, std::min(n - first, kChunk)));
+  }
+}
+
+template <bool kSquares>
+void BallCollector::add_lanes(std::size_t first, const std::array<double, 3>& limits,
+                              std::span<Moments> out) const {
+  // The accumulators of kChunk lanes fit in registers; each reached vertex adds its value to
+  // the balls whose limit its distance is within, by selects (so the lane loop vectorises).
+  alignas(16) double count[3][kChunk] = {}, sum[3][kChunk] = {}, sum_sq[3][kChunk] = {};
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    const double x = values_[i], xx = x * x;
+    const double* d = dijkstra_.distances(i).data() + first;
+#pragma omp simd
+    for (std::size_t lane = 0; lane < kChunk; ++lane) {
+      const bool in0 = d[lane] <= limits[0], in1 = d[lane] <= limits[1], in2 = d[lane] <= limits[2];
+      count[0][lane] += in0 ? 1.0 : 0.0;
+      count[1][lane] += in1 ? 1.0 : 0.0;
+      count[2][lane] += in2 ? 1.0 : 0.0;
+      sum[0][lane] += in0 ? x : 0.0;
+      sum[1][lane] += in1 ? x : 0.0;
+      sum[2][lane] += in2 ? x : 0.0;
+      if constexpr (kSquares) {
+        sum_sq[0][lane] += in0 ? xx : 0.0;
+        sum_sq[1][lane] += in1 ? xx : 0.0;
+        sum_sq[2][lane] += in2 ? xx : 0.0;
+      }
+    }
+  }
+  for (std::size_t lane = 0; lane < out.size(); ++lane) {
+    for (std::size_t k = 0; k < 3; ++k)
+      out[lane][k] = {.count = count[k][lane], .sum = sum[k][lane], .sum_sq = sum_sq[k][lane]};
+  }
 }
 
 void BallCollector::euclidean(Vertex centre, Balls& balls) {

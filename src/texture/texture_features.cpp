@@ -63,12 +63,20 @@ std::vector<Index> partners(const SurfaceMesh& mesh, const Vec3& d) {
 
 /// What to compute: needed[property][ball] is a bit set of measures.
 using Needs = std::array<std::array<unsigned, 3>, kLocalPropertyCount>;
+using Values = std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount>;
+/// moments[property][batch position]: each property's moments over each batch centre's balls.
+using BatchMoments =
+    std::array<std::array<BallCollector::Moments, BallCollector::kBatch>, kLocalPropertyCount>;
 
-/// Whether any measure asked of one property (on any ball) needs the histograms.
-bool histograms(const std::array<unsigned, 3>& needs) {
-  constexpr unsigned kMoments =
-      1U << int(Measure::Integral) | 1U << int(Measure::Mean) | 1U << int(Measure::Variance);
-  return ((needs[0] | needs[1] | needs[2]) & ~kMoments) != 0;
+constexpr unsigned bit(Measure m) {
+  return 1U << int(m);
+}
+constexpr unsigned kMoments = bit(Measure::Mean) | bit(Measure::Variance);
+constexpr unsigned kHistograms = ~(bit(Measure::Integral) | kMoments);
+
+/// The measures asked of one property on any ball.
+unsigned any_ball(const std::array<unsigned, 3>& needs) {
+  return needs[0] | needs[1] | needs[2];
 }
 
 class FeatureComputer {
@@ -78,17 +86,19 @@ class FeatureComputer {
   FeatureComputer(const SurfaceMesh& mesh, const TextureFeatureOptions& options, double radius,
                   std::span<const FeatureId> features)
       : mesh_(mesh), options_(options), radius_(radius) {
-    for (const FeatureId& f : features) needs_[int(f.property)][f.ball] |= 1U << int(f.measure);
+    for (const FeatureId& f : features) needs_[int(f.property)][f.ball] |= bit(f.measure);
     std::array<bool, kLocalPropertyCount> used{};
     bool pairs = false;
     for (int p = 0; p < kLocalPropertyCount; ++p) {
-      const unsigned all = needs_[p][0] | needs_[p][1] | needs_[p][2];
+      const unsigned all = any_ball(needs_[p]);
       used[p] = all != 0;
+      lists_ |= (all & ~kMoments) != 0;
       pairs |= (all >> int(Measure::CoEnergy)) != 0;  // the second-order measures come last
     }
     props_ = local_properties(mesh, used);
     for (int p = 0; p < kLocalPropertyCount; ++p)
-      if (histograms(needs_[p])) bins_[p] = bin_values(props_[LocalProperty(p)], options.bins);
+      if (any_ball(needs_[p]) & kHistograms)
+        bins_[p] = bin_values(props_[LocalProperty(p)], options.bins);
     if (pairs) {
       const Eigen::AlignedBox3d box = bounding_box(mesh);
       partner_ = partners(mesh, box.diagonal().normalized() * mean_edge_length(mesh));
@@ -109,19 +119,24 @@ class FeatureComputer {
 #pragma omp parallel
     {
       BallCollector collector(mesh_, options_.neighbourhood, traversal);
-      std::vector<BallStatistics> accumulators;
-      for (int p = 0; p < kLocalPropertyCount; ++p)
-        accumulators.emplace_back(options_.bins, histograms(needs_[std::size_t(p)]));
-      std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount> values{};
+      std::vector<BallHistograms> histograms(kLocalPropertyCount, BallHistograms(options_.bins));
+      BatchMoments moments{};
+      Values values{};
       std::vector<Vertex> centres;
 #pragma omp for schedule(dynamic, 16)
       for (std::int64_t b = 0; b < n; ++b) {
         const std::vector<std::size_t>& batch = batches[std::size_t(b)];
         centres.clear();
         for (std::size_t row : batch) centres.push_back(result.vertices[row]);
-        const std::span<const Balls> balls = collector.around(centres);
+        collector.collect(centres);
+        const std::span<const Balls> balls = lists_ ? collector.balls() : std::span<const Balls>();
+        for (int p = 0; p < kLocalPropertyCount; ++p)
+          if (any_ball(needs_[p]) & kMoments)
+            collector.moments(props_[LocalProperty(p)],
+                              (any_ball(needs_[p]) & bit(Measure::Variance)) != 0, moments[p]);
         for (std::size_t i = 0; i < batch.size(); ++i) {
-          evaluate(centres[i], balls[i], 2 - largest, accumulators, values);
+          evaluate(centres[i], lists_ ? &balls[i] : nullptr, moments, i, 2 - largest, histograms,
+                   values);
           for (std::size_t c = 0; c < result.features.size(); ++c) {
             const FeatureId& f = result.features[c];
             result.values(Eigen::Index(batch[i]), Eigen::Index(c)) =
@@ -134,39 +149,51 @@ class FeatureComputer {
   }
 
  private:
-  /// Fills values[property][ball][measure] for what needs_ asks, growing the balls in one pass.
-  /// The collector's balls are r / 2^shift times smaller than the features' (it traversed only
-  /// the largest ball asked for), so feature ball k is the collector's ball k + shift.
-  void evaluate(Vertex v, const Balls& balls, int shift, std::vector<BallStatistics>& accumulators,
-                std::array<std::array<std::array<double, kMeasureCount>, 3>, kLocalPropertyCount>&
-                    values) const {
-    std::array<bool, kLocalPropertyCount> active{};
+  /// Fills values[property][ball][measure] for what needs_ asks of batch centre `i`, the
+  /// histograms growing with the balls in one pass. The collector's balls are r / 2^shift
+  /// times smaller than the features' (it traversed only the largest ball asked for), so
+  /// feature ball k is the collector's ball k + shift. `balls` is null when no measure needs
+  /// the lists.
+  void evaluate(Vertex v, const Balls* balls, const BatchMoments& moments, std::size_t i, int shift,
+                std::vector<BallHistograms>& histograms, Values& values) const {
+    std::array<bool, kLocalPropertyCount> binned{};
     for (int p = 0; p < kLocalPropertyCount; ++p) {
-      active[p] = (needs_[p][0] | needs_[p][1] | needs_[p][2]) != 0;
-      if (active[p]) accumulators[std::size_t(p)].reset();
+      binned[p] = !bins_[p].empty();
+      if (binned[p]) histograms[std::size_t(p)].reset();
     }
     std::size_t next = 0;
     for (int ball = 0; ball + shift < 3; ++ball) {
-      const std::size_t end = balls.end[std::size_t(ball + shift)];
+      const std::size_t k = std::size_t(ball + shift);
+      const std::size_t end = balls ? balls->end[k] : 0;
       for (; next < end; ++next) {
-        const Vertex w = balls.vertices[next];
-        const Index partner = partner_.empty() ? kInvalidIndex : partner_[w.idx()];
+        const Index w = balls->vertices[next].idx();
+        const Index partner = partner_.empty() ? kInvalidIndex : partner_[w];
         for (int p = 0; p < kLocalPropertyCount; ++p) {
-          if (!active[p]) continue;
-          const auto& bins = bins_[p];
-          const bool binned = !bins.empty();
-          accumulators[std::size_t(p)].add(props_[LocalProperty(p)][w], binned ? bins[w.idx()] : 0,
-                                           binned && partner != kInvalidIndex ? bins[partner] : -1);
+          if (binned[p])
+            histograms[std::size_t(p)].add(bins_[p][w],
+                                           partner != kInvalidIndex ? bins_[p][partner] : -1);
         }
       }
-      const std::span<const Vertex> members(balls.vertices.data() + 1, end > 0 ? end - 1 : 0);
+      const std::span<const Vertex> members =
+          balls ? std::span<const Vertex>(balls->vertices.data() + 1, end > 0 ? end - 1 : 0)
+                : std::span<const Vertex>();
       for (int p = 0; p < kLocalPropertyCount; ++p) {
         const unsigned wanted = needs_[p][ball];
         for (int m = 0; m < kMeasureCount; ++m) {
           if (!(wanted & (1U << m))) continue;
-          values[p][ball][m] = m == int(Measure::Integral)
-                                   ? integral(LocalProperty(p), v, members)
-                                   : accumulators[std::size_t(p)].value(Measure(m));
+          switch (Measure(m)) {
+            case Measure::Integral:
+              values[p][ball][m] = integral(LocalProperty(p), v, members);
+              break;
+            case Measure::Mean:
+              values[p][ball][m] = moments[p][i][k].mean();
+              break;
+            case Measure::Variance:
+              values[p][ball][m] = moments[p][i][k].variance();
+              break;
+            default:
+              values[p][ball][m] = histograms[std::size_t(p)].value(Measure(m));
+          }
         }
       }
     }
@@ -188,6 +215,7 @@ class FeatureComputer {
   const TextureFeatureOptions& options_;
   double radius_;
   Needs needs_{};
+  bool lists_ = false;  // whether any measure asked needs the balls' vertex lists
   LocalProperties props_;
   std::array<std::vector<std::uint8_t>, kLocalPropertyCount> bins_;  // empty: no histograms
   std::vector<Index> partner_;

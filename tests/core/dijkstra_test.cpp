@@ -96,8 +96,12 @@ TEST(BatchedBoundedDijkstra, GivesEachSourceItsOwnDijkstraBall) {
         expected[r.vertex] = r.distance;
       std::size_t inside = 0;
       for (std::size_t i = 0; i < reached.size(); ++i) {
-        const double d = batched.distance(i, int(lane));
-        EXPECT_EQ(d, expected[Vertex(reached[i])]) << "lane " << lane << ", vertex " << reached[i];
+        const double d = batched.distances(i)[lane];
+        const double truth = expected[Vertex(reached[i])];
+        if (truth <= radius)
+          EXPECT_EQ(d, truth) << "lane " << lane << ", vertex " << reached[i];
+        else
+          EXPECT_GT(d, radius) << "lane " << lane << ", vertex " << reached[i];
         inside += d <= radius;
       }
       EXPECT_EQ(inside, single.run(std::array{sources[lane]}, radius).size());

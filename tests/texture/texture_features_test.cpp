@@ -152,13 +152,27 @@ TEST(TextureFeatures, EuclideanBallsHoldTheGeodesicOnes) {
   BallCollector geodesic(sphere, Neighbourhood::Geodesic, 0.3),
       euclidean(sphere, Neighbourhood::Euclidean, 0.3);
   for (Vertex v : {Vertex(0), Vertex(77), Vertex(2000)}) {
-    const std::vector<Vertex> g = geodesic.around(std::array{v})[0].vertices;
-    const Balls& e = euclidean.around(std::array{v})[0];
+    geodesic.collect(std::array{v});
+    euclidean.collect(std::array{v});
+    const std::vector<Vertex> g = geodesic.balls()[0].vertices;
+    const Balls& e = euclidean.balls()[0];
     EXPECT_EQ(e.vertices.front(), v);
     for (Vertex w : g)
       EXPECT_NE(std::find(e.vertices.begin(), e.vertices.end(), w), e.vertices.end());
     EXPECT_LE(e.end[0], e.end[1]);
     EXPECT_LE(e.end[1], e.end[2]);
+    // The moments of the Euclidean balls are those of their lists.
+    VertexData<double> z(sphere);
+    for (Vertex w : sphere.vertices()) z[w] = sphere.position(w).z();
+    std::array<BallCollector::Moments, 1> m;
+    euclidean.moments(z, true, m);
+    for (int k = 0; k < 3; ++k) {
+      BallMoments expected;
+      for (Vertex w : e.ball(k)) expected.add(z[w]);
+      EXPECT_EQ(m[0][std::size_t(k)].count, expected.count);
+      EXPECT_DOUBLE_EQ(m[0][std::size_t(k)].mean(), expected.mean());
+      EXPECT_DOUBLE_EQ(m[0][std::size_t(k)].variance(), expected.variance());
+    }
   }
 }
 
@@ -172,12 +186,15 @@ TEST(TextureFeatures, BatchedBallsAreEachVertexsDijkstraBalls) {
   std::vector<int> seen(all.size(), 0);
   BallCollector collector(plane, Neighbourhood::Geodesic, radius);
   BoundedDijkstra dijkstra(plane);
+  VertexData<double> height(plane);
+  for (Vertex v : plane.vertices()) height[v] = std::sin(3 * plane.position(v).x()) + 2;
   for (const std::vector<std::size_t>& batch : batches) {
     ASSERT_GE(batch.size(), 1U);
     ASSERT_LE(batch.size(), std::size_t(BallCollector::kBatch));
     std::vector<Vertex> centres;
     for (std::size_t i : batch) ++seen[i], centres.push_back(all[i]);
-    const std::span<const Balls> balls = collector.around(centres);
+    collector.collect(centres);
+    const std::span<const Balls> balls = collector.balls();
     ASSERT_EQ(balls.size(), batch.size());
     for (std::size_t i = 0; i < batch.size(); ++i) {
       const Balls& b = balls[i];
@@ -194,6 +211,23 @@ TEST(TextureFeatures, BatchedBallsAreEachVertexsDijkstraBalls) {
         std::sort(expected[std::size_t(k)].begin(), expected[std::size_t(k)].end());
         std::sort(got[std::size_t(k)].begin(), got[std::size_t(k)].end());
         EXPECT_EQ(got[std::size_t(k)], expected[std::size_t(k)]) << "ring " << k;
+      }
+    }
+    // The moments summed from the traversal are those of the lists (up to the order of the
+    // sums); without squares the counts and sums are the same.
+    for (const bool squares : {true, false}) {
+      std::array<BallCollector::Moments, BallCollector::kBatch> moments;
+      collector.moments(height, squares, moments);
+      for (std::size_t i = 0; i < batch.size(); ++i) {
+        for (std::size_t k = 0; k < 3; ++k) {
+          BallMoments expected;
+          for (Vertex w : balls[i].ball(int(k))) expected.add(height[w]);
+          EXPECT_EQ(moments[i][k].count, expected.count);
+          EXPECT_NEAR(moments[i][k].sum, expected.sum, 1e-12);
+          if (squares) {
+            EXPECT_NEAR(moments[i][k].sum_sq, expected.sum_sq, 1e-12);
+          }
+        }
       }
     }
   }

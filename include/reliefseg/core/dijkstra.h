@@ -76,10 +76,15 @@ class BatchedBoundedDijkstra {
   /// \throw InvalidInput for an invalid source, too many sources or a bad distance.
   void run(std::span<const Vertex> sources, double max_distance);
 
-  /// The vertices within max_distance of at least one source, in no particular order.
+  /// The vertices the pass touched, in no particular order: every vertex within max_distance
+  /// of a source, and the neighbours of those.
   std::span<const Index> reached() const { return vertices_; }
-  /// Distance from source `lane` to reached()[i]; infinity when farther than max_distance.
-  double distance(std::size_t i, int lane) const { return lanes_[i].d[lane]; }
+  /// The distances from the sources to reached()[i] (lane k: sources[k]); exact up to
+  /// max_distance, and greater than max_distance (possibly infinity) beyond it, in particular
+  /// in the lanes past the number of sources.
+  std::span<const double, kLanes> distances(std::size_t i) const {
+    return std::span<const double, kLanes>(lanes_[i].d, kLanes);
+  }
 
  private:
   struct alignas(64) Lanes {

@@ -6,6 +6,7 @@
 
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/surface_mesh.h"
+#include "reliefseg/texture/ball_statistics.h"
 
 namespace reliefseg {
 
@@ -30,23 +31,39 @@ struct Balls {
 class BallCollector {
  public:
   static constexpr int kBatch = BatchedBoundedDijkstra::kLanes;
+  /// A property's moments over one centre's balls r/4, r/2, r.
+  using Moments = std::array<BallMoments, 3>;
 
   BallCollector(const SurfaceMesh& mesh, Neighbourhood kind, double radius);
-  /// The balls around 1-kBatch centres, in their order.
-  std::span<const Balls> around(std::span<const Vertex> centres);
+
+  /// Finds the balls around 1-kBatch centres; balls() and moments() then describe them, in the
+  /// centres' order.
+  void collect(std::span<const Vertex> centres);
+  /// The balls as vertex lists.
+  std::span<const Balls> balls();
+  /// The moments of `values` over each centre's balls, into out[0, #centres); the sums of
+  /// squares only with `squares` (without, they may be 0). Geodesic balls take them straight from
+  /// the traversal's distances, without lists.
+  void moments(const VertexData<double>& values, bool squares, std::span<Moments> out);
 
  private:
+  static constexpr std::size_t kChunk = 2;  // lanes per pass of moments(): one SSE2 vector
+  template <bool kSquares>
+  void add_lanes(std::size_t first, const std::array<double, 3>& limits,
+                 std::span<Moments> out) const;
   void euclidean(Vertex centre, Balls& balls);
 
   const SurfaceMesh& mesh_;
   Neighbourhood kind_;
   double radius_;
+  std::vector<Vertex> centres_;
   BatchedBoundedDijkstra dijkstra_;
   std::vector<Index> stamp_;
   Index run_ = 0;
   std::vector<Reached> found_;
   std::array<Balls, kBatch> balls_;
   std::array<std::vector<Index>, 4> rings_;  // rings 0-2 of one ball, and the rest
+  std::vector<double> values_;               // the values at the reached vertices
 };
 
 /// Positions in `vertices` in groups of up to BallCollector::kBatch whose vertices lie near each
