@@ -85,13 +85,18 @@ void AttractionEnergy::begin_snaxel(const SnaxelContext& at) {
   const double p_here = interpolate(mesh_, planarity_, at.curve.snaxels[at.index].point);
   double best = p_here;
   towards_ = Vec3::Zero();
-  const int samples = std::max(1, int(reach_ / spacing_));
-  for (double side : {1.0, -1.0}) {
-    for (int k = 1; k <= samples; ++k) {
-      const ClosestPoint q = surface_.closest(here + side * k * spacing_ * at.inward);
-      const double p = interpolate(mesh_, planarity_, q.point);
-      if (p > best) best = p, towards_ = q.position - here;
-    }
+  // Samples k = 1..n on the inward side, then on the other; their closest-point queries are
+  // most of the contour optimisation's time and independent, so they run in parallel.
+  const int n = std::max(1, int(reach_ / spacing_));
+  samples_.resize(std::size_t(2 * n));
+#pragma omp parallel for schedule(static) if (n >= 4)
+  for (int i = 0; i < 2 * n; ++i) {
+    const double offset = (i < n ? 1.0 : -1.0) * (i % n + 1) * spacing_;
+    samples_[std::size_t(i)] = surface_.closest(here + offset * at.inward);
+  }
+  for (const ClosestPoint& q : samples_) {
+    const double p = interpolate(mesh_, planarity_, q.point);
+    if (p > best) best = p, towards_ = q.position - here;
   }
   pull_ = (p_here - best) * (p_here - best);
 }

@@ -156,14 +156,14 @@ class GreedyEvolution {
       // An open snake's end on the mesh boundary slides along it.
       const bool sliding = !curve_.closed && (i == 0 || i + 1 == curve_.size()) &&
                            boundary_.contains(here.position, 1e-3 * options_.segment_length);
-      candidates.clear();
-      for (int k = -k_max; k <= k_max; ++k) {
-        if (k == 0) {
-          candidates.push_back(here);
-          continue;
-        }
-        const Vec3 target = here.position + k * step_ * inward;
-        candidates.push_back(surface_.closest(sliding ? boundary_.nearest(target) : target));
+      // Candidate c is k = c - k_max steps along the inward direction; their closest-point
+      // queries are independent.
+      candidates.resize(std::size_t(2 * k_max + 1));
+#pragma omp parallel for schedule(static) if (k_max >= 2)
+      for (int c = 0; c <= 2 * k_max; ++c) {
+        const Vec3 target = here.position + (c - k_max) * step_ * inward;
+        candidates[std::size_t(c)] =
+            c == k_max ? here : surface_.closest(sliding ? boundary_.nearest(target) : target);
       }
       const SnaxelContext context{curve_,    i, frame.normal, inward, options_.segment_length,
                                   candidates};

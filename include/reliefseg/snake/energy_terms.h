@@ -109,6 +109,7 @@ class AttractionEnergy : public EnergyTerm {
   double reach_, spacing_;
   Vec3 towards_ = Vec3::Zero();  // from the snaxel to q; zero when q is the snaxel
   double pull_ = 0;              // (P(snaxel) - P(q))^2
+  std::vector<ClosestPoint> samples_;
 };
 
 /// A per-vertex field interpolated at a surface point.
