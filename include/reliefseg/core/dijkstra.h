@@ -63,9 +63,9 @@ class BoundedDijkstra {
 /// The balls of radius `max_distance` around up to kLanes sources at once: one label-correcting
 /// pass over the union of their balls (a bucket queue of width max_distance / 32), with the
 /// sources' distances side by side in SIMD lanes, instead of one Dijkstra per source. The
-/// distances are BoundedDijkstra's (the same shortest-path sums); sources near each other
-/// share most of the work (about 3x less time per source for 8 neighbouring vertices, balls of 8
-/// edge lengths; docs/geodesics.md). One instance per thread.
+/// distances within max_distance are BoundedDijkstra's (the same shortest-path sums); sources near
+/// each other share most of the work (about 3x less time per source for 8 neighbouring vertices,
+/// balls of 8 edge lengths; docs/geodesics.md). One instance per thread.
 class BatchedBoundedDijkstra {
  public:
   static constexpr int kLanes = 8;
