@@ -46,8 +46,10 @@ nlohmann::json curves_json(const std::vector<SnakeCurve>& snakes) {
 nlohmann::json phase_json(const std::vector<EvolutionReport>& reports) {
   nlohmann::json phases = nlohmann::json::array();
   for (const EvolutionReport& r : reports) {
-    phases.push_back(
-        {{"iterations", r.iterations}, {"converged", r.converged}, {"moves", r.moves}});
+    phases.push_back({{"iterations", r.iterations},
+                      {"converged", r.converged},
+                      {"moves", r.moves},
+                      {"seconds", r.seconds}});
   }
   return phases;
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 
 #include "reliefseg/core/errors.h"
@@ -269,7 +270,11 @@ EvolutionReport evolve_snake(SnakeCurve& curve, const SurfaceMesh& mesh,
                                    curve.size()));
   }
   check_side(curve, options.side);
-  return GreedyEvolution(curve, mesh, surface, vertex_normals, terms, options).run();
+  const auto start = std::chrono::steady_clock::now();
+  EvolutionReport report =
+      GreedyEvolution(curve, mesh, surface, vertex_normals, terms, options).run();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
 }
 
 }  // namespace reliefseg

@@ -49,6 +49,7 @@ TEST(SnakeEvolution, ACoarseSnakeShrinksOntoTheClassificationBoundary) {
     const EvolutionReport report =
         evolve_snake(snake, s.mesh, s.surface, s.normals, terms.all, {.segment_length = segment});
     EXPECT_TRUE(report.converged) << report.iterations;
+    EXPECT_GT(report.seconds, 0);  // the evolution's own time, for report.json
     for (std::size_t i = 0; i < snake.size(); ++i) {
       const double r = (snake.position(i) - Vec3(0.5, 0.5, 0)).norm();
       EXPECT_GT(r, DiscScene::kRadius - 0.02) << i;

@@ -40,6 +40,7 @@ struct EvolutionReport {
   int iterations = 0;
   bool converged = false;
   std::size_t moves = 0;  ///< snaxels that moved in the last iteration
+  double seconds = 0;     ///< wall-clock time of the evolution
 };
 
 /// Greedy snake evolution (paper 000 §4.3; Williams and Shah's greedy algorithm): each
