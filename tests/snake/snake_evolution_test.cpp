@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <algorithm>
 
 #include "reliefseg/core/errors.h"
@@ -81,6 +83,29 @@ TEST(SnakeEvolution, AnOpenSnakeMovesToItsSideUpToAStraightBoundary) {
     EXPECT_LT(snake.position(i).y(), 0.5) << i;
   }
   EXPECT_NEAR(curve_length(snake), 1.0, 0.05);
+}
+
+TEST(SnakeEvolution, TheResultDoesNotDependOnTheThreadCount) {
+  // The candidates' and the attraction's closest-point queries run in parallel; they are
+  // scored in order afterwards, so one thread and two give the same curve, bit for bit.
+  const DiscScene s;
+  const CoarseTerms coarse(s);
+  AttractionEnergy attraction(1, s.mesh, s.surface, s.field, 0.06, 0.01);  // 6 samples a side
+  std::vector<EnergyTerm*> terms = coarse.all;
+  terms.push_back(&attraction);
+  const int threads = omp_get_max_threads();
+  std::vector<SnakeCurve> results;
+  for (int n : {1, 2}) {
+    omp_set_num_threads(n);
+    SnakeCurve snake = initial_snake(s.mesh, s.surface, test::circle(0.5, 0.5, 0.42, 12), 0.04);
+    evolve_snake(snake, s.mesh, s.surface, s.normals, terms, {.segment_length = 0.04});
+    results.push_back(std::move(snake));
+  }
+  omp_set_num_threads(threads);
+  ASSERT_EQ(results[0].size(), results[1].size());
+  for (std::size_t i = 0; i < results[0].size(); ++i) {
+    EXPECT_EQ(results[0].position(i), results[1].position(i)) << i;
+  }
 }
 
 TEST(SnakeEvolution, RefusesUnusableOptions) {
