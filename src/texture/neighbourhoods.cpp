@@ -13,14 +13,14 @@ constexpr std::size_t kNone = std::size_t(-1);
 BallCollector::BallCollector(const SurfaceMesh& mesh, Neighbourhood kind, double radius)
     : mesh_(mesh),
       kind_(kind),
-      radius_(radius),
+      limits_{0.25 * radius, 0.5 * radius, radius},
       dijkstra_(mesh),
       stamp_(kind == Neighbourhood::Euclidean ? mesh.n_vertices() : 0, 0) {}
 
 void BallCollector::collect(std::span<const Vertex> centres) {
   assert(!centres.empty() && centres.size() <= std::size_t(kBatch));
   centres_.assign(centres.begin(), centres.end());
-  if (kind_ == Neighbourhood::Geodesic) return dijkstra_.run(centres, radius_);
+  if (kind_ == Neighbourhood::Geodesic) return dijkstra_.run(centres, limits_[2]);
   for (std::size_t i = 0; i < centres.size(); ++i) euclidean(centres[i], balls_[i]);
 }
 
@@ -28,7 +28,6 @@ std::span<const Balls> BallCollector::balls() {
   const std::size_t n = centres_.size();
   if (kind_ == Neighbourhood::Euclidean) return {balls_.data(), n};
   const std::span<const Index> reached = dijkstra_.reached();
-  const std::array<double, 3> limits = {0.25 * radius_, 0.5 * radius_, radius_};
   for (auto& ring : rings_) ring.resize(reached.size());
   for (std::size_t lane = 0; lane < n; ++lane) {
     // Each vertex goes to ring 0-2, or 3 (outside the ball), in one pass without branches;
@@ -36,7 +35,7 @@ std::span<const Balls> BallCollector::balls() {
     std::array<std::size_t, 4> count{};
     for (std::size_t i = 0; i < reached.size(); ++i) {
       const double d = dijkstra_.distances(i)[lane];
-      const std::size_t ring = std::size_t(d > limits[0]) + (d > limits[1]) + (d > limits[2]);
+      const std::size_t ring = std::size_t(d > limits_[0]) + (d > limits_[1]) + (d > limits_[2]);
       rings_[ring][count[ring]++] = reached[i];
     }
     Balls& balls = balls_[lane];
@@ -68,18 +67,16 @@ void BallCollector::moments(const VertexData<double>& values, bool squares,
   const std::span<const Index> reached = dijkstra_.reached();
   values_.resize(reached.size());
   for (std::size_t i = 0; i < reached.size(); ++i) values_[i] = values.raw()[reached[i]];
-  const std::array<double, 3> limits = {0.25 * radius_, 0.5 * radius_, radius_};
   for (std::size_t first = 0; first < n; first += kChunk) {
     if (squares)
-      add_lanes<true>(first, limits, out.subspan(first, std::min(n - first, kChunk)));
+      add_lanes<true>(first, out.subspan(first, std::min(n - first, kChunk)));
     else
-      add_lanes<false>(first, limits, out.subspan(first, std::min(n - first, kChunk)));
+      add_lanes<false>(first, out.subspan(first, std::min(n - first, kChunk)));
   }
 }
 
 template <bool kSquares>
-void BallCollector::add_lanes(std::size_t first, const std::array<double, 3>& limits,
-                              std::span<Moments> out) const {
+void BallCollector::add_lanes(std::size_t first, std::span<Moments> out) const {
   // The accumulators of kChunk lanes fit in registers; each reached vertex adds its value to
   // the balls whose limit its distance is within, by selects (so the lane loop vectorises).
   alignas(16) double count[3][kChunk] = {}, sum[3][kChunk] = {}, sum_sq[3][kChunk] = {};
@@ -88,7 +85,8 @@ void BallCollector::add_lanes(std::size_t first, const std::array<double, 3>& li
     const double* d = dijkstra_.distances(i).data() + first;
 #pragma omp simd
     for (std::size_t lane = 0; lane < kChunk; ++lane) {
-      const bool in0 = d[lane] <= limits[0], in1 = d[lane] <= limits[1], in2 = d[lane] <= limits[2];
+      const bool in0 = d[lane] <= limits_[0], in1 = d[lane] <= limits_[1],
+                 in2 = d[lane] <= limits_[2];
       count[0][lane] += in0 ? 1.0 : 0.0;
       count[1][lane] += in1 ? 1.0 : 0.0;
       count[2][lane] += in2 ? 1.0 : 0.0;
@@ -121,20 +119,20 @@ void BallCollector::euclidean(Vertex centre, Balls& balls) {
       if (stamp_[w.idx()] == run_) continue;
       stamp_[w.idx()] = run_;
       const double d = (mesh_.position(w) - c).norm();
-      if (d <= radius_) found_.push_back({w, d});
+      if (d <= limits_[2]) found_.push_back({w, d});
     }
   }
   // The centre stays first: its distance 0 is in the first group.
   const auto mid = std::stable_partition(
-      found_.begin(), found_.end(), [&](const Reached& r) { return r.distance <= 0.25 * radius_; });
+      found_.begin(), found_.end(), [&](const Reached& r) { return r.distance <= limits_[0]; });
   std::stable_partition(mid, found_.end(),
-                        [&](const Reached& r) { return r.distance <= 0.5 * radius_; });
+                        [&](const Reached& r) { return r.distance <= limits_[1]; });
   balls.vertices.clear();
   balls.end = {0, 0, 0};
   for (const Reached& r : found_) {
     balls.vertices.push_back(r.vertex);
-    if (r.distance <= 0.25 * radius_) balls.end[0] = balls.vertices.size();
-    if (r.distance <= 0.5 * radius_) balls.end[1] = balls.vertices.size();
+    if (r.distance <= limits_[0]) balls.end[0] = balls.vertices.size();
+    if (r.distance <= limits_[1]) balls.end[1] = balls.vertices.size();
   }
   balls.end[2] = balls.vertices.size();
 }

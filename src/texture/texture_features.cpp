@@ -180,7 +180,7 @@ class FeatureComputer {
       for (int p = 0; p < kLocalPropertyCount; ++p) {
         const unsigned wanted = needs_[p][ball];
         for (int m = 0; m < kMeasureCount; ++m) {
-          if (!(wanted & (1U << m))) continue;
+          if (!(wanted & bit(Measure(m)))) continue;
           switch (Measure(m)) {
             case Measure::Integral:
               values[p][ball][m] = integral(LocalProperty(p), v, members);

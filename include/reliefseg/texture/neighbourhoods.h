@@ -49,13 +49,12 @@ class BallCollector {
  private:
   static constexpr std::size_t kChunk = 2;  // lanes per pass of moments(): one SSE2 vector
   template <bool kSquares>
-  void add_lanes(std::size_t first, const std::array<double, 3>& limits,
-                 std::span<Moments> out) const;
+  void add_lanes(std::size_t first, std::span<Moments> out) const;
   void euclidean(Vertex centre, Balls& balls);
 
   const SurfaceMesh& mesh_;
   Neighbourhood kind_;
-  double radius_;
+  std::array<double, 3> limits_;  // radii of the balls: r/4, r/2, r
   std::vector<Vertex> centres_;
   BatchedBoundedDijkstra dijkstra_;
   std::vector<Index> stamp_;
