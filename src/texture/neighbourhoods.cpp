@@ -14,27 +14,28 @@ BallCollector::BallCollector(const SurfaceMesh& mesh, Neighbourhood kind, double
     : mesh_(mesh),
       kind_(kind),
       limits_{0.25 * radius, 0.5 * radius, radius},
-      dijkstra_(mesh),
-      stamp_(kind == Neighbourhood::Euclidean ? mesh.n_vertices() : 0, 0) {}
+      stamp_(kind == Neighbourhood::Euclidean ? mesh.n_vertices() : 0, 0) {
+  if (kind == Neighbourhood::Geodesic) dijkstra_.emplace(mesh);
+}
 
 void BallCollector::collect(std::span<const Vertex> centres) {
   assert(!centres.empty() && centres.size() <= std::size_t(kBatch));
   centres_.assign(centres.begin(), centres.end());
-  if (kind_ == Neighbourhood::Geodesic) return dijkstra_.run(centres, limits_[2]);
+  if (kind_ == Neighbourhood::Geodesic) return dijkstra_->run(centres, limits_[2]);
   for (std::size_t i = 0; i < centres.size(); ++i) euclidean(centres[i], balls_[i]);
 }
 
 std::span<const Balls> BallCollector::balls() {
   const std::size_t n = centres_.size();
   if (kind_ == Neighbourhood::Euclidean) return {balls_.data(), n};
-  const std::span<const Index> reached = dijkstra_.reached();
+  const std::span<const Index> reached = dijkstra_->reached();
   for (auto& ring : rings_) ring.resize(reached.size());
   for (std::size_t lane = 0; lane < n; ++lane) {
     // Each vertex goes to ring 0-2, or 3 (outside the ball), in one pass without branches;
     // the centre is then put first.
     std::array<std::size_t, 4> count{};
     for (std::size_t i = 0; i < reached.size(); ++i) {
-      const double d = dijkstra_.distances(i)[lane];
+      const double d = dijkstra_->distances(i)[lane];
       const std::size_t ring = std::size_t(d > limits_[0]) + (d > limits_[1]) + (d > limits_[2]);
       rings_[ring][count[ring]++] = reached[i];
     }
@@ -64,7 +65,7 @@ void BallCollector::moments(const VertexData<double>& values, bool squares,
     }
     return;
   }
-  const std::span<const Index> reached = dijkstra_.reached();
+  const std::span<const Index> reached = dijkstra_->reached();
   values_.resize(reached.size());
   for (std::size_t i = 0; i < reached.size(); ++i) values_[i] = values.raw()[reached[i]];
   for (std::size_t first = 0; first < n; first += kChunk) {
@@ -82,7 +83,7 @@ void BallCollector::add_lanes(std::size_t first, std::span<Moments> out) const {
   alignas(16) double count[3][kChunk] = {}, sum[3][kChunk] = {}, sum_sq[3][kChunk] = {};
   for (std::size_t i = 0; i < values_.size(); ++i) {
     const double x = values_[i], xx = x * x;
-    const double* d = dijkstra_.distances(i).data() + first;
+    const double* d = dijkstra_->distances(i).data() + first;
 #pragma omp simd
     for (std::size_t lane = 0; lane < kChunk; ++lane) {
       const bool in0 = d[lane] <= limits_[0], in1 = d[lane] <= limits_[1],

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -56,7 +57,7 @@ class BallCollector {
   Neighbourhood kind_;
   std::array<double, 3> limits_;  // radii of the balls: r/4, r/2, r
   std::vector<Vertex> centres_;
-  BatchedBoundedDijkstra dijkstra_;
+  std::optional<BatchedBoundedDijkstra> dijkstra_;  // geodesic balls only
   std::vector<Index> stamp_;
   Index run_ = 0;
   std::vector<Reached> found_;
