@@ -80,30 +80,43 @@ double FieldEnergy::energy(const SnaxelContext&, const ClosestPoint& candidate) 
   return interpolate(mesh_, field_, candidate.point);
 }
 
-void AttractionEnergy::begin_snaxel(const SnaxelContext& at) {
-  const Vec3& here = at.curve.position(at.index);
-  const double p_here = interpolate(mesh_, planarity_, at.curve.snaxels[at.index].point);
+AttractionEnergy::Pull AttractionEnergy::pull(const SnakeCurve& curve, std::size_t i,
+                                              const Vec3& inward) const {
+  const Vec3& here = curve.position(i);
+  const double p_here = interpolate(mesh_, planarity_, curve.snaxels[i].point);
   double best = p_here;
-  towards_ = Vec3::Zero();
-  // Samples k = 1..n on the inward side, then on the other; their closest-point queries are
-  // most of the contour optimisation's time and independent, so they run in parallel.
+  Pull pull{.inward = inward};
+  // Samples k = 1..n on the inward side, then on the other.
   const int n = std::max(1, int(reach_ / spacing_));
-  samples_.resize(std::size_t(2 * n));
-#pragma omp parallel for schedule(static) if (n >= 4)
-  for (int i = 0; i < 2 * n; ++i) {
-    const double offset = (i < n ? 1.0 : -1.0) * (i % n + 1) * spacing_;
-    samples_[std::size_t(i)] = surface_.closest(here + offset * at.inward);
-  }
-  for (const ClosestPoint& q : samples_) {
+  for (int k = 0; k < 2 * n; ++k) {
+    const double offset = (k < n ? 1.0 : -1.0) * (k % n + 1) * spacing_;
+    const ClosestPoint q = surface_.closest(here + offset * inward);
     const double p = interpolate(mesh_, planarity_, q.point);
-    if (p > best) best = p, towards_ = q.position - here;
+    if (p > best) best = p, pull.towards = q.position - here;
   }
-  pull_ = (p_here - best) * (p_here - best);
+  pull.strength = (p_here - best) * (p_here - best);
+  return pull;
+}
+
+void AttractionEnergy::begin_pass(const SnakeCurve& curve, std::span<const SnaxelFrame> frames) {
+  // The samples' closest-point queries are most of the contour optimisation's time; every
+  // snaxel's are independent.
+  pulls_.assign(curve.size(), Pull{});
+#pragma omp parallel for schedule(dynamic, 16)
+  for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(curve.size()); ++i) {
+    const Vec3& inward = frames[std::size_t(i)].inward;
+    if (inward.squaredNorm() > 0) pulls_[std::size_t(i)] = pull(curve, std::size_t(i), inward);
+  }
+}
+
+void AttractionEnergy::begin_snaxel(const SnaxelContext& at) {
+  if (pulls_[at.index].inward != at.inward) pulls_[at.index] = pull(at.curve, at.index, at.inward);
 }
 
 double AttractionEnergy::energy(const SnaxelContext& at, const ClosestPoint& candidate) const {
+  const Pull& pull = pulls_[at.index];
   const Vec3 move = candidate.position - at.curve.position(at.index);
-  return move.dot(towards_) > 0 ? -pull_ : 0.0;
+  return move.dot(pull.towards) > 0 ? -pull.strength : 0.0;
 }
 
 VertexData<double> classification_energy(const SurfaceMesh& mesh, std::span<const int> labels) {

@@ -142,53 +142,75 @@ class GreedyEvolution {
   }
 
  private:
-  /// One pass over the snaxels; returns how many moved.
+  /// One pass over the snaxels, in order; returns how many moved. Each snaxel's frame depends
+  /// on its neighbours, so the frames and candidates of all snaxels are first found in
+  /// parallel from the curve as it stands (the closest-point queries are most of the time);
+  /// a snaxel whose neighbour has moved since gets its own found again when it is visited.
   std::size_t iterate() {
     const double sign = side_sign(curve_, mesh_, normals_, options_.side);
+    const std::size_t n = curve_.size();
+    frames_.resize(n);
+    sliding_.assign(n, 0);
+    candidates_.resize(n * width());
+#pragma omp parallel for schedule(dynamic, 16)
+    for (std::ptrdiff_t s = 0; s < std::ptrdiff_t(n); ++s) {
+      const std::size_t i = std::size_t(s);
+      frames_[i] = frame_at(curve_, i, mesh_, normals_, sign);
+      // An open snake's end on the mesh boundary slides along it.
+      sliding_[i] = !curve_.closed && (i == 0 || i + 1 == n) &&
+                    boundary_.contains(curve_.position(i), 1e-3 * options_.segment_length);
+      if (frames_[i].inward.squaredNorm() > 0) place_candidates(i);
+    }
+    for (EnergyTerm* term : terms_) term->begin_pass(curve_, frames_);
     std::size_t moves = 0;
-    const int k_max = options_.candidates;
-    std::vector<ClosestPoint> candidates;
     std::vector<double> total;
-    for (std::size_t i = 0; i < curve_.size(); ++i) {
-      const ClosestPoint& here = curve_.snaxels[i];
+    for (std::size_t i = 0; i < n; ++i) {
       const SnaxelFrame frame = frame_at(curve_, i, mesh_, normals_, sign);
       if (frame.inward.squaredNorm() == 0) continue;
-      const Vec3& inward = frame.inward;
-      // An open snake's end on the mesh boundary slides along it.
-      const bool sliding = !curve_.closed && (i == 0 || i + 1 == curve_.size()) &&
-                           boundary_.contains(here.position, 1e-3 * options_.segment_length);
-      // Candidate c is k = c - k_max steps along the inward direction; their closest-point
-      // queries are independent.
-      candidates.resize(std::size_t(2 * k_max + 1));
-#pragma omp parallel for schedule(static) if (k_max >= 2)
-      for (int c = 0; c <= 2 * k_max; ++c) {
-        const Vec3 target = here.position + (c - k_max) * step_ * inward;
-        candidates[std::size_t(c)] =
-            c == k_max ? here : surface_.closest(sliding ? boundary_.nearest(target) : target);
+      if (frame.inward != frames_[i].inward) {
+        frames_[i] = frame;
+        place_candidates(i);
       }
-      const SnaxelContext context{curve_,    i, frame.normal, inward, options_.segment_length,
+      const std::span<const ClosestPoint> candidates(candidates_.data() + i * width(), width());
+      const SnaxelContext context{curve_,    i, frame.normal, frame.inward, options_.segment_length,
                                   candidates};
-      total.assign(candidates.size(), 0.0);
+      total.assign(width(), 0.0);
       for (EnergyTerm* term : terms_) {
         term->begin_snaxel(context);
-        for (std::size_t c = 0; c < candidates.size(); ++c) {
+        for (std::size_t c = 0; c < width(); ++c) {
           total[c] += term->weight() * term->energy(context, candidates[c]);
         }
       }
-      std::size_t best = std::size_t(k_max);  // stay, unless a candidate is strictly better
-      for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const std::size_t stay = std::size_t(options_.candidates);
+      std::size_t best = stay;  // stay, unless a candidate is strictly better
+      for (std::size_t c = 0; c < width(); ++c) {
         if (total[c] < total[best] && keeps_simple(i, candidates[c].position) &&
-            (!sliding || follows(i, candidates[c].position))) {
+            (!sliding_[i] || follows(i, candidates[c].position))) {
           best = c;
         }
       }
-      if (best != std::size_t(k_max)) {
-        advance_ += (candidates[best].position - here.position).dot(inward);
+      if (best != stay) {
+        advance_ += (candidates[best].position - curve_.position(i)).dot(frame.inward);
         curve_.snaxels[i] = candidates[best];
         ++moves;
       }
     }
     return moves;
+  }
+
+  std::size_t width() const {
+    return std::size_t(2 * options_.candidates + 1);
+  }
+
+  /// Snaxel i's candidates along its frame: candidate c is c - candidates steps inwards.
+  void place_candidates(std::size_t i) {
+    const int k_max = options_.candidates;
+    const ClosestPoint& here = curve_.snaxels[i];
+    for (int c = 0; c <= 2 * k_max; ++c) {
+      const Vec3 target = here.position + (c - k_max) * step_ * frames_[i].inward;
+      candidates_[i * width() + std::size_t(c)] =
+          c == k_max ? here : surface_.closest(sliding_[i] ? boundary_.nearest(target) : target);
+    }
   }
 
   /// Whether an end sliding to p stays behind its neighbour along the slide: ends follow the
@@ -233,6 +255,10 @@ class GreedyEvolution {
   double step_;
   MeshBoundary boundary_;
   double advance_ = 0;  // sum of the moves' inward components in this iteration
+  // This pass's frames, sliding ends and candidates (width() per snaxel).
+  std::vector<SnaxelFrame> frames_;
+  std::vector<char> sliding_;
+  std::vector<ClosestPoint> candidates_;
   static constexpr int kStallIterations = 10;
 };
 

@@ -85,9 +85,45 @@ TEST(SnakeEvolution, AnOpenSnakeMovesToItsSideUpToAStraightBoundary) {
   EXPECT_NEAR(curve_length(snake), 1.0, 0.05);
 }
 
+/// Checks that each visit sees the frame of the curve as it stands then (neighbours moved
+/// earlier in the same pass included), and candidates that lie along it.
+class FrameProbe : public EnergyTerm {
+ public:
+  explicit FrameProbe(const DiscScene& s) : EnergyTerm(0), scene_(s) {}
+  void begin_snaxel(const SnaxelContext& at) override {
+    const SnaxelFrame now =
+        snaxel_frames(at.curve, scene_.mesh, scene_.normals, SnakeSide::Enclosed)[at.index];
+    stale_ += now.inward != at.inward;
+    const Vec3 step = at.candidates.back().position - at.curve.position(at.index);
+    misplaced_ += step.normalized().dot(at.inward) < 0.99;  // the plane's closest point
+    ++visits_;
+  }
+  double energy(const SnaxelContext&, const ClosestPoint&) const override { return 0; }
+  int visits_ = 0, stale_ = 0, misplaced_ = 0;
+
+ private:
+  const DiscScene& scene_;
+};
+
+TEST(SnakeEvolution, EachVisitSeesTheCurveAsItStands) {
+  const DiscScene s;
+  const CoarseTerms coarse(s);
+  FrameProbe probe(s);
+  std::vector<EnergyTerm*> terms = coarse.all;
+  terms.push_back(&probe);
+  SnakeCurve snake = initial_snake(s.mesh, s.surface, test::circle(0.5, 0.5, 0.42, 12), 0.04);
+  const EvolutionReport report =
+      evolve_snake(snake, s.mesh, s.surface, s.normals, terms, {.segment_length = 0.04});
+  EXPECT_GT(report.iterations, 5);
+  EXPECT_GT(probe.visits_, 100);
+  EXPECT_EQ(probe.stale_, 0);
+  EXPECT_EQ(probe.misplaced_, 0);
+}
+
 TEST(SnakeEvolution, TheResultDoesNotDependOnTheThreadCount) {
-  // The candidates' and the attraction's closest-point queries run in parallel; they are
-  // scored in order afterwards, so one thread and two give the same curve, bit for bit.
+  // Every snaxel's candidates and attraction samples are found in parallel at the start of a
+  // pass (again at its visit if a neighbour has moved) and scored in order, so one thread and
+  // two give the same curve, bit for bit.
   const DiscScene s;
   const CoarseTerms coarse(s);
   AttractionEnergy attraction(1, s.mesh, s.surface, s.field, 0.06, 0.01);  // 6 samples a side

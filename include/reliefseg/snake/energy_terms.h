@@ -8,6 +8,14 @@
 
 namespace reliefseg {
 
+/// Where a snaxel stands: the unit surface normal (interpolated vertex normals) and the unit
+/// direction across the curve, in the tangent plane, towards the side the snake moves into;
+/// zero where the curve has no tangent.
+struct SnaxelFrame {
+  Vec3 normal = Vec3::Zero();
+  Vec3 inward = Vec3::Zero();
+};
+
 /// What an energy term sees of the snake around the snaxel being moved.
 struct SnaxelContext {
   const SnakeCurve& curve;
@@ -27,6 +35,10 @@ class EnergyTerm {
  public:
   explicit EnergyTerm(double weight) : weight_(weight) {}
   virtual ~EnergyTerm() = default;
+  /// Called once per pass over the curve, before its snaxels are visited, with each snaxel's
+  /// frame as the curve stands: what a term may prepare for all snaxels at once. A snaxel has
+  /// not moved when it is visited, but its frame has if a neighbour has.
+  virtual void begin_pass(const SnakeCurve&, std::span<const SnaxelFrame>) {}
   /// Called once per snaxel visit, before its candidates are assessed.
   virtual void begin_snaxel(const SnaxelContext&) {}
   virtual double energy(const SnaxelContext& at, const ClosestPoint& candidate) const = 0;
@@ -89,6 +101,8 @@ class FieldEnergy : public EnergyTerm {
 /// surface); every candidate on q's side of the snaxel gets -(P(snaxel) - P(q))^2, the others
 /// 0, so snaxels are pulled towards q while it is markedly more planar-peaked than where they
 /// are. P is a per-vertex field (here the normalised integral planarity), interpolated in faces.
+/// The samples of every snaxel are found at the start of each pass, in parallel, and again
+/// for a snaxel whose frame has changed by its visit.
 class AttractionEnergy : public EnergyTerm {
  public:
   AttractionEnergy(double weight, const SurfaceMesh& mesh, const ClosestPointQuery& surface,
@@ -99,6 +113,7 @@ class AttractionEnergy : public EnergyTerm {
         planarity_(planarity),
         reach_(reach),
         spacing_(spacing) {}
+  void begin_pass(const SnakeCurve& curve, std::span<const SnaxelFrame> frames) override;
   void begin_snaxel(const SnaxelContext& at) override;
   double energy(const SnaxelContext& at, const ClosestPoint& candidate) const override;
 
@@ -107,9 +122,13 @@ class AttractionEnergy : public EnergyTerm {
   const ClosestPointQuery& surface_;
   const VertexData<double>& planarity_;
   double reach_, spacing_;
-  Vec3 towards_ = Vec3::Zero();  // from the snaxel to q; zero when q is the snaxel
-  double pull_ = 0;              // (P(snaxel) - P(q))^2
-  std::vector<ClosestPoint> samples_;
+  struct Pull {
+    Vec3 inward = Vec3::Zero();   // the direction sampled
+    Vec3 towards = Vec3::Zero();  // from the snaxel to q; zero when q is the snaxel
+    double strength = 0;          // (P(snaxel) - P(q))^2
+  };
+  Pull pull(const SnakeCurve& curve, std::size_t i, const Vec3& inward) const;
+  std::vector<Pull> pulls_;  // per snaxel
 };
 
 /// A per-vertex field interpolated at a surface point.

@@ -14,14 +14,6 @@ enum class SnakeSide {
   Right,
 };
 
-/// Where a snaxel stands: the unit surface normal (interpolated vertex normals) and the unit
-/// direction across the curve, in the tangent plane, towards the side; zero where the curve
-/// has no tangent.
-struct SnaxelFrame {
-  Vec3 normal = Vec3::Zero();
-  Vec3 inward = Vec3::Zero();
-};
-
 /// The frame of every snaxel. \throw InvalidInput if side is Enclosed or Outside for an open
 ///        curve.
 std::vector<SnaxelFrame> snaxel_frames(const SnakeCurve& curve, const SurfaceMesh& mesh,
@@ -46,7 +38,10 @@ struct EvolutionReport {
 /// Greedy snake evolution (paper 000 §4.3; Williams and Shah's greedy algorithm): each
 /// iteration visits the snaxels in order and moves each to the candidate position, across the
 /// curve in the tangent plane and projected back onto the surface, of least weighted total
-/// energy (staying put unless a candidate is strictly better); a candidate whose two new
+/// energy (staying put unless a candidate is strictly better; every snaxel's candidates are
+/// found in parallel at the start of the iteration, and found again for a snaxel whose
+/// neighbour has moved since, so the result is that of the sequential visit); a candidate
+/// whose two new
 /// segments would come within a quarter segment of a segment of the curve they do not touch is
 /// skipped, so the curve stays simple. The ends of an open snake that lie on the mesh boundary
 /// slide along it, never more than a step ahead of their neighbour along the slide. The curve is
