@@ -144,6 +144,9 @@ add_executable(reliefseg_cli
 set_target_properties(reliefseg_cli PROPERTIES OUTPUT_NAME reliefseg)
 target_link_libraries(reliefseg_cli PRIVATE reliefseg spdlog::spdlog nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(reliefseg_cli PRIVATE ${RELIEFSEG_WARNINGS})
+# Every subcommand's source compiled CLI11's inline definitions (header-only, used in each) at
+# -O3 again: the CLI is one unity translation unit per 7 sources.
+set_target_properties(reliefseg_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 
 if(RELIEFSEG_TESTS)
   enable_testing()

@@ -22,7 +22,8 @@ test: build
 # Debug build (assertions on, -O1 so the geometry tests stay quick, -g1: line tables for the
 # sanitizers' stack traces, 20% less compile time than -g) of the tests with
 # AddressSanitizer and UndefinedBehaviorSanitizer. A unity build (8 sources per translation
-# unit) halves its compile time; the Release build stays one unit per source.
+# unit) halves its compile time; the Release build compiles the libraries one unit per source
+# (the CLI and the unit tests in unity units too: CMakeLists.txt).
 test-sanitize: setup
 	@cmake -S . -B build/sanitize $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DRELIEFSEG_SANITIZE=ON \
 	  -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8 >/dev/null

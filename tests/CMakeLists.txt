@@ -53,6 +53,8 @@ target_include_directories(reliefseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reliefseg_tests PRIVATE reliefseg nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
 add_dependencies(reliefseg_tests reliefseg_cli)
 target_compile_options(reliefseg_tests PRIVATE ${RELIEFSEG_WARNINGS})
+# As the CLI: GoogleTest's and the library's inline code compiled once per 8 test sources.
+set_target_properties(reliefseg_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_compile_definitions(reliefseg_tests PRIVATE
   RELIEFSEG_DATA_DIR="${RELIEFSEG_DATA_DIR}"
   RELIEFSEG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
