@@ -110,6 +110,7 @@ void AttractionEnergy::begin_pass(const SnakeCurve& curve, std::span<const Snaxe
 }
 
 void AttractionEnergy::begin_snaxel(const SnaxelContext& at) {
+  if (pulls_.size() != at.curve.size()) pulls_.assign(at.curve.size(), Pull{});  // no pass begun
   if (pulls_[at.index].inward != at.inward) pulls_[at.index] = pull(at.curve, at.index, at.inward);
 }
 

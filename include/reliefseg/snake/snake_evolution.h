@@ -38,16 +38,15 @@ struct EvolutionReport {
 /// Greedy snake evolution (paper 000 §4.3; Williams and Shah's greedy algorithm): each
 /// iteration visits the snaxels in order and moves each to the candidate position, across the
 /// curve in the tangent plane and projected back onto the surface, of least weighted total
-/// energy (staying put unless a candidate is strictly better; every snaxel's candidates are
+/// energy (staying put unless a candidate is strictly better). Every snaxel's candidates are
 /// found in parallel at the start of the iteration, and found again for a snaxel whose
-/// neighbour has moved since, so the result is that of the sequential visit); a candidate
-/// whose two new
-/// segments would come within a quarter segment of a segment of the curve they do not touch is
-/// skipped, so the curve stays simple. The ends of an open snake that lie on the mesh boundary
-/// slide along it, never more than a step ahead of their neighbour along the slide. The curve is
-/// resampled to the segment length after every iteration. Stops when at most `converged_moves` of
-/// the snaxels moved, or after `max_iterations`. \throw InvalidInput if segment_length is not
-/// positive, candidates < 1, the curve has fewer
+/// neighbour has moved since, so the result is that of the sequential visit. A candidate whose
+/// two new segments would come within a quarter segment of a segment of the curve they do not
+/// touch is skipped, so the curve stays simple. The ends of an open snake that lie on the mesh
+/// boundary slide along it, never more than a step ahead of their neighbour along the slide.
+/// The curve is resampled to the segment length after every iteration. Stops when at most
+/// `converged_moves` of the snaxels moved, or after `max_iterations`.
+/// \throw InvalidInput if segment_length is not positive, candidates < 1, the curve has fewer
 ///        than 3 (closed) or 2 (open) snaxels, or side is Enclosed or Outside for an open
 ///        curve.
 EvolutionReport evolve_snake(SnakeCurve& curve, const SurfaceMesh& mesh,
