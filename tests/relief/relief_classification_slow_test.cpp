@@ -11,6 +11,7 @@
 #include "reliefseg/core/io.h"
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/eval/label_scores.h"
+#include "reliefseg/relief/marked_regions.h"
 #include "reliefseg/relief/relief_classification.h"
 #include "reliefseg/synth/relief_scene.h"
 #include "test_support.h"
@@ -18,17 +19,26 @@
 namespace reliefseg {
 namespace {
 
-struct Case {
-  FeatureStrategy strategy;
-  RegionFilter regions;
-  const char* name;
-};
-constexpr Case kCases[] = {
-    {FeatureStrategy::Sffs, RegionFilter::Marked, "sffs"},
-    {FeatureStrategy::All, RegionFilter::Marked, "all"},
-    {FeatureStrategy::Kappa, RegionFilter::Marked, "kappa"},
-    {FeatureStrategy::Sffs, RegionFilter::None, "sffs, all regions"},
-};
+/// The four cases: sffs, all and kappa with the marked-region filter, and sffs without it (the
+/// labels of the one sffs run, unfiltered and filtered: the filter is
+/// relief/marked_regions.h, which classify_relief applies last).
+constexpr FeatureStrategy kStrategies[] = {FeatureStrategy::Sffs, FeatureStrategy::All,
+                                           FeatureStrategy::Kappa};
+constexpr const char* kCaseNames[] = {"sffs", "all", "kappa", "sffs, all regions"};
+
+/// Per case (kCaseNames), the classification's labels and the run they come from.
+std::vector<std::pair<std::vector<int>, ReliefClassification>> classify_every_case(
+    const SurfaceMesh& mesh, const SpotVertices& spots) {
+  std::vector<std::pair<std::vector<int>, ReliefClassification>> cases;
+  for (FeatureStrategy strategy : kStrategies) {
+    ReliefClassification r =
+        classify_relief(mesh, spots, {.strategy = strategy, .regions = RegionFilter::None});
+    std::vector<int> marked = keep_marked_regions(mesh, r.labels, spots.relief);
+    cases.emplace_back(std::move(marked), r);
+  }
+  cases.emplace_back(cases[0].second.labels, cases[0].second);
+  return cases;
+}
 
 /// Ground-truth kappa floors per scene and case (sffs, all, kappa with the marked-region filter;
 /// sffs without it), 0.03-0.05
@@ -50,14 +60,14 @@ TEST(ReliefClassificationScenes, EveryStrategyOnEveryScene) {
     const ReliefScene scene = make_scene(find_scene(floor.scene));
     const SpotVertices spots = resolve_spots(scene.mesh, scene.spots);
     const std::vector<int> truth(scene.labels.begin(), scene.labels.end());
+    const auto cases = classify_every_case(scene.mesh, spots);
     for (int c = 0; c < 4; ++c) {
-      const ReliefClassification r = classify_relief(
-          scene.mesh, spots, {.strategy = kCases[c].strategy, .regions = kCases[c].regions});
-      const LabelScores s = score_labels(truth, r.labels);
-      std::printf("%-18s %-14s kappa %.3f IoU %.3f  (%zu features, cv kappa %.3f)\n", floor.scene,
-                  kCases[c].name, s.kappa, s.iou, r.features.size(), r.cv_kappa);
-      EXPECT_GT(r.cv_kappa, 0.6) << floor.scene << " " << kCases[c].name;
-      EXPECT_GE(s.kappa, floor.kappa[c]) << floor.scene << " " << kCases[c].name;
+      const auto& [labels, r] = cases[std::size_t(c)];
+      const LabelScores s = score_labels(truth, labels);
+      std::printf("%-18s %-17s kappa %.3f IoU %.3f  (%zu features, cv kappa %.3f)\n", floor.scene,
+                  kCaseNames[c], s.kappa, s.iou, r.features.size(), r.cv_kappa);
+      EXPECT_GT(r.cv_kappa, 0.6) << floor.scene << " " << kCaseNames[c];
+      EXPECT_GE(s.kappa, floor.kappa[c]) << floor.scene << " " << kCaseNames[c];
     }
   }
 }
@@ -128,23 +138,22 @@ TEST(ReliefClassificationScans, ShrecFragmentsPerFaceIou) {
     for (std::size_t i = 0; i < labels.size(); ++i) labels[i] = 2 * votes[i] > faces[i];
     const double h = mean_edge_length(mesh);
     const SpotVertices spots = spots_from_labels(mesh, labels, 5 * h, 8);
+    const auto cases = classify_every_case(mesh, spots);
     for (int k = 0; k < 4; ++k) {
-      const Case& c = kCases[k];
-      const ReliefClassification r =
-          classify_relief(mesh, spots, {.strategy = c.strategy, .regions = c.regions});
+      const auto& [vertex_labels, r] = cases[std::size_t(k)];
       std::vector<int> truth, predicted;
       for (Face f : mesh.faces()) {
         int relief = 0;
-        for (Vertex v : mesh.face_vertices(f)) relief += r.labels[v.idx()];
+        for (Vertex v : mesh.face_vertices(f)) relief += vertex_labels[v.idx()];
         truth.push_back(face_labels[f.idx()] != 0);
         predicted.push_back(relief >= 2);
       }
       const LabelScores s = score_labels(truth, predicted);
       std::printf(
-          "%-8s %-6s per-face IoU %.3f kappa %.3f (%zu + %zu training vertices, %zu features)\n",
-          fragment.name, c.name, s.iou, s.kappa, r.relief_samples, r.background_samples,
+          "%-8s %-17s per-face IoU %.3f kappa %.3f (%zu + %zu training vertices, %zu features)\n",
+          fragment.name, kCaseNames[k], s.iou, s.kappa, r.relief_samples, r.background_samples,
           r.features.size());
-      EXPECT_GE(s.iou, fragment.iou_floor[k]) << fragment.name << " " << c.name;
+      EXPECT_GE(s.iou, fragment.iou_floor[k]) << fragment.name << " " << kCaseNames[k];
     }
   }
 }

@@ -8,6 +8,7 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/eval/label_scores.h"
 #include "reliefseg/relief/feature_kappa_table.h"
+#include "reliefseg/relief/marked_regions.h"
 #include "reliefseg/synth/primitives.h"
 #include "reliefseg/synth/relief_scene.h"
 
@@ -90,6 +91,8 @@ TEST(ReliefClassification, MarkedRegionsOnlyRemoveRelief) {
   const ReliefClassification marked = classify_relief(s.scene.mesh, s.spots);
   for (std::size_t i = 0; i < raw.labels.size(); ++i) ASSERT_LE(marked.labels[i], raw.labels[i]);
   for (Vertex v : s.spots.relief) EXPECT_EQ(marked.labels[v.idx()], raw.labels[v.idx()]);
+  // The filter is the last stage (the slow tests filter one unfiltered run themselves).
+  EXPECT_EQ(marked.labels, keep_marked_regions(s.scene.mesh, raw.labels, s.spots.relief));
 }
 
 TEST(ReliefClassification, KappaTableRanksTheFeatureSffsPicksFirst) {
