@@ -34,9 +34,10 @@ std::vector<std::pair<std::vector<int>, ReliefClassification>> classify_every_ca
     ReliefClassification r =
         classify_relief(mesh, spots, {.strategy = strategy, .regions = RegionFilter::None});
     std::vector<int> marked = keep_marked_regions(mesh, r.labels, spots.relief);
-    cases.emplace_back(std::move(marked), r);
+    cases.emplace_back(std::move(marked), std::move(r));
   }
-  cases.emplace_back(cases[0].second.labels, cases[0].second);
+  auto unfiltered = std::pair(cases[0].second.labels, cases[0].second);
+  cases.push_back(std::move(unfiltered));
   return cases;
 }
 
