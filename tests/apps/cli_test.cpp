@@ -367,16 +367,7 @@ TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
   EXPECT_GT(report["smoothing"]["step_height"].get<double>(),
             1.5 * report["smoothing"]["texture_height"].get<double>());
   EXPECT_EQ(report["relief_components"], 1);
-  // A contour in the relief's hole (under the bird's legs) bounds no part of its own (at 60k
-  // vertices: at 15k the outer contour cuts across the smoothed-flat right leg, which comes out
-  // as a true second part).
-  const fs::path bird = dir_ / "bird", holed = dir_ / "holed";
-  ASSERT_EQ(run("-q synth bird-dimples -o " + quoted(bird)).code, 0);
-  const CliRun around_hole = extract(bird, "--method smooth", holed);
-  ASSERT_EQ(around_hole.code, 0) << around_hole.err;
-  const auto holed_report = nlohmann::json::parse(slurp(holed / "report.json"));
-  EXPECT_EQ(holed_report["relief_components"], 1);
-  EXPECT_TRUE(holed_report["problems"].empty()) << holed_report["problems"];
+  EXPECT_TRUE(report["problems"].empty()) << report["problems"];
   // The weak step: smoothing says why it failed (exit 4, one line), writes its report and
   // smoothed mesh, and no relief.
   const fs::path failed = dir_ / "failed";

@@ -14,15 +14,18 @@ namespace {
 
 /// Floors of the region's kappa (0.02 under the measured, docs/smoothing.md) and ceilings of the
 /// final contour's distance to the truth in mean edge lengths (mean and 95th percentile, about
-/// 15% over the measured), and the targets: a kappa of 0.95 and a mean of 0.75.
+/// 15% over the measured), and the targets: a kappa of 0.95 and a mean of 0.75. `parts`:
+/// the relief's connected parts in the truth (men-two-textures: two figures, each in its own
+/// contour; letters-knurl: two letters inside one contour).
 struct Expected {
   const char* scene;
   double kappa, mean, p95;
+  std::size_t parts = 1;
 };
 constexpr Expected kClearSteps[] = {
-    {"bird-dimples", 0.95, 0.52, 1.16}, {"men-two-textures", 0.94, 0.61, 1.0},
-    {"letters-knurl", 0.95, 0.72, 1.0}, {"band-grooves", 0.96, 0.74, 1.14},
-    {"vase-bird", 0.95, 0.53, 1.0},     {"figure-pits", 0.96, 0.53, 1.04},
+    {"bird-dimples", 0.95, 0.52, 1.16},    {"men-two-textures", 0.94, 0.61, 1.0, 2},
+    {"letters-knurl", 0.95, 0.72, 1.0, 2}, {"band-grooves", 0.96, 0.74, 1.14},
+    {"vase-bird", 0.95, 0.53, 1.0},        {"figure-pits", 0.96, 0.53, 1.04},
 };
 
 std::vector<int> truth_of(const ReliefScene& scene) {
@@ -48,6 +51,13 @@ TEST(SmoothedBoundaryScenes, SmoothingApproachOnEveryClearStep) {
         s.step_support, d.predicted_to_truth.mean, d.predicted_to_truth.p95,
         d.truth_to_predicted.mean, d.truth_to_predicted.p95, s.smoothing_seconds,
         x.boundary.coarse_seconds - s.smoothing_seconds, x.boundary.optimisation_seconds, kappa);
+    // As many parts as the truth (bird-dimples: the contour in the hole under the bird's legs
+    // bounds none of its own), and every evolution converged.
+    EXPECT_EQ(x.relief_components, expected.parts) << expected.scene;
+    for (std::size_t i = 0; i < x.boundary.final_reports.size(); ++i) {
+      EXPECT_TRUE(x.boundary.coarse_reports[i].converged) << expected.scene << " contour " << i;
+      EXPECT_TRUE(x.boundary.final_reports[i].converged) << expected.scene << " contour " << i;
+    }
     EXPECT_GE(kappa, expected.kappa) << expected.scene;
     EXPECT_GE(kappa, 0.95) << expected.scene;  // the targets
     EXPECT_LE(d.predicted_to_truth.mean, 0.75) << expected.scene;
@@ -62,16 +72,14 @@ TEST(SmoothedBoundaryScenes, SmoothingApproachOnEveryClearStep) {
 
 TEST(SmoothedBoundaryScenes, TheWeakStepFailsBySmoothingAndAutoFallsBackOnClassification) {
   const ReliefScene scene = make_scene(find_scene("lady-weak-step"));
-  const ReliefExtraction smooth = extract_relief(scene.mesh, std::nullopt, scene.contours,
-                                                 {.method = ExtractionMethod::Smooth});
-  std::printf("smooth: %s\n", smooth.failure.c_str());
-  EXPECT_FALSE(smooth.failure.empty());
-  EXPECT_TRUE(smooth.labels.empty());
   const ReliefExtraction x = extract_relief(scene.mesh, resolve_spots(scene.mesh, scene.spots),
                                             scene.contours, {.method = ExtractionMethod::Auto});
   ASSERT_TRUE(x.failure.empty()) << x.failure;
+  ASSERT_TRUE(x.smoothing.has_value());
+  std::printf("smooth: %s\n", x.smoothing->failure.c_str());
+  EXPECT_FALSE(x.smoothing->failure.empty());
   EXPECT_EQ(x.method, ExtractionMethod::Classify);
-  EXPECT_EQ(x.fallback, smooth.failure);
+  EXPECT_EQ(x.fallback, x.smoothing->failure);
   const double kappa = score_labels(truth_of(scene), x.labels).kappa;
   std::printf("auto: kappa %.3f\n", kappa);
   EXPECT_GE(kappa, 0.88);  // the classification approach's floor (relief_boundary_slow_test)
