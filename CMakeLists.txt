@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(RELIEFSEG_TESTS "Build the tests" ON)
+option(RELIEFSEG_SLOW_TESTS "Build the end-to-end tests labelled slow (with RELIEFSEG_TESTS)" ON)
 option(RELIEFSEG_BENCH "Build the benchmarks" OFF)
 option(RELIEFSEG_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(RELIEFSEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -37,15 +38,28 @@ if(RELIEFSEG_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(RELIEFSEG_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # Without UBSan's null and alignment checks (a check at every dereference: a fifth of the
+  # build's compile time and 40% of the tests' run time): AddressSanitizer reports a null
+  # dereference, and the fuzzers (clang, every UBSan check) check alignment in the readers,
+  # where raw bytes become numbers.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,alignment
+    -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# The core (mesh, I/O, geometry, spatial search, geodesics) is its own library so that the
-# fuzzers build only what the readers need.
-add_library(reliefseg_core STATIC
+# The mesh readers and the mesh they build: all the fuzzers compile (fuzz/CMakeLists.txt).
+set(RELIEFSEG_READER_SOURCES
   src/core/surface_mesh.cpp
   src/core/mesh_builder.cpp
+  src/core/io/io.cpp
+  src/core/io/off.cpp
+  src/core/io/obj.cpp
+  src/core/io/ply.cpp
+  src/core/io/stl.cpp
+)
+# The core: mesh, I/O, geometry, spatial search, geodesics.
+add_library(reliefseg_core STATIC
+  ${RELIEFSEG_READER_SOURCES}
   src/core/geometry.cpp
   src/core/topology.cpp
   src/core/surface_point.cpp
@@ -53,11 +67,6 @@ add_library(reliefseg_core STATIC
   src/core/closest_point.cpp
   src/core/dijkstra.cpp
   src/core/heat_geodesics.cpp
-  src/core/io/io.cpp
-  src/core/io/off.cpp
-  src/core/io/obj.cpp
-  src/core/io/ply.cpp
-  src/core/io/stl.cpp
   src/core/io/writers.cpp
   src/core/annotations.cpp
   src/core/label_io.cpp
@@ -115,9 +124,11 @@ add_library(reliefseg STATIC
   src/synth/relief_scene.cpp
   src/synth/texture_bands.cpp
 )
-# Sources that cannot share a unity-build translation unit (CMAKE_UNITY_BUILD, used by the
-# sanitizer build): a private type in a member (GCC's subobject-linkage warning) and a constant
-# of the same name as kmeans_segmentation.cpp's.
+# The libraries compile as unity translation units of 8 sources (half the compile time of one
+# per source, in Release and in the sanitizer build). Two sources stay alone: a private type in
+# a member (GCC's subobject-linkage warning) and a constant of the same name as
+# kmeans_segmentation.cpp's.
+set_target_properties(reliefseg_core reliefseg PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 set_source_files_properties(src/core/heat_geodesics.cpp src/parts/boundary_smoothing.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
@@ -147,6 +158,11 @@ target_compile_options(reliefseg_cli PRIVATE ${RELIEFSEG_WARNINGS})
 # Every subcommand's source compiled CLI11's inline definitions (header-only, used in each) at
 # -O3 again: the CLI is one unity translation unit per 7 sources.
 set_target_properties(reliefseg_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+if(RELIEFSEG_SANITIZE)
+  # The CLI's own code is glue; instrumenting CLI11 at -O1 takes 53 s per translation unit,
+  # at -O0 20 s. The library it calls keeps the build's -O1.
+  target_compile_options(reliefseg_cli PRIVATE -O0)
+endif()
 
 if(RELIEFSEG_TESTS)
   enable_testing()
