@@ -21,15 +21,14 @@ test: build
 
 # Debug build (assertions on, -O1 so the geometry tests stay quick, -g1: line tables for the
 # sanitizers' stack traces, 20% less compile time than -g) of the tests with
-# AddressSanitizer and UndefinedBehaviorSanitizer. A unity build (8 sources per translation
-# unit) halves its compile time; the Release build compiles the libraries one unit per source
-# (the CLI and the unit tests in unity units too: CMakeLists.txt).
+# AddressSanitizer and UndefinedBehaviorSanitizer, without the slow end-to-end tests. Every
+# target is built in unity translation units, as in Release (CMakeLists.txt).
 test-sanitize: setup
-	@cmake -S . -B build/sanitize $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DRELIEFSEG_SANITIZE=ON \
-	  -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8 >/dev/null
+	@cmake -S . -B build/sanitize $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+	  -DRELIEFSEG_SANITIZE=ON -DRELIEFSEG_SLOW_TESTS=OFF >/dev/null
 	@cmake --build build/sanitize -j $(JOBS)
 	@ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --test-dir build/sanitize --output-on-failure -j $(JOBS) -LE slow
+	  ctest --test-dir build/sanitize --output-on-failure -j $(JOBS)
 
 # libFuzzer targets (clang): replay the committed corpus, then fuzz each reader FUZZ_SECONDS.
 fuzz: setup

@@ -52,7 +52,9 @@ add_executable(reliefseg_tests
 target_include_directories(reliefseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reliefseg_tests PRIVATE reliefseg nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
 add_dependencies(reliefseg_tests reliefseg_cli)
-target_compile_options(reliefseg_tests PRIVATE ${RELIEFSEG_WARNINGS})
+# The tests' own code is set-up and checks: -O1 compiles it in half the time of Release's -O3
+# (the library under test keeps the build's flags).
+target_compile_options(reliefseg_tests PRIVATE ${RELIEFSEG_WARNINGS} -O1)
 # As the CLI: GoogleTest's and the library's inline code compiled once per 8 test sources.
 set_target_properties(reliefseg_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_compile_definitions(reliefseg_tests PRIVATE
@@ -60,16 +62,23 @@ target_compile_definitions(reliefseg_tests PRIVATE
   RELIEFSEG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   RELIEFSEG_CLI="$<TARGET_FILE:reliefseg_cli>")
 include(GoogleTest)
-gtest_discover_tests(reliefseg_tests)
+# `ctest -j 2` runs two multi-threaded tests on two cores: OpenMP's threads sleep at a barrier
+# instead of spinning for the CPU the other test needs (16% less wall time for a pair of slow tests).
+set(RELIEFSEG_TEST_ENVIRONMENT OMP_WAIT_POLICY=passive)
+gtest_discover_tests(reliefseg_tests PROPERTIES ENVIRONMENT ${RELIEFSEG_TEST_ENVIRONMENT})
 
 # End-to-end checks that take tens of seconds: label "slow", run by `make test`, left out of the
 # sanitizer build.
+if(NOT RELIEFSEG_SLOW_TESTS)
+  return()
+endif()
 add_executable(reliefseg_slow_tests relief/relief_classification_slow_test.cpp
   relief/relief_boundary_slow_test.cpp relief/smoothed_boundary_slow_test.cpp
   parts/partition_slow_test.cpp)
 target_include_directories(reliefseg_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reliefseg_slow_tests PRIVATE reliefseg GTest::gtest GTest::gtest_main)
-target_compile_options(reliefseg_slow_tests PRIVATE ${RELIEFSEG_WARNINGS})
+target_compile_options(reliefseg_slow_tests PRIVATE ${RELIEFSEG_WARNINGS} -O1)
 target_compile_definitions(reliefseg_slow_tests PRIVATE
   RELIEFSEG_DATA_DIR="${RELIEFSEG_DATA_DIR}" RELIEFSEG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(reliefseg_slow_tests PROPERTIES LABELS slow TIMEOUT 1200)
+gtest_discover_tests(reliefseg_slow_tests PROPERTIES LABELS slow TIMEOUT 1200
+  ENVIRONMENT ${RELIEFSEG_TEST_ENVIRONMENT})
