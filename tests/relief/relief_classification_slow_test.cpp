@@ -1,17 +1,24 @@
-// End-to-end classification on every synthetic scene and on the two scanned fragments (label
-// "slow": run by `make test`, left out of the sanitizer run).
+// The classification approach end to end (label "slow": run by `make test`, not built by the
+// sanitizer run): the classifier by every strategy on every synthetic scene and on the two
+// scanned fragments, and both snake phases from its labels on every scene, closed contours or
+// open, from each scene's own rough contours.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <random>
+#include <string>
 
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/io.h"
 #include "reliefseg/core/label_io.h"
+#include "reliefseg/eval/boundary_distance.h"
 #include "reliefseg/eval/label_scores.h"
+#include "reliefseg/relief/contour_region.h"
 #include "reliefseg/relief/marked_regions.h"
+#include "reliefseg/relief/relief_boundary.h"
 #include "reliefseg/relief/relief_classification.h"
 #include "reliefseg/synth/relief_scene.h"
 #include "test_support.h"
@@ -41,37 +48,82 @@ std::vector<std::pair<std::vector<int>, ReliefClassification>> classify_every_ca
   return cases;
 }
 
-/// Ground-truth kappa floors per scene and case (sffs, all, kappa with the marked-region filter;
-/// sffs without it), 0.03-0.05
-/// under what the classifier reaches (docs/classification.md lists the measured values). The
-/// errors lie in a band of width ~r along the boundary, where the balls mix both classes.
-struct Floor {
-  const char* scene;
+/// Per scene: ground-truth kappa floors of the classification per case (sffs, all, kappa with
+/// the marked-region filter; sffs without it), 0.03-0.05 under what the classifier reaches
+/// (docs/classification.md lists the measured values; the errors lie in a band of width ~r
+/// along the boundary, where the balls mix both classes). Then, for both snake phases from the
+/// sffs classification: ceilings of the final contour's distance to the truth in mean edge
+/// lengths (predicted to truth mean and 95th percentile), 10-20% above what was measured
+/// (docs/snakes.md; the target is a mean of 0.75 and a 95th percentile of 2), and a
+/// floor of the region's kappa against the truth, 0.02 under the measured.
+struct Expected {
   double kappa[4];
+  double mean, p95, region_kappa;
 };
-constexpr Floor kFloors[] = {
-    {"bird-dimples", {0.85, 0.85, 0.87, 0.65}},   {"men-two-textures", {0.75, 0.84, 0.79, 0.75}},
-    {"lady-weak-step", {0.78, 0.75, 0.33, 0.55}}, {"letters-knurl", {0.72, 0.89, 0.86, 0.72}},
-    {"band-grooves", {0.83, 0.85, 0.87, 0.79}},   {"vase-bird", {0.65, 0.71, 0.69, 0.65}},
-    {"figure-pits", {0.90, 0.92, 0.84, 0.72}},
+const std::map<std::string, Expected> kScenes = {
+    {"bird-dimples", {{0.85, 0.85, 0.87, 0.65}, 0.8, 2.1, 0.92}},
+    {"men-two-textures", {{0.75, 0.84, 0.79, 0.75}, 1.35, 2.1, 0.90}},
+    {"lady-weak-step", {{0.78, 0.75, 0.33, 0.55}, 1.1, 5.0, 0.88}},
+    {"letters-knurl", {{0.72, 0.89, 0.86, 0.72}, 1.25, 2.5, 0.91}},
+    {"band-grooves", {{0.83, 0.85, 0.87, 0.79}, 1.7, 2.4, 0.94}},  // two open contours
+    {"vase-bird", {{0.65, 0.71, 0.69, 0.65}, 6.6, 9.2, 0.62}},
+    {"figure-pits", {{0.90, 0.92, 0.84, 0.72}, 0.95, 1.9, 0.94}},
 };
 
-TEST(ReliefClassificationScenes, EveryStrategyOnEveryScene) {
-  for (const Floor& floor : kFloors) {
-    const ReliefScene scene = make_scene(find_scene(floor.scene));
-    const SpotVertices spots = resolve_spots(scene.mesh, scene.spots);
-    const std::vector<int> truth(scene.labels.begin(), scene.labels.end());
-    const auto cases = classify_every_case(scene.mesh, spots);
-    for (int c = 0; c < 4; ++c) {
-      const auto& [labels, r] = cases[std::size_t(c)];
-      const LabelScores s = score_labels(truth, labels);
-      std::printf("%-18s %-17s kappa %.3f IoU %.3f  (%zu features, cv kappa %.3f)\n", floor.scene,
-                  kCaseNames[c], s.kappa, s.iou, r.features.size(), r.cv_kappa);
-      EXPECT_GT(r.cv_kappa, 0.6) << floor.scene << " " << kCaseNames[c];
-      EXPECT_GE(s.kappa, floor.kappa[c]) << floor.scene << " " << kCaseNames[c];
-    }
+class ClassificationApproach : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ClassificationApproach, EveryStrategyThenBothSnakePhases) {
+  const Expected& expected = kScenes.at(GetParam());
+  const char* name = GetParam().c_str();
+  const ReliefScene scene = make_scene(find_scene(GetParam()));
+  const SpotVertices spots = resolve_spots(scene.mesh, scene.spots);
+  const std::vector<int> truth(scene.labels.begin(), scene.labels.end());
+  const auto cases = classify_every_case(scene.mesh, spots);
+  for (int c = 0; c < 4; ++c) {
+    const auto& [labels, r] = cases[std::size_t(c)];
+    const LabelScores s = score_labels(truth, labels);
+    std::printf("%-18s %-17s kappa %.3f IoU %.3f  (%zu features, cv kappa %.3f)\n", name,
+                kCaseNames[c], s.kappa, s.iou, r.features.size(), r.cv_kappa);
+    EXPECT_GT(r.cv_kappa, 0.6) << kCaseNames[c];
+    EXPECT_GE(s.kappa, expected.kappa[c]) << kCaseNames[c];
   }
+  // The snakes move on the labels of sffs with the marked-region filter, classify_relief's
+  // defaults.
+  const auto& [labels, c] = cases[0];
+  const ReliefBoundary b = trace_relief_boundary(scene.mesh, labels, c.radius, scene.contours);
+  std::vector<Curve> coarse, final;
+  for (const SnakeCurve& s : b.coarse) coarse.push_back(to_curve(s));
+  for (const SnakeCurve& s : b.final) final.push_back(to_curve(s));
+  const double e = scene.mean_edge_length;
+  const BoundaryDistance dc = boundary_distance(coarse, scene.boundary, 0.25 * e, e);
+  const BoundaryDistance df = boundary_distance(final, scene.boundary, 0.25 * e, e);
+  const double kappa = score_labels(truth, contour_region(scene.mesh, b.final, b.sides)).kappa;
+  std::printf(
+      "%-18s h %.2f (true %.2f)  coarse %.2f/%.2f  final %.2f/%.2f (truth to final %.2f/%.2f) "
+      " %.2f + %.2f s  region kappa %.3f\n",
+      name, b.relief_height, scene.relief_height, dc.predicted_to_truth.mean,
+      dc.predicted_to_truth.p95, df.predicted_to_truth.mean, df.predicted_to_truth.p95,
+      df.truth_to_predicted.mean, df.truth_to_predicted.p95, b.coarse_seconds,
+      b.optimisation_seconds, kappa);
+  EXPECT_GE(kappa, expected.region_kappa);
+  EXPECT_LE(df.predicted_to_truth.mean, expected.mean);
+  EXPECT_LE(df.predicted_to_truth.p95, expected.p95);
+  // Measured: -31% on the vase (the plane fitted to the background sags on its curved base,
+  // and its coarse contours stop in the classifier's halo), -23% on band-grooves, 1-14% on
+  // the other five.
+  EXPECT_NEAR(b.relief_height, scene.relief_height, 0.35 * scene.relief_height);
 }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ClassificationApproach, ::testing::ValuesIn([] {
+                           std::vector<std::string> names;
+                           for (const auto& [name, expected] : kScenes) names.push_back(name);
+                           return names;
+                         }()),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 /// Spots drawn from labels: `count` centres per class, each at least 2 spot radii inside its
 /// class (graph distance from the other class), spread by farthest-point sampling from a
