@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -16,6 +17,13 @@ inline std::filesystem::path data_dir() {
 /// Files committed with the tests (tests/data).
 inline std::filesystem::path test_data_dir() {
   return std::filesystem::path(RELIEFSEG_SOURCE_DIR) / "tests" / "data";
+}
+
+/// A scene's name as a parameterised test's name, which may not hold '-'.
+inline std::string scene_test_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
 }
 
 /// Asserts the halfedge invariants every mesh must satisfy.

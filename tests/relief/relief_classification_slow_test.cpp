@@ -119,11 +119,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ClassificationApproach, ::testing::ValuesIn([] 
                            for (const auto& [name, expected] : kScenes) names.push_back(name);
                            return names;
                          }()),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+                         test::scene_test_name);
 
 /// Spots drawn from labels: `count` centres per class, each at least 2 spot radii inside its
 /// class (graph distance from the other class), spread by farthest-point sampling from a

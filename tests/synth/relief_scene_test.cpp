@@ -129,11 +129,7 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, Scenes, ::testing::ValuesIn([] {
                            for (const SceneSpec& s : scene_catalogue()) names.push_back(s.name);
                            return names;
                          }()),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+                         test::scene_test_name);
 
 TEST(Scene, WeakStepIsNoHigherThanThePits) {
   const SceneSpec& lady = find_scene("lady-weak-step");
