@@ -63,6 +63,7 @@ nlohmann::json report(const ClassifyCommand& command, const std::string& strateg
         {"folds", command.options.folds},
         {"seed", command.options.seed}}},
       {"regions", command.options.regions == RegionFilter::Marked ? "marked" : "all"},
+      {"region_gap", command.options.region_gap},
       {"kappa", {{"training", r.training_kappa}, {"cross_validation", r.cv_kappa}}},
       {"confusion",
        {{"training", to_json(r.training_confusion)},

@@ -77,6 +77,12 @@ void add_classifier_options(CLI::App& command, ClassificationOptions& options, b
                   "only relief regions holding a relief spot, or every region the SVM finds")
       ->transform(CLI::CheckedTransformer(regions, CLI::ignore_case))
       ->default_str("marked");
+  command
+      .add_option("--region-gap", options.region_gap,
+                  "with --regions marked, also keep relief regions within this many r of a "
+                  "kept one")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   command.add_flag("--svm-search", svm_search,
                    "choose (C, gamma) by cross-validated grid search (default C = 1, "
                    "gamma = 1/#features)");

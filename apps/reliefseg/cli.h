@@ -42,8 +42,8 @@ void add_texture_options(CLI::App& command, TextureFeatureOptions& options);
 /// Adds the texture options and `--seed`, `--folds`, `--search-samples`.
 void add_training_options(CLI::App& command, ClassificationOptions& options);
 
-/// Adds `--select all|sffs|kappa`, `--regions marked|all`, `--svm-search` (sets `svm_search`)
-/// and the training options: what `classify` and `extract` share.
+/// Adds `--select all|sffs|kappa`, `--regions marked|all`, `--region-gap`, `--svm-search` (sets
+/// `svm_search`) and the training options: what `classify` and `extract` share.
 void add_classifier_options(CLI::App& command, ClassificationOptions& options, bool& svm_search);
 
 /// "all", "sffs" or "kappa".

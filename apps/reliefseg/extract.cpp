@@ -61,6 +61,7 @@ nlohmann::json classification_json(const ExtractCommand& c, const ReliefClassifi
           {"selection", strategy_name(c.options.classification.strategy)},
           {"features", features},
           {"regions", c.options.classification.regions == RegionFilter::Marked ? "marked" : "all"},
+          {"region_gap", c.options.classification.region_gap},
           {"svm", {{"c", k.svm.c}, {"gamma", k.svm.gamma}}},
           {"kappa", {{"training", k.training_kappa}, {"cross_validation", k.cv_kappa}}},
           {"seconds",

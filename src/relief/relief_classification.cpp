@@ -149,7 +149,8 @@ class ReliefClassifier {
     }
     result_.training_kappa = cohen_kappa(result_.training_confusion);
     if (options_.regions == RegionFilter::Marked) {
-      result_.labels = keep_marked_regions(mesh_, result_.labels, spots_.relief);
+      result_.labels = keep_marked_regions(mesh_, result_.labels, spots_.relief,
+                                           options_.region_gap * result_.radius);
     }
     result_.seconds.prediction = detail::seconds_since(start);
   }

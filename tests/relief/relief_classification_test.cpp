@@ -92,7 +92,8 @@ TEST(ReliefClassification, MarkedRegionsOnlyRemoveRelief) {
   for (std::size_t i = 0; i < raw.labels.size(); ++i) ASSERT_LE(marked.labels[i], raw.labels[i]);
   for (Vertex v : s.spots.relief) EXPECT_EQ(marked.labels[v.idx()], raw.labels[v.idx()]);
   // The filter is the last stage (the slow tests filter one unfiltered run themselves).
-  EXPECT_EQ(marked.labels, keep_marked_regions(s.scene.mesh, raw.labels, s.spots.relief));
+  EXPECT_EQ(marked.labels, keep_marked_regions(s.scene.mesh, raw.labels, s.spots.relief,
+                                               ClassificationOptions{}.region_gap * raw.radius));
 }
 
 TEST(ReliefClassification, KappaTableRanksTheFeatureSffsPicksFirst) {

@@ -41,6 +41,10 @@ struct ClassificationOptions {
   FeatureStrategy strategy = FeatureStrategy::Sffs;
   SvmTuning tuning = SvmTuning::Defaults;
   RegionFilter regions = RegionFilter::Marked;
+  /// RegionFilter::Marked also keeps the relief regions within this many r of a kept one
+  /// (relief/marked_regions.h): the lady-weak-step scene's arm, cut off at the shoulder by the
+  /// classifier's boundary band, is kept at 0.5 and dropped at 0.
+  double region_gap = 0.5;
   int folds = 3;  ///< k of the k-fold cross-validations
   /// The stratified sample of training vertices (at most this many) on which features are
   /// assessed: SFFS, the single-feature kappas and the grid search. LIBSVM's training time
@@ -87,7 +91,8 @@ struct ReliefClassification {
 /// the selected features computed on the whole mesh, then the region filter.
 /// \throw InvalidInput if a class covers fewer than kMinClassVertices vertices, a vertex lies
 ///        in spots of both classes, or a feature is constant over the training vertices (each
-///        message says which); as texture_features for the texture options.
+///        message says which), a negative region gap; as texture_features for the texture
+///        options.
 ReliefClassification classify_relief(const SurfaceMesh& mesh, const SpotVertices& spots,
                                      const ClassificationOptions& options = {});
 
