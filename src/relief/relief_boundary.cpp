@@ -147,6 +147,10 @@ OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQ
                                     const ContourOptimisationOptions& options) {
   const double h = relief_height;
   if (!(h > 0)) throw InvalidInput(fmt::format("relief height {} is not positive", h));
+  const double reach = options.reach * h;
+  if (!(reach > 0) || !std::isfinite(reach)) {
+    throw InvalidInput(fmt::format("attraction reach {} h is not positive", options.reach));
+  }
   if (sides.size() != snakes.size()) {
     throw InvalidInput(fmt::format("{} sides for {} snakes", sides.size(), snakes.size()));
   }
@@ -157,11 +161,11 @@ OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQ
   }
   const double edge = mean_edge_length(mesh);
   VertexData<double> p(mesh.n_vertices(), 0.0), energy(mesh.n_vertices(), 0.0);
-  planarity_fields(mesh, snakes, h, 2 * h + segment, p, energy);
+  planarity_fields(mesh, snakes, h, h + reach + segment, p, energy);
   TensionEnergy tension(options.tension);
   BendingEnergy bending(options.bending);
   FieldEnergy feature(options.planarity, mesh, energy);
-  AttractionEnergy attraction(options.attraction, mesh, surface, p, h, 0.5 * edge);
+  AttractionEnergy attraction(options.attraction, mesh, surface, p, reach, 0.5 * edge);
   const std::vector<EnergyTerm*> terms{&tension, &bending, &feature, &attraction};
   OptimisedContours result;
   for (std::size_t k = 0; k < snakes.size(); ++k) {

@@ -52,6 +52,33 @@ TEST(ReliefBoundary, TwoPhasesFindTheFootOfARaisedDisc) {
   EXPECT_DOUBLE_EQ(given.relief_height, 0.05);
 }
 
+TEST(ReliefBoundary, OptimisationReachesTheFootAcrossAHaloOfFalseRelief) {
+  // Labels 1.5 h too wide all round, as the classifier's halo on vase-bird: the coarse snake
+  // stops 1.5 h outside the foot. The default reach (2 h) brings it to the foot; the paper's
+  // h leaves it in the halo.
+  DiscRelief scene;
+  const double foot = DiscRelief::kRadius + DiscRelief::kWall;
+  for (Vertex v : scene.mesh.vertices()) {
+    const Vec3& p = scene.mesh.position(v);
+    scene.labels[v.idx()] = std::hypot(p.x() - 0.5, p.y() - 0.5) < foot + 1.5 * DiscRelief::kHeight;
+  }
+  auto mean_offset = [&](double reach) {
+    ReliefBoundaryOptions options{.relief_height = DiscRelief::kHeight};
+    options.optimisation.reach = reach;
+    const ReliefBoundary b = trace_relief_boundary(scene.mesh, scene.labels, 0.08,
+                                                   {test::circle(0.5, 0.5, 0.45, 16)}, options);
+    double sum = 0;
+    for (const ClosestPoint& s : b.final[0].snaxels) {
+      sum += std::abs(std::hypot(s.position.x() - 0.5, s.position.y() - 0.5) - foot);
+    }
+    return sum / double(b.final[0].size());
+  };
+  EXPECT_EQ(ReliefBoundaryOptions{}.optimisation.reach, 2);
+  EXPECT_LT(mean_offset(2), 0.01);
+  EXPECT_GT(mean_offset(1), 0.05);
+  EXPECT_THROW(mean_offset(0), InvalidInput);
+}
+
 TEST(ReliefBoundary, RefusesUnusableInput) {
   const DiscRelief scene;
   const std::vector<Curve> contour{test::circle(0.5, 0.5, 0.45, 16)};

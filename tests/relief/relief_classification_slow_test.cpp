@@ -40,7 +40,8 @@ std::vector<std::pair<std::vector<int>, ReliefClassification>> classify_every_ca
   for (FeatureStrategy strategy : kStrategies) {
     ReliefClassification r =
         classify_relief(mesh, spots, {.strategy = strategy, .regions = RegionFilter::None});
-    std::vector<int> marked = keep_marked_regions(mesh, r.labels, spots.relief);
+    std::vector<int> marked = keep_marked_regions(mesh, r.labels, spots.relief,
+                                                  ClassificationOptions{}.region_gap * r.radius);
     cases.emplace_back(std::move(marked), std::move(r));
   }
   auto unfiltered = std::pair(cases[0].second.labels, cases[0].second);
@@ -61,12 +62,13 @@ struct Expected {
   double mean, p95, region_kappa;
 };
 const std::map<std::string, Expected> kScenes = {
-    {"bird-dimples", {{0.85, 0.85, 0.87, 0.65}, 0.8, 2.1, 0.92}},
-    {"men-two-textures", {{0.75, 0.84, 0.79, 0.75}, 1.35, 2.1, 0.90}},
-    {"lady-weak-step", {{0.78, 0.75, 0.33, 0.55}, 1.1, 5.0, 0.88}},
-    {"letters-knurl", {{0.72, 0.89, 0.86, 0.72}, 1.25, 2.5, 0.91}},
-    {"band-grooves", {{0.83, 0.85, 0.87, 0.79}, 1.7, 2.4, 0.94}},  // two open contours
-    {"vase-bird", {{0.65, 0.71, 0.69, 0.65}, 6.6, 9.2, 0.62}},
+    // These two meet the targets: their region floor is its 0.95.
+    {"bird-dimples", {{0.85, 0.85, 0.87, 0.65}, 0.55, 1.1, 0.95}},
+    {"lady-weak-step", {{0.81, 0.78, 0.33, 0.55}, 0.58, 1.2, 0.95}},
+    {"men-two-textures", {{0.75, 0.84, 0.79, 0.75}, 1.25, 1.9, 0.90}},
+    {"letters-knurl", {{0.72, 0.89, 0.86, 0.72}, 1.25, 2.7, 0.91}},
+    {"band-grooves", {{0.83, 0.85, 0.87, 0.79}, 1.4, 1.85, 0.95}},  // two open contours
+    {"vase-bird", {{0.65, 0.71, 0.69, 0.65}, 1.5, 7.4, 0.87}},
     {"figure-pits", {{0.90, 0.92, 0.84, 0.72}, 0.95, 1.9, 0.94}},
 };
 
@@ -108,7 +110,7 @@ TEST_P(ClassificationApproach, EveryStrategyThenBothSnakePhases) {
   EXPECT_GE(kappa, expected.region_kappa);
   EXPECT_LE(df.predicted_to_truth.mean, expected.mean);
   EXPECT_LE(df.predicted_to_truth.p95, expected.p95);
-  // Measured: -31% on the vase (the plane fitted to the background sags on its curved base,
+  // Measured: -28% on the vase (the plane fitted to the background sags on its curved base,
   // and its coarse contours stop in the classifier's halo), -23% on band-grooves, 1-14% on
   // the other five.
   EXPECT_NEAR(b.relief_height, scene.relief_height, 0.35 * scene.relief_height);

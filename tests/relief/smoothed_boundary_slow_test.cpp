@@ -82,7 +82,7 @@ TEST(SmoothedBoundaryScenes, TheWeakStepFailsBySmoothingAndAutoFallsBackOnClassi
   EXPECT_EQ(x.fallback, x.smoothing->failure);
   const double kappa = score_labels(truth_of(scene), x.labels).kappa;
   std::printf("auto: kappa %.3f\n", kappa);
-  EXPECT_GE(kappa, 0.88);  // the classification approach's floor (relief_classification_slow_test)
+  EXPECT_GE(kappa, 0.95);  // the classification approach's floor (relief_classification_slow_test)
 }
 
 }  // namespace

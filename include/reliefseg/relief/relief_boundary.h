@@ -14,6 +14,8 @@ struct ContourOptimisationOptions {
   double bending = 0.3;
   double planarity = 1;   ///< E_f^o, eq. 15
   double attraction = 1;  ///< E_a, eq. 16
+  /// How far across the curve E_a looks for the planarity peak, in h (eq. 16: within h).
+  double reach = 1;
   int max_iterations = 400;
 };
 
@@ -27,9 +29,9 @@ struct OptimisedContours {
 /// lying near the relief's foot, is resampled to the mean edge length and evolved towards
 /// `sides[k]` with tension, bending, E_f^o = -sign(P) P^2 (eq. 15) on the integral planarity P
 /// over geodesic balls of radius h (texture/texture_features.h, computed only within 2 h plus
-/// a segment of the snakes, normalised by its 99th percentile of |P|) and the attraction E_a
-/// (eq. 16) with reach h; no deflation.
-/// \throw InvalidInput if h is not positive, or as evolve_snake.
+/// a segment of the snakes, normalised by its 99th percentile of |P|, within h plus the reach)
+/// and the attraction E_a (eq. 16) with the options' reach; no deflation.
+/// \throw InvalidInput if h or the reach is not positive, or as evolve_snake.
 OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQuery& surface,
                                     const VertexData<Vec3>& normals,
                                     const std::vector<SnakeCurve>& snakes,
@@ -44,7 +46,11 @@ struct ReliefBoundaryOptions {
   double deflation = 1;
   double classification = 3;  ///< eq. 14
   int max_iterations = 400;   ///< coarse phase, per contour
-  ContourOptimisationOptions optimisation;
+  /// Reach 2 h, not the paper's h: the coarse contour stops where the labels change, and the
+  /// classifier's boundary lies up to r/2 or more off the foot (docs/classification.md). On
+  /// the scenes the final region's kappa rose from 0.901 to 0.965 on lady-weak-step, 0.942 to
+  /// 0.967 on bird-dimples and 0.647 to 0.894 on vase-bird (docs/snakes.md).
+  ContourOptimisationOptions optimisation{.reach = 2};
 };
 
 /// The relief boundary found by the two snake phases of the classification approach (or, for
