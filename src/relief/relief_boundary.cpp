@@ -19,11 +19,14 @@ namespace reliefseg {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// The smallest radius of the contour optimisation's planarity balls, in mean edge lengths.
+constexpr double kMinBallEdges = 2;
 using detail::seconds_since;
 
-/// The normalised integral planarity P over balls of radius h, and E_f^o = -sign(P) P^2, within
-/// `reach` of the snakes (0 elsewhere).
-void planarity_fields(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& snakes, double h,
+/// The normalised integral planarity P over balls of radius `ball`, and E_f^o = -sign(P) P^2,
+/// within `reach` of the snakes (0 elsewhere).
+void planarity_fields(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& snakes, double ball,
                       double reach, VertexData<double>& p, VertexData<double>& energy) {
   std::vector<Vertex> seeds;
   for (const SnakeCurve& snake : snakes) {
@@ -33,7 +36,7 @@ void planarity_fields(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& sn
   std::vector<Vertex> band;
   for (const Reached& r : dijkstra.run(seeds, reach)) band.push_back(r.vertex);
   const FeatureMatrix f = texture_features(
-      mesh, {.radius = h,
+      mesh, {.radius = ball,
              .features = {FeatureId{Measure::Integral, LocalProperty::Planarity, 2}},
              .vertices = band});
   std::vector<double> magnitudes(band.size());
@@ -147,9 +150,12 @@ OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQ
                                     const ContourOptimisationOptions& options) {
   const double h = relief_height;
   if (!(h > 0)) throw InvalidInput(fmt::format("relief height {} is not positive", h));
-  const double reach = options.reach * h;
-  if (!(reach > 0) || !std::isfinite(reach)) {
-    throw InvalidInput(fmt::format("attraction reach {} h is not positive", options.reach));
+  const double reach = options.reach * h, ball = options.ball * h;
+  if (!(reach > 0) || !std::isfinite(reach) || !(ball > 0) || !std::isfinite(ball)) {
+    throw InvalidInput(
+        fmt::format("the attraction's reach ({} h) and the planarity balls' "
+                    "radius ({} h) must be positive",
+                    options.reach, options.ball));
   }
   if (sides.size() != snakes.size()) {
     throw InvalidInput(fmt::format("{} sides for {} snakes", sides.size(), snakes.size()));
@@ -160,8 +166,11 @@ OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQ
         std::max(segment, curve_length(snake) / double(std::max<std::size_t>(1, snake.size())));
   }
   const double edge = mean_edge_length(mesh);
+  // A ball of under two mean edge lengths holds a handful of vertices: its integral planarity
+  // is noise (the weak step's h / 2 is one edge length).
+  const double radius = std::max(ball, kMinBallEdges * edge);
   VertexData<double> p(mesh.n_vertices(), 0.0), energy(mesh.n_vertices(), 0.0);
-  planarity_fields(mesh, snakes, h, h + reach + segment, p, energy);
+  planarity_fields(mesh, snakes, radius, radius + reach + segment, p, energy);
   TensionEnergy tension(options.tension);
   BendingEnergy bending(options.bending);
   FieldEnergy feature(options.planarity, mesh, energy);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <limits>
 
@@ -123,6 +124,7 @@ class GreedyEvolution {
   EvolutionReport run() {
     EvolutionReport report;
     int stalled = 0;
+    std::array<double, kStallIterations> advances{};  // the last iterations', in turn
     while (report.iterations < options_.max_iterations) {
       ++report.iterations;
       advance_ = 0;
@@ -130,10 +132,16 @@ class GreedyEvolution {
       const std::size_t snaxels = curve_.size();
       curve_ = resample(surface_, curve_, options_.segment_length);
       // Converged when (almost) nothing moves, or when the moves have cancelled out (a few
-      // snaxels stepping back and forth) for kStallIterations iterations in a row.
-      stalled = std::abs(advance_) < 0.02 * step_ * double(snaxels) ? stalled + 1 : 0;
+      // snaxels stepping back and forth) in each of kStallIterations iterations in a row, or
+      // over them (snaxels moving out in one iteration and back in the next).
+      const double small = 0.02 * step_ * double(snaxels);
+      stalled = std::abs(advance_) < small ? stalled + 1 : 0;
+      advances[std::size_t(report.iterations % kStallIterations)] = advance_;
+      double net = 0;
+      for (double a : advances) net += a;
+      const bool cancelled = report.iterations >= kStallIterations && std::abs(net) < small;
       if (double(report.moves) <= options_.converged_moves * double(snaxels) ||
-          stalled >= kStallIterations) {
+          stalled >= kStallIterations || cancelled) {
         report.converged = true;
         break;
       }

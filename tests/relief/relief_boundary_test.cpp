@@ -34,9 +34,9 @@ TEST(ReliefBoundary, TwoPhasesFindTheFootOfARaisedDisc) {
   EXPECT_TRUE(b.height_estimated);
   EXPECT_NEAR(b.relief_height, DiscRelief::kHeight, 0.1 * DiscRelief::kHeight);
   EXPECT_TRUE(b.coarse_reports[0].converged);
-  // Within a mean edge length (0.01) of the foot on average (measured: 0.72, inwards: the peak
-  // of the integral planarity over a ball of radius h lies a little up a wall narrower than h),
-  // 1.5 at most.
+  // Within 0.65 mean edge lengths (0.01) of the foot on average (measured: 0.47; 0.72 with
+  // the paper's balls of radius h, whose integral planarity peaks a little up a wall narrower
+  // than h), 1.5 at most.
   const double foot = DiscRelief::kRadius + DiscRelief::kWall;
   double sum = 0;
   for (const ClosestPoint& s : b.final[0].snaxels) {
@@ -44,7 +44,7 @@ TEST(ReliefBoundary, TwoPhasesFindTheFootOfARaisedDisc) {
     EXPECT_LT(off, 0.015);
     sum += off;
   }
-  EXPECT_LT(sum / double(b.final[0].size()), 0.01);
+  EXPECT_LT(sum / double(b.final[0].size()), 0.0065);
   // A given height is used as it is.
   const ReliefBoundary given = trace_relief_boundary(
       scene.mesh, scene.labels, 0.08, {test::circle(0.5, 0.5, 0.45, 16)}, {.relief_height = 0.05});
@@ -77,6 +77,11 @@ TEST(ReliefBoundary, OptimisationReachesTheFootAcrossAHaloOfFalseRelief) {
   EXPECT_LT(mean_offset(2), 0.01);
   EXPECT_GT(mean_offset(1), 0.05);
   EXPECT_THROW(mean_offset(0), InvalidInput);
+  ReliefBoundaryOptions no_ball;
+  no_ball.optimisation.ball = 0;
+  EXPECT_THROW(trace_relief_boundary(scene.mesh, scene.labels, 0.08,
+                                     {test::circle(0.5, 0.5, 0.45, 16)}, no_ball),
+               InvalidInput);
 }
 
 TEST(ReliefBoundary, RefusesUnusableInput) {

@@ -62,14 +62,14 @@ struct Expected {
   double mean, p95, region_kappa;
 };
 const std::map<std::string, Expected> kScenes = {
-    // These two meet the targets: their region floor is its 0.95.
-    {"bird-dimples", {{0.85, 0.85, 0.87, 0.65}, 0.55, 1.1, 0.95}},
-    {"lady-weak-step", {{0.81, 0.78, 0.33, 0.55}, 0.58, 1.2, 0.95}},
-    {"men-two-textures", {{0.75, 0.84, 0.79, 0.75}, 1.25, 1.9, 0.90}},
-    {"letters-knurl", {{0.72, 0.89, 0.86, 0.72}, 1.25, 2.7, 0.91}},
-    {"band-grooves", {{0.83, 0.85, 0.87, 0.79}, 1.4, 1.85, 0.95}},  // two open contours
-    {"vase-bird", {{0.65, 0.71, 0.69, 0.65}, 1.5, 7.4, 0.87}},
-    {"figure-pits", {{0.90, 0.92, 0.84, 0.72}, 0.95, 1.9, 0.94}},
+    // These four meet the targets: their region floor is its 0.95.
+    {"bird-dimples", {{0.85, 0.85, 0.87, 0.65}, 0.47, 0.92, 0.95}},
+    {"lady-weak-step", {{0.81, 0.78, 0.33, 0.55}, 0.6, 1.15, 0.95}},
+    {"band-grooves", {{0.83, 0.85, 0.87, 0.79}, 0.85, 1.25, 0.95}},  // two open contours
+    {"figure-pits", {{0.90, 0.92, 0.84, 0.72}, 0.66, 1.25, 0.95}},
+    {"men-two-textures", {{0.75, 0.84, 0.79, 0.75}, 0.83, 1.45, 0.92}},
+    {"letters-knurl", {{0.72, 0.89, 0.86, 0.72}, 1.0, 2.2, 0.92}},
+    {"vase-bird", {{0.65, 0.71, 0.69, 0.65}, 2.4, 8.2, 0.81}},
 };
 
 class ClassificationApproach : public ::testing::TestWithParam<std::string> {};

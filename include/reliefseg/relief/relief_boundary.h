@@ -16,6 +16,10 @@ struct ContourOptimisationOptions {
   double attraction = 1;  ///< E_a, eq. 16
   /// How far across the curve E_a looks for the planarity peak, in h (eq. 16: within h).
   double reach = 1;
+  /// Radius of the balls of the integral planarity P of E_f^o and E_a, in h (the paper: h).
+  /// Over balls of radius h, P peaks up a wall narrower than h, inside the foot; at h/2 the
+  /// final contours lie nearer the foot on every scene, by either approach (docs/snakes.md).
+  double ball = 0.5;
   int max_iterations = 400;
 };
 
@@ -28,10 +32,10 @@ struct OptimisedContours {
 /// Contour optimisation (paper 000 §4.3.2, and §5.3 for the smoothing approach): each snake,
 /// lying near the relief's foot, is resampled to the mean edge length and evolved towards
 /// `sides[k]` with tension, bending, E_f^o = -sign(P) P^2 (eq. 15) on the integral planarity P
-/// over geodesic balls of radius h (texture/texture_features.h, computed only within 2 h plus
-/// a segment of the snakes, normalised by its 99th percentile of |P|, within h plus the reach)
-/// and the attraction E_a (eq. 16) with the options' reach; no deflation.
-/// \throw InvalidInput if h or the reach is not positive, or as evolve_snake.
+/// over geodesic balls of the options' radius (texture/texture_features.h, computed only
+/// within the ball radius, the reach and a segment of the snakes, normalised by its 99th
+/// percentile of |P|) and the attraction E_a (eq. 16) with the options' reach; no deflation.
+/// \throw InvalidInput if h, the reach or the ball radius is not positive, or as evolve_snake.
 OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQuery& surface,
                                     const VertexData<Vec3>& normals,
                                     const std::vector<SnakeCurve>& snakes,

@@ -45,7 +45,9 @@ struct EvolutionReport {
 /// touch is skipped, so the curve stays simple. The ends of an open snake that lie on the mesh
 /// boundary slide along it, never more than a step ahead of their neighbour along the slide.
 /// The curve is resampled to the segment length after every iteration. Stops when at most
-/// `converged_moves` of the snaxels moved, or after `max_iterations`.
+/// `converged_moves` of the snaxels moved, when the moves' net advance across the curve stayed
+/// under 2% of a step per snaxel in each of 10 iterations or over the last 10 together (both
+/// converged), or after `max_iterations`.
 /// \throw InvalidInput if segment_length is not positive, candidates < 1, the curve has fewer
 ///        than 3 (closed) or 2 (open) snaxels, or side is Enclosed or Outside for an open
 ///        curve.
