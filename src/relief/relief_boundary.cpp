@@ -19,10 +19,10 @@ namespace reliefseg {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using detail::seconds_since;
 
 /// The smallest radius of the contour optimisation's planarity balls, in mean edge lengths.
 constexpr double kMinBallEdges = 2;
-using detail::seconds_since;
 
 /// The normalised integral planarity P over balls of radius `ball`, and E_f^o = -sign(P) P^2,
 /// within `reach` of the snakes (0 elsewhere).

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "relief_detail.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/learn/cross_validation.h"
@@ -167,6 +169,10 @@ class ReliefClassifier {
 
 ReliefClassification classify_relief(const SurfaceMesh& mesh, const SpotVertices& spots,
                                      const ClassificationOptions& options) {
+  if (!std::isfinite(options.region_gap) || options.region_gap < 0) {
+    throw InvalidInput(
+        fmt::format("the region gap ({} r) must be finite and non-negative", options.region_gap));
+  }
   return ReliefClassifier(mesh, spots, options).run();
 }
 

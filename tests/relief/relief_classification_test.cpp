@@ -120,6 +120,9 @@ TEST(ReliefClassification, RefusesUnusableSpots) {
   few.relief.resize(kMinClassVertices - 1);
   EXPECT_THROW(classify_relief(s.scene.mesh, few), InvalidInput);
   EXPECT_THROW(feature_kappa_table(s.scene.mesh, few), InvalidInput);
+  EXPECT_THROW(
+      classify_relief(s.scene.mesh, s.spots, {.regions = RegionFilter::None, .region_gap = -1}),
+      InvalidInput);
   // A noise-free plane: the integral planarity is 0 at every vertex.
   const SurfaceMesh plane = make_plane({.nx = 40, .ny = 40});
   SpotVertices flat;

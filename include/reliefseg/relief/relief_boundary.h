@@ -16,9 +16,10 @@ struct ContourOptimisationOptions {
   double attraction = 1;  ///< E_a, eq. 16
   /// How far across the curve E_a looks for the planarity peak, in h (eq. 16: within h).
   double reach = 1;
-  /// Radius of the balls of the integral planarity P of E_f^o and E_a, in h (the paper: h).
-  /// Over balls of radius h, P peaks up a wall narrower than h, inside the foot; at h/2 the
-  /// final contours lie nearer the foot on every scene, by either approach (docs/snakes.md).
+  /// Radius of the balls of the integral planarity P of E_f^o and E_a, in h (the paper: h),
+  /// and never under 2 mean edge lengths. Over balls of radius h, P peaks up a wall narrower
+  /// than h, inside the foot; at h/2 the final contours lie nearer the foot on five of the
+  /// seven scenes by the classification approach and on all six by smoothing (docs/snakes.md).
   double ball = 0.5;
   int max_iterations = 400;
 };
@@ -51,9 +52,8 @@ struct ReliefBoundaryOptions {
   double classification = 3;  ///< eq. 14
   int max_iterations = 400;   ///< coarse phase, per contour
   /// Reach 2 h, not the paper's h: the coarse contour stops where the labels change, and the
-  /// classifier's boundary lies up to r/2 or more off the foot (docs/classification.md). On
-  /// the scenes the final region's kappa rose from 0.901 to 0.965 on lady-weak-step, 0.942 to
-  /// 0.967 on bird-dimples and 0.647 to 0.894 on vase-bird (docs/snakes.md).
+  /// classifier's boundary lies up to r/2 or more off the foot (docs/classification.md; the
+  /// figures are in docs/snakes.md).
   ContourOptimisationOptions optimisation{.reach = 2};
 };
 

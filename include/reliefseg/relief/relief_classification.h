@@ -91,8 +91,8 @@ struct ReliefClassification {
 /// the selected features computed on the whole mesh, then the region filter.
 /// \throw InvalidInput if a class covers fewer than kMinClassVertices vertices, a vertex lies
 ///        in spots of both classes, or a feature is constant over the training vertices (each
-///        message says which), a negative region gap; as texture_features for the texture
-///        options.
+///        message says which), or a negative or non-finite region gap; as texture_features
+///        for the texture options.
 ReliefClassification classify_relief(const SurfaceMesh& mesh, const SpotVertices& spots,
                                      const ClassificationOptions& options = {});
 
