@@ -95,14 +95,42 @@ ClosestPoint ClosestPointQuery::closest(const Vec3& p) const {
   return search(p, {.distance = std::numeric_limits<double>::infinity()});
 }
 
-ClosestPoint ClosestPointQuery::closest(const Vec3& p, Face hint) const {
-  const auto [a, b, c] = mesh_.face_vertices(hint);
+ClosestPoint ClosestPointQuery::on_face(const Vec3& p, Face f) const {
+  const auto [a, b, c] = mesh_.face_vertices(f);
   const Vec3& pa = mesh_.position(a);
   const Vec3& pb = mesh_.position(b);
   const Vec3& pc = mesh_.position(c);
   const Vec3 bary = closest_on_triangle(p, pa, pb, pc);
   const Vec3 q = bary[0] * pa + bary[1] * pb + bary[2] * pc;
-  return search(p, {{hint, bary}, q, (q - p).norm()});
+  return {{f, bary}, q, (q - p).norm()};
+}
+
+ClosestPoint ClosestPointQuery::closest(const Vec3& p, Face hint) const {
+  return search(p, on_face(p, hint));
+}
+
+ClosestPoint ClosestPointQuery::closest_near(const Vec3& p, Face start) const {
+  ClosestPoint best = on_face(p, start);
+  auto try_face = [&](Face g) {
+    if (!g.is_valid() || g == best.point.face) return false;
+    const ClosestPoint c = on_face(p, g);
+    if (!(c.distance < best.distance)) return false;
+    best = c;
+    return true;
+  };
+  for (bool nearer = true; nearer;) {
+    nearer = false;
+    for (Face g : mesh_.face_neighbours(best.point.face)) nearer = try_face(g) || nearer;
+    // Stuck at a corner of the face: the nearer face may share only that corner.
+    const Vec3& bary = best.point.bary;
+    if (!nearer && (bary.array() > 0).count() == 1) {
+      Index corner = 0;
+      bary.maxCoeff(&corner);
+      const Vertex v = mesh_.face_vertices(best.point.face)[std::size_t(corner)];
+      for (Halfedge h : mesh_.outgoing_halfedges(v)) nearer = try_face(mesh_.face(h)) || nearer;
+    }
+  }
+  return best;
 }
 
 ClosestPoint ClosestPointQuery::search(const Vec3& p, ClosestPoint best) const {

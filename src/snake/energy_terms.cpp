@@ -86,14 +86,16 @@ AttractionEnergy::Pull AttractionEnergy::pull(const SnakeCurve& curve, std::size
   const double p_here = interpolate(mesh_, planarity_, curve.snaxels[i].point);
   double best = p_here;
   Pull pull{.inward = inward};
-  // Samples k = 1..n on the inward side, then on the other, each query starting from the
-  // face of the sample before it (the snaxel's for the first on each side).
+  // Samples k = 1..n on the inward side, then on the other, each one's closest surface point
+  // found by a local search from the sample before it (the snaxel for the first on each side):
+  // 2-5x faster than the tree's search, the same final contours within 0.002 of kappa on six
+  // of the seven scenes (docs/snakes.md).
   const int n = std::max(1, int(reach_ / spacing_));
   Face hint;
   for (int k = 0; k < 2 * n; ++k) {
     if (k % n == 0) hint = curve.snaxels[i].point.face;
     const double offset = (k < n ? 1.0 : -1.0) * (k % n + 1) * spacing_;
-    const ClosestPoint q = surface_.closest(here + offset * inward, hint);
+    const ClosestPoint q = surface_.closest_near(here + offset * inward, hint);
     hint = q.point.face;
     const double p = interpolate(mesh_, planarity_, q.point);
     if (p > best) best = p, pull.towards = q.position - here;

@@ -61,6 +61,47 @@ TEST(ClosestPoint, AHintChangesNothingButTheSearch) {
   }
 }
 
+TEST(ClosestPoint, TheLocalSearchFindsTheClosestPointNearTheSurfaceAroundItsStart) {
+  // Points stepped along a jittered plane and a sphere, up to 3 edge lengths from the start's
+  // centroid and a fifth of one off the surface, as the attraction's samples are: the local
+  // search from the start's face agrees with the tree's search.
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto agree = [&](const SurfaceMesh& mesh, bool plane) {
+    const ClosestPointQuery query(mesh);
+    const double edge = mean_edge_length(mesh);
+    std::uniform_int_distribution<Index> face(0, Index(mesh.n_faces() - 1));
+    int tested = 0;
+    for (int q = 0; q < 300; ++q) {
+      const Face start(face(random));
+      const Vec3 centre = face_centroid(mesh, start), n = face_normal(mesh, start);
+      Vec3 step(unit(random), unit(random), unit(random));
+      step -= step.dot(n) * n;
+      const Vec3 p =
+          centre + 3 * edge * unit(random) * step.normalized() + 0.2 * edge * unit(random) * n;
+      // Off the plane's sides the nearest point is on its boundary, not near the start.
+      if (plane && (p - Vec3(0.5, 0.5, 0)).head<2>().cwiseAbs().maxCoeff() > 0.45) continue;
+      const ClosestPoint near = query.closest_near(p, start), exact = query.closest(p);
+      EXPECT_NEAR(near.distance, exact.distance, 1e-12);
+      EXPECT_NEAR((near.position - exact.position).norm(), 0, 1e-9);
+      ++tested;
+    }
+    EXPECT_GT(tested, 200);
+  };
+  agree(make_sphere(4), false);
+  agree(make_plane({.nx = 40, .ny = 40, .jitter = 0.3}), true);
+  // On a sphere, seen from outside, the distance has one minimum: the search walks there from
+  // the far side.
+  const SurfaceMesh sphere = make_sphere(3);
+  const ClosestPointQuery query(sphere);
+  const Vec3 below(0, 0, -2);
+  Face top(0);
+  for (Face f : sphere.faces()) {
+    if (face_centroid(sphere, f).z() > face_centroid(sphere, top).z()) top = f;
+  }
+  EXPECT_NEAR(query.closest_near(below, top).distance, query.closest(below).distance, 1e-12);
+}
+
 TEST(ClosestPoint, ClosestFacesMapsAMeshOntoItselfAndAFinerCopy) {
   const SurfaceMesh coarse = make_sphere(2), fine = make_sphere(3);
   const std::vector<Index> self = closest_faces(coarse, coarse);

@@ -26,6 +26,11 @@ class ClosestPointQuery {
   /// Same, starting from face `hint` (a face near p, such as the last answer for a point that
   /// moved a little): the search then prunes most of the tree at once.
   ClosestPoint closest(const Vec3& p, Face hint) const;
+  /// The nearest point to p on the faces reached from `start` by stepping to a face sharing a
+  /// corner with the current one while that brings it nearer: a local search, without the
+  /// tree, that finds the closest point when p lies near the surface around `start` (points
+  /// stepped a little along it) and may stop at a local minimum otherwise.
+  ClosestPoint closest_near(const Vec3& p, Face start) const;
 
  private:
   struct Node {
@@ -36,6 +41,7 @@ class ClosestPointQuery {
   void build(Index node, Index begin, Index end, const std::vector<Vec3>& centroids);
 
   ClosestPoint search(const Vec3& p, ClosestPoint best) const;
+  ClosestPoint on_face(const Vec3& p, Face f) const;  ///< the nearest point of f
 
   const SurfaceMesh& mesh_;
   std::vector<Face> faces_;

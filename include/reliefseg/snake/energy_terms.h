@@ -97,8 +97,10 @@ class FieldEnergy : public EnergyTerm {
 };
 
 /// Attraction E_a (paper 000 eq. 16): q is the point of greatest planarity P within distance
-/// `reach` across the curve (sampled along the snaxel's inward direction, both ways, on the
-/// surface); every candidate on q's side of the snaxel gets -(P(snaxel) - P(q))^2, the others
+/// `reach` across the curve (sampled every `spacing` along the snaxel's inward direction, both
+/// ways, each sample's closest surface point found by a local search from the previous one's,
+/// ClosestPointQuery::closest_near); every candidate on q's side of the snaxel gets
+/// -(P(snaxel) - P(q))^2, the others
 /// 0, so snaxels are pulled towards q while it is markedly more planar-peaked than where they
 /// are. P is a per-vertex field (here the normalised integral planarity), interpolated in faces.
 /// The samples of every snaxel are found at the start of each pass, in parallel, and again
