@@ -26,10 +26,11 @@ class ClosestPointQuery {
   /// Same, starting from face `hint` (a face near p, such as the last answer for a point that
   /// moved a little): the search then prunes most of the tree at once.
   ClosestPoint closest(const Vec3& p, Face hint) const;
-  /// The nearest point to p on the faces reached from `start` by stepping to a face sharing a
-  /// corner with the current one while that brings it nearer: a local search, without the
-  /// tree, that finds the closest point when p lies near the surface around `start` (points
-  /// stepped a little along it) and may stop at a local minimum otherwise.
+  /// The nearest point to p on the faces reached from `start` by stepping to a nearer
+  /// edge-adjacent face (or, when the nearest point is a corner of the current face, a nearer
+  /// face around that corner) until none is nearer: a local search, without the tree, that
+  /// finds the closest point when p lies near the surface around `start` (points stepped a
+  /// little along it) and may stop at a local minimum otherwise.
   ClosestPoint closest_near(const Vec3& p, Face start) const;
 
  private:
