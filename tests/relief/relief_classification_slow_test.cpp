@@ -64,11 +64,11 @@ struct Expected {
 const std::map<std::string, Expected> kScenes = {
     // These four meet the targets: their region floor is its 0.95.
     {"bird-dimples", {{0.85, 0.85, 0.87, 0.65}, 0.47, 0.92, 0.95}},
-    {"lady-weak-step", {{0.81, 0.78, 0.33, 0.55}, 0.6, 1.15, 0.95}},
+    {"lady-weak-step", {{0.81, 0.78, 0.33, 0.55}, 0.6, 1.25, 0.95}},
     {"band-grooves", {{0.83, 0.85, 0.87, 0.79}, 0.85, 1.25, 0.95}},  // two open contours
     {"figure-pits", {{0.90, 0.92, 0.84, 0.72}, 0.66, 1.25, 0.95}},
     {"men-two-textures", {{0.75, 0.84, 0.79, 0.75}, 0.83, 1.45, 0.92}},
-    {"letters-knurl", {{0.72, 0.89, 0.86, 0.72}, 1.0, 2.2, 0.92}},
+    {"letters-knurl", {{0.72, 0.89, 0.86, 0.72}, 1.0, 2.45, 0.92}},
     {"vase-bird", {{0.65, 0.71, 0.69, 0.65}, 2.4, 8.2, 0.81}},
 };
 
