@@ -31,20 +31,19 @@ std::vector<int> keep_marked_regions(const SurfaceMesh& mesh, std::span<const in
                     max_gap));
   }
   const Regions regions = label_regions(mesh, labels);
-  std::vector<std::vector<Vertex>> members(regions.count);
-  for (Vertex v : mesh.vertices()) {
-    if (labels[v.idx()] == 1) members[regions.vertex_region[v]].push_back(v);
-  }
-  // Each kept region once, in the order it is found: a bounded search from its vertices adds
-  // the relief regions it reaches.
   std::vector<char> marked(regions.count, 0);
-  std::vector<Index> queue;
+  std::vector<Index> queue;  // the kept regions, in the order they are found
   auto keep = [&](Vertex v) {
     const Index region = regions.vertex_region[v];
     if (labels[v.idx()] == 1 && !marked[region]) marked[region] = 1, queue.push_back(region);
   };
   for (Vertex v : relief_spots) keep(v);
   if (max_gap > 0) {
+    // Each kept region once: a bounded search from its vertices keeps the regions it reaches.
+    std::vector<std::vector<Vertex>> members(regions.count);
+    for (Vertex v : mesh.vertices()) {
+      if (labels[v.idx()] == 1) members[regions.vertex_region[v]].push_back(v);
+    }
     BoundedDijkstra dijkstra(mesh);
     for (std::size_t next = 0; next < queue.size(); ++next) {
       for (const Reached& r : dijkstra.run(members[queue[next]], max_gap)) keep(r.vertex);
