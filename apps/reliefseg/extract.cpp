@@ -215,7 +215,7 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
     std::optional<SpotVertices> spots;
     if (!c->spots.empty()) spots = resolve_spots(built.mesh, read_spots(c->spots));
     const std::vector<Curve> contours = read_curves(c->contour);
-    check_curves(built.mesh, contours);
+    check_curves(ClosestPointQuery(built.mesh), contours);
     ExtractionOptions options = c->options;
     options.boundary.relief_height = options.smoothing.relief_height = c->relief_height;
     options.smoothing.texture_radius = options.classification.texture.radius;

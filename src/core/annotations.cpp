@@ -182,10 +182,9 @@ SpotVertices resolve_spots(const SurfaceMesh& mesh, const TrainingSpots& spots) 
   return {resolve(spots.relief, "relief"), resolve(spots.background, "background")};
 }
 
-void check_curves(const SurfaceMesh& mesh, const std::vector<Curve>& curves) {
+void check_curves(const ClosestPointQuery& surface, const std::vector<Curve>& curves) {
   if (curves.empty()) throw InvalidInput("no contour given");
-  const ClosestPointQuery query(mesh);
-  const double unit = mean_edge_length(mesh);
+  const double unit = mean_edge_length(surface.mesh());
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const Curve& c = curves[i];
     const std::size_t needed = c.closed ? 3 : 2;
@@ -194,7 +193,7 @@ void check_curves(const SurfaceMesh& mesh, const std::vector<Curve>& curves) {
                                      i, c.closed ? " closed" : "n open", needed, c.points.size()));
     }
     for (std::size_t k = 0; k < c.points.size(); ++k) {
-      snap(query, c.points[k], unit, fmt::format("contour {} point {}", i, k));
+      snap(surface, c.points[k], unit, fmt::format("contour {} point {}", i, k));
     }
   }
 }

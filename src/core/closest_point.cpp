@@ -111,8 +111,9 @@ ClosestPoint ClosestPointQuery::closest(const Vec3& p, Face hint) const {
 
 ClosestPoint ClosestPointQuery::closest_near(const Vec3& p, Face start) const {
   ClosestPoint best = on_face(p, start);
+  Face previous;  // the face whose neighbours the last round tried: not nearer than best
   auto try_face = [&](Face g) {
-    if (!g.is_valid() || g == best.point.face) return false;
+    if (!g.is_valid() || g == best.point.face || g == previous) return false;
     const ClosestPoint c = on_face(p, g);
     if (!(c.distance < best.distance)) return false;
     best = c;
@@ -120,7 +121,8 @@ ClosestPoint ClosestPointQuery::closest_near(const Vec3& p, Face start) const {
   };
   for (bool nearer = true; nearer;) {
     nearer = false;
-    for (Face g : mesh_.face_neighbours(best.point.face)) nearer = try_face(g) || nearer;
+    const Face current = best.point.face;
+    for (Face g : mesh_.face_neighbours(current)) nearer = try_face(g) || nearer;
     // Stuck at a corner of the face: the nearer face may share only that corner.
     const Vec3& bary = best.point.bary;
     if (!nearer && (bary.array() > 0).count() == 1) {
@@ -129,6 +131,7 @@ ClosestPoint ClosestPointQuery::closest_near(const Vec3& p, Face start) const {
       const Vertex v = mesh_.face_vertices(best.point.face)[std::size_t(corner)];
       for (Halfedge h : mesh_.outgoing_halfedges(v)) nearer = try_face(mesh_.face(h)) || nearer;
     }
+    previous = current;
   }
   return best;
 }

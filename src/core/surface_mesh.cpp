@@ -22,19 +22,6 @@ std::vector<Face> SurfaceMesh::incident_faces(Vertex v) const {
   return faces;
 }
 
-std::array<Vertex, 3> SurfaceMesh::face_vertices(Face f) const {
-  const Halfedge h0 = halfedge(f);
-  const Halfedge h1 = next(h0);
-  return {from_vertex(h0), to_vertex(h0), to_vertex(h1)};
-}
-
-std::array<Face, 3> SurfaceMesh::face_neighbours(Face f) const {
-  const Halfedge h0 = halfedge(f);
-  const Halfedge h1 = next(h0);
-  const Halfedge h2 = next(h1);
-  return {face(opposite(h0)), face(opposite(h1)), face(opposite(h2))};
-}
-
 Halfedge SurfaceMesh::find_halfedge(Vertex a, Vertex b) const {
   for (Halfedge h : outgoing_halfedges(a)) {
     if (to_vertex(h) == b) return h;

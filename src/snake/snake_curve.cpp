@@ -79,7 +79,7 @@ SnakeCurve initial_snake(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
   if (!(segment_length > 0)) {
     throw InvalidInput(fmt::format("snake segment length {} is not positive", segment_length));
   }
-  check_curves(mesh, {curve});
+  check_curves(surface, {curve});
   std::vector<ClosestPoint> snapped;
   for (const Vec3& p : curve.points) snapped.push_back(surface.closest(p));
   EdgePaths edge_path(mesh);
@@ -124,7 +124,9 @@ SnakeCurve resample(const ClosestPointQuery& surface, const SnakeCurve& curve,
       const bool last = segment + 1 >= (curve.closed ? curve.size() : curve.size() - 1);
       if (s <= start + length || last) {
         const double t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
-        result.snaxels.push_back(surface.closest(a + t * (b - a)));
+        // The tree search starting from the segment's first snaxel's face (exact, faster).
+        result.snaxels.push_back(
+            surface.closest(a + t * (b - a), curve.snaxels[segment].point.face));
         break;
       }
       start += length;

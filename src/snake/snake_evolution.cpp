@@ -217,7 +217,9 @@ class GreedyEvolution {
     for (int c = 0; c <= 2 * k_max; ++c) {
       const Vec3 target = here.position + (c - k_max) * step_ * frames_[i].inward;
       candidates_[i * width() + std::size_t(c)] =
-          c == k_max ? here : surface_.closest(sliding_[i] ? boundary_.nearest(target) : target);
+          c == k_max
+              ? here
+              : surface_.closest(sliding_[i] ? boundary_.nearest(target) : target, here.point.face);
     }
   }
 

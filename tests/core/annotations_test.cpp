@@ -116,7 +116,7 @@ TEST_F(Annotations, BadSpotsAreRefusedByName) {
 
 TEST_F(Annotations, BadCurvesAreRefusedByName) {
   auto error = [&](const std::vector<Curve>& curves) {
-    return error_of([&] { check_curves(plane_, curves); });
+    return error_of([&] { check_curves(ClosestPointQuery(plane_), curves); });
   };
   EXPECT_EQ(error({}), "no contour given");
   EXPECT_EQ(error({{.closed = true, .points = {{0, 0, 0}, {1, 0, 0}}}}),

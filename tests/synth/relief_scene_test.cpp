@@ -106,7 +106,7 @@ TEST_P(Scenes, GroundTruthMatchesTheGeometry) {
   for (Vertex v : spots.background) ASSERT_EQ(scene.labels[v.idx()], 0);
   EXPECT_GE(scene.spots.relief.size(), 3u);
   EXPECT_GE(scene.spots.background.size(), 4u);
-  check_curves(mesh, scene.contours);
+  check_curves(ClosestPointQuery(mesh), scene.contours);
   // One contour inside each hole of the relief (one fewer than its closed boundary curves per
   // part): the bird's gap between legs and branch, the counter of the 'R'.
   const bool holed = spec.shape == ReliefShape::Bird || spec.shape == ReliefShape::Letters;

@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/surface_mesh.h"
 
 namespace reliefseg {
@@ -53,7 +54,8 @@ struct SpotVertices {
 SpotVertices resolve_spots(const SurfaceMesh& mesh, const TrainingSpots& spots);
 
 /// Checks curves against a mesh: enough points (3 closed, 2 open) and every point within
-/// kMaxSnapDistance mean edge lengths of the surface. \throw InvalidInput naming the curve.
-void check_curves(const SurfaceMesh& mesh, const std::vector<Curve>& curves);
+/// kMaxSnapDistance mean edge lengths of the surface (of the query's mesh, through the query).
+/// \throw InvalidInput naming the curve.
+void check_curves(const ClosestPointQuery& surface, const std::vector<Curve>& curves);
 
 }  // namespace reliefseg

@@ -22,6 +22,8 @@ class ClosestPointQuery {
   /// \throw InvalidInput if the mesh has no faces.
   explicit ClosestPointQuery(const SurfaceMesh& mesh);
 
+  const SurfaceMesh& mesh() const { return mesh_; }
+
   ClosestPoint closest(const Vec3& p) const;
   /// Same, starting from face `hint` (a face near p, such as the last answer for a point that
   /// moved a little): the search then prunes most of the tree at once.

@@ -170,9 +170,18 @@ class SurfaceMesh {
   /// Faces incident to v in counter-clockwise order.
   std::vector<Face> incident_faces(Vertex v) const;
   /// The three vertices of f in its winding order.
-  std::array<Vertex, 3> face_vertices(Face f) const;
+  std::array<Vertex, 3> face_vertices(Face f) const {
+    const Halfedge h0 = halfedge(f);
+    const Halfedge h1 = next(h0);
+    return {from_vertex(h0), to_vertex(h0), to_vertex(h1)};
+  }
   /// The three faces across the edges of f (invalid across the boundary), in winding order.
-  std::array<Face, 3> face_neighbours(Face f) const;
+  std::array<Face, 3> face_neighbours(Face f) const {
+    const Halfedge h0 = halfedge(f);
+    const Halfedge h1 = next(h0);
+    const Halfedge h2 = next(h1);
+    return {face(opposite(h0)), face(opposite(h1)), face(opposite(h2))};
+  }
   /// The halfedge from a to b, or an invalid handle.
   Halfedge find_halfedge(Vertex a, Vertex b) const;
   Index valence(Vertex v) const;
