@@ -74,11 +74,17 @@ class BoundaryTracer {
     }
     const std::vector<bool> holes = hole_contours(mesh_, snakes);
     for (std::size_t k = 0; k < snakes.size(); ++k) {
-      const SnakeSide side = !snakes[k].closed ? relief_side(snakes[k])
-                             : holes[k]        ? SnakeSide::Outside
-                                               : SnakeSide::Enclosed;
-      coarse(std::move(snakes[k]), side, segment);
+      result_.sides.push_back(!snakes[k].closed ? relief_side(snakes[k])
+                              : holes[k]        ? SnakeSide::Outside
+                                                : SnakeSide::Enclosed);
     }
+    result_.coarse_reports.resize(snakes.size());
+    detail::evolve_apart(snakes, result_.sides,
+                         [&](std::size_t k, SnakeCurve& snake, std::span<const SnakeCurve> others) {
+                           result_.coarse_reports[k] =
+                               coarse(snake, result_.sides[k], segment, others);
+                         });
+    result_.coarse = std::move(snakes);
     result_.coarse_seconds = seconds_since(start);
     start = Clock::now();
     result_.relief_height = options_.relief_height > 0 ? options_.relief_height : estimate_height();
@@ -89,17 +95,18 @@ class BoundaryTracer {
   }
 
  private:
-  void coarse(SnakeCurve snake, SnakeSide side, double segment) {
+  EvolutionReport coarse(SnakeCurve& snake, SnakeSide side, double segment,
+                         std::span<const SnakeCurve> others) const {
     TensionEnergy tension(options_.tension);
     BendingEnergy bending(options_.bending);
     DeflationEnergy deflation(options_.deflation);
     FieldEnergy feature(options_.classification, mesh_, classification_);
     const std::vector<EnergyTerm*> terms{&tension, &bending, &deflation, &feature};
-    result_.coarse_reports.push_back(evolve_snake(
-        snake, mesh_, surface_, normals_, terms,
-        {.segment_length = segment, .side = side, .max_iterations = options_.max_iterations}));
-    result_.coarse.push_back(std::move(snake));
-    result_.sides.push_back(side);
+    return evolve_snake(snake, mesh_, surface_, normals_, terms,
+                        {.segment_length = segment,
+                         .side = side,
+                         .max_iterations = options_.max_iterations,
+                         .obstacles = others});
   }
 
   /// The side of an open snake with more relief, by the classification sampled across it at
@@ -177,13 +184,16 @@ OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQ
   AttractionEnergy attraction(options.attraction, mesh, surface, p, reach, 0.5 * edge);
   const std::vector<EnergyTerm*> terms{&tension, &bending, &feature, &attraction};
   OptimisedContours result;
-  for (std::size_t k = 0; k < snakes.size(); ++k) {
-    SnakeCurve snake = resample(surface, snakes[k], edge);
-    result.reports.push_back(evolve_snake(
-        snake, mesh, surface, normals, terms,
-        {.segment_length = edge, .side = sides[k], .max_iterations = options.max_iterations}));
-    result.curves.push_back(std::move(snake));
-  }
+  for (const SnakeCurve& snake : snakes) result.curves.push_back(resample(surface, snake, edge));
+  result.reports.resize(snakes.size());
+  detail::evolve_apart(result.curves, sides,
+                       [&](std::size_t k, SnakeCurve& snake, std::span<const SnakeCurve> others) {
+                         result.reports[k] = evolve_snake(snake, mesh, surface, normals, terms,
+                                                          {.segment_length = edge,
+                                                           .side = sides[k],
+                                                           .max_iterations = options.max_iterations,
+                                                           .obstacles = others});
+                       });
   return result;
 }
 

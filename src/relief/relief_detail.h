@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <initializer_list>
+#include <numeric>
+#include <span>
 #include <vector>
 
 #include "../core/detail/statistics.h"
@@ -27,6 +29,26 @@ SnakeSide side_scoring_more(const SnakeCurve& snake, const SurfaceMesh& mesh,
     }
   }
   return left >= 0 ? SnakeSide::Left : SnakeSide::Right;
+}
+
+/// Evolves each of a relief's snakes in turn by `evolve(k, snake, others)`, those moving
+/// outwards (in the relief's holes) first, each given the others as they stand, to keep
+/// clear of (EvolutionOptions::obstacles): the contours never cross, and a contour moving in
+/// meets the holes' contours on the relief rather than inside the holes.
+template <class Evolve>
+void evolve_apart(std::vector<SnakeCurve>& snakes, std::span<const SnakeSide> sides,
+                  Evolve evolve) {
+  std::vector<std::size_t> order(snakes.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_partition(order.begin(), order.end(),
+                        [&](std::size_t k) { return sides[k] == SnakeSide::Outside; });
+  for (std::size_t k : order) {
+    std::vector<SnakeCurve> others;
+    for (std::size_t j = 0; j < snakes.size(); ++j) {
+      if (j != k) others.push_back(snakes[j]);
+    }
+    evolve(k, snakes[k], std::span<const SnakeCurve>(others));
+  }
 }
 
 }  // namespace reliefseg::detail

@@ -83,14 +83,20 @@ class SmoothedTracer {
       snakes.push_back(initial_snake(mesh_, surface_, contour, segment));
     }
     const std::vector<bool> holes = hole_contours(mesh_, snakes);
+    ReliefBoundary& b = result_.boundary;
     for (std::size_t k = 0; k < snakes.size(); ++k) {
       SnakeCurve snake = resample(smoothed.surface, carried_to(smoothed.mesh, snakes[k]), segment);
-      const SnakeSide side = !snake.closed ? rising_side(smoothed, snake)
-                             : holes[k]    ? SnakeSide::Outside
-                                           : SnakeSide::Enclosed;
-      evolve_on(smoothed, std::move(snake), side, segment);
+      b.sides.push_back(!snake.closed ? rising_side(smoothed, snake)
+                        : holes[k]    ? SnakeSide::Outside
+                                      : SnakeSide::Enclosed);
+      result_.on_smoothed.push_back(std::move(snake));
     }
-    ReliefBoundary& b = result_.boundary;
+    b.coarse_reports.resize(snakes.size());
+    detail::evolve_apart(result_.on_smoothed, b.sides,
+                         [&](std::size_t k, SnakeCurve& snake, std::span<const SnakeCurve> others) {
+                           b.coarse_reports[k] =
+                               evolve_on(smoothed, snake, b.sides[k], segment, others);
+                         });
     for (const SnakeCurve& s : result_.on_smoothed) b.coarse.push_back(carried_to(mesh_, s));
     result_.step_support = step_support(smoothed);
     b.coarse_seconds = seconds_since(start);
@@ -103,8 +109,8 @@ class SmoothedTracer {
 
  private:
   /// The smooth-background snake's coarse and refinement phases for one contour.
-  void evolve_on(const SmoothedSurface& smoothed, SnakeCurve snake, SnakeSide side,
-                 double segment) {
+  EvolutionReport evolve_on(const SmoothedSurface& smoothed, SnakeCurve& snake, SnakeSide side,
+                            double segment, std::span<const SnakeCurve> others) {
     TensionEnergy tension(options_.tension);
     BendingEnergy bending(options_.bending);
     DeflationEnergy deflation(options_.deflation, {&tension, &bending});
@@ -117,14 +123,14 @@ class SmoothedTracer {
         segment *= 0.5;
         snake = resample(smoothed.surface, snake, segment);
       }
-      report = evolve_snake(
-          snake, smoothed.mesh, smoothed.surface, smoothed.normals, terms,
-          {.segment_length = segment, .side = side, .max_iterations = options_.max_iterations});
+      report = evolve_snake(snake, smoothed.mesh, smoothed.surface, smoothed.normals, terms,
+                            {.segment_length = segment,
+                             .side = side,
+                             .max_iterations = options_.max_iterations,
+                             .obstacles = others});
       if (!report.converged) ++unsettled_;
     }
-    result_.on_smoothed.push_back(std::move(snake));
-    result_.boundary.coarse_reports.push_back(report);
-    result_.boundary.sides.push_back(side);
+    return report;
   }
 
   /// The side of an open snake towards which the smoothed surface rises, sampled across it at

@@ -13,6 +13,12 @@ namespace reliefseg {
 
 namespace {
 
+/// A snaxel's frame and candidates are found again at its visit when its neighbours' moves
+/// have turned its inward direction by more than about 1.8 degrees (cosine 0.9995): finding
+/// them again after every such move took 30% longer on the seven scenes and changed the
+/// contours as little (docs/snakes.md).
+constexpr double kRefreshCosine = 0.9995;
+
 Vec3 interpolated_normal(const SurfaceMesh& mesh, const VertexData<Vec3>& normals,
                          const SurfacePoint& p) {
   const auto corners = mesh.face_vertices(p.face);
@@ -153,7 +159,8 @@ class GreedyEvolution {
   /// One pass over the snaxels, in order; returns how many moved. Each snaxel's frame depends
   /// on its neighbours, so the frames and candidates of all snaxels are first found in
   /// parallel from the curve as it stands (the closest-point queries are most of the time);
-  /// a snaxel whose neighbour has moved since gets its own found again when it is visited.
+  /// a snaxel whose neighbours' moves since have turned its frame (kRefreshCosine) gets its
+  /// own found again when it is visited.
   std::size_t iterate() {
     const double sign = side_sign(curve_, mesh_, normals_, options_.side);
     const std::size_t n = curve_.size();
@@ -173,12 +180,13 @@ class GreedyEvolution {
     std::size_t moves = 0;
     std::vector<double> total;
     for (std::size_t i = 0; i < n; ++i) {
-      const SnaxelFrame frame = frame_at(curve_, i, mesh_, normals_, sign);
-      if (frame.inward.squaredNorm() == 0) continue;
-      if (frame.inward != frames_[i].inward) {
-        frames_[i] = frame;
+      const SnaxelFrame now = frame_at(curve_, i, mesh_, normals_, sign);
+      if (now.inward.squaredNorm() == 0) continue;
+      if (now.inward.dot(frames_[i].inward) < kRefreshCosine) {
+        frames_[i] = now;
         place_candidates(i);
       }
+      const SnaxelFrame& frame = frames_[i];
       const std::span<const ClosestPoint> candidates(candidates_.data() + i * width(), width());
       const SnaxelContext context{curve_,    i, frame.normal, frame.inward, options_.segment_length,
                                   candidates};
@@ -234,24 +242,35 @@ class GreedyEvolution {
   }
 
   /// Whether moving snaxel i to p keeps its two new segments a quarter segment away from
-  /// every segment of the curve that does not share a snaxel with them.
+  /// every segment of the curve that does not share a snaxel with them, and from every
+  /// segment of the obstacles.
   bool keeps_simple(std::size_t i, const Vec3& p) const {
-    const std::size_t n = curve_.size();
     const std::size_t prev = curve_.previous(i), next = curve_.next(i);
     const Vec3& a = curve_.position(prev);
     const Vec3& b = curve_.position(next);
     const double clearance = 0.25 * options_.segment_length;
     const double reach = (a - p).norm() + (b - p).norm() + clearance;
-    const std::size_t segments = curve_.closed ? n : n - 1;
-    for (std::size_t j = 0; j < segments; ++j) {
+    // Whether segment (j, j + 1) of `other` is clear of the new segments (a, p) and (p, b).
+    auto clear = [&](const SnakeCurve& other, std::size_t j) {
+      const Vec3& q = other.position(j);
+      const Vec3& r = other.position((j + 1) % other.size());
+      if ((q - p).norm() > reach + (r - q).norm()) return true;  // too far to come close
+      return segment_distance(a, p, q, r) >= clearance && segment_distance(p, b, q, r) >= clearance;
+    };
+    auto segments = [](const SnakeCurve& c) {
+      return c.size() < 2 ? 0 : c.closed ? c.size() : c.size() - 1;
+    };
+    const std::size_t n = curve_.size();
+    for (std::size_t j = 0; j < segments(curve_); ++j) {
       const std::size_t k = (j + 1) % n;
       // Segments (prev, i) and (i, next) and those touching prev or next are adjacent.
       if (j == prev || j == i || k == i || k == prev || j == next || k == next) continue;
-      const Vec3& q = curve_.position(j);
-      const Vec3& r = curve_.position(k);
-      if ((q - p).norm() > reach + (r - q).norm()) continue;  // too far to come close
-      if (segment_distance(a, p, q, r) < clearance || segment_distance(p, b, q, r) < clearance)
-        return false;
+      if (!clear(curve_, j)) return false;
+    }
+    for (const SnakeCurve& other : options_.obstacles) {
+      for (std::size_t j = 0; j < segments(other); ++j) {
+        if (!clear(other, j)) return false;
+      }
     }
     return true;
   }

@@ -61,6 +61,25 @@ TEST(SnakeEvolution, ACoarseSnakeShrinksOntoTheClassificationBoundary) {
   }
 }
 
+TEST(SnakeEvolution, AShrinkingSnakeStopsAQuarterSegmentOffAnotherContour) {
+  // The snake of the test above, with another contour between it and the disc: it shrinks
+  // onto that contour and stays a quarter segment (0.01) off it, never across.
+  const DiscScene s;
+  const CoarseTerms terms(s);
+  const double segment = 0.04, wall = 0.3;
+  const std::vector<SnakeCurve> others{
+      initial_snake(s.mesh, s.surface, test::circle(0.5, 0.5, wall, 48), 0.02)};
+  SnakeCurve snake = initial_snake(s.mesh, s.surface, test::circle(0.5, 0.5, 0.42, 12), segment);
+  const EvolutionReport report = evolve_snake(snake, s.mesh, s.surface, s.normals, terms.all,
+                                              {.segment_length = segment, .obstacles = others});
+  EXPECT_TRUE(report.converged) << report.iterations;
+  for (std::size_t i = 0; i < snake.size(); ++i) {
+    const double r = (snake.position(i) - Vec3(0.5, 0.5, 0)).norm();
+    EXPECT_GT(r, wall + 0.25 * segment - 0.001) << i;
+    EXPECT_LT(r, wall + 0.035) << i;
+  }
+}
+
 TEST(SnakeEvolution, AnOpenSnakeMovesToItsSideUpToAStraightBoundary) {
   const DiscScene s;
   // 'Relief' above y = 0.5; a line across the plane at y = 0.1, moving up (its left when
@@ -86,14 +105,15 @@ TEST(SnakeEvolution, AnOpenSnakeMovesToItsSideUpToAStraightBoundary) {
 }
 
 /// Checks that each visit sees the frame of the curve as it stands then (neighbours moved
-/// earlier in the same pass included), and candidates that lie along it.
+/// earlier in the same pass included), within the 1.8 degrees the evolution lets it turn
+/// before finding it again, and candidates that lie along it.
 class FrameProbe : public EnergyTerm {
  public:
   explicit FrameProbe(const DiscScene& s) : EnergyTerm(0), scene_(s) {}
   void begin_snaxel(const SnaxelContext& at) override {
     const SnaxelFrame now =
         snaxel_frames(at.curve, scene_.mesh, scene_.normals, SnakeSide::Enclosed)[at.index];
-    stale_ += now.inward != at.inward;
+    stale_ += now.inward.dot(at.inward) < 0.9995;  // never refreshed: 386 of the visits
     const Vec3 step = at.candidates.back().position - at.curve.position(at.index);
     misplaced_ += step.normalized().dot(at.inward) < 0.99;  // the plane's closest point
     ++visits_;
