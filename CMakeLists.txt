@@ -88,6 +88,7 @@ add_library(reliefseg STATIC
   src/learn/cross_validation.cpp
   src/learn/feature_selection.cpp
   src/learn/svm_grid_search.cpp
+  src/snake/pinch_split.cpp
   src/snake/snake_curve.cpp
   src/snake/energy_terms.cpp
   src/snake/snake_evolution.cpp

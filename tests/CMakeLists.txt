@@ -24,6 +24,7 @@ add_executable(reliefseg_tests
   learn/svm_classifier_test.cpp
   learn/cross_validation_test.cpp
   learn/feature_selection_test.cpp
+  snake/pinch_split_test.cpp
   snake/snake_curve_test.cpp
   snake/energy_terms_test.cpp
   snake/snake_evolution_test.cpp

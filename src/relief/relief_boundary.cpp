@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -12,6 +13,7 @@
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/relief/contour_region.h"
 #include "reliefseg/relief/relief_height.h"
+#include "reliefseg/snake/pinch_split.h"
 #include "reliefseg/texture/texture_features.h"
 
 namespace reliefseg {
@@ -20,6 +22,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using detail::seconds_since;
+
+/// The fewest relief-classified vertices a part of a split contour must enclose.
+constexpr std::size_t kMinPartVertices = 20;
 
 /// The smallest radius of the contour optimisation's planarity balls, in mean edge lengths.
 constexpr double kMinBallEdges = 2;
@@ -85,6 +90,7 @@ class BoundaryTracer {
                                coarse(snake, result_.sides[k], segment, others);
                          });
     result_.coarse = std::move(snakes);
+    if (options_.pinch_gap > 0) split_pinched(segment);
     result_.coarse_seconds = seconds_since(start);
     start = Clock::now();
     result_.relief_height = options_.relief_height > 0 ? options_.relief_height : estimate_height();
@@ -107,6 +113,57 @@ class BoundaryTracer {
                          .side = side,
                          .max_iterations = options_.max_iterations,
                          .obstacles = others});
+  }
+
+  /// Splits the enclosing coarse contours that pinched themselves between two reliefs
+  /// (snake/pinch_split.h; a part is kept when most of the vertices it encloses, at least
+  /// kMinPartVertices, are classified relief), and evolves the parts on, apart from the
+  /// others; each part's report counts its contour's iterations and seconds before the split.
+  void split_pinched(double segment) {
+    std::vector<SnakeCurve> snakes;
+    std::vector<SnakeSide> sides;
+    std::vector<EvolutionReport> reports;
+    std::vector<bool> parts;
+    auto background = [&](const Vec3& p) {
+      return interpolate(mesh_, classification_, surface_.closest(p).point) < 0;
+    };
+    auto keep = [&](const SnakeCurve& part) {
+      const std::vector<int> inside =
+          contour_region(mesh_, {part}, std::array{SnakeSide::Enclosed});
+      std::size_t enclosed = 0, relief = 0;
+      for (std::size_t i = 0; i < inside.size(); ++i) {
+        enclosed += inside[i] != 0;
+        relief += inside[i] != 0 && labels_[i] != 0;
+      }
+      return relief >= kMinPartVertices && 2 * relief >= enclosed;
+    };
+    for (std::size_t k = 0; k < result_.coarse.size(); ++k) {
+      std::vector<SnakeCurve> split{result_.coarse[k]};
+      if (result_.sides[k] == SnakeSide::Enclosed) {
+        split = split_pinches(result_.coarse[k], mesh_, normals_, options_.pinch_gap * segment,
+                              background, keep);
+      }
+      for (SnakeCurve& part : split) {
+        parts.push_back(split.size() > 1);
+        snakes.push_back(std::move(part));
+        sides.push_back(result_.sides[k]);
+        reports.push_back(result_.coarse_reports[k]);
+      }
+    }
+    if (snakes.size() == result_.coarse.size()) return;
+    detail::evolve_apart(snakes, sides,
+                         [&](std::size_t k, SnakeCurve& snake, std::span<const SnakeCurve> others) {
+                           if (!parts[k]) return;
+                           snake = resample(surface_, snake, segment);
+                           const EvolutionReport on = coarse(snake, sides[k], segment, others);
+                           reports[k] = {.iterations = reports[k].iterations + on.iterations,
+                                         .converged = on.converged,
+                                         .moves = on.moves,
+                                         .seconds = reports[k].seconds + on.seconds};
+                         });
+    result_.coarse = std::move(snakes);
+    result_.sides = std::move(sides);
+    result_.coarse_reports = std::move(reports);
   }
 
   /// The side of an open snake with more relief, by the classification sampled across it at

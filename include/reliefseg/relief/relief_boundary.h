@@ -51,6 +51,9 @@ struct ReliefBoundaryOptions {
   double deflation = 1;
   double classification = 3;  ///< eq. 14
   int max_iterations = 400;   ///< coarse phase, per contour
+  /// A closed coarse contour that pinched itself between two reliefs within this many coarse
+  /// segments is split there (snake/pinch_split.h) and its parts evolve on; 0 = never split.
+  double pinch_gap = 0.75;
   /// Reach 2 h, not the paper's h: the coarse contour stops where the labels change, and the
   /// classifier's boundary lies up to r/2 or more off the foot (docs/classification.md; the
   /// figures are in docs/snakes.md).
@@ -60,9 +63,10 @@ struct ReliefBoundaryOptions {
 /// The relief boundary found by the two snake phases of the classification approach (or, for
 /// the smoothing approach, its coarse contours mapped back and optimised).
 struct ReliefBoundary {
-  std::vector<SnakeCurve> coarse;  ///< after the coarse evolution, one per contour
-  std::vector<SnakeCurve> final;   ///< after the contour optimisation
-  std::vector<SnakeSide> sides;    ///< the side each snake moved into
+  /// After the coarse evolution, one per contour, or more where a contour split at a pinch.
+  std::vector<SnakeCurve> coarse;
+  std::vector<SnakeCurve> final;  ///< after the contour optimisation
+  std::vector<SnakeSide> sides;   ///< the side each snake moved into
   std::vector<EvolutionReport> coarse_reports, final_reports;
   double relief_height = 0;  ///< h used (estimated or given), model units
   bool height_estimated = false;
