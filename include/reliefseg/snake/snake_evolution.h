@@ -44,15 +44,15 @@ struct EvolutionReport {
 /// energy (staying put unless a candidate is strictly better). Every snaxel's candidates are
 /// found in parallel at the start of the iteration, and found again for a snaxel whose
 /// neighbours' moves since have turned its inward direction by more than 1.8 degrees (the
-/// result does not depend on the threads). A candidate whose
-/// two new segments would come within a quarter segment of a segment of the curve they do not
-/// touch, or of the obstacles, is skipped, so the curve stays simple and off the others. The ends
-/// of an open snake that lie on the mesh boundary slide along it, never more than a step ahead of
-/// their neighbour along the slide. The curve is resampled to the segment length after every
-/// iteration. Stops when at most `converged_moves` of the snaxels moved, when the moves' net
-/// advance across the curve stayed under 2% of a step per snaxel in each of 10 iterations or over
-/// the last 10 together (both converged), or after `max_iterations`. \throw InvalidInput if
-/// segment_length is not positive, candidates < 1, the curve has fewer
+/// result does not depend on the threads). A candidate whose two new segments would come
+/// within a quarter segment of a segment of the curve they do not touch, or of the obstacles,
+/// is skipped, so the curve stays simple and off the others. The ends of an open snake that
+/// lie on the mesh boundary slide along it, never more than a step ahead of their neighbour
+/// along the slide. The curve is resampled to the segment length after every iteration.
+/// Stops when at most `converged_moves` of the snaxels moved, when the moves' net advance
+/// across the curve stayed under 2% of a step per snaxel in each of 10 iterations or over the
+/// last 10 together (both converged), or after `max_iterations`.
+/// \throw InvalidInput if segment_length is not positive, candidates < 1, the curve has fewer
 ///        than 3 (closed) or 2 (open) snaxels, or side is Enclosed or Outside for an open
 ///        curve.
 EvolutionReport evolve_snake(SnakeCurve& curve, const SurfaceMesh& mesh,
