@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
@@ -46,6 +47,17 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   if (!(sum > 0)) return {1, 0, 0};
   const double v = vb / sum, w = vc / sum;
   return {1 - v - w, v, w};
+}
+
+/// The point of the triangle with corners `corners` nearest p: its barycentric coordinates
+/// and position.
+std::pair<Vec3, Vec3> nearest_on_triangle(const SurfaceMesh& mesh, const Vec3& p,
+                                          const std::array<Vertex, 3>& corners) {
+  const Vec3& pa = mesh.position(corners[0]);
+  const Vec3& pb = mesh.position(corners[1]);
+  const Vec3& pc = mesh.position(corners[2]);
+  const Vec3 bary = closest_on_triangle(p, pa, pb, pc);
+  return {bary, bary[0] * pa + bary[1] * pb + bary[2] * pc};
 }
 
 }  // namespace
@@ -96,12 +108,7 @@ ClosestPoint ClosestPointQuery::closest(const Vec3& p) const {
 }
 
 ClosestPoint ClosestPointQuery::on_face(const Vec3& p, Face f) const {
-  const auto [a, b, c] = mesh_.face_vertices(f);
-  const Vec3& pa = mesh_.position(a);
-  const Vec3& pb = mesh_.position(b);
-  const Vec3& pc = mesh_.position(c);
-  const Vec3 bary = closest_on_triangle(p, pa, pb, pc);
-  const Vec3 q = bary[0] * pa + bary[1] * pb + bary[2] * pc;
+  const auto [bary, q] = nearest_on_triangle(mesh_, p, mesh_.face_vertices(f));
   return {{f, bary}, q, (q - p).norm()};
 }
 
@@ -160,12 +167,7 @@ ClosestPoint ClosestPointQuery::search(const Vec3& p, ClosestPoint best) const {
       continue;
     }
     for (Index i = node.first; i < node.first + node.count; ++i) {
-      const auto [a, b, c] = corners_[i];
-      const Vec3& pa = mesh_.position(a);
-      const Vec3& pb = mesh_.position(b);
-      const Vec3& pc = mesh_.position(c);
-      const Vec3 bary = closest_on_triangle(p, pa, pb, pc);
-      const Vec3 q = bary[0] * pa + bary[1] * pb + bary[2] * pc;
+      const auto [bary, q] = nearest_on_triangle(mesh_, p, corners_[i]);
       const double squared = (q - p).squaredNorm();
       if (squared < best_squared) {
         best_squared = squared;

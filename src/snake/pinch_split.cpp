@@ -60,13 +60,16 @@ class Splitter {
 
  private:
   std::size_t ahead(std::size_t from, std::size_t to) const { return (to + n_ - from) % n_; }
+  /// The next snaxel forward (direction > 0) or back.
+  std::size_t step(std::size_t i, int direction) const {
+    return direction > 0 ? (i + 1) % n_ : (i + n_ - 1) % n_;
+  }
 
   /// Moves (a, b) one snaxel along the strand (a by `direction`, b the other way, or only
   /// one of them where the two sides are sampled apart) while the sides stay within the gap
   /// and both parts keep kMinPart snaxels.
   bool follow(std::size_t& a, std::size_t& b, int direction) const {
-    const std::size_t na = (a + n_ + std::size_t(direction + int(n_))) % n_;
-    const std::size_t nb = (b + n_ + std::size_t(int(n_) - direction)) % n_;
+    const std::size_t na = step(a, direction), nb = step(b, -direction);
     std::size_t best_a = a, best_b = b;
     double best = gap_;
     for (const auto& [x, y] : {std::pair{na, nb}, std::pair{na, b}, std::pair{a, nb}}) {

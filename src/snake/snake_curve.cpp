@@ -124,7 +124,7 @@ SnakeCurve resample(const ClosestPointQuery& surface, const SnakeCurve& curve,
       const bool last = segment + 1 >= (curve.closed ? curve.size() : curve.size() - 1);
       if (s <= start + length || last) {
         const double t = length > 0 ? std::clamp((s - start) / length, 0.0, 1.0) : 0.0;
-        // The tree search starting from the segment's first snaxel's face (exact, faster).
+        // The tree search, pruned from the start by the segment's first snaxel's face.
         result.snaxels.push_back(
             surface.closest(a + t * (b - a), curve.snaxels[segment].point.face));
         break;
