@@ -82,6 +82,7 @@ class BoundaryTracer {
       result_.sides.push_back(!snakes[k].closed ? relief_side(snakes[k])
                               : holes[k]        ? SnakeSide::Outside
                                                 : SnakeSide::Enclosed);
+      if (!holes[k]) check_on_background(snakes[k], k);
     }
     result_.coarse_reports.resize(snakes.size());
     detail::evolve_apart(snakes, result_.sides,
@@ -164,6 +165,41 @@ class BoundaryTracer {
     result_.coarse = std::move(snakes);
     result_.sides = std::move(sides);
     result_.coarse_reports = std::move(reports);
+  }
+
+  /// Refuses a contour around the relief, or an open one, that runs over surface classified
+  /// relief for more than the texture radius: it crosses the relief (or lies within the
+  /// classifier's halo round it), and the coarse snake, on labels that are relief all the way
+  /// in, would run across the relief. Shorter stretches are specks and the halo's edge. A
+  /// contour in a hole is not checked: the halo fills narrow holes.
+  void check_on_background(const SnakeCurve& snake, std::size_t k) const {
+    const double spacing = 0.5 * mean_edge_length(mesh_);
+    double run = 0, longest = 0, first = -1;  // first: the run the curve starts with
+    const std::size_t segments = snake.closed ? snake.size() : snake.size() - 1;
+    for (std::size_t i = 0; i < segments; ++i) {
+      const Vec3& a = snake.position(i);
+      const Vec3 ab = snake.position(snake.next(i)) - a;
+      const int samples = std::max(1, int(std::ceil(ab.norm() / spacing)));
+      for (int j = 0; j < samples; ++j) {
+        const ClosestPoint q =
+            surface_.closest(a + (j + 0.5) / samples * ab, snake.snaxels[i].point.face);
+        if (interpolate(mesh_, classification_, q.point) > 0) {
+          run += ab.norm() / samples;
+          longest = std::max(longest, run);
+        } else {
+          if (first < 0) first = run;
+          run = 0;
+        }
+      }
+    }
+    if (snake.closed && first > 0) longest = std::max(longest, first + run);  // wraps round
+    if (longest > radius_) {
+      throw InvalidInput(fmt::format(
+          "contour {} runs over {:.3g} of surface classified as relief, more than the texture "
+          "radius {:.3g}: it crosses the relief or comes within the classification's halo "
+          "round it; draw it on the background, clear of the relief",
+          k, longest, radius_));
+    }
   }
 
   /// The side of an open snake with more relief, by the classification sampled across it at

@@ -344,6 +344,18 @@ TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
     EXPECT_NE(bad.err.find(expected), std::string::npos) << bad.err;
     EXPECT_FALSE(fs::exists(nowhere));
   }
+  // A contour round the right half of the bird, across its body and branch: the
+  // classification approach refuses it (the smoothing approach has no labels to tell).
+  const fs::path across = dir_ / "across.json";
+  std::ofstream(across)
+      << R"({"contours": [{"closed": true, "points": [[50,4,0],[97,4,0],[97,66,0],[50,66,0]]}]})";
+  const CliRun crossing =
+      run("extract " + quoted(bird / "mesh.ply") + " --spots " + quoted(bird / "spots.json") +
+          " --contour " + quoted(across) + " --method classify -o " + quoted(dir_ / "across"));
+  EXPECT_EQ(crossing.code, 3) << crossing.err;
+  EXPECT_EQ(lines(crossing.err), 1u) << crossing.err;
+  EXPECT_NE(crossing.err.find("classified as relief"), std::string::npos) << crossing.err;
+  EXPECT_FALSE(fs::exists(dir_ / "across"));
 }
 
 TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {

@@ -94,6 +94,12 @@ TEST(ReliefBoundary, RefusesUnusableInput) {
   EXPECT_THROW(
       trace_relief_boundary(scene.mesh, scene.labels, 0.08, contour, {.relief_height = -1}),
       InvalidInput);
+  // A contour across the disc (its lower arc on the relief): refused, whatever h.
+  for (double h : {0.0, DiscRelief::kHeight}) {
+    EXPECT_THROW(trace_relief_boundary(scene.mesh, scene.labels, 0.08,
+                                       {test::circle(0.5, 0.75, 0.2, 16)}, {.relief_height = h}),
+                 InvalidInput);
+  }
   // Nothing but background: no step to measure.
   const std::vector<int> background(scene.mesh.n_vertices(), 0);
   EXPECT_THROW(trace_relief_boundary(scene.mesh, background, 0.08, contour), InvalidInput);
