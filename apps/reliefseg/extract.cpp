@@ -86,13 +86,9 @@ nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const Re
                       double total) {
   const ReliefBoundary& b = x.boundary;
   nlohmann::json problems = nlohmann::json::array();
-  // One part per closed contour around a relief (not those in its holes), or one between open
-  // contours.
-  const auto around = std::size_t(std::count(b.sides.begin(), b.sides.end(), SnakeSide::Enclosed));
-  const std::size_t expected = std::max<std::size_t>(1, around);
-  if (x.failure.empty() && x.relief_components != expected) {
+  if (x.failure.empty() && x.relief_components != x.expected_components) {
     problems.push_back(fmt::format("the relief region has {} connected parts, {} expected",
-                                   x.relief_components, expected));
+                                   x.relief_components, x.expected_components));
   }
   for (std::size_t i = 0; i < b.final_reports.size(); ++i) {
     if (!b.coarse_reports[i].converged || !b.final_reports[i].converged) {
@@ -182,7 +178,8 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       "relief's foot and cut the mesh along it. classify: classify the vertices from the "
       "training spots, coarse evolution on the classification, optimisation on integral "
       "planarity. smooth: smooth the texture away, find the step on the smoothed mesh, map "
-      "back and optimise. auto: smooth, and classify if its checks fail (needs --spots). A "
+      "back and optimise. auto: smooth, and classify if its checks fail or its region has more "
+      "parts than contours round the relief (needs --spots). A "
       "failed smooth or auto run writes report.json saying why and exits with 4");
   command->add_option("MESH", c->mesh, "mesh file")->required();
   command->add_option("--spots", c->spots,

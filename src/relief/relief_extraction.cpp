@@ -67,6 +67,12 @@ void cut_out(const SurfaceMesh& mesh, ReliefExtraction& result) {
   if (inside == mesh.n_vertices()) {
     throw InvalidInput("the contours enclose the whole mesh: no background is left");
   }
+  // One part per closed contour around a relief (not those in its holes), or one between
+  // open contours.
+  const auto& sides = result.boundary.sides;
+  result.expected_components = std::max<std::size_t>(
+      1, std::size_t(std::count(sides.begin(), sides.end(), SnakeSide::Enclosed)));
+  result.relief_components = 0;
   const Regions regions = label_regions(mesh, result.labels);
   std::vector<char> seen(regions.count, 0);
   for (Vertex v : mesh.vertices()) {
@@ -94,7 +100,8 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<Spo
     result.smoothing = trace_smoothed_boundary(mesh, contours, options.smoothing);
     result.boundary = result.smoothing->boundary;
     const std::string& failure = result.smoothing->failure;
-    if (!failure.empty() && options.method == ExtractionMethod::Auto && spots) {
+    const bool auto_fallback = options.method == ExtractionMethod::Auto && spots;
+    if (!failure.empty() && auto_fallback) {
       result.fallback = failure;
       classify_and_trace(mesh, *spots, contours, options, result);
     } else if (!failure.empty()) {
@@ -103,6 +110,16 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<Spo
               ? fmt::format("{} (no training spots to fall back on classification)", failure)
               : failure;
       return result;
+    } else if (auto_fallback) {
+      // A region in more parts than the contours round it is most often smoothing's snake
+      // caught in what is left of the texture, on its way from a contour far from the relief,
+      // and run over the relief or pinched into strands (docs/smoothing.md).
+      progress(options, "cutting the relief out");
+      cut_out(mesh, result);
+      if (result.relief_components <= result.expected_components) return result;
+      result.fallback = fmt::format("the relief region has {} connected parts, {} expected",
+                                    result.relief_components, result.expected_components);
+      classify_and_trace(mesh, *spots, contours, options, result);
     }
   }
   progress(options, "cutting the relief out");

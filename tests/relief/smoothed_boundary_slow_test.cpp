@@ -1,9 +1,10 @@
 // The smoothing approach on every synthetic scene, and the automatic choice on the weak step
-// (label "slow").
+// and on rough contours (label "slow").
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
+#include "reliefseg/core/errors.h"
 #include "reliefseg/eval/boundary_distance.h"
 #include "reliefseg/eval/label_scores.h"
 #include "reliefseg/relief/relief_extraction.h"
@@ -83,6 +84,49 @@ TEST(SmoothedBoundaryScenes, TheWeakStepFailsBySmoothingAndAutoFallsBackOnClassi
   const double kappa = score_labels(truth_of(scene), x.labels).kappa;
   std::printf("auto: kappa %.3f\n", kappa);
   EXPECT_GE(kappa, 0.95);  // the classification approach's floor (relief_classification_slow_test)
+}
+
+TEST(SmoothedBoundaryScenes, AutoOnARoughRectangleFarFromTheRelief) {
+  // A user's rough contour: four points, 8 mm (2.3 r) beyond the bird's bounding box on the
+  // plaque, so farther still from its concave parts; with the scene's contour in the hole.
+  // Smoothing's snake, caught on its way by what is left of the dimples, pinches into strands
+  // (docs/smoothing.md); Auto then classifies.
+  const ReliefScene scene = make_scene(find_scene("bird-dimples"));
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (Vertex v : scene.mesh.vertices()) {
+    if (scene.labels[v.idx()])
+      lo = lo.cwiseMin(scene.mesh.position(v)), hi = hi.cwiseMax(scene.mesh.position(v));
+  }
+  const auto rectangle = [](double x0, double y0, double x1, double y1) {
+    return Curve{.closed = true, .points = {{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}}};
+  };
+  const double m = 8;
+  ASSERT_EQ(scene.hole_contours, 1u);
+  const std::vector<Curve> rough{rectangle(lo.x() - m, lo.y() - m, hi.x() + m, hi.y() + m),
+                                 scene.contours.back()};
+  const SpotVertices spots = resolve_spots(scene.mesh, scene.spots);
+  const ReliefExtraction x =
+      extract_relief(scene.mesh, spots, rough, {.method = ExtractionMethod::Auto});
+  ASSERT_TRUE(x.failure.empty()) << x.failure;
+  std::vector<Curve> final;
+  for (const SnakeCurve& c : x.boundary.final) final.push_back(to_curve(c));
+  const double e = scene.mean_edge_length;
+  const BoundaryDistance d = boundary_distance(final, scene.boundary, 0.25 * e, e);
+  const double kappa = score_labels(truth_of(scene), x.labels).kappa;
+  std::printf("rough rectangle: %s (fallback: %s), final %.2f/%.2f, kappa %.3f\n",
+              x.method == ExtractionMethod::Classify ? "classify" : "smooth", x.fallback.c_str(),
+              d.predicted_to_truth.mean, d.predicted_to_truth.p95, kappa);
+  EXPECT_EQ(x.relief_components, 1u);
+  EXPECT_GE(kappa, 0.95);  // the targets
+  EXPECT_LE(d.predicted_to_truth.mean, 0.75);
+  EXPECT_LE(d.predicted_to_truth.p95, 2);
+  // A rectangle round the right half of the bird crosses its body and branch: refused, by
+  // either approach (smoothing finds the region it bounds below the background beside it and
+  // Auto classifies, which finds the contour on relief).
+  const std::vector<Curve> across{rectangle(50, lo.y() - m, hi.x() + m, hi.y() + m)};
+  for (ExtractionMethod method : {ExtractionMethod::Auto, ExtractionMethod::Classify}) {
+    EXPECT_THROW(extract_relief(scene.mesh, spots, across, {.method = method}), InvalidInput);
+  }
 }
 
 }  // namespace

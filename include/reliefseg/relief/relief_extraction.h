@@ -35,16 +35,19 @@ struct ReliefExtraction {
   ReliefBoundary boundary;            ///< the boundary of the approach that gave the result
   std::vector<int> labels;            ///< per vertex: 1 = inside the relief region
   CutMeshes cut;                      ///< the mesh cut along the final contours
-  std::size_t relief_components = 0;  ///< connected parts of the relief region (1 expected)
-  std::size_t speck_vertices = 0;     ///< vertices of specks moved to the side around them
-  double region_seconds = 0;          ///< the region and the cut
+  std::size_t relief_components = 0;  ///< connected parts of the relief region
+  /// One per closed contour round the relief (not those in its holes); one for open contours.
+  std::size_t expected_components = 0;
+  std::size_t speck_vertices = 0;  ///< vertices of specks moved to the side around them
+  double region_seconds = 0;       ///< the region and the cut
 };
 
 /// Finds the relief boundary by `options.method` and cuts the relief out: Classify classifies
 /// the vertices from the spots (relief/relief_classification.h) and moves each initial
 /// contour to the relief boundary (relief/relief_boundary.h); Smooth runs
 /// relief/smoothed_boundary.h and, if its checks fail, returns the failure instead of a relief;
-/// Auto runs Smooth and falls back on Classify when its checks fail and spots are given. Then
+/// Auto runs Smooth and falls back on Classify when spots are given and Smooth's checks fail
+/// or its region has more connected parts than expected_components. Then
 /// the region the final contours bound (relief/contour_region.h) is cut out along them
 /// (relief/cut_mesh.h), after moving specks (regions of either side under 10 vertices, left by
 /// a contour's wiggle) to the side around them.
