@@ -87,6 +87,13 @@ class BoundaryTracer {
     result_.coarse_reports.resize(snakes.size());
     detail::evolve_apart(snakes, result_.sides,
                          [&](std::size_t k, SnakeCurve& snake, std::span<const SnakeCurve> others) {
+                           // The halo fills narrow holes: a contour in one that lies mostly
+                           // on relief labels has no edge of them to move to, and would run
+                           // out over the relief; it is left to the optimisation.
+                           if (holes[k] && 2 * on_relief(snake).length > curve_length(snake)) {
+                             result_.coarse_reports[k] = {.converged = true};
+                             return;
+                           }
                            result_.coarse_reports[k] =
                                coarse(snake, result_.sides[k], segment, others);
                          });
@@ -167,14 +174,15 @@ class BoundaryTracer {
     result_.coarse_reports = std::move(reports);
   }
 
-  /// Refuses a contour around the relief, or an open one, that runs over surface classified
-  /// relief for more than the texture radius: it crosses the relief (or lies within the
-  /// classifier's halo round it), and the coarse snake, on labels that are relief all the way
-  /// in, would run across the relief. Shorter stretches are specks and the halo's edge. A
-  /// contour in a hole is not checked: the halo fills narrow holes.
-  void check_on_background(const SnakeCurve& snake, std::size_t k) const {
+  /// How much of a snake lies on surface classified relief: in all, and its longest stretch
+  /// (sampled every half mean edge length).
+  struct OnRelief {
+    double length = 0, longest = 0;
+  };
+  OnRelief on_relief(const SnakeCurve& snake) const {
     const double spacing = 0.5 * mean_edge_length(mesh_);
-    double run = 0, longest = 0, first = -1;  // first: the run the curve starts with
+    OnRelief on;
+    double run = 0, first = -1;  // first: the stretch the curve starts with
     const std::size_t segments = snake.closed ? snake.size() : snake.size() - 1;
     for (std::size_t i = 0; i < segments; ++i) {
       const Vec3& a = snake.position(i);
@@ -185,14 +193,24 @@ class BoundaryTracer {
             surface_.closest(a + (j + 0.5) / samples * ab, snake.snaxels[i].point.face);
         if (interpolate(mesh_, classification_, q.point) > 0) {
           run += ab.norm() / samples;
-          longest = std::max(longest, run);
+          on.length += ab.norm() / samples;
+          on.longest = std::max(on.longest, run);
         } else {
           if (first < 0) first = run;
           run = 0;
         }
       }
     }
-    if (snake.closed && first > 0) longest = std::max(longest, first + run);  // wraps round
+    if (snake.closed && first > 0) on.longest = std::max(on.longest, first + run);  // wraps
+    return on;
+  }
+
+  /// Refuses a contour around the relief, or an open one, that runs over surface classified
+  /// relief for more than the texture radius: it crosses the relief (or lies within the
+  /// classifier's halo round it), and the coarse snake, on labels that are relief all the way
+  /// in, would run across the relief. Shorter stretches are specks and the halo's edge.
+  void check_on_background(const SnakeCurve& snake, std::size_t k) const {
+    const double longest = on_relief(snake).longest;
     if (longest > radius_) {
       throw InvalidInput(fmt::format(
           "contour {} runs over {:.3g} of surface classified as relief, more than the texture "

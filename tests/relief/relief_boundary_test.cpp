@@ -84,6 +84,32 @@ TEST(ReliefBoundary, OptimisationReachesTheFootAcrossAHaloOfFalseRelief) {
                InvalidInput);
 }
 
+TEST(ReliefBoundary, AContourInAHoleFilledWithReliefLabelsIsLeftToTheOptimisation) {
+  // A raised ring, its hole (foot at radius 0.07) labelled relief as the classifier's halo
+  // fills narrow holes. The hole's contour has no label edge to move out to: left to the
+  // coarse phase it would run out over the ring.
+  DiscRelief scene;
+  constexpr double kHoleFoot = 0.07, kWall = DiscRelief::kWall;
+  for (Vertex v : scene.mesh.vertices()) {
+    Vec3& p = scene.mesh.position(v);
+    const double r = std::hypot(p.x() - 0.5, p.y() - 0.5);
+    const double t = std::clamp((r - kHoleFoot) / kWall, 0.0, 1.0);
+    p.z() = std::min(p.z(), DiscRelief::kHeight * t * t * (3 - 2 * t));
+  }
+  const ReliefBoundary b =
+      trace_relief_boundary(scene.mesh, scene.labels, 0.08,
+                            {test::circle(0.5, 0.5, 0.45, 16), test::circle(0.5, 0.5, 0.04, 8)},
+                            {.relief_height = DiscRelief::kHeight});
+  ASSERT_EQ(b.final.size(), 2u);
+  EXPECT_EQ(b.sides[1], SnakeSide::Outside);
+  EXPECT_EQ(b.coarse_reports[1].iterations, 0);
+  double sum = 0;
+  for (const ClosestPoint& s : b.final[1].snaxels) {
+    sum += std::abs(std::hypot(s.position.x() - 0.5, s.position.y() - 0.5) - kHoleFoot);
+  }
+  EXPECT_LT(sum / double(b.final[1].size()), 0.015);
+}
+
 TEST(ReliefBoundary, RefusesUnusableInput) {
   const DiscRelief scene;
   const std::vector<Curve> contour{test::circle(0.5, 0.5, 0.45, 16)};

@@ -79,10 +79,13 @@ struct ReliefBoundary {
 /// segment length; h is then estimated from the step across the coarse contours
 /// (relief/relief_height.h, within 2 r) unless given; then optimise_contours. A closed contour
 /// moves into the side it encloses, or outwards if it is a hole (relief/contour_region.h); an
-/// open one into the side where the classification finds more relief. Vertex normals are
-/// angle weighted.
-/// \throw InvalidInput for an unusable contour (snake/snake_curve.h), labels that are not one
-///        0/1 per vertex, a non-positive texture radius, or a height that cannot be estimated.
+/// open one into the side where the classification finds more relief. A contour in a hole
+/// that lies mostly on relief labels (the classifier's halo fills narrow holes) skips the
+/// coarse phase: it has no edge of the labels to move to. Vertex normals are angle weighted.
+/// \throw InvalidInput for an unusable contour (snake/snake_curve.h), a contour round the
+///        relief or an open one that runs over relief labels for more than the texture radius
+///        (it crosses the relief), labels that are not one 0/1 per vertex, a non-positive
+///        texture radius, or a height that cannot be estimated.
 ReliefBoundary trace_relief_boundary(const SurfaceMesh& mesh, std::span<const int> labels,
                                      double texture_radius, const std::vector<Curve>& contours,
                                      const ReliefBoundaryOptions& options = {});
