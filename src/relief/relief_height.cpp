@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include <Eigen/Eigenvalues>
@@ -50,10 +51,13 @@ class SnaxelStep {
     std::vector<double> relief, background;
     for (Vertex v : relief_) relief.push_back((mesh_.position(v) - centroid).dot(normal));
     for (Vertex v : background_) background.push_back((mesh_.position(v) - centroid).dot(normal));
-    // The relief's top, not its wall: its 90th percentile (10th for an engraving).
-    const bool raised = detail::quantile(relief, 0.5) >= 0;
+    // The relief's top, not its wall: its 90th percentile, or its 10th for an engraving,
+    // whichever lies farther from the plane. (Not the median's sign: where the classifier's
+    // halo, at the background's height, is most of the relief-labelled vertices, the median
+    // lies on the plane's wrong side as often as not.)
+    const double top = detail::quantile(relief, 0.9), bottom = detail::quantile(relief, 0.1);
     return ReliefStep{
-        .height = detail::quantile(relief, raised ? 0.9 : 0.1),
+        .height = std::abs(top) >= std::abs(bottom) ? top : bottom,
         .texture = detail::quantile(background, 0.98) - detail::quantile(background, 0.02)};
   }
 

@@ -69,7 +69,7 @@ const std::map<std::string, Expected> kScenes = {
     {"figure-pits", {{0.90, 0.92, 0.84, 0.72}, 0.66, 1.25, 0.95}},
     {"men-two-textures", {{0.75, 0.84, 0.79, 0.75}, 0.83, 1.4, 0.92}},
     {"letters-knurl", {{0.72, 0.89, 0.86, 0.72}, 0.8, 1.35, 0.93}},  // split between its letters
-    {"vase-bird", {{0.65, 0.71, 0.69, 0.65}, 2.2, 8.2, 0.84}},
+    {"vase-bird", {{0.65, 0.71, 0.69, 0.65}, 1.9, 8.2, 0.86}},
 };
 
 class ClassificationApproach : public ::testing::TestWithParam<std::string> {};

@@ -44,6 +44,24 @@ TEST(ReliefHeight, MeasuresTheStepOfARaisedOrEngravedRelief) {
   }
 }
 
+TEST(ReliefHeight, MeasuresTheTopBeyondAHaloOfFalseRelief) {
+  // Labels relief from x = 0.4, a halo 0.1 wide before the step, its pits a little below the
+  // background: most relief-labelled vertices near the snake lie below the plane, yet the
+  // step is raised.
+  StepScene scene(0.1);
+  for (Vertex v : scene.mesh.vertices()) {
+    Vec3& p = scene.mesh.position(v);
+    if (p.x() > 0.4 && p.x() < 0.5) p.z() = -0.005;
+    scene.labels[v.idx()] = p.x() > 0.4;
+  }
+  const VertexData<Vec3> normals = vertex_normals(scene.mesh);
+  const ReliefStep step =
+      estimate_relief_step(line_at(scene.mesh, 0.35), scene.mesh, scene.labels, normals, 0.3);
+  // Measured 0.074 (the ball reaches little of the top); the median's sign called this an
+  // engraving and gave the pits' -0.005.
+  EXPECT_GT(step.height, 0.05);
+}
+
 TEST(ReliefHeight, MeasuresTheBackgroundTexture) {
   // Ridges of amplitude a: the background's offsets spread over about 2 a.
   const double a = 0.01;

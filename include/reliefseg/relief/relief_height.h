@@ -18,8 +18,9 @@ struct ReliefStep {
 /// approach needs a step higher than the texture). Around each snaxel (at most 64 per snake,
 /// evenly spread), the vertices within geodesic distance `radius` are split by their label; a
 /// least-squares plane is fitted to the background ones (its normal oriented like their vertex
-/// `normals`), the snaxel's step is the 90th percentile of the relief vertices' offsets from
-/// that plane (its top rather than its wall; the 10th for an engraving), and its texture the
+/// `normals`), the snaxel's step is the 90th or the 10th percentile of the relief vertices'
+/// offsets from that plane, whichever lies farther from it (the top of a raised relief or
+/// the bottom of an engraving, rather than its wall), and its texture the
 /// spread of the background vertices' offsets (98th minus 2nd percentile). Both are medians
 /// over the snaxels whose balls hold at least 10 vertices of each class. On a curved base the
 /// plane's sagitta over `radius` biases both.
