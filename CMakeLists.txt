@@ -97,6 +97,7 @@ add_library(reliefseg STATIC
   src/relief/feature_kappa_table.cpp
   src/relief/marked_regions.cpp
   src/relief/relief_height.cpp
+  src/relief/relief_foot.cpp
   src/relief/mesh_smoothing.cpp
   src/relief/smoothed_boundary.cpp
   src/relief/relief_boundary.cpp

@@ -17,6 +17,7 @@ struct ExtractCommand {
   ExtractionOptions options;
   bool svm_search = false;
   double relief_height = 0;
+  double max_foot_shift = FootOptions{}.max_shift;
 };
 
 std::string method_name(ExtractionMethod method) {
@@ -105,6 +106,11 @@ nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const Re
                          {"relief_height_estimated", b.height_estimated},
                          {"coarse", phase_json(b.coarse_reports)},
                          {"optimisation", phase_json(b.final_reports)},
+                         {"foot",
+                          {{"max_shift", c.max_foot_shift},
+                           {"shift", b.foot.shift},
+                           {"onset", b.foot.onset},
+                           {"profile_bins", b.foot.profile_bins}}},
                          {"problems", problems},
                          {"seconds",
                           {{"coarse", b.coarse_seconds},
@@ -127,6 +133,7 @@ nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const Re
 
 void write_snakes(const std::filesystem::path& dir, const ReliefExtraction& x) {
   nlohmann::json snakes = {{"coarse", curves_json(x.boundary.coarse)},
+                           {"optimised", curves_json(x.boundary.optimised)},
                            {"final", curves_json(x.boundary.final)}};
   if (x.smoothing) snakes["on_smoothed"] = curves_json(x.smoothing->on_smoothed);
   write_file_atomically(dir / "snake.json", snakes.dump(1) + "\n");
@@ -177,8 +184,9 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       "Cut the relief out of a scanned mesh (paper 000 §4, §5): move the rough contour to the "
       "relief's foot and cut the mesh along it. classify: classify the vertices from the "
       "training spots, coarse evolution on the classification, optimisation on integral "
-      "planarity. smooth: smooth the texture away, find the step on the smoothed mesh, map "
-      "back and optimise. auto: smooth, and classify if its checks fail or its region has more "
+      "planarity, then a move out to the wall's foot. smooth: smooth the texture away, find "
+      "the step on the smoothed mesh, map back, optimise and move out likewise. auto: smooth, and "
+      "classify if its checks fail or its region has more "
       "parts than contours round the relief (needs --spots). A "
       "failed smooth or auto run writes report.json saying why and exits with 4");
   command->add_option("MESH", c->mesh, "mesh file")->required();
@@ -199,6 +207,12 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       ->add_option("--relief-height", c->relief_height,
                    "relief height h (default: estimated from the step across the contour)")
       ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--max-foot-shift", c->max_foot_shift,
+                   "the farthest the optimised contours move out to the wall's foot, in mean "
+                   "edge lengths; 0 = keep them where the optimisation left them")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   add_smoothing_options(*command, c->options.smoothing);
   add_classifier_options(*command, c->options.classification, c->svm_search);
   command->callback([c, &global] {
@@ -215,6 +229,7 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
     check_curves(ClosestPointQuery(built.mesh), contours);
     ExtractionOptions options = c->options;
     options.boundary.relief_height = options.smoothing.relief_height = c->relief_height;
+    options.boundary.foot.max_shift = options.smoothing.foot.max_shift = c->max_foot_shift;
     options.smoothing.texture_radius = options.classification.texture.radius;
     options.classification.tuning = c->svm_search ? SvmTuning::GridSearch : SvmTuning::Defaults;
     options.classification.progress = [&](std::string_view s) { progress.stage(std::string(s)); };

@@ -80,23 +80,55 @@ double signed_distance(const ContourSegments& s, const VertexKdTree& tree,
 
 }  // namespace
 
+namespace {
+
+/// The contours' segments and a tree of their snaxels, checked, for signed_distance.
+struct ContourField {
+  ContourSegments contour_segments;
+  VertexKdTree tree;
+  ContourField(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
+               std::span<const SnakeSide> sides)
+      : contour_segments(checked_segments(mesh, contours, sides)), tree(contour_segments.points) {}
+
+  static ContourSegments checked_segments(const SurfaceMesh& mesh,
+                                          const std::vector<SnakeCurve>& contours,
+                                          std::span<const SnakeSide> sides) {
+    if (contours.empty()) throw InvalidInput("no contour bounds a relief region");
+    if (sides.size() != contours.size()) {
+      throw InvalidInput(fmt::format("{} sides for {} contours", sides.size(), contours.size()));
+    }
+    for (const SnakeCurve& c : contours) {
+      if (c.size() < 2) throw InvalidInput("a contour of fewer than 2 snaxels bounds nothing");
+    }
+    return segments(mesh, vertex_normals(mesh), contours, sides);
+  }
+};
+
+}  // namespace
+
 VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
                                            const std::vector<SnakeCurve>& contours,
                                            std::span<const SnakeSide> sides) {
-  if (contours.empty()) throw InvalidInput("no contour bounds a relief region");
-  if (sides.size() != contours.size()) {
-    throw InvalidInput(fmt::format("{} sides for {} contours", sides.size(), contours.size()));
-  }
-  for (const SnakeCurve& c : contours) {
-    if (c.size() < 2) throw InvalidInput("a contour of fewer than 2 snaxels bounds nothing");
-  }
-  const ContourSegments s = segments(mesh, vertex_normals(mesh), contours, sides);
-  const VertexKdTree tree(s.points);
+  const ContourField field(mesh, contours, sides);
   VertexData<double> distance(mesh.n_vertices(), 0.0);
 #pragma omp parallel for schedule(static)
   for (std::int64_t vi = 0; vi < std::int64_t(mesh.n_vertices()); ++vi) {
     const Vertex v(static_cast<Index>(vi));
-    distance[v] = signed_distance(s, tree, contours, mesh.position(v));
+    distance[v] = signed_distance(field.contour_segments, field.tree, contours, mesh.position(v));
+  }
+  return distance;
+}
+
+std::vector<double> signed_contour_distance(const SurfaceMesh& mesh,
+                                            const std::vector<SnakeCurve>& contours,
+                                            std::span<const SnakeSide> sides,
+                                            std::span<const Vertex> at) {
+  const ContourField field(mesh, contours, sides);
+  std::vector<double> distance(at.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < std::int64_t(at.size()); ++i) {
+    distance[std::size_t(i)] = signed_distance(field.contour_segments, field.tree, contours,
+                                               mesh.position(at[std::size_t(i)]));
   }
   return distance;
 }

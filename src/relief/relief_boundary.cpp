@@ -245,8 +245,12 @@ class BoundaryTracer {
     OptimisedContours optimised =
         optimise_contours(mesh_, surface_, normals_, result_.coarse, result_.sides,
                           result_.relief_height, options_.optimisation);
-    result_.final = std::move(optimised.curves);
+    result_.optimised = std::move(optimised.curves);
     result_.final_reports = std::move(optimised.reports);
+    result_.foot = estimate_foot(mesh_, normals_, result_.optimised, result_.sides,
+                                 result_.relief_height, options_.foot);
+    result_.final = move_across(mesh_, surface_, normals_, result_.optimised, result_.sides,
+                                result_.foot.shift, mean_edge_length(mesh_));
   }
 
   const SurfaceMesh& mesh_;

@@ -6,11 +6,37 @@
 #include <span>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
+
 #include "../core/detail/statistics.h"
 #include "../core/detail/timing.h"
 #include "reliefseg/snake/snake_evolution.h"
 
 namespace reliefseg::detail {
+
+struct Plane {
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();  ///< unit
+
+  double offset(const Vec3& p) const { return (p - point).dot(normal); }
+};
+
+/// The least-squares plane of some vertices (through their centroid, normal to their least
+/// spread), its normal on the side their vertex `normals` face on the whole.
+inline Plane fit_plane(const SurfaceMesh& mesh, std::span<const Vertex> vertices,
+                       const VertexData<Vec3>& normals) {
+  Vec3 centroid = Vec3::Zero(), facing = Vec3::Zero();
+  for (Vertex v : vertices) centroid += mesh.position(v), facing += normals[v];
+  centroid /= double(vertices.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (Vertex v : vertices) {
+    const Vec3 d = mesh.position(v) - centroid;
+    covariance += d * d.transpose();
+  }
+  Vec3 normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
+  if (normal.dot(facing) < 0) normal = -normal;
+  return {centroid, normal};
+}
 
 /// The side of an open snake on which `score(i, frame, q)` sums larger, over the surface points
 /// q at each of `distances` across every snaxel i, both ways (Left when they tie).

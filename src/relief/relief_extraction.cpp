@@ -50,15 +50,42 @@ std::size_t absorb_specks(const SurfaceMesh& mesh, VertexData<double>& distance)
   return moved;
 }
 
+/// The relief region some contours bound, specks absorbed, and its connected parts.
+struct Region {
+  VertexData<double> distance;  ///< signed contour distance, specks moved across zero
+  std::vector<int> labels;      ///< 1 where the distance is not negative
+  std::size_t specks = 0, parts = 0;
+};
+
+Region region_of(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
+                 std::span<const SnakeSide> sides) {
+  Region r{.distance = signed_contour_distance(mesh, contours, sides)};
+  r.specks = absorb_specks(mesh, r.distance);
+  r.labels.resize(mesh.n_vertices());
+  for (Vertex v : mesh.vertices()) r.labels[v.idx()] = r.distance[v] >= 0;  // as the cut
+  const Regions regions = label_regions(mesh, r.labels);
+  std::vector<char> seen(regions.count, 0);
+  for (Vertex v : mesh.vertices()) {
+    if (r.labels[v.idx()] && !seen[regions.vertex_region[v]]) {
+      seen[regions.vertex_region[v]] = 1;
+      ++r.parts;
+    }
+  }
+  return r;
+}
+
+/// One part per closed contour around a relief (not those in its holes), or one between open
+/// contours.
+std::size_t expected_parts(std::span<const SnakeSide> sides) {
+  return std::max<std::size_t>(
+      1, std::size_t(std::count(sides.begin(), sides.end(), SnakeSide::Enclosed)));
+}
+
 /// The region the final contours bound and the cut along them.
 void cut_out(const SurfaceMesh& mesh, ReliefExtraction& result) {
   const auto start = std::chrono::steady_clock::now();
-  VertexData<double> distance =
-      signed_contour_distance(mesh, result.boundary.final, result.boundary.sides);
-  result.speck_vertices = absorb_specks(mesh, distance);
-  result.labels.resize(mesh.n_vertices());
-  for (Vertex v : mesh.vertices()) result.labels[v.idx()] = distance[v] >= 0;  // as the cut
-  const std::size_t inside = std::size_t(std::count(result.labels.begin(), result.labels.end(), 1));
+  Region region = region_of(mesh, result.boundary.final, result.boundary.sides);
+  const std::size_t inside = std::size_t(std::count(region.labels.begin(), region.labels.end(), 1));
   if (inside == 0) {
     throw InvalidInput(
         "the contours collapsed: they enclose no vertex (start them around the "
@@ -67,21 +94,11 @@ void cut_out(const SurfaceMesh& mesh, ReliefExtraction& result) {
   if (inside == mesh.n_vertices()) {
     throw InvalidInput("the contours enclose the whole mesh: no background is left");
   }
-  // One part per closed contour around a relief (not those in its holes), or one between
-  // open contours.
-  const auto& sides = result.boundary.sides;
-  result.expected_components = std::max<std::size_t>(
-      1, std::size_t(std::count(sides.begin(), sides.end(), SnakeSide::Enclosed)));
-  result.relief_components = 0;
-  const Regions regions = label_regions(mesh, result.labels);
-  std::vector<char> seen(regions.count, 0);
-  for (Vertex v : mesh.vertices()) {
-    if (result.labels[v.idx()] && !seen[regions.vertex_region[v]]) {
-      seen[regions.vertex_region[v]] = 1;
-      ++result.relief_components;
-    }
-  }
-  result.cut = cut_along_zero_set(mesh, distance);
+  result.speck_vertices = region.specks;
+  result.relief_components = region.parts;
+  result.expected_components = expected_parts(result.boundary.sides);
+  result.labels = std::move(region.labels);
+  result.cut = cut_along_zero_set(mesh, region.distance);
   result.region_seconds = detail::seconds_since(start);
 }
 
@@ -113,13 +130,16 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<Spo
     } else if (auto_fallback) {
       // A region in more parts than the contours round it is most often smoothing's snake
       // caught in what is left of the texture, on its way from a contour far from the relief,
-      // and run over the relief or pinched into strands (docs/smoothing.md).
-      progress(options, "cutting the relief out");
-      cut_out(mesh, result);
-      if (result.relief_components <= result.expected_components) return result;
-      result.fallback = fmt::format("the relief region has {} connected parts, {} expected",
-                                    result.relief_components, result.expected_components);
-      classify_and_trace(mesh, *spots, contours, options, result);
+      // and run over the relief or pinched into strands (docs/smoothing.md). Counted on the
+      // optimised contours: the move out to the foot can join a strand to the rest.
+      const std::size_t parts =
+          region_of(mesh, result.boundary.optimised, result.boundary.sides).parts;
+      const std::size_t expected = expected_parts(result.boundary.sides);
+      if (parts > expected) {
+        result.fallback =
+            fmt::format("the relief region has {} connected parts, {} expected", parts, expected);
+        classify_and_trace(mesh, *spots, contours, options, result);
+      }
     }
   }
   progress(options, "cutting the relief out");

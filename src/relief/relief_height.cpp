@@ -6,8 +6,6 @@
 #include <cmath>
 #include <optional>
 
-#include <Eigen/Eigenvalues>
-
 #include "relief_detail.h"
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
@@ -37,20 +35,10 @@ class SnaxelStep {
       (label ? relief_ : background_).push_back(r.vertex);
     }
     if (background_.size() < kMinPerClass || relief_.size() < kMinPerClass) return std::nullopt;
-    // The background's least-squares plane, its normal on the side the vertex normals face.
-    Vec3 centroid = Vec3::Zero(), facing = Vec3::Zero();
-    for (Vertex v : background_) centroid += mesh_.position(v), facing += normals_[v];
-    centroid /= double(background_.size());
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (Vertex v : background_) {
-      const Vec3 d = mesh_.position(v) - centroid;
-      covariance += d * d.transpose();
-    }
-    Vec3 normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
-    if (normal.dot(facing) < 0) normal = -normal;
+    const detail::Plane plane = detail::fit_plane(mesh_, background_, normals_);
     std::vector<double> relief, background;
-    for (Vertex v : relief_) relief.push_back((mesh_.position(v) - centroid).dot(normal));
-    for (Vertex v : background_) background.push_back((mesh_.position(v) - centroid).dot(normal));
+    for (Vertex v : relief_) relief.push_back(plane.offset(mesh_.position(v)));
+    for (Vertex v : background_) background.push_back(plane.offset(mesh_.position(v)));
     // The relief's top, not its wall: its 90th percentile, or its 10th for an engraving,
     // whichever lies farther from the plane. (Not the median's sign: where the classifier's
     // halo, at the background's height, is most of the relief-labelled vertices, the median

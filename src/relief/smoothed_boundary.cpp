@@ -186,8 +186,11 @@ class SmoothedTracer {
     }
     OptimisedContours optimised = optimise_contours(mesh_, surface_, normals_, b.coarse, b.sides,
                                                     b.relief_height, options_.optimisation);
-    b.final = std::move(optimised.curves);
+    b.optimised = std::move(optimised.curves);
     b.final_reports = std::move(optimised.reports);
+    b.foot = estimate_foot(mesh_, normals_, b.optimised, b.sides, b.relief_height, options_.foot);
+    b.final = move_across(mesh_, surface_, normals_, b.optimised, b.sides, b.foot.shift,
+                          mean_edge_length(mesh_));
     labels = contour_region(mesh_, b.final, b.sides);
     const std::optional<ReliefStep> step = step_across(b.final, labels);
     if (!step) return "the final contours have no relief beside them";

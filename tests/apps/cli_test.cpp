@@ -314,6 +314,12 @@ TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
   EXPECT_EQ(report["relief_components"], 1);
   EXPECT_GT(report["relief_height"].get<double>(), 0);  // quality: the slow scene tests, at 60k
   EXPECT_TRUE(report["relief_height_estimated"].get<bool>());
+  EXPECT_EQ(report["foot"]["max_shift"], 1.0);
+  EXPECT_GE(report["foot"]["shift"].get<double>(), 0.0);
+  const auto snakes = nlohmann::json::parse(slurp(out / "snake.json"));
+  for (const char* phase : {"coarse", "optimised", "final"}) {
+    EXPECT_EQ(snakes[phase].size(), 1u) << phase;
+  }
   const CliRun info = run("info --json " + quoted(out / "relief.ply"));
   ASSERT_EQ(info.code, 0) << info.err;
   const auto relief = nlohmann::json::parse(info.out);

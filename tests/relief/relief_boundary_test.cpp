@@ -34,9 +34,9 @@ TEST(ReliefBoundary, TwoPhasesFindTheFootOfARaisedDisc) {
   EXPECT_TRUE(b.height_estimated);
   EXPECT_NEAR(b.relief_height, DiscRelief::kHeight, 0.1 * DiscRelief::kHeight);
   EXPECT_TRUE(b.coarse_reports[0].converged);
-  // Within 0.65 mean edge lengths (0.01) of the foot on average (measured: 0.47; 0.72 with
-  // the paper's balls of radius h, whose integral planarity peaks a little up a wall narrower
-  // than h), 1.5 at most.
+  // Within 0.3 grid cells (0.01) of the foot on average (measured: 0.18; 0.47 before the move
+  // out to the foot, as the integral planarity peaks a little up the wall; 0.72 with the
+  // paper's balls of radius h), 1.5 at most.
   const double foot = DiscRelief::kRadius + DiscRelief::kWall;
   double sum = 0;
   for (const ClosestPoint& s : b.final[0].snaxels) {
@@ -44,7 +44,7 @@ TEST(ReliefBoundary, TwoPhasesFindTheFootOfARaisedDisc) {
     EXPECT_LT(off, 0.015);
     sum += off;
   }
-  EXPECT_LT(sum / double(b.final[0].size()), 0.0065);
+  EXPECT_LT(sum / double(b.final[0].size()), 0.003);
   // A given height is used as it is.
   const ReliefBoundary given = trace_relief_boundary(
       scene.mesh, scene.labels, 0.08, {test::circle(0.5, 0.5, 0.45, 16)}, {.relief_height = 0.05});

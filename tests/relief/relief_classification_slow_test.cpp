@@ -62,14 +62,14 @@ struct Expected {
   double mean, p95, region_kappa;
 };
 const std::map<std::string, Expected> kScenes = {
-    // These four meet the targets: their region floor is its 0.95.
-    {"bird-dimples", {{0.85, 0.85, 0.87, 0.65}, 0.47, 0.92, 0.95}},
-    {"lady-weak-step", {{0.81, 0.78, 0.33, 0.55}, 0.6, 1.25, 0.95}},
-    {"band-grooves", {{0.83, 0.85, 0.87, 0.79}, 0.85, 1.25, 0.95}},  // two open contours
-    {"figure-pits", {{0.90, 0.92, 0.84, 0.72}, 0.66, 1.25, 0.95}},
-    {"men-two-textures", {{0.75, 0.84, 0.79, 0.75}, 0.83, 1.4, 0.92}},
-    {"letters-knurl", {{0.72, 0.89, 0.86, 0.72}, 0.8, 1.35, 0.93}},  // split between its letters
-    {"vase-bird", {{0.65, 0.71, 0.69, 0.65}, 1.9, 8.2, 0.86}},
+    // These six meet the targets: their region floor is its 0.95.
+    {"bird-dimples", {{0.85, 0.85, 0.87, 0.65}, 0.3, 0.67, 0.95}},
+    {"lady-weak-step", {{0.81, 0.78, 0.33, 0.55}, 0.47, 1.45, 0.95}},
+    {"band-grooves", {{0.83, 0.85, 0.87, 0.79}, 0.72, 0.95, 0.95}},  // two open contours
+    {"figure-pits", {{0.90, 0.92, 0.84, 0.72}, 0.42, 0.75, 0.95}},
+    {"men-two-textures", {{0.75, 0.84, 0.79, 0.75}, 0.5, 1.0, 0.95}},
+    {"letters-knurl", {{0.72, 0.89, 0.86, 0.72}, 0.39, 0.8, 0.95}},  // split between its letters
+    {"vase-bird", {{0.65, 0.71, 0.69, 0.65}, 1.9, 8.4, 0.86}},
 };
 
 class ClassificationApproach : public ::testing::TestWithParam<std::string> {};

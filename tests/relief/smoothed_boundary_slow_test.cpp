@@ -24,9 +24,9 @@ struct Expected {
   std::size_t parts = 1;
 };
 constexpr Expected kClearSteps[] = {
-    {"bird-dimples", 0.95, 0.5, 1.25},      {"men-two-textures", 0.94, 0.56, 1.2, 2},
-    {"letters-knurl", 0.95, 0.67, 1.02, 2}, {"band-grooves", 0.96, 0.59, 0.99},
-    {"vase-bird", 0.95, 0.44, 0.83},        {"figure-pits", 0.96, 0.44, 0.81},
+    {"bird-dimples", 0.95, 0.5, 1.25},      {"men-two-textures", 0.95, 0.47, 0.9, 2},
+    {"letters-knurl", 0.95, 0.67, 1.02, 2}, {"band-grooves", 0.97, 0.42, 0.77},
+    {"vase-bird", 0.96, 0.3, 0.75},         {"figure-pits", 0.96, 0.37, 0.72},
 };
 
 std::vector<int> truth_of(const ReliefScene& scene) {

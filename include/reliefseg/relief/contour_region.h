@@ -19,6 +19,12 @@ VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
                                            const std::vector<SnakeCurve>& contours,
                                            std::span<const SnakeSide> sides);
 
+/// The same at the vertices `at` only, in their order.
+std::vector<double> signed_contour_distance(const SurfaceMesh& mesh,
+                                            const std::vector<SnakeCurve>& contours,
+                                            std::span<const SnakeSide> sides,
+                                            std::span<const Vertex> at);
+
 /// The relief region the contours bound (paper 000 §4.3's output): 1 where the signed contour
 /// distance is not negative (a vertex on a contour counts as relief, as in cut_along_zero_set),
 /// 0 elsewhere. \throw InvalidInput as signed_contour_distance.

@@ -3,6 +3,7 @@
 #include <span>
 #include <vector>
 
+#include "reliefseg/relief/relief_foot.h"
 #include "reliefseg/relief/relief_height.h"
 #include "reliefseg/snake/snake_evolution.h"
 
@@ -58,6 +59,8 @@ struct ReliefBoundaryOptions {
   /// classifier's boundary lies up to r/2 or more off the foot (docs/classification.md; the
   /// figures are in docs/snakes.md).
   ContourOptimisationOptions optimisation{.reach = 2};
+  /// The optimised contours then move out to the wall's foot (relief/relief_foot.h).
+  FootOptions foot;
 };
 
 /// The relief boundary found by the two snake phases of the classification approach (or, for
@@ -65,11 +68,13 @@ struct ReliefBoundaryOptions {
 struct ReliefBoundary {
   /// After the coarse evolution, one per contour, or more where a contour split at a pinch.
   std::vector<SnakeCurve> coarse;
-  std::vector<SnakeCurve> final;  ///< after the contour optimisation
-  std::vector<SnakeSide> sides;   ///< the side each snake moved into
+  std::vector<SnakeCurve> optimised;  ///< after the contour optimisation
+  std::vector<SnakeCurve> final;      ///< the optimised contours moved out to the foot
+  std::vector<SnakeSide> sides;       ///< the side each snake moved into
   std::vector<EvolutionReport> coarse_reports, final_reports;
   double relief_height = 0;  ///< h used (estimated or given), model units
   bool height_estimated = false;
+  FootEstimate foot;  ///< how far the optimised contours moved out to the foot
   double coarse_seconds = 0, optimisation_seconds = 0;
 };
 
@@ -77,12 +82,12 @@ struct ReliefBoundary {
 /// and joined on the surface (snake/snake_curve.h); the coarse evolution uses the
 /// classification energy E_f^c (eq. 14) with deflation, tension and bending, at the coarse
 /// segment length; h is then estimated from the step across the coarse contours
-/// (relief/relief_height.h, within 2 r) unless given; then optimise_contours. A closed contour
-/// moves into the side it encloses, or outwards if it is a hole (relief/contour_region.h); an
-/// open one into the side where the classification finds more relief. A contour in a hole
-/// that lies mostly on relief labels (the classifier's halo fills narrow holes) skips the
-/// coarse phase: it has no edge of the labels to move to. Vertex normals are angle weighted.
-/// \throw InvalidInput for an unusable contour (snake/snake_curve.h), a contour round the
+/// (relief/relief_height.h, within 2 r) unless given; then optimise_contours, and the move to the
+/// foot. A closed contour moves into the side it encloses, or outwards if it is a hole
+/// (relief/contour_region.h); an open one into the side where the classification finds more relief.
+/// A contour in a hole that lies mostly on relief labels (the classifier's halo fills narrow holes)
+/// skips the coarse phase: it has no edge of the labels to move to. Vertex normals are angle
+/// weighted. \throw InvalidInput for an unusable contour (snake/snake_curve.h), a contour round the
 ///        relief or an open one that runs over relief labels for more than the texture radius
 ///        (it crosses the relief), labels that are not one 0/1 per vertex, a non-positive
 ///        texture radius, or a height that cannot be estimated.

@@ -47,7 +47,8 @@ struct ReliefExtraction {
 /// contour to the relief boundary (relief/relief_boundary.h); Smooth runs
 /// relief/smoothed_boundary.h and, if its checks fail, returns the failure instead of a relief;
 /// Auto runs Smooth and falls back on Classify when spots are given and Smooth's checks fail
-/// or its region has more connected parts than expected_components. Then
+/// or the region its optimised contours bound (before the move to the foot) has more
+/// connected parts than expected_components. Then
 /// the region the final contours bound (relief/contour_region.h) is cut out along them
 /// (relief/cut_mesh.h), after moving specks (regions of either side under 10 vertices, left by
 /// a contour's wiggle) to the side around them.

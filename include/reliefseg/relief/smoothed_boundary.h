@@ -23,6 +23,7 @@ struct SmoothedBoundaryOptions {
   double min_step_ratio = 1.5;    ///< fail unless h is at least this times the texture height
   double min_step_support = 0.5;  ///< fail unless this fraction of the contour lies on a step
   ContourOptimisationOptions optimisation;
+  FootOptions foot;  ///< the optimised contours then move out to the foot (relief/relief_foot.h)
 };
 
 /// The relief boundary found by the smoothing approach, or why it was not.
@@ -51,7 +52,7 @@ struct SmoothedBoundary {
 /// 3. the snaxels keep their faces and barycentric coordinates on the input mesh (§5.3);
 ///    h is estimated from the step across them (relief/relief_height.h, within 2 r, the region
 ///    they bound taken as relief) unless given, and they are optimised there exactly as in the
-///    classification approach (optimise_contours).
+///    classification approach (optimise_contours, then the move to the foot).
 /// A closed contour moves into what it encloses, or outwards if it is a hole
 /// (relief/contour_region.h); an open one towards the side that rises.
 /// Checks, the first to fail named in `failure`: the contours collapsed (their region holds
