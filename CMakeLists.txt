@@ -98,6 +98,7 @@ add_library(reliefseg STATIC
   src/relief/marked_regions.cpp
   src/relief/relief_height.cpp
   src/relief/relief_foot.cpp
+  src/relief/relief_wall.cpp
   src/relief/mesh_smoothing.cpp
   src/relief/smoothed_boundary.cpp
   src/relief/relief_boundary.cpp

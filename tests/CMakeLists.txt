@@ -31,6 +31,7 @@ add_executable(reliefseg_tests
   relief/marked_regions_test.cpp
   relief/relief_height_test.cpp
   relief/relief_foot_test.cpp
+  relief/relief_wall_test.cpp
   relief/mesh_smoothing_test.cpp
   relief/relief_boundary_test.cpp
   relief/smoothed_boundary_test.cpp

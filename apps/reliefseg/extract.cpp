@@ -18,6 +18,7 @@ struct ExtractCommand {
   bool svm_search = false;
   double relief_height = 0;
   double max_foot_shift = FootOptions{}.max_shift;
+  double wall_reach = WallOptions{}.reach;
 };
 
 std::string method_name(ExtractionMethod method) {
@@ -111,6 +112,11 @@ nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const Re
                            {"shift", b.foot.shift},
                            {"onset", b.foot.onset},
                            {"profile_bins", b.foot.profile_bins}}},
+                         {"wall",
+                          {{"reach", c.wall_reach},
+                           {"snaxels", b.wall.snaxels},
+                           {"off_wall", b.wall.off_wall},
+                           {"moved", b.wall.moved}}},
                          {"problems", problems},
                          {"seconds",
                           {{"coarse", b.coarse_seconds},
@@ -133,6 +139,7 @@ nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const Re
 
 void write_snakes(const std::filesystem::path& dir, const ReliefExtraction& x) {
   nlohmann::json snakes = {{"coarse", curves_json(x.boundary.coarse)},
+                           {"on_wall", curves_json(x.boundary.wall.curves)},
                            {"optimised", curves_json(x.boundary.optimised)},
                            {"final", curves_json(x.boundary.final)}};
   if (x.smoothing) snakes["on_smoothed"] = curves_json(x.smoothing->on_smoothed);
@@ -184,7 +191,8 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       "Cut the relief out of a scanned mesh (paper 000 §4, §5): move the rough contour to the "
       "relief's foot and cut the mesh along it. classify: classify the vertices from the "
       "training spots, coarse evolution on the classification, optimisation on integral "
-      "planarity, then a move out to the wall's foot. smooth: smooth the texture away, find "
+      "planarity (snaxels left at a texture bump's foot moved onto the relief's wall and "
+      "optimised again), then a move out to the wall's foot. smooth: smooth the texture away, find "
       "the step on the smoothed mesh, map back, optimise and move out likewise. auto: smooth, and "
       "classify if its checks fail or its region has more "
       "parts than contours round the relief (needs --spots). A "
@@ -213,6 +221,12 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
                    "edge lengths; 0 = keep them where the optimisation left them")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  command
+      ->add_option("--wall-reach", c->wall_reach,
+                   "how far across the optimised contours, in h, a snaxel at a texture bump's "
+                   "foot looks for the relief's wall to move onto; 0 = no such move")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   add_smoothing_options(*command, c->options.smoothing);
   add_classifier_options(*command, c->options.classification, c->svm_search);
   command->callback([c, &global] {
@@ -230,6 +244,8 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
     ExtractionOptions options = c->options;
     options.boundary.relief_height = options.smoothing.relief_height = c->relief_height;
     options.boundary.foot.max_shift = options.smoothing.foot.max_shift = c->max_foot_shift;
+    options.boundary.optimisation.wall.reach = options.smoothing.optimisation.wall.reach =
+        c->wall_reach;
     options.smoothing.texture_radius = options.classification.texture.radius;
     options.classification.tuning = c->svm_search ? SvmTuning::GridSearch : SvmTuning::Defaults;
     options.classification.progress = [&](std::string_view s) { progress.stage(std::string(s)); };

@@ -13,6 +13,7 @@
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/relief/contour_region.h"
 #include "reliefseg/relief/relief_height.h"
+#include "reliefseg/relief/relief_wall.h"
 #include "reliefseg/snake/pinch_split.h"
 #include "reliefseg/texture/texture_features.h"
 
@@ -247,6 +248,7 @@ class BoundaryTracer {
                           result_.relief_height, options_.optimisation);
     result_.optimised = std::move(optimised.curves);
     result_.final_reports = std::move(optimised.reports);
+    result_.wall = std::move(optimised.wall);
     result_.foot = estimate_foot(mesh_, normals_, result_.optimised, result_.sides,
                                  result_.relief_height, options_.foot);
     result_.final = move_across(mesh_, surface_, normals_, result_.optimised, result_.sides,
@@ -273,11 +275,12 @@ OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQ
   const double h = relief_height;
   if (!(h > 0)) throw InvalidInput(fmt::format("relief height {} is not positive", h));
   const double reach = options.reach * h, ball = options.ball * h;
-  if (!(reach > 0) || !std::isfinite(reach) || !(ball > 0) || !std::isfinite(ball)) {
+  if (!(reach > 0) || !std::isfinite(reach) || !(ball > 0) || !std::isfinite(ball) ||
+      !(options.wall_reach > 0) || !std::isfinite(options.wall_reach)) {
     throw InvalidInput(
-        fmt::format("the attraction's reach ({} h) and the planarity balls' "
-                    "radius ({} h) must be positive",
-                    options.reach, options.ball));
+        fmt::format("the attraction's reaches ({} h, {} h after the move onto the wall) and the "
+                    "planarity balls' radius ({} h) must be positive",
+                    options.reach, options.wall_reach, options.ball));
   }
   if (sides.size() != snakes.size()) {
     throw InvalidInput(fmt::format("{} sides for {} snakes", sides.size(), snakes.size()));
@@ -291,24 +294,47 @@ OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQ
   // A ball of under two mean edge lengths holds a handful of vertices: its integral planarity
   // is noise (the weak step's h / 2 is one edge length).
   const double radius = std::max(ball, kMinBallEdges * edge);
-  VertexData<double> p(mesh.n_vertices(), 0.0), energy(mesh.n_vertices(), 0.0);
-  planarity_fields(mesh, snakes, radius, radius + reach + segment, p, energy);
-  TensionEnergy tension(options.tension);
-  BendingEnergy bending(options.bending);
-  FieldEnergy feature(options.planarity, mesh, energy);
-  AttractionEnergy attraction(options.attraction, mesh, surface, p, reach, 0.5 * edge);
-  const std::vector<EnergyTerm*> terms{&tension, &bending, &feature, &attraction};
   OptimisedContours result;
   for (const SnakeCurve& snake : snakes) result.curves.push_back(resample(surface, snake, edge));
   result.reports.resize(snakes.size());
-  detail::evolve_apart(result.curves, sides,
-                       [&](std::size_t k, SnakeCurve& snake, std::span<const SnakeCurve> others) {
-                         result.reports[k] = evolve_snake(snake, mesh, surface, normals, terms,
-                                                          {.segment_length = edge,
-                                                           .side = sides[k],
-                                                           .max_iterations = options.max_iterations,
-                                                           .obstacles = others});
-                       });
+  // Optimises the curves marked in `which` with the attraction reaching `reach` and the
+  // planarity computed round `near`.
+  auto optimise = [&](double reach, const std::vector<SnakeCurve>& near,
+                      const std::vector<bool>& which) {
+    VertexData<double> p(mesh.n_vertices(), 0.0), energy(mesh.n_vertices(), 0.0);
+    planarity_fields(mesh, near, radius, radius + reach + segment, p, energy);
+    TensionEnergy tension(options.tension);
+    BendingEnergy bending(options.bending);
+    FieldEnergy feature(options.planarity, mesh, energy);
+    AttractionEnergy attraction(options.attraction, mesh, surface, p, reach, 0.5 * edge);
+    const std::vector<EnergyTerm*> terms{&tension, &bending, &feature, &attraction};
+    detail::evolve_apart(result.curves, sides,
+                         [&](std::size_t k, SnakeCurve& snake, std::span<const SnakeCurve> others) {
+                           if (!which[k]) return;
+                           const EvolutionReport r =
+                               evolve_snake(snake, mesh, surface, normals, terms,
+                                            {.segment_length = edge,
+                                             .side = sides[k],
+                                             .max_iterations = options.max_iterations,
+                                             .obstacles = others});
+                           EvolutionReport& total = result.reports[k];
+                           total = {.iterations = total.iterations + r.iterations,
+                                    .converged = r.converged,
+                                    .moves = r.moves,
+                                    .seconds = total.seconds + r.seconds};
+                         });
+  };
+  optimise(reach, snakes, std::vector<bool>(snakes.size(), true));
+  result.wall =
+      move_onto_walls(mesh, surface, normals, result.curves, sides, h, edge, options.wall);
+  if (result.wall.moved > 0) {
+    std::vector<SnakeCurve> moved;
+    for (std::size_t k = 0; k < snakes.size(); ++k) {
+      if (result.wall.changed[k]) moved.push_back(result.wall.curves[k]);
+    }
+    result.curves = result.wall.curves;
+    optimise(options.wall_reach * h, moved, result.wall.changed);
+  }
   return result;
 }
 

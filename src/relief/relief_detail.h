@@ -10,6 +10,8 @@
 
 #include "../core/detail/statistics.h"
 #include "../core/detail/timing.h"
+#include "reliefseg/core/dijkstra.h"
+#include "reliefseg/relief/contour_region.h"
 #include "reliefseg/snake/snake_evolution.h"
 
 namespace reliefseg::detail {
@@ -36,6 +38,74 @@ inline Plane fit_plane(const SurfaceMesh& mesh, std::span<const Vertex> vertices
   Vec3 normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
   if (normal.dot(facing) < 0) normal = -normal;
   return {centroid, normal};
+}
+
+/// The geodesic balls of radius kBackgroundBall h round some vertices on a relief's contours,
+/// the vertices' signed distance from the contours (relief/contour_region.h) and, per ball, the
+/// background: its vertices beyond h / 2 on the background's side. Used round the snaxels of
+/// contours near the foot (relief/relief_foot.h, relief/relief_wall.h).
+class ContourBalls {
+ public:
+  static constexpr double kBackgroundBall = 1.5;     ///< radius, in h
+  static constexpr std::size_t kMinBackground = 10;  ///< vertices that make a background plane
+
+  ContourBalls(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
+               std::span<const SnakeSide> sides, std::span<const Vertex> centres, double h)
+      : balls_(centres.size()), slot_(mesh.n_vertices(), kInvalidIndex), h_(h) {
+#pragma omp parallel
+    {
+      BoundedDijkstra dijkstra(mesh);
+#pragma omp for schedule(dynamic, 16)
+      for (std::size_t i = 0; i < centres.size(); ++i) {
+        for (const Reached& r : dijkstra.run(std::array{centres[i]}, kBackgroundBall * h)) {
+          balls_[i].push_back(r.vertex);
+        }
+      }
+    }
+    std::vector<Vertex> held;
+    for (const std::vector<Vertex>& ball : balls_) {
+      for (Vertex v : ball) {
+        if (slot_[v.idx()] == kInvalidIndex) slot_[v.idx()] = Index(held.size()), held.push_back(v);
+      }
+    }
+    distance_ = signed_contour_distance(mesh, contours, sides, held);
+  }
+
+  std::size_t size() const {
+    return balls_.size();
+  }
+  std::span<const Vertex> ball(std::size_t i) const {
+    return balls_[i];
+  }
+  /// The signed contour distance of a vertex in a ball (+ on the relief's side).
+  double distance(Vertex v) const {
+    return distance_[slot_[v.idx()]];
+  }
+  /// Ball i's background, or nothing if it has fewer than kMinBackground vertices.
+  std::vector<Vertex> background(std::size_t i) const {
+    std::vector<Vertex> background;
+    for (Vertex v : balls_[i]) {
+      if (distance(v) < -0.5 * h_) background.push_back(v);
+    }
+    if (background.size() < kMinBackground) background.clear();
+    return background;
+  }
+
+ private:
+  std::vector<std::vector<Vertex>> balls_;
+  std::vector<Index> slot_;
+  std::vector<double> distance_;
+  double h_;
+};
+
+/// The plane through the centroid of some vertices, normal to their mean vertex normal: on a
+/// narrow strip of background (between a relief's legs, in a concave corner) the least-squares
+/// plane may tilt about the strip's axis.
+inline Plane mean_normal_plane(const SurfaceMesh& mesh, std::span<const Vertex> vertices,
+                               const VertexData<Vec3>& normals) {
+  Vec3 centroid = Vec3::Zero(), normal = Vec3::Zero();
+  for (Vertex v : vertices) centroid += mesh.position(v), normal += normals[v];
+  return {centroid / double(vertices.size()), normal.normalized()};
 }
 
 /// The side of an open snake on which `score(i, frame, q)` sums larger, over the surface points

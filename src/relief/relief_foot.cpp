@@ -7,10 +7,8 @@
 #include <limits>
 
 #include "relief_detail.h"
-#include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
-#include "reliefseg/relief/contour_region.h"
 
 namespace reliefseg {
 
@@ -20,10 +18,8 @@ constexpr double kBin = 0.2;            ///< width of the cross-section's bins, 
 constexpr double kGrid = 0.025;         ///< spacing of the onsets tried, in edge lengths
 constexpr std::size_t kMinBinSize = 5;  ///< vertices a bin needs to count
 constexpr std::size_t kMinBins = 8;     ///< bins the fit needs
-constexpr std::size_t kMinPlane = 10;   ///< background vertices a snaxel's plane needs
 constexpr std::size_t kSnaxels = 64;    ///< sampled per contour, at most
 constexpr double kMinRise = 0.05;       ///< the fitted rise that counts as a wall, in h
-constexpr double kBallRadius = 1.5;     ///< of the geodesic balls round the snaxels, in h
 
 struct ProfilePoint {
   double d;  ///< edge lengths, + beyond the contours
@@ -88,38 +84,15 @@ FootEstimate estimate_foot(const SurfaceMesh& mesh, const VertexData<Vec3>& norm
       centres.push_back(nearest_vertex(mesh, contour.snaxels[k].point));
     }
   }
-  std::vector<std::vector<Vertex>> balls(centres.size());
-#pragma omp parallel
-  {
-    BoundedDijkstra dijkstra(mesh);
-#pragma omp for schedule(dynamic)
-    for (std::size_t i = 0; i < centres.size(); ++i) {
-      for (const Reached& r : dijkstra.run(std::array{centres[i]}, kBallRadius * h)) {
-        balls[i].push_back(r.vertex);
-      }
-    }
-  }
-  std::vector<Index> slot(mesh.n_vertices(), kInvalidIndex);
-  std::vector<Vertex> held;
-  for (const std::vector<Vertex>& ball : balls) {
-    for (Vertex v : ball) {
-      if (slot[v.idx()] == kInvalidIndex) slot[v.idx()] = Index(held.size()), held.push_back(v);
-    }
-  }
-  const std::vector<double> distance = signed_contour_distance(mesh, contours, sides, held);
-  const auto distance_of = [&](Vertex v) { return distance[slot[v.idx()]]; };
+  const detail::ContourBalls balls(mesh, contours, sides, centres, h);
   const auto bins = std::size_t(std::lround((inner + outer) / kBin));
   std::vector<std::vector<double>> heights(bins);
-  std::vector<Vertex> background;
-  for (const std::vector<Vertex>& ball : balls) {
-    background.clear();
-    for (Vertex v : ball) {
-      if (distance_of(v) < -0.5 * h) background.push_back(v);
-    }
-    if (background.size() < kMinPlane) continue;
-    const detail::Plane plane = detail::fit_plane(mesh, background, normals);
-    for (Vertex v : ball) {
-      const double bin = std::floor((-distance_of(v) / edge + inner) / kBin);
+  for (std::size_t i = 0; i < balls.size(); ++i) {
+    const std::vector<Vertex> background = balls.background(i);
+    if (background.empty()) continue;
+    const detail::Plane plane = detail::mean_normal_plane(mesh, background, normals);
+    for (Vertex v : balls.ball(i)) {
+      const double bin = std::floor((-balls.distance(v) / edge + inner) / kBin);
       if (bin >= 0 && bin < double(bins)) {
         heights[std::size_t(bin)].push_back(plane.offset(mesh.position(v)) / h);
       }

@@ -188,6 +188,7 @@ class SmoothedTracer {
                                                     b.relief_height, options_.optimisation);
     b.optimised = std::move(optimised.curves);
     b.final_reports = std::move(optimised.reports);
+    b.wall = std::move(optimised.wall);
     b.foot = estimate_foot(mesh_, normals_, b.optimised, b.sides, b.relief_height, options_.foot);
     b.final = move_across(mesh_, surface_, normals_, b.optimised, b.sides, b.foot.shift,
                           mean_edge_length(mesh_));

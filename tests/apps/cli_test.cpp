@@ -316,8 +316,11 @@ TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
   EXPECT_TRUE(report["relief_height_estimated"].get<bool>());
   EXPECT_EQ(report["foot"]["max_shift"], 1.0);
   EXPECT_GE(report["foot"]["shift"].get<double>(), 0.0);
+  EXPECT_EQ(report["wall"]["reach"], 4.0);
+  EXPECT_GT(report["wall"]["snaxels"].get<int>(), 0);
+  EXPECT_LE(report["wall"]["moved"].get<int>(), report["wall"]["off_wall"].get<int>());
   const auto snakes = nlohmann::json::parse(slurp(out / "snake.json"));
-  for (const char* phase : {"coarse", "optimised", "final"}) {
+  for (const char* phase : {"coarse", "on_wall", "optimised", "final"}) {
     EXPECT_EQ(snakes[phase].size(), 1u) << phase;
   }
   const CliRun info = run("info --json " + quoted(out / "relief.ply"));

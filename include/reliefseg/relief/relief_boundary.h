@@ -5,6 +5,7 @@
 
 #include "reliefseg/relief/relief_foot.h"
 #include "reliefseg/relief/relief_height.h"
+#include "reliefseg/relief/relief_wall.h"
 #include "reliefseg/snake/snake_evolution.h"
 
 namespace reliefseg {
@@ -23,12 +24,18 @@ struct ContourOptimisationOptions {
   /// seven scenes by the classification approach and on all six by smoothing (docs/snakes.md).
   double ball = 0.5;
   int max_iterations = 400;
+  /// Then the snaxels left at the foot of a texture bump move in to the relief's wall
+  /// (relief/relief_wall.h), and the contours they belong to are optimised again, the
+  /// attraction reaching `wall_reach` h.
+  WallOptions wall;
+  double wall_reach = 0.5;
 };
 
 /// The contours after the optimisation phase, with one report per contour.
 struct OptimisedContours {
   std::vector<SnakeCurve> curves;
-  std::vector<EvolutionReport> reports;
+  std::vector<EvolutionReport> reports;  ///< both optimisations together
+  WallMove wall;                         ///< the contours moved onto the wall, between them
 };
 
 /// Contour optimisation (paper 000 §4.3.2, and §5.3 for the smoothing approach): each snake,
@@ -37,7 +44,10 @@ struct OptimisedContours {
 /// over geodesic balls of the options' radius (texture/texture_features.h, computed only
 /// within the ball radius, the reach and a segment of the snakes, normalised by its 99th
 /// percentile of |P|) and the attraction E_a (eq. 16) with the options' reach; no deflation.
-/// \throw InvalidInput if h, the reach or the ball radius is not positive, or as evolve_snake.
+/// Then move_onto_walls, and the contours with a moved snaxel are optimised again likewise with
+/// the reach `wall_reach` h.
+/// \throw InvalidInput if h, the reach or the ball radius is not positive, or as evolve_snake
+///        and move_onto_walls.
 OptimisedContours optimise_contours(const SurfaceMesh& mesh, const ClosestPointQuery& surface,
                                     const VertexData<Vec3>& normals,
                                     const std::vector<SnakeCurve>& snakes,
@@ -69,6 +79,7 @@ struct ReliefBoundary {
   /// After the coarse evolution, one per contour, or more where a contour split at a pinch.
   std::vector<SnakeCurve> coarse;
   std::vector<SnakeCurve> optimised;  ///< after the contour optimisation
+  WallMove wall;                      ///< its move onto the wall, between its two passes
   std::vector<SnakeCurve> final;      ///< the optimised contours moved out to the foot
   std::vector<SnakeSide> sides;       ///< the side each snake moved into
   std::vector<EvolutionReport> coarse_reports, final_reports;

@@ -29,8 +29,9 @@ struct FootEstimate {
 /// (any smooth fillet) that peak lies up the fillet's concave part, inside the foot: 0.3-0.7
 /// mean edge lengths on reliefseg's scenes (docs/snakes.md). Around up to 64 snaxels per
 /// contour, the vertices within geodesic distance 1.5 h are placed by their signed distance d
-/// from the contours (relief/contour_region.h) and their height z over the least-squares plane
-/// of those with d beyond h / 2 on the background's side; the medians of z in bins of 0.2 mean
+/// from the contours (relief/contour_region.h) and their height z over the plane of those with
+/// d beyond h / 2 on the background's side (through their centroid, normal to their mean
+/// vertex normal); the medians of z in bins of 0.2 mean
 /// edge lengths over [-inner, outer] form the cross-section, fitted by a hinge
 /// z = c + a max(0, d0 - d) (least squares over d0 on a grid of 0.025 edge lengths). The
 /// shift is d0 clamped to [0, max_shift] edge lengths: 0 where the fitted rise over the

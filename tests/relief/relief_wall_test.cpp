@@ -1,0 +1,132 @@
+#include "reliefseg/relief/relief_wall.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/synth/primitives.h"
+
+namespace reliefseg {
+namespace {
+
+double rise(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3 - 2 * t);
+}
+
+/// A plane (mean edge length about 0.01) with a disc of height h about (0.5, 0.5), its
+/// smoothstep wall rising from the foot at radius 0.28 to the top at 0.25 (engraved for h < 0),
+/// and a texture ridge of height 0.24 h beside it, radii 0.28-0.34 over angles +-0.4 rad
+/// (a row of the texture's bumps, as the classifier's halo wraps them).
+struct DiscAndBump {
+  static constexpr double kFoot = 0.28, kWall = 0.03, kRidge = 0.06, kAngle = 0.4;
+  SurfaceMesh mesh;
+  explicit DiscAndBump(double h) : mesh(make_plane({.nx = 100, .ny = 100, .jitter = 0.3})) {
+    for (Vertex v : mesh.vertices()) {
+      Vec3& p = mesh.position(v);
+      const double r = std::hypot(p.x() - 0.5, p.y() - 0.5);
+      const double a = std::abs(std::atan2(p.y() - 0.5, p.x() - 0.5));
+      const double across = 1 - std::abs(r - kFoot - kRidge / 2) / (kRidge / 2);
+      p.z() = h * rise((kFoot - r) / kWall) + 0.24 * h * rise(across) * rise((kAngle - a) / 0.1);
+    }
+  }
+};
+
+/// A contour round the disc's foot, or round the disc and the ridge, `margin` beyond the
+/// ridge, as the optimisation leaves a contour where the classifier's halo wrapped it.
+std::vector<SnakeCurve> wall_contour(const SurfaceMesh& mesh, std::optional<double> margin) {
+  const ClosestPointQuery surface(mesh);
+  SnakeCurve snake;
+  constexpr int kSnaxels = 180;
+  for (int k = 0; k < kSnaxels; ++k) {
+    const double a = 2 * std::numbers::pi * k / kSnaxels - std::numbers::pi;
+    double r = DiscAndBump::kFoot;
+    if (margin) {
+      r += (DiscAndBump::kRidge + *margin) * rise((DiscAndBump::kAngle + 0.1 - std::abs(a)) / 0.1);
+    }
+    snake.snaxels.push_back(surface.closest(Vec3(0.5 + r * std::cos(a), 0.5 + r * std::sin(a), 0)));
+  }
+  return {snake};
+}
+
+/// The distance from the disc's centre of the snaxel nearest the bump's axis (angle 0).
+double radius_on_axis(const SnakeCurve& snake) {
+  double best = std::numeric_limits<double>::infinity(), radius = 0;
+  for (const ClosestPoint& s : snake.snaxels) {
+    const double x = s.position.x() - 0.5, y = s.position.y() - 0.5;
+    if (x > 0 && std::abs(y) < best) best = std::abs(y), radius = std::hypot(x, y);
+  }
+  return radius;
+}
+
+constexpr SnakeSide kRoundTheDisc[] = {SnakeSide::Enclosed};
+
+TEST(ReliefWall, MovesSnaxelsAtATextureBumpsFootInToTheWall) {
+  for (const double h : {0.05, -0.05}) {  // raised (and a bump), engraved (and a pit)
+    const DiscAndBump scene(h);
+    const ClosestPointQuery surface(scene.mesh);
+    const VertexData<Vec3> normals = vertex_normals(scene.mesh);
+    const double edge = mean_edge_length(scene.mesh);
+    // Round the bump's outer foot, as the optimisation leaves a contour there.
+    const std::vector<SnakeCurve> wrapped = wall_contour(scene.mesh, edge);
+    const WallMove wall =
+        move_onto_walls(scene.mesh, surface, normals, wrapped, kRoundTheDisc, std::abs(h), edge);
+    EXPECT_EQ(wall.snaxels, 180u);
+    EXPECT_GE(wall.off_wall, 10u) << h;
+    EXPECT_GE(wall.moved, 3u) << h;
+    ASSERT_EQ(wall.changed, std::vector<bool>{true});
+    // On the ridge's axis the contour is back at the foot, from 7 edge lengths beyond it.
+    EXPECT_GT(radius_on_axis(wrapped[0]), DiscAndBump::kFoot + 6 * edge);
+    EXPECT_NEAR(radius_on_axis(wall.curves[0]), DiscAndBump::kFoot, 2 * edge) << h;
+  }
+}
+
+TEST(ReliefWall, LeavesContoursOnTheWallAsTheyAre) {
+  const DiscAndBump scene(0.05);
+  const ClosestPointQuery surface(scene.mesh);
+  const VertexData<Vec3> normals = vertex_normals(scene.mesh);
+  const double edge = mean_edge_length(scene.mesh);
+  const std::vector<SnakeCurve> at_foot = wall_contour(scene.mesh, std::nullopt);
+  const WallMove wall =
+      move_onto_walls(scene.mesh, surface, normals, at_foot, kRoundTheDisc, 0.05, edge);
+  EXPECT_EQ(wall.moved, 0u);
+  EXPECT_EQ(wall.changed, std::vector<bool>{false});
+  EXPECT_EQ(wall.curves[0].size(), at_foot[0].size());
+  // A reach of 0 turns it off, and one too short to find the wall behind the bump moves
+  // nothing either.
+  const std::vector<SnakeCurve> wrapped = wall_contour(scene.mesh, edge);
+  EXPECT_EQ(move_onto_walls(scene.mesh, surface, normals, wrapped, kRoundTheDisc, 0.05, edge,
+                            {.reach = 0})
+                .moved,
+            0u);
+  EXPECT_EQ(move_onto_walls(scene.mesh, surface, normals, wrapped, kRoundTheDisc, 0.05, edge,
+                            {.reach = 1})
+                .moved,
+            0u);
+}
+
+TEST(ReliefWall, RefusesBadArguments) {
+  const DiscAndBump scene(0.05);
+  const ClosestPointQuery surface(scene.mesh);
+  const VertexData<Vec3> normals = vertex_normals(scene.mesh);
+  const std::vector<SnakeCurve> c = wall_contour(scene.mesh, std::nullopt);
+  EXPECT_THROW(move_onto_walls(scene.mesh, surface, normals, c, kRoundTheDisc, 0, 0.01),
+               InvalidInput);
+  EXPECT_THROW(move_onto_walls(scene.mesh, surface, normals, c, kRoundTheDisc, 0.05, 0),
+               InvalidInput);
+  EXPECT_THROW(move_onto_walls(scene.mesh, surface, normals, c, {}, 0.05, 0.01), InvalidInput);
+  EXPECT_THROW(
+      move_onto_walls(scene.mesh, surface, normals, c, kRoundTheDisc, 0.05, 0.01, {.reach = -1}),
+      InvalidInput);
+  EXPECT_THROW(
+      move_onto_walls(scene.mesh, surface, normals, c, kRoundTheDisc, 0.05, 0.01, {.level = 0}),
+      InvalidInput);
+}
+
+}  // namespace
+}  // namespace reliefseg
