@@ -139,6 +139,7 @@ WallMove move_onto_walls(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
   for (Vertex v : mesh.vertices()) open[v.idx()] = side[v] <= 0.5 * edge;
   const int window = options.window;
   std::vector<Vertex> crossed;
+  std::vector<std::size_t> sent(contours.size(), 0);  // per contour, the snaxels sent on
   std::size_t first = 0;  // the index in `at` of the current contour's first snaxel
   for (std::size_t k = 0; k < contours.size(); ++k) {
     const auto n = std::ptrdiff_t(contours[k].size());
@@ -159,12 +160,12 @@ WallMove move_onto_walls(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
       for (std::size_t s = 0; s <= steps; ++s) {
         crossed.push_back(nearest_vertex(mesh, walks[j]->points[s].point));
       }
-      ++result.moved;
+      ++sent[k];
       result.changed[k] = true;
     }
     first += contours[k].size();
   }
-  if (result.moved == 0) return result;
+  if (std::count(result.changed.begin(), result.changed.end(), true) == 0) return result;
   // Widened by an edge length, so that the walks of neighbouring snaxels cover it.
   BoundedDijkstra dijkstra(mesh);
   for (const Reached& r : dijkstra.run(crossed, edge)) open[r.vertex.idx()] = true;
@@ -197,6 +198,16 @@ WallMove move_onto_walls(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
         if (!result.changed[k]) return;
         evolve_snake(snake, mesh, surface, normals, terms,
                      {.segment_length = segment_length, .side = sides[k], .obstacles = others});
+        // The move goes into the relief's side: a contour that ran out by more than h
+        // anywhere (where a sharp tip turns the inward direction round) is put back.
+        for (const ClosestPoint& s : snake.snaxels) {
+          if (interpolate(mesh, side, s.point) < -h) {
+            snake = contours[k];
+            result.changed[k] = false;
+            return;
+          }
+        }
+        result.moved += sent[k];
       });
   return result;
 }

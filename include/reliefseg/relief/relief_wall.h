@@ -39,7 +39,9 @@ struct WallMove {
 /// 2 window + 1 snaxels (a lone snaxel off the wall is not sent on). Each contour with a
 /// snaxel sent on is resampled to `segment_length` and evolves (snake/snake_evolution.h:
 /// tension 1, bending 0.3, deflation 2) over the surface those walks cross, widened by an
-/// edge length, and stops at its edge, so it stays simple and clear of the others.
+/// edge length, and stops at its edge, so it stays simple and clear of the others; one that
+/// runs out anywhere by more than h beyond where it was (a sharp tip can turn its inward
+/// direction round) is put back as it was.
 /// \throw InvalidInput if h or segment_length is not positive, the options are negative, or
 ///        as snaxel_frames, signed_contour_distance and evolve_snake.
 WallMove move_onto_walls(const SurfaceMesh& mesh, const ClosestPointQuery& surface,
