@@ -20,6 +20,7 @@ namespace {
 constexpr double kStep = 0.5;      ///< of the walks across the curves, in edge lengths
 constexpr double kPeakDrop = 0.1;  ///< the fall, in h, that ends a peak
 constexpr double kMaxDepth = 4;    ///< of the stopping field's rise, in edge lengths
+constexpr double kFlat = 0.2;      ///< the height, in h, under which a walk crosses flat surface
 
 /// The walk across the curve from one snaxel: the surface points every kStep edge lengths
 /// and their heights over the background (in h, + towards the relief's top).
@@ -55,8 +56,9 @@ WallMove move_onto_walls(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
   if (!(segment_length > 0)) {
     throw InvalidInput(fmt::format("segment length {} is not positive", segment_length));
   }
-  if (!(options.reach >= 0) || !(options.level > 0) || options.window < 0) {
-    throw InvalidInput("the wall's reach and window must not be negative, its level positive");
+  if (!(options.reach >= 0) || !(options.level > 0) || options.window < 0 || !(options.halo >= 0)) {
+    throw InvalidInput(
+        "the wall's reach, halo and window must not be negative, its level positive");
   }
   if (sides.size() != contours.size()) {
     throw InvalidInput(fmt::format("{} sides for {} contours", sides.size(), contours.size()));
@@ -124,13 +126,25 @@ WallMove move_onto_walls(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
     if (!off[j] && reaches[j]) on_wall.push_back(double(*reaches[j]));
   }
   result.off_wall = std::size_t(std::count(off.begin(), off.end(), true));
-  if (on_wall.empty() || result.off_wall == 0) return result;
+  if (on_wall.empty()) return result;
   const double median = detail::quantile(on_wall, 0.5);
 
   // The moves, in walk steps.
   std::vector<double> moves(at.size(), 0.0);
   for (std::size_t j = 0; j < at.size(); ++j) {
     if (off[j] && reaches[j]) moves[j] = std::max(0.0, double(*reaches[j]) - median);
+    // A snaxel on the wall whose walk crosses flat surface to it for more than `halo` edge
+    // lengths beyond the median: a flat stretch of the classifier's halo that the
+    // optimisation's attraction did not cross.
+    if (options.halo > 0 && !off[j] && reaches[j] &&
+        double(*reaches[j]) - median > options.halo / kStep) {
+      const auto until = std::size_t(double(*reaches[j]) - median);
+      const std::vector<double>& heights = walks[j]->heights;
+      if (std::all_of(heights.begin(), heights.begin() + std::ptrdiff_t(until) + 1,
+                      [&](double z) { return sign * z < kFlat; })) {
+        moves[j] = double(*reaches[j]) - median;
+      }
+    }
   }
   // Where the contours may go: at and beyond them, and the surface the walks of the snaxels
   // off the wall cross to the foot (their moves median-filtered along each curve).

@@ -21,18 +21,20 @@ double rise(double t) {
 
 /// A plane (mean edge length about 0.01) with a disc of height h about (0.5, 0.5), its
 /// smoothstep wall rising from the foot at radius 0.28 to the top at 0.25 (engraved for h < 0),
-/// and a texture ridge of height 0.24 h beside it, radii 0.28-0.34 over angles +-0.4 rad
-/// (a row of the texture's bumps, as the classifier's halo wraps them).
+/// and, unless `ridge` is false, a texture ridge of height 0.24 h beside it, radii 0.28-0.34
+/// over angles +-0.4 rad (a row of the texture's bumps, as the classifier's halo wraps them).
 struct DiscAndBump {
   static constexpr double kFoot = 0.28, kWall = 0.03, kRidge = 0.06, kAngle = 0.4;
   SurfaceMesh mesh;
-  explicit DiscAndBump(double h) : mesh(make_plane({.nx = 100, .ny = 100, .jitter = 0.3})) {
+  explicit DiscAndBump(double h, bool ridge = true)
+      : mesh(make_plane({.nx = 100, .ny = 100, .jitter = 0.3})) {
     for (Vertex v : mesh.vertices()) {
       Vec3& p = mesh.position(v);
       const double r = std::hypot(p.x() - 0.5, p.y() - 0.5);
       const double a = std::abs(std::atan2(p.y() - 0.5, p.x() - 0.5));
       const double across = 1 - std::abs(r - kFoot - kRidge / 2) / (kRidge / 2);
-      p.z() = h * rise((kFoot - r) / kWall) + 0.24 * h * rise(across) * rise((kAngle - a) / 0.1);
+      p.z() = h * rise((kFoot - r) / kWall) +
+              (ridge ? 0.24 * h * rise(across) * rise((kAngle - a) / 0.1) : 0);
     }
   }
 };
@@ -86,28 +88,52 @@ TEST(ReliefWall, MovesSnaxelsAtATextureBumpsFootInToTheWall) {
   }
 }
 
-TEST(ReliefWall, LeavesContoursOnTheWallAsTheyAre) {
-  const DiscAndBump scene(0.05);
+TEST(ReliefWall, SendsAContourOnAcrossAFlatHaloToo) {
+  // No ridge: the contour bulges out over flat background, where the optimisation's
+  // attraction did not reach; most of its snaxels there are on the wall (nothing in the way
+  // rises) but reach it 7 edge lengths later than the others.
+  const DiscAndBump scene(0.05, false);
   const ClosestPointQuery surface(scene.mesh);
   const VertexData<Vec3> normals = vertex_normals(scene.mesh);
   const double edge = mean_edge_length(scene.mesh);
-  const std::vector<SnakeCurve> at_foot = wall_contour(scene.mesh, std::nullopt);
+  const std::vector<SnakeCurve> bulged = wall_contour(scene.mesh, edge);
   const WallMove wall =
-      move_onto_walls(scene.mesh, surface, normals, at_foot, kRoundTheDisc, 0.05, edge);
+      move_onto_walls(scene.mesh, surface, normals, bulged, kRoundTheDisc, 0.05, edge);
+  EXPECT_LT(wall.off_wall, 10u);  // measured 4, on the bulge's flanks
+  EXPECT_GE(wall.moved, 3u);
+  EXPECT_NEAR(radius_on_axis(wall.curves[0]), DiscAndBump::kFoot, 2 * edge);
+  // Not with a halo margin wider than the bulge.
+  EXPECT_EQ(
+      move_onto_walls(scene.mesh, surface, normals, bulged, kRoundTheDisc, 0.05, edge, {.halo = 10})
+          .moved,
+      0u);
+}
+
+TEST(ReliefWall, LeavesContoursOnTheWallAsTheyAre) {
+  const DiscAndBump plain(0.05, false);
+  const ClosestPointQuery surface(plain.mesh);
+  const VertexData<Vec3> normals = vertex_normals(plain.mesh);
+  const double edge = mean_edge_length(plain.mesh);
+  const std::vector<SnakeCurve> at_foot = wall_contour(plain.mesh, std::nullopt);
+  const WallMove wall =
+      move_onto_walls(plain.mesh, surface, normals, at_foot, kRoundTheDisc, 0.05, edge);
+  EXPECT_EQ(wall.off_wall, 0u);
   EXPECT_EQ(wall.moved, 0u);
   EXPECT_EQ(wall.changed, std::vector<bool>{false});
   EXPECT_EQ(wall.curves[0].size(), at_foot[0].size());
-  // A reach of 0 turns it off, and one too short to find the wall behind the bump moves
+  // A reach of 0 turns it off, and one too short to find the wall behind the ridge moves
   // nothing either.
+  const DiscAndBump scene(0.05);
+  const ClosestPointQuery ridged(scene.mesh);
+  const VertexData<Vec3> ridged_normals = vertex_normals(scene.mesh);
   const std::vector<SnakeCurve> wrapped = wall_contour(scene.mesh, edge);
-  EXPECT_EQ(move_onto_walls(scene.mesh, surface, normals, wrapped, kRoundTheDisc, 0.05, edge,
-                            {.reach = 0})
-                .moved,
-            0u);
-  EXPECT_EQ(move_onto_walls(scene.mesh, surface, normals, wrapped, kRoundTheDisc, 0.05, edge,
-                            {.reach = 1})
-                .moved,
-            0u);
+  for (const double reach : {0.0, 1.0}) {
+    EXPECT_EQ(move_onto_walls(scene.mesh, ridged, ridged_normals, wrapped, kRoundTheDisc, 0.05,
+                              edge, {.reach = reach})
+                  .moved,
+              0u)
+        << reach;
+  }
 }
 
 TEST(ReliefWall, RefusesBadArguments) {
@@ -125,6 +151,9 @@ TEST(ReliefWall, RefusesBadArguments) {
       InvalidInput);
   EXPECT_THROW(
       move_onto_walls(scene.mesh, surface, normals, c, kRoundTheDisc, 0.05, 0.01, {.level = 0}),
+      InvalidInput);
+  EXPECT_THROW(
+      move_onto_walls(scene.mesh, surface, normals, c, kRoundTheDisc, 0.05, 0.01, {.halo = -1}),
       InvalidInput);
 }
 

@@ -22,7 +22,11 @@ struct SmoothedBoundaryOptions {
   int max_iterations = 400;       ///< per phase and contour
   double min_step_ratio = 1.5;    ///< fail unless h is at least this times the texture height
   double min_step_support = 0.5;  ///< fail unless this fraction of the contour lies on a step
-  ContourOptimisationOptions optimisation;
+  /// Its contours come to the foot from the smoothed mesh, not through the classifier's halo:
+  /// the wall move's flat-halo rule is off (with it, a far rough rectangle's result on
+  /// bird-dimples comes out in one part but 6 edge lengths off at its 95th percentile, and
+  /// `auto` no longer falls back; docs/smoothing.md).
+  ContourOptimisationOptions optimisation{.wall = {.halo = 0}};
   FootOptions foot;  ///< the optimised contours then move out to the foot (relief/relief_foot.h)
 };
 
