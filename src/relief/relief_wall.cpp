@@ -147,7 +147,7 @@ WallMove move_onto_walls(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
     }
   }
   // Where the contours may go: at and beyond them, and the surface the walks of the snaxels
-  // off the wall cross to the foot (their moves median-filtered along each curve).
+  // sent on cross to the foot (their moves median-filtered along each curve).
   const VertexData<double> side = signed_contour_distance(mesh, contours, sides);
   std::vector<bool> open(mesh.n_vertices());
   for (Vertex v : mesh.vertices()) open[v.idx()] = side[v] <= 0.5 * edge;
