@@ -146,11 +146,8 @@ WallMove move_onto_walls(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
       }
     }
   }
-  // Where the contours may go: at and beyond them, and the surface the walks of the snaxels
-  // sent on cross to the foot (their moves median-filtered along each curve).
-  const VertexData<double> side = signed_contour_distance(mesh, contours, sides);
-  std::vector<bool> open(mesh.n_vertices());
-  for (Vertex v : mesh.vertices()) open[v.idx()] = side[v] <= 0.5 * edge;
+  // The surface the walks of the snaxels sent on cross to the foot (their moves
+  // median-filtered along each curve).
   const int window = options.window;
   std::vector<Vertex> crossed;
   std::vector<std::size_t> sent(contours.size(), 0);  // per contour, the snaxels sent on
@@ -180,7 +177,11 @@ WallMove move_onto_walls(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
     first += contours[k].size();
   }
   if (std::count(result.changed.begin(), result.changed.end(), true) == 0) return result;
-  // Widened by an edge length, so that the walks of neighbouring snaxels cover it.
+  // Where the contours may go: at and beyond them, and that surface, widened by an edge
+  // length so that the walks of neighbouring snaxels cover it.
+  const VertexData<double> side = signed_contour_distance(mesh, contours, sides);
+  std::vector<bool> open(mesh.n_vertices());
+  for (Vertex v : mesh.vertices()) open[v.idx()] = side[v] <= 0.5 * edge;
   BoundedDijkstra dijkstra(mesh);
   for (const Reached& r : dijkstra.run(crossed, edge)) open[r.vertex.idx()] = true;
 
