@@ -125,6 +125,7 @@ add_library(reliefseg STATIC
   src/synth/textures.cpp
   src/synth/iso_contours.cpp
   src/synth/relief_scene.cpp
+  src/synth/grooved_letters.cpp
   src/synth/texture_bands.cpp
 )
 # The libraries compile as unity translation units of 8 sources (half the compile time of one

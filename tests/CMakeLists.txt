@@ -15,6 +15,7 @@ add_executable(reliefseg_tests
   core/annotations_test.cpp
   core/label_io_test.cpp
   synth/relief_scene_test.cpp
+  synth/grooved_letters_test.cpp
   synth/texture_bands_test.cpp
   texture/local_properties_test.cpp
   texture/texture_features_test.cpp

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
@@ -139,6 +140,8 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
         {"sigmoid_threshold", d.sigmoid_threshold},
         {"distortion_rings", d.distortion.rings},
         {"texture_radius", d.texture_radius},
+        {"texture_samples", c.options.texture_sampling == TextureSampling::Input ? "input" : "fs"},
+        {"texture_floor", d.texture_floor},
         {"seed", c.options.kmeans.seed},
         {"probes", c.options.kmeans.probes},
         {"smoothing_rounds", c.options.smoothing.rounds},
@@ -212,6 +215,21 @@ void register_partition(CLI::App& app, const GlobalOptions& global) {
                    "radius of the texture statistics each side of an edge, in the model's "
                    "units (about a texture period); 0 = 4 edge lengths of the FS mesh")
       ->default_val(c->options.distance.texture_radius)
+      ->check(CLI::NonNegativeNumber);
+  command
+      ->add_option("--texture-samples", c->options.texture_sampling,
+                   "where the texture statistics are sampled: fs (the FS mesh's triangles, the "
+                   "paper) or input (the input's vertices, for textures finer than the FS mesh)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, TextureSampling>{{"fs", TextureSampling::FsMesh},
+                                                 {"input", TextureSampling::Input}},
+          CLI::ignore_case))
+      ->default_str("fs");
+  command
+      ->add_option("--texture-floor", c->options.distance.texture_floor,
+                   "texture differences up to this many times their median count as none (the "
+                   "noise inside one texture); 0 = the paper's texture distance")
+      ->default_val(c->options.distance.texture_floor)
       ->check(CLI::NonNegativeNumber);
   command
       ->add_option("--smoothing-rounds", c->options.smoothing.rounds,

@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 
 #include "cli.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/label_io.h"
+#include "reliefseg/synth/grooved_letters.h"
 #include "reliefseg/synth/relief_scene.h"
 #include "reliefseg/synth/texture_bands.h"
 
@@ -27,8 +29,9 @@ struct SynthOptions {
   bool top_detail = false;
 };
 
-/// The part-segmentation scene beside the relief catalogue.
+/// The part-segmentation scenes beside the relief catalogue.
 constexpr const char* kTextureBands = "texture-bands";
+constexpr const char* kGroovedLetters = "grooved-letters";
 
 void print_list() {
   for (const SceneSpec& spec : scene_catalogue()) {
@@ -37,36 +40,59 @@ void print_list() {
   fmt::print("{:<18} {}\n", kTextureBands,
              "three bands of bumps, grooves and knurl on a cylinder, no step between them (for "
              "partition; ground truth per face in gt_faces.seg)");
+  fmt::print("{:<18} {}\n", kGroovedLetters,
+             "flat letters H, T, L on a grooved plate, no step between them (for partition; "
+             "ground truth per face in gt_faces.seg)");
 }
 
-/// Texture bands: mesh.ply coloured by band, gt_faces.seg (a face's band is the one most of its
-/// corners are in), scene.json.
+/// A part-segmentation scene: mesh.ply coloured by part, gt_faces.seg (a face's part is the one
+/// most of its corners are in, else its second corner's), scene.json (`info` and the counts).
+void write_part_scene(const SynthOptions& options, const SurfaceMesh& mesh,
+                      const std::vector<int>& part, std::span<const Rgb> palette,
+                      nlohmann::json info) {
+  const std::filesystem::path dir = options.out;
+  create_output_folder(dir);
+  std::vector<Rgb> colours(part.size());
+  for (std::size_t i = 0; i < colours.size(); ++i) colours[i] = palette[part[i]];
+  std::vector<int> faces(mesh.n_faces());
+  for (Face f : mesh.faces()) {
+    const auto [a, b, c] = mesh.face_vertices(f);
+    const int x = part[a.idx()], y = part[b.idx()], z = part[c.idx()];
+    faces[f.idx()] = (x == y || x == z) ? x : y;
+  }
+  write_mesh(dir / "mesh.ply", mesh, {.vertex_colors = colours, .vertex_labels = part});
+  write_labels(dir / "gt_faces.seg", faces);
+  info["vertices"] = mesh.n_vertices();
+  info["faces"] = mesh.n_faces();
+  info["seed"] = options.seed;
+  info["noise"] = options.noise;
+  write_file_atomically(dir / "scene.json", info.dump(2) + "\n");
+}
+
 void write_texture_bands(const SynthOptions& options) {
   const TextureBands bands = make_texture_bands(
       {.vertices = options.vertices, .noise = options.noise, .seed = options.seed});
-  const std::filesystem::path dir = options.out;
-  create_output_folder(dir);
   const Rgb palette[3] = {{230, 140, 40}, {60, 150, 220}, {120, 190, 90}};
-  std::vector<Rgb> colours(bands.band.size());
-  for (std::size_t i = 0; i < colours.size(); ++i) colours[i] = palette[bands.band[i]];
-  std::vector<int> faces(bands.mesh.n_faces());
-  for (Face f : bands.mesh.faces()) {
-    const auto [a, b, c] = bands.mesh.face_vertices(f);
-    const int x = bands.band[a.idx()], y = bands.band[b.idx()], z = bands.band[c.idx()];
-    faces[f.idx()] = (x == y || x == z) ? x : y;
-  }
-  write_mesh(dir / "mesh.ply", bands.mesh, {.vertex_colors = colours, .vertex_labels = bands.band});
-  write_labels(dir / "gt_faces.seg", faces);
   const TextureBandsOptions defaults;
-  const nlohmann::json info = {{"scene", kTextureBands},
-                               {"vertices", bands.mesh.n_vertices()},
-                               {"faces", bands.mesh.n_faces()},
-                               {"seed", options.seed},
-                               {"noise", options.noise},
-                               {"textures", {"bumps", "grooves", "knurl"}},
-                               {"texture_period", defaults.texture_period},
-                               {"texture_depth", defaults.texture_depth}};
-  write_file_atomically(dir / "scene.json", info.dump(2) + "\n");
+  write_part_scene(options, bands.mesh, bands.band, palette,
+                   {{"scene", kTextureBands},
+                    {"textures", {"bumps", "grooves", "knurl"}},
+                    {"texture_period", defaults.texture_period},
+                    {"texture_depth", defaults.texture_depth}});
+}
+
+/// Part 0 the grooves, 1-3 the letters H, T, L.
+void write_grooved_letters(const SynthOptions& options) {
+  const GroovedLetters letters = make_grooved_letters(
+      {.vertices = options.vertices, .noise = options.noise, .seed = options.seed});
+  const Rgb palette[4] = {{170, 170, 170}, {230, 140, 40}, {60, 150, 220}, {120, 190, 90}};
+  const GroovedLettersOptions defaults;
+  write_part_scene(options, letters.mesh, letters.letter, palette,
+                   {{"scene", kGroovedLetters},
+                    {"parts", {"grooves", "H", "T", "L"}},
+                    {"groove_period", defaults.groove_period},
+                    {"groove_depth", defaults.groove_depth},
+                    {"stroke", defaults.stroke}});
 }
 
 void write_scene(const SynthOptions& options, const SceneSpec& spec, const ReliefScene& scene) {
@@ -136,9 +162,9 @@ void register_synth(CLI::App& app, const GlobalOptions& global) {
     if (options->scene.empty() || options->out.empty()) {
       throw CLI::ValidationError("synth", "needs SCENE and -o DIR (or --list)");
     }
-    if (options->scene == kTextureBands) {
-      write_texture_bands(*options);
-      return spdlog::info("{}: written to {}/", kTextureBands, options->out);
+    if (options->scene == kTextureBands || options->scene == kGroovedLetters) {
+      (options->scene == kTextureBands ? write_texture_bands : write_grooved_letters)(*options);
+      return spdlog::info("{}: written to {}/", options->scene, options->out);
     }
     SceneSpec spec = find_scene(options->scene);
     if (options->step_height) spec.step_height = *options->step_height;

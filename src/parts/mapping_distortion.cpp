@@ -22,8 +22,8 @@ namespace {
 /// The n-ring disk of one vertex with the R^6 shortest paths from its centre; reused per thread.
 class DiskWalker {
  public:
-  DiskWalker(const FsMesh& fs, int rings)
-      : fs_(fs), rings_(rings), slot_(fs.mesh.n_vertices(), -1) {}
+  DiskWalker(const SurfaceMesh& mesh, const VertexData<Vec6>& points, int rings)
+      : mesh_(mesh), points_(points), rings_(rings), slot_(mesh.n_vertices(), -1) {}
 
   VertexDistortion distortion(Vertex centre, const Vec3& normal) {
     collect(centre);
@@ -31,8 +31,8 @@ class DiskWalker {
     VertexDistortion d;
     double area3 = 0, area6 = 0;
     for (const Face f : faces_) {
-      const auto [a, b, c] = fs_.mesh.face_vertices(f);
-      const Vec6 &pa = fs_.points[a], &pb = fs_.points[b], &pc = fs_.points[c];
+      const auto [a, b, c] = mesh_.face_vertices(f);
+      const Vec6 &pa = points_[a], &pb = points_[b], &pc = points_[c];
       area3 += 0.5 * (pb.head<3>() - pa.head<3>()).cross(pc.head<3>() - pa.head<3>()).norm();
       area6 += triangle_area(pa, pb, pc);
     }
@@ -43,7 +43,7 @@ class DiskWalker {
       const Node& n = nodes_[i];
       if (n.ring != rings_ || !(n.length6 > 0)) continue;
       const double ratio = std::min(1.0, n.length3 / n.length6);
-      Vec3 t = fs_.points[n.vertex].head<3>() - fs_.points[centre].head<3>();
+      Vec3 t = points_[n.vertex].head<3>() - points_[centre].head<3>();
       t -= normal.dot(t) * normal;
       if (ratio < best && t.norm() > 0) {
         best = ratio;
@@ -76,7 +76,7 @@ class DiskWalker {
     for (std::size_t head = 0; head < nodes_.size(); ++head) {
       const Node n = nodes_[head];
       if (n.ring == rings_) continue;
-      for (const Vertex u : fs_.mesh.one_ring(n.vertex)) {
+      for (const Vertex u : mesh_.one_ring(n.vertex)) {
         if (slot_[u] >= 0) continue;
         slot_[u] = int(nodes_.size());
         nodes_.push_back({u, n.ring + 1});
@@ -85,9 +85,9 @@ class DiskWalker {
     // The disk's faces: those around its inner vertices, each taken once (by its first corner).
     const auto inner = [&](Vertex u) { return slot_[u] >= 0 && nodes_[slot_[u]].ring < rings_; };
     for (std::size_t i = 0; i < nodes_.size() && nodes_[i].ring < rings_; ++i) {
-      for (const Face f : fs_.mesh.incident_faces(nodes_[i].vertex)) {
+      for (const Face f : mesh_.incident_faces(nodes_[i].vertex)) {
         int owner = int(i);
-        for (const Vertex u : fs_.mesh.face_vertices(f)) {
+        for (const Vertex u : mesh_.face_vertices(f)) {
           if (inner(u)) owner = std::min(owner, slot_[u]);
         }
         if (owner == int(i)) faces_.push_back(f);
@@ -111,12 +111,12 @@ class DiskWalker {
       if (next < 0 || std::isinf(nodes_[next].length6)) break;
       Node& n = nodes_[next];
       n.done = true;
-      const Vec6& p = fs_.points[n.vertex];
-      for (const Halfedge h : fs_.mesh.outgoing_halfedges(n.vertex)) {
-        const Vertex u = fs_.mesh.to_vertex(h);
+      const Vec6& p = points_[n.vertex];
+      for (const Halfedge h : mesh_.outgoing_halfedges(n.vertex)) {
+        const Vertex u = mesh_.to_vertex(h);
         const int s = slot_[u];
         if (s < 0 || nodes_[s].done) continue;
-        const Vec6& q = fs_.points[u];
+        const Vec6& q = points_[u];
         const double l6 = n.length6 + (q - p).norm();
         if (l6 < nodes_[s].length6) {
           nodes_[s].length6 = l6;
@@ -126,7 +126,8 @@ class DiskWalker {
     }
   }
 
-  const FsMesh& fs_;
+  const SurfaceMesh& mesh_;
+  const VertexData<Vec6>& points_;
   const int rings_;
   VertexData<int> slot_;  // index into nodes_, -1 outside the current disk
   std::vector<Node> nodes_;
@@ -135,15 +136,18 @@ class DiskWalker {
 
 }  // namespace
 
-VertexData<VertexDistortion> mapping_distortion(const FsMesh& fs,
+VertexData<VertexDistortion> mapping_distortion(const SurfaceMesh& mesh,
+                                                const VertexData<Vec6>& points,
                                                 const MappingDistortionOptions& options) {
   if (options.rings < 1) throw InvalidInput("mapping distortion: rings must be at least 1");
-  const SurfaceMesh& mesh = fs.mesh;
+  if (points.size() != mesh.n_vertices()) {
+    throw InvalidInput("mapping distortion: one R^6 point per vertex is needed");
+  }
   const VertexData<Vec3> normals = vertex_normals(mesh);
   VertexData<VertexDistortion> result(mesh.n_vertices());
 #pragma omp parallel
   {
-    DiskWalker walker(fs, options.rings);
+    DiskWalker walker(mesh, points, options.rings);
 #pragma omp for schedule(static)
     for (Index i = 0; i < Index(mesh.n_vertices()); ++i) {
       const Vertex v(i);

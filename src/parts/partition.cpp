@@ -72,7 +72,16 @@ class Partitioner {
     if (!distances_[level]) {
       progress("distances");
       const auto start = Clock::now();
-      distances_[level] = triangle_distances(hierarchy_.levels[level].mesh, options_.distance);
+      const FsMesh& fs = hierarchy_.levels[level].mesh;
+      if (options_.texture_sampling == TextureSampling::FsMesh) {
+        distances_[level] = triangle_distances(fs, options_.distance);
+      } else {
+        if (!input_samples_) {
+          input_samples_ =
+              input_texture_samples(input_, embedding_.points, options_.distance.distortion);
+        }
+        distances_[level] = triangle_distances(fs, *input_samples_, options_.distance);
+      }
       result_.mean_terms.push_back(distances_[level]->mean_terms);
       result_.seconds.distances += seconds_since(start);
     }
@@ -173,6 +182,7 @@ class Partitioner {
   const PartitionOptions& options_;
   FsEmbedding embedding_;
   FsHierarchy hierarchy_;
+  std::optional<TextureSamples> input_samples_;  // TextureSampling::Input: made once
   std::vector<std::optional<TriangleDistances>> distances_;
   std::vector<std::vector<int>> region_of_;  // per FS level, per face: its current leaf region
   std::vector<int> labels_;

@@ -1,11 +1,14 @@
 #include "reliefseg/parts/triangle_distance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <vector>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
+#include "reliefseg/core/kd_tree.h"
 
 namespace reliefseg {
 
@@ -17,66 +20,65 @@ using TextureVector = Eigen::Vector4d;
 /// is rounding noise, and normalising by it would amplify that noise.
 constexpr double kNegligible = 1e-9;
 
-/// Eq. 7's vector for one side of an edge: area-weighted statistics of lambda_min and rho (each
-/// face's the mean of its corners') over the faces within the sampling radius of one triangle's
-/// centroid on its side of the edge, reached from it without crossing the edge. Reused per
-/// thread.
+/// Eq. 7's vector for one side of an edge: area-weighted statistics of the samples within the
+/// radius of one triangle's centroid on its side of the edge, reached from the sample nearest
+/// the centroid through such samples. Reused per thread.
 class SideSampler {
  public:
-  SideSampler(const SurfaceMesh& mesh, const FaceData<Vec3>& centroids,
-              const FaceData<Eigen::Vector2d>& values, const FaceData<double>& areas, double radius,
+  SideSampler(const TextureSamples& samples, const VertexKdTree& tree, double radius,
               double deviation_weight)
-      : mesh_(mesh),
-        centroids_(centroids),
-        values_(values),
-        areas_(areas),
+      : samples_(samples),
+        tree_(tree),
         radius_(radius),
         deviation_weight_(deviation_weight),
-        stamp_of_(mesh.n_faces(), 0) {}
+        stamp_of_(samples.size(), 0) {}
 
-  /// The vector of the side of halfedge h's face.
-  TextureVector sample(Halfedge h) {
+  /// The vector of the side of edge (a, b) where `centroid` lies.
+  TextureVector sample(const Vec3& a, const Vec3& b, const Vec3& centroid) {
     ++stamp_;
-    const Face start = mesh_.face(h);
-    const Vec3 midpoint =
-        0.5 * (mesh_.position(mesh_.from_vertex(h)) + mesh_.position(mesh_.to_vertex(h)));
-    const Vec3 side = centroids_[start] - midpoint;
-    const Face across = mesh_.face(mesh_.opposite(h));
-    if (across.is_valid()) stamp_of_[across] = stamp_;  // never step over the edge itself
-    queue_.assign({start});
-    stamp_of_[start] = stamp_;
+    const Vec3 midpoint = 0.5 * (a + b);
+    const Vec3 side = centroid - midpoint;
     const double r2 = radius_ * radius_;
+    const auto inside = [&](Index i) {
+      const Vec3& p = samples_.positions[i];
+      return (p - midpoint).dot(side) > 0 && (p - centroid).squaredNorm() <= r2;
+    };
+    const Index start = tree_.nearest(centroid).vertex.idx();
+    queue_.assign({start});  // walked from even if it lies on the other side
+    stamp_of_[start] = stamp_;
     for (std::size_t head = 0; head < queue_.size(); ++head) {
-      for (const Face g : mesh_.face_neighbours(queue_[head])) {
-        if (!g.is_valid() || stamp_of_[g] == stamp_) continue;
-        stamp_of_[g] = stamp_;
-        const Vec3& c = centroids_[g];
-        if ((c - midpoint).dot(side) > 0 && (c - centroids_[start]).squaredNorm() <= r2) {
-          queue_.push_back(g);
-        }
+      const Index i = queue_[head];
+      for (std::size_t k = samples_.offsets[i]; k < samples_.offsets[i + 1]; ++k) {
+        const Index j = samples_.neighbours[k];
+        if (stamp_of_[j] == stamp_) continue;
+        stamp_of_[j] = stamp_;
+        if (inside(j)) queue_.push_back(j);
       }
     }
+    const std::span<const Index> taken(queue_.begin() + (inside(start) ? 0 : 1), queue_.end());
     // Two passes, so that a constant property has exactly zero deviation.
     Eigen::Vector2d mean = Eigen::Vector2d::Zero(), variance = Eigen::Vector2d::Zero();
     double weight = 0;
-    for (const Face f : queue_) mean += areas_[f] * values_[f], weight += areas_[f];
-    if (!(weight > 0)) return {values_[start].x(), values_[start].y(), 0, 0};
+    for (const Index i : taken) {
+      mean += samples_.areas[i] * samples_.values[i], weight += samples_.areas[i];
+    }
+    if (!(weight > 0)) return {samples_.values[start].x(), samples_.values[start].y(), 0, 0};
     mean /= weight;
-    for (const Face f : queue_) variance += areas_[f] * (values_[f] - mean).cwiseAbs2();
+    for (const Index i : taken) {
+      variance += samples_.areas[i] * (samples_.values[i] - mean).cwiseAbs2();
+    }
     const Eigen::Vector2d deviation = deviation_weight_ * (variance / weight).cwiseSqrt();
     return {mean.x(), mean.y(), deviation.x(), deviation.y()};
   }
 
  private:
-  const SurfaceMesh& mesh_;
-  const FaceData<Vec3>& centroids_;
-  const FaceData<Eigen::Vector2d>& values_;
-  const FaceData<double>& areas_;
+  const TextureSamples& samples_;
+  const VertexKdTree& tree_;
   const double radius_;
   const double deviation_weight_;
-  FaceData<unsigned> stamp_of_;
+  std::vector<unsigned> stamp_of_;
   unsigned stamp_ = 0;
-  std::vector<Face> queue_;
+  std::vector<Index> queue_;
 };
 
 void check(const TriangleDistanceOptions& o) {
@@ -94,32 +96,36 @@ void check(const TriangleDistanceOptions& o) {
   if (!(o.deviation_weight >= 0)) {
     throw InvalidInput("triangle distances: the deviation weight must be >= 0");
   }
+  if (!(o.texture_floor >= 0)) {
+    throw InvalidInput("triangle distances: the texture floor must be >= 0");
+  }
 }
 
-}  // namespace
+void check(const TextureSamples& t) {
+  const std::size_t n = t.size();
+  bool ok = n > 0 && t.values.size() == n && t.areas.size() == n && t.offsets.size() == n + 1 &&
+            t.offsets.front() == 0 && t.offsets.back() == t.neighbours.size();
+  for (std::size_t i = 0; ok && i < n; ++i) ok = t.offsets[i] <= t.offsets[i + 1];
+  for (std::size_t k = 0; ok && k < t.neighbours.size(); ++k) ok = t.neighbours[k] < n;
+  if (!ok) throw InvalidInput("triangle distances: the texture samples are empty or inconsistent");
+}
 
-TriangleDistances triangle_distances(const FsMesh& fs, const TriangleDistanceOptions& options) {
-  check(options);
+TriangleDistances adjacent_distances(const FsMesh& fs,
+                                     const VertexData<VertexDistortion>& distortion,
+                                     const TextureSamples& samples,
+                                     const TriangleDistanceOptions& options) {
   const SurfaceMesh& mesh = fs.mesh;
-  const VertexData<VertexDistortion> distortion = mapping_distortion(fs, options.distortion);
   const VertexData<Vec3> vertex_normal = vertex_normals(mesh);
   const FaceData<Vec3> normal = face_normals(mesh);
   FaceData<Vec3> centroid(mesh.n_faces());
-  FaceData<Eigen::Vector2d> value(mesh.n_faces());  // (lambda_min, rho), the corners' mean
-  const FaceData<double> area = face_areas(mesh);
-  for (const Face f : mesh.faces()) {
-    centroid[f] = face_centroid(mesh, f);
-    value[f].setZero();
-    for (const Vertex v : mesh.face_vertices(f)) {
-      value[f] += Eigen::Vector2d(distortion[v].lambda_min, distortion[v].radius_ratio) / 3;
-    }
-  }
+  for (const Face f : mesh.faces()) centroid[f] = face_centroid(mesh, f);
+  const VertexKdTree tree(samples.positions);
   const double radius =
       options.texture_radius > 0 ? options.texture_radius : 4 * mean_edge_length(mesh);
 
   const std::size_t n = 3 * mesh.n_faces();
   std::vector<double> geodesic(n, 0), curvature(n, 0);
-  std::vector<TextureVector> texture(n);
+  std::vector<TextureVector> side_vector(n);
   const double c = options.sigmoid_threshold;
   const auto sigmoid = [c](double x) {
     return 1 - std::cos(std::numbers::pi / 2 * std::min(std::max(x, 0.0), c) / c);
@@ -132,15 +138,16 @@ TriangleDistances triangle_distances(const FsMesh& fs, const TriangleDistanceOpt
   }
 #pragma omp parallel
   {
-    SideSampler sampler(mesh, centroid, value, area, radius, options.deviation_weight);
+    SideSampler sampler(samples, tree, radius, options.deviation_weight);
 #pragma omp for schedule(static)
     for (std::size_t s = 0; s < n; ++s) {
       const Halfedge h = slot_halfedge[s];
-      texture[s] = sampler.sample(h);
+      const Face f = mesh.face(h);
+      const Vec3 a = mesh.position(mesh.from_vertex(h)), b = mesh.position(mesh.to_vertex(h));
+      side_vector[s] = sampler.sample(a, b, centroid[f]);
       const Halfedge o = mesh.opposite(h);
       if (mesh.is_boundary(o)) continue;
-      const Face f = mesh.face(h), g = mesh.face(o);
-      const Vec3 a = mesh.position(mesh.from_vertex(h)), b = mesh.position(mesh.to_vertex(h));
+      const Face g = mesh.face(o);
       const Vec3 mid = 0.5 * (a + b);
       geodesic[s] = (centroid[f] - mid).norm() + (centroid[g] - mid).norm();
       const Vertex apex_f = mesh.to_vertex(mesh.next(h)), apex_g = mesh.to_vertex(mesh.next(o));
@@ -169,11 +176,26 @@ TriangleDistances triangle_distances(const FsMesh& fs, const TriangleDistanceOpt
     if (mesh.is_boundary(o)) continue;
     const Index t = slot_of_halfedge[o.idx()];
     result.graph.neighbours[s] = t / 3;
-    texture_distance[s] = (texture[s] - texture[t]).norm();
+    texture_distance[s] = (side_vector[s] - side_vector[t]).norm();
     sums[0] += geodesic[s], sums[1] += curvature[s], sums[2] += texture_distance[s];
     ++pairs;
   }
   if (pairs == 0) return result;
+  if (options.texture_floor > 0) {
+    std::vector<double> paired;
+    paired.reserve(pairs);
+    for (std::size_t s = 0; s < n; ++s) {
+      if (result.graph.neighbours[s] != kInvalidIndex) paired.push_back(texture_distance[s]);
+    }
+    const auto middle = paired.begin() + std::ptrdiff_t(paired.size() / 2);
+    std::nth_element(paired.begin(), middle, paired.end());
+    const double floor = options.texture_floor * *middle;
+    sums[2] = 0;
+    for (std::size_t s = 0; s < n; ++s) {
+      texture_distance[s] = std::max(0.0, texture_distance[s] - floor);
+      if (result.graph.neighbours[s] != kInvalidIndex) sums[2] += texture_distance[s];
+    }
+  }
   const double c1 = options.geodesic_weight, c2 = options.curvature_weight;
   const double weights[3] = {c1, c2, std::max(0.0, 1 - c1 - c2)};
   double scale[3];
@@ -188,6 +210,61 @@ TriangleDistances triangle_distances(const FsMesh& fs, const TriangleDistanceOpt
         scale[0] * geodesic[s] + scale[1] * curvature[s] + scale[2] * texture_distance[s];
   }
   return result;
+}
+
+}  // namespace
+
+TextureSamples fs_texture_samples(const FsMesh& fs,
+                                  const VertexData<VertexDistortion>& distortion) {
+  const SurfaceMesh& mesh = fs.mesh;
+  TextureSamples t;
+  t.offsets.push_back(0);
+  for (const Face f : mesh.faces()) {
+    t.positions.push_back(face_centroid(mesh, f));
+    t.areas.push_back(face_area(mesh, f));
+    Eigen::Vector2d value = Eigen::Vector2d::Zero();
+    for (const Vertex v : mesh.face_vertices(f)) {
+      value += Eigen::Vector2d(distortion[v].lambda_min, distortion[v].radius_ratio) / 3;
+    }
+    t.values.push_back(value);
+    for (const Face g : mesh.face_neighbours(f)) {
+      if (g.is_valid()) t.neighbours.push_back(g.idx());
+    }
+    t.offsets.push_back(t.neighbours.size());
+  }
+  return t;
+}
+
+TextureSamples input_texture_samples(const SurfaceMesh& mesh, const VertexData<Vec6>& points,
+                                     const MappingDistortionOptions& options) {
+  const VertexData<VertexDistortion> distortion = mapping_distortion(mesh, points, options);
+  TextureSamples t;
+  t.areas.assign(mesh.n_vertices(), 0.0);
+  for (const Face f : mesh.faces()) {
+    const double third = face_area(mesh, f) / 3;
+    for (const Vertex v : mesh.face_vertices(f)) t.areas[v.idx()] += third;
+  }
+  t.offsets.push_back(0);
+  for (const Vertex v : mesh.vertices()) {
+    t.positions.push_back(mesh.position(v));
+    t.values.emplace_back(distortion[v].lambda_min, distortion[v].radius_ratio);
+    for (const Vertex u : mesh.one_ring(v)) t.neighbours.push_back(u.idx());
+    t.offsets.push_back(t.neighbours.size());
+  }
+  return t;
+}
+
+TriangleDistances triangle_distances(const FsMesh& fs, const TriangleDistanceOptions& options) {
+  check(options);
+  const VertexData<VertexDistortion> distortion = mapping_distortion(fs, options.distortion);
+  return adjacent_distances(fs, distortion, fs_texture_samples(fs, distortion), options);
+}
+
+TriangleDistances triangle_distances(const FsMesh& fs, const TextureSamples& samples,
+                                     const TriangleDistanceOptions& options) {
+  check(options);
+  check(samples);
+  return adjacent_distances(fs, mapping_distortion(fs, options.distortion), samples, options);
 }
 
 }  // namespace reliefseg

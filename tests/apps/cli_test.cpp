@@ -154,7 +154,7 @@ TEST_F(Cli, ConvertWritesAtomicallyOrNothing) {
 TEST_F(Cli, SynthWritesASceneThatScoresPerfectlyAgainstItself) {
   const CliRun list = run("synth --list");
   EXPECT_EQ(list.code, 0);
-  EXPECT_EQ(lines(list.out), 8u);  // the seven relief scenes and texture-bands
+  EXPECT_EQ(lines(list.out), 9u);  // the seven relief scenes, texture-bands, grooved-letters
   const fs::path scene = dir_ / "bird";
   const CliRun made = run("synth bird-dimples --vertices 5000 --seed 2 -o " + quoted(scene));
   ASSERT_EQ(made.code, 0) << made.err;
@@ -498,17 +498,44 @@ TEST_F(Cli, PartitionWritesSegmentationTreeAndReport) {
   EXPECT_LE(parts, 10);
 }
 
-TEST_F(Cli, SynthTextureBandsGivesAPerFaceTruthForPartition) {
-  const fs::path out = dir_ / "bands";
-  ASSERT_EQ(run("-q synth texture-bands --vertices 3000 -o " + quoted(out)).code, 0);
-  const CliRun info = run("info --json " + quoted(out / "mesh.ply"));
-  ASSERT_EQ(info.code, 0) << info.err;
-  const std::size_t faces = nlohmann::json::parse(info.out)["faces"];
-  const std::string truth = slurp(out / "gt_faces.seg");
-  EXPECT_EQ(lines(truth), faces);
-  for (const char* band : {"0\n", "1\n", "2\n"}) EXPECT_NE(truth.find(band), std::string::npos);
-  EXPECT_EQ(nlohmann::json::parse(slurp(out / "scene.json"))["scene"], "texture-bands");
-  EXPECT_NE(run("synth --list").out.find("texture-bands"), std::string::npos);
+TEST_F(Cli, SynthTextureScenesGiveAPerFaceTruthForPartition) {
+  for (const auto& [scene, parts] : {std::pair<std::string, int>{"texture-bands", 3},
+                                     std::pair<std::string, int>{"grooved-letters", 4}}) {
+    const fs::path out = dir_ / scene;
+    ASSERT_EQ(run("-q synth " + scene + " --vertices 3000 -o " + quoted(out)).code, 0);
+    const CliRun info = run("info --json " + quoted(out / "mesh.ply"));
+    ASSERT_EQ(info.code, 0) << info.err;
+    const std::size_t faces = nlohmann::json::parse(info.out)["faces"];
+    const std::string truth = slurp(out / "gt_faces.seg");
+    EXPECT_EQ(lines(truth), faces);
+    for (int part = 0; part < parts; ++part) {
+      EXPECT_NE(truth.find(std::to_string(part) + "\n"), std::string::npos) << scene;
+    }
+    EXPECT_EQ(truth.find(std::to_string(parts) + "\n"), std::string::npos) << scene;
+    EXPECT_EQ(nlohmann::json::parse(slurp(out / "scene.json"))["scene"], scene);
+    EXPECT_NE(run("synth --list").out.find(scene), std::string::npos);
+  }
+}
+
+TEST_F(Cli, PartitionSamplesTheTextureOnTheInputWithAFloor) {
+  const fs::path scene = dir_ / "letters";
+  ASSERT_EQ(run("-q synth grooved-letters --vertices 6000 -o " + quoted(scene)).code, 0);
+  const fs::path out = dir_ / "letter-parts";
+  const CliRun r =
+      run("-q partition " + quoted(scene / "mesh.ply") +
+          " -k 4 --faces 2000 --texture-samples input --texture-floor 2 -o " + quoted(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["parameters"]["texture_samples"], "input");
+  EXPECT_EQ(report["parameters"]["texture_floor"], 2.0);
+  EXPECT_EQ(report["parts"], 4);
+  for (const std::string args : {"--texture-samples faces", "--texture-floor -1"}) {
+    const CliRun bad = run("partition " + quoted(scene / "mesh.ply") + " " + args + " -o " +
+                           quoted(dir_ / "refused"));
+    EXPECT_EQ(bad.code, 2) << args << ": " << bad.err;
+    EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "refused"));
 }
 
 TEST_F(Cli, PartitionRefusesContradictoryOptionsAndBadInput) {

@@ -68,6 +68,8 @@ TEST(MappingDistortion, SphereDistortsEveryDirectionAlike) {
 TEST(MappingDistortion, RefusesAnEmptyDisk) {
   const SurfaceMesh plane = make_plane({.nx = 2, .ny = 2});
   EXPECT_THROW(mapping_distortion(test::as_fs_mesh(plane), {.rings = 0}), InvalidInput);
+  EXPECT_THROW(mapping_distortion(plane, VertexData<Vec6>(plane.n_vertices() - 1)), InvalidInput)
+      << "a point missing";
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// End-to-end checks of `partition`: the Princeton benchmark models and the texture bands.
+// End-to-end checks of `partition`: the Princeton benchmark models, the texture bands and the
+// flat letters on grooves.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 #include "reliefseg/eval/part_scores.h"
 #include "reliefseg/eval/psb_dataset.h"
 #include "reliefseg/parts/partition.h"
+#include "reliefseg/synth/grooved_letters.h"
 #include "reliefseg/synth/texture_bands.h"
 #include "test_support.h"
 
@@ -65,6 +67,53 @@ TEST(PartitionOnTextureBands, ThreeTexturesWithoutAStepSplitIntoTheirBands) {
     EXPECT_GT(double(best) / double(total), 0.9) << "region " << label;
   }
   EXPECT_EQ(majority.size(), 3u) << "one region per band";
+}
+
+TEST(PartitionOnGroovedLetters, FlatLettersSeparateFromTheGrooves) {
+  // Paper 001 Fig. 5(c), with scanner noise: 2 mm grooves, letters with 10 mm strokes.
+  const GroovedLetters scene = make_grooved_letters({.noise = 0.02});
+  PartitionOptions options;
+  options.k = 4;
+  options.coarse_faces = 40000;  // about 8 triangles across a groove period
+  options.distance.geodesic_weight = 0.05;
+  options.distance.curvature_weight = 0.05;
+  options.distance.texture_radius = 3;  // 1.5 periods
+  options.distance.texture_floor = 2;
+  options.texture_sampling = TextureSampling::Input;
+  const PartitionResult r = partition(scene.mesh, options);
+  // Per face, its letter (0 = grooves) as most of its corners have it.
+  std::vector<int> truth(scene.mesh.n_faces());
+  std::map<int, std::array<std::size_t, 4>> counts;  // region -> faces per letter
+  std::array<std::size_t, 4> totals{};
+  for (Face f : scene.mesh.faces()) {
+    const auto [a, b, c] = scene.mesh.face_vertices(f);
+    const int x = scene.letter[a.idx()], y = scene.letter[b.idx()], z = scene.letter[c.idx()];
+    truth[f.idx()] = (x == y || x == z) ? x : y;
+    ++counts[r.labels[f.idx()]][truth[f.idx()]];
+    ++totals[truth[f.idx()]];
+  }
+  ASSERT_EQ(counts.size(), 4u);
+  std::set<int> letter_regions;
+  for (int letter = 1; letter <= 3; ++letter) {
+    int region = -1;
+    for (const auto& [label, c] : counts) {
+      if (region < 0 || c[letter] > counts[region][letter]) region = label;
+    }
+    const auto& c = counts[region];
+    const double purity = double(c[letter]) / double(c[0] + c[1] + c[2] + c[3]);
+    EXPECT_GT(purity, 0.97) << "letter " << letter;
+    EXPECT_GT(double(c[letter]) / double(totals[letter]), 0.65) << "letter " << letter;
+    letter_regions.insert(region);
+  }
+  ASSERT_EQ(letter_regions.size(), 3u) << "one region per letter";
+  for (const auto& [label, c] : counts) {
+    if (!letter_regions.contains(label)) {
+      EXPECT_GT(double(c[0]) / double(totals[0]), 0.99) << "the grooves keep together";
+    }
+  }
+  const double rand_error = compare_segmentations(scene.mesh, r.labels, truth).rand_index;
+  EXPECT_LT(rand_error, 0.15);
+  RecordProperty("rand_index", fmt::format("{:.4f}", rand_error));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -90,8 +91,8 @@ TEST(TriangleDistance, ConcaveCreasesCostOneOverEtaTimesConvexOnes) {
   EXPECT_EQ(flat, 0) << "two rings away from a crease the surface is flat";
 }
 
-TEST(TriangleDistance, TextureTermMarksTheEdgeOfATexturedPatch) {
-  // Bumps of period 0.05 on x > 0.5, flat elsewhere.
+/// Bumps of period 0.05 on x > 0.5 of the plane [0, 1] x [0, 0.5], flat elsewhere.
+SurfaceMesh half_bumpy_plane() {
   SurfaceMesh m = make_plane({.nx = 80, .ny = 40, .height = 0.5});
   for (Vertex v : m.vertices()) {
     Vec3& p = m.position(v);
@@ -100,25 +101,99 @@ TEST(TriangleDistance, TextureTermMarksTheEdgeOfATexturedPatch) {
               std::sin(2 * std::numbers::pi * p.y() / 0.05);
     }
   }
+  return m;
+}
+
+/// Pair lengths away from the plane's border: the mean at the patch's edge, the largest deep
+/// in the flat part, the mean deep in the bumps.
+struct PatchEdge {
+  double near = 0, far_flat = 0, far_textured = 0;
+};
+PatchEdge patch_edge(const SurfaceMesh& m, const TriangleDistances& d) {
+  PatchEdge e;
+  int n_near = 0, n_textured = 0;
+  for (Face f : m.faces()) {
+    const Vec3 c = face_centroid(m, f);
+    if (c.y() < 0.1 || c.y() > 0.4) continue;
+    for (int i = 0; i < 3; ++i) {
+      const double l = d.graph.lengths[3 * f.idx() + i];
+      if (std::abs(c.x() - 0.5) < 0.02) e.near += l, ++n_near;
+      if (c.x() < 0.4) e.far_flat = std::max(e.far_flat, l);
+      if (c.x() > 0.6 && c.x() < 0.9) e.far_textured += l, ++n_textured;
+    }
+  }
+  e.near /= n_near, e.far_textured /= n_textured;
+  return e;
+}
+
+TriangleDistanceOptions texture_only() {
   TriangleDistanceOptions options;
   options.geodesic_weight = 0;
   options.curvature_weight = 0;
   options.texture_radius = 0.05;
-  const TriangleDistances d = triangle_distances(test::as_fs_mesh(m), options);
-  double near = 0, far_flat = 0, far_textured = 0;
-  int n_near = 0, n_textured = 0;
-  for (Face f : m.faces()) {
-    const Vec3 c = face_centroid(m, f);
-    if (c.y() < 0.1 || c.y() > 0.4) continue;  // away from the patch's border
-    for (int i = 0; i < 3; ++i) {
-      const double l = d.graph.lengths[3 * f.idx() + i];
-      if (std::abs(c.x() - 0.5) < 0.01) near += l, ++n_near;
-      if (c.x() < 0.4) far_flat = std::max(far_flat, l);
-      if (c.x() > 0.6 && c.x() < 0.9) far_textured += l, ++n_textured;
+  return options;
+}
+
+TEST(TriangleDistance, TextureTermMarksTheEdgeOfATexturedPatch) {
+  const SurfaceMesh m = half_bumpy_plane();
+  const PatchEdge e = patch_edge(m, triangle_distances(test::as_fs_mesh(m), texture_only()));
+  EXPECT_NEAR(e.far_flat, 0, 1e-9) << "flat on both sides: same statistics";
+  EXPECT_GT(e.near, 3 * e.far_textured);
+}
+
+TEST(TriangleDistance, TextureTermSamplesTheGivenSurface) {
+  // A coarse flat FS mesh (20 x 10 cells, no texture of its own) over the bumpy plane: with
+  // the bumpy plane's vertices as samples, the patch's edge shows.
+  const FsMesh coarse = test::as_fs_mesh(make_plane({.nx = 20, .ny = 10, .height = 0.5}));
+  EXPECT_NEAR(triangle_distances(coarse, texture_only()).mean_terms.texture, 0, 1e-12);
+  const SurfaceMesh fine = half_bumpy_plane();
+  const TextureSamples samples = input_texture_samples(fine, fs_embedding(fine).points);
+  EXPECT_EQ(samples.size(), fine.n_vertices());
+  const TriangleDistances d = triangle_distances(coarse, samples, texture_only());
+  const PatchEdge e = patch_edge(coarse.mesh, d);
+  EXPECT_NEAR(e.far_flat, 0, 1e-9);
+  EXPECT_GT(e.near, 3 * e.far_textured);
+}
+
+TEST(TriangleDistance, DifferencesUnderTheTextureFloorCountAsNone) {
+  const SurfaceMesh m = half_bumpy_plane();
+  const FsMesh fs = test::as_fs_mesh(m);
+  TriangleDistanceOptions options = texture_only();
+  const TriangleDistances plain = triangle_distances(fs, options);
+  options.texture_floor = 1;
+  const TriangleDistances floored = triangle_distances(fs, options);
+  // max(0, D - floor) rescaled: zero at or below the median, the order of the rest kept.
+  std::vector<std::size_t> paired;
+  for (std::size_t s = 0; s < floored.graph.lengths.size(); ++s) {
+    if (floored.graph.neighbours[s] != kInvalidIndex) paired.push_back(s);
+  }
+  std::sort(paired.begin(), paired.end(), [&](std::size_t a, std::size_t b) {
+    return plain.graph.lengths[a] < plain.graph.lengths[b];
+  });
+  const std::size_t pairs = paired.size();
+  std::size_t zero = 0;
+  for (std::size_t i = 0; i < pairs; ++i) {
+    zero += floored.graph.lengths[paired[i]] == 0;
+    if (i > 0) {
+      EXPECT_GE(floored.graph.lengths[paired[i]], floored.graph.lengths[paired[i - 1]] - 1e-12);
     }
   }
-  EXPECT_NEAR(far_flat, 0, 1e-9) << "flat on both sides: same statistics";
-  EXPECT_GT(near / n_near, 3 * far_textured / n_textured);
+  EXPECT_GE(zero, pairs / 2) << "the pairs at or below the median";
+  expect_symmetric(floored.graph);
+  const PatchEdge e = patch_edge(m, floored);
+  EXPECT_GT(e.near, 10 * e.far_textured) << "the noise inside the bumps is gone, the edge stays";
+  const PatchEdge before = patch_edge(m, plain);
+  EXPECT_GT(e.near / e.far_textured, before.near / before.far_textured);
+}
+
+TEST(TriangleDistance, TheFsMeshsOwnSamplesAreTheDefault) {
+  const SurfaceMesh m = half_bumpy_plane();
+  const FsMesh fs = test::as_fs_mesh(m);
+  const TextureSamples own = fs_texture_samples(fs, mapping_distortion(fs));
+  EXPECT_EQ(own.size(), m.n_faces());
+  const TriangleDistances a = triangle_distances(fs, texture_only());
+  const TriangleDistances b = triangle_distances(fs, own, texture_only());
+  EXPECT_EQ(a.graph.lengths, b.graph.lengths);
 }
 
 TEST(TriangleDistance, RefusesBadWeights) {
@@ -134,6 +209,12 @@ TEST(TriangleDistance, RefusesBadWeights) {
   EXPECT_THROW(triangle_distances(fs, o), InvalidInput);
   o = {}, o.texture_radius = -1;
   EXPECT_THROW(triangle_distances(fs, o), InvalidInput);
+  o = {}, o.texture_floor = -1;
+  EXPECT_THROW(triangle_distances(fs, o), InvalidInput);
+  TextureSamples samples = fs_texture_samples(fs, mapping_distortion(fs));
+  samples.neighbours.front() = Index(samples.size());
+  EXPECT_THROW(triangle_distances(fs, samples), InvalidInput) << "a neighbour out of range";
+  EXPECT_THROW(triangle_distances(fs, TextureSamples{}), InvalidInput) << "no samples";
 }
 
 }  // namespace

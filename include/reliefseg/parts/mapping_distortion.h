@@ -25,14 +25,22 @@ struct MappingDistortionOptions {
   int rings = 2;  ///< n: the n-ring approximates the R^6 geodesic disk (the paper: 1-3)
 };
 
-/// Per vertex of an FS mesh, the principal distortions from its n-ring (paper 001 §5.2): the
+/// Per vertex of a mesh with R^6 points (an FS mesh, or the input with its FsEmbedding's
+/// points), the principal distortions from its n-ring (paper 001 §5.2): the
 /// shortest paths in R^6 from the vertex to the ring's outer vertices (Dijkstra inside the
 /// disk); along each, the ratio of its R^3 length to its R^6 length; lambda_min and d_min are
 /// the smallest ratio and its direction projected to the tangent plane, lambda_max the
-/// largest, d_max orthogonal to d_min. Lengths are in the scaled model's units (the FS mesh's
+/// largest, d_max orthogonal to d_min. Lengths are in the scaled model's units (those of the
 /// R^6 points). Vertices whose disk has no outer ring (a tiny component) keep the flat values.
-/// \throw InvalidInput if rings < 1.
-VertexData<VertexDistortion> mapping_distortion(const FsMesh& fs,
+/// \throw InvalidInput if rings < 1 or there is not one point per vertex.
+VertexData<VertexDistortion> mapping_distortion(const SurfaceMesh& mesh,
+                                                const VertexData<Vec6>& points,
                                                 const MappingDistortionOptions& options = {});
+
+/// The same on an FS mesh's own R^6 points.
+inline VertexData<VertexDistortion> mapping_distortion(
+    const FsMesh& fs, const MappingDistortionOptions& options = {}) {
+  return mapping_distortion(fs.mesh, fs.points, options);
+}
 
 }  // namespace reliefseg

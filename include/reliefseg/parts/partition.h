@@ -11,6 +11,12 @@
 
 namespace reliefseg {
 
+/// Where the texture term's statistics (eq. 7) are sampled.
+enum class TextureSampling {
+  FsMesh,  ///< each FS level's own triangles (the paper)
+  Input,   ///< the input's vertices, for textures finer than the FS mesh resolves
+};
+
 struct PartitionOptions {
   std::size_t k = 0;                     ///< regions at the first level; 0 = automatic
   int levels = 1;                        ///< segmentation levels (depth of the region tree)
@@ -19,7 +25,8 @@ struct PartitionOptions {
                                          ///< has fewer triangles than this
   FsEmbeddingOptions embedding;          ///< w and the normals
   TriangleDistanceOptions distance;      ///< c1, c2, eta, n, ...
-  KMeansOptions kmeans;                  ///< seed, max_k, iterations, probes (its k, seeds unused)
+  TextureSampling texture_sampling = TextureSampling::FsMesh;
+  KMeansOptions kmeans;  ///< seed, max_k, iterations, probes (its k, seeds unused)
   /// Boundary smoothing on the input; band_rings 0 (the default here) = twice the finest FS
   /// level's mean edge length over the input's, at least 3.
   BoundarySmoothingOptions smoothing{.band_rings = 0};

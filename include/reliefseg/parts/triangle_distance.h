@@ -26,7 +26,36 @@ struct TriangleDistanceOptions {
   /// about a texture period where texture matters; 0 = 4 mean edge lengths of the FS mesh.
   double texture_radius = 0;
   double deviation_weight = 1;  ///< weight of the standard deviations in eq. 7's vectors
+  /// Texture differences up to this many times their median over all pairs count as none
+  /// (D_tex = max(0, |V_i - V_j| - floor x median)): the noise of the statistics inside one
+  /// texture, which long paths would otherwise sum up. 0 = the paper's D_tex.
+  double texture_floor = 0;
 };
+
+/// Where eq. 7's statistics are sampled: points of the surface with the two properties there
+/// and the area each stands for, and which points are next to each other (the walk that
+/// gathers a neighbourhood goes from point to neighbouring point).
+struct TextureSamples {
+  std::vector<Vec3> positions;
+  std::vector<Eigen::Vector2d> values;  ///< (lambda_min, rho)
+  std::vector<double> areas;
+  std::vector<std::size_t>
+      offsets;  ///< point i's neighbours: neighbours[offsets[i] .. offsets[i+1])
+  std::vector<Index> neighbours;
+  std::size_t size() const { return positions.size(); }
+};
+
+/// The FS mesh's own triangles, as the paper samples them: each at its centroid, with the mean
+/// of its corners' distortion and its area; neighbours across edges.
+TextureSamples fs_texture_samples(const FsMesh& fs, const VertexData<VertexDistortion>& distortion);
+
+/// The vertices of a finer mesh (the input, with its FsEmbedding's points), each with the
+/// distortion of its own n-ring and a third of its faces' area; neighbours along edges. For a
+/// texture finer than the FS mesh resolves: the FS mesh's triangles line up along such a
+/// texture (a groove's valley and crest) and so alias it (docs/partition.md).
+/// \throw InvalidInput as mapping_distortion.
+TextureSamples input_texture_samples(const SurfaceMesh& mesh, const VertexData<Vec6>& points,
+                                     const MappingDistortionOptions& options = {});
 
 /// Means of the three terms over all adjacent pairs, before weighting (the paper's D-bars).
 struct TriangleDistanceTerms {
@@ -46,12 +75,16 @@ struct TriangleDistances {
 ///   to the edge), G(x) = 1 - cos(pi/2 min(x, c) / c): near 0 on smooth parts and 1 across
 ///   creases; eta = convex_weight on convex edges and 1 on concave ones (the minima rule).
 /// - D_tex = |V_i - V_j| (eq. 7), V the area-weighted mean and weighted standard deviation of
-///   lambda_min and of the radius ratio rho over the faces within texture_radius of each
-///   triangle, on its own side of the edge (reached without crossing it).
+///   lambda_min and of the radius ratio rho over the samples within texture_radius of each
+///   triangle's centroid on its side of the edge, reached from the sample nearest the centroid
+///   through such samples: by default the FS mesh's triangles (fs_texture_samples, the paper's
+///   choice), or the given ones.
 /// A term whose mean is negligible (below 1e-9: no curvature or no texture anywhere) contributes
 /// nothing.
-/// \throw InvalidInput if a weight is negative, c1 + c2 > 1, eta is outside (0, 1], c <= 0 or
-///        texture_radius < 0.
+/// \throw InvalidInput if a weight is negative, c1 + c2 > 1, eta is outside (0, 1], c <= 0,
+///        texture_radius < 0, or the samples are empty or inconsistent.
 TriangleDistances triangle_distances(const FsMesh& fs, const TriangleDistanceOptions& options = {});
+TriangleDistances triangle_distances(const FsMesh& fs, const TextureSamples& samples,
+                                     const TriangleDistanceOptions& options = {});
 
 }  // namespace reliefseg
