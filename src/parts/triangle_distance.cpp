@@ -33,9 +33,11 @@ class SideSampler {
         deviation_weight_(deviation_weight),
         stamp_of_(samples.size(), 0) {}
 
-  /// The vector of the side of edge (a, b) where `centroid` lies.
-  TextureVector sample(const Vec3& a, const Vec3& b, const Vec3& centroid) {
+  /// The vector of the side of edge (a, b) where `centroid` lies; `across` (if valid) is never
+  /// taken nor walked through.
+  TextureVector sample(const Vec3& a, const Vec3& b, const Vec3& centroid, Index across) {
     ++stamp_;
+    if (across != kInvalidIndex) stamp_of_[across] = stamp_;
     const Vec3 midpoint = 0.5 * (a + b);
     const Vec3 side = centroid - midpoint;
     const double r2 = radius_ * radius_;
@@ -110,9 +112,33 @@ void check(const TextureSamples& t) {
   if (!ok) throw InvalidInput("triangle distances: the texture samples are empty or inconsistent");
 }
 
+/// The FS mesh's own triangles, as the paper samples them: each at its centroid, with the mean
+/// of its corners' distortion and its area; neighbours across edges.
+TextureSamples face_samples(const FsMesh& fs, const VertexData<VertexDistortion>& distortion) {
+  const SurfaceMesh& mesh = fs.mesh;
+  TextureSamples t;
+  t.offsets.push_back(0);
+  for (const Face f : mesh.faces()) {
+    t.positions.push_back(face_centroid(mesh, f));
+    t.areas.push_back(face_area(mesh, f));
+    Eigen::Vector2d value = Eigen::Vector2d::Zero();
+    for (const Vertex v : mesh.face_vertices(f)) {
+      value += Eigen::Vector2d(distortion[v].lambda_min, distortion[v].radius_ratio) / 3;
+    }
+    t.values.push_back(value);
+    for (const Face g : mesh.face_neighbours(f)) {
+      if (g.is_valid()) t.neighbours.push_back(g.idx());
+    }
+    t.offsets.push_back(t.neighbours.size());
+  }
+  return t;
+}
+
+/// `own_faces`: the samples are the FS mesh's faces, in order; then the face across an edge
+/// is never taken for its side, even where a sharp fold puts its centroid there.
 TriangleDistances adjacent_distances(const FsMesh& fs,
                                      const VertexData<VertexDistortion>& distortion,
-                                     const TextureSamples& samples,
+                                     const TextureSamples& samples, bool own_faces,
                                      const TriangleDistanceOptions& options) {
   const SurfaceMesh& mesh = fs.mesh;
   const VertexData<Vec3> vertex_normal = vertex_normals(mesh);
@@ -144,10 +170,11 @@ TriangleDistances adjacent_distances(const FsMesh& fs,
       const Halfedge h = slot_halfedge[s];
       const Face f = mesh.face(h);
       const Vec3 a = mesh.position(mesh.from_vertex(h)), b = mesh.position(mesh.to_vertex(h));
-      side_vector[s] = sampler.sample(a, b, centroid[f]);
       const Halfedge o = mesh.opposite(h);
-      if (mesh.is_boundary(o)) continue;
-      const Face g = mesh.face(o);
+      const Face g = mesh.face(o);  // invalid across the border
+      side_vector[s] =
+          sampler.sample(a, b, centroid[f], own_faces && g.is_valid() ? g.idx() : kInvalidIndex);
+      if (!g.is_valid()) continue;
       const Vec3 mid = 0.5 * (a + b);
       geodesic[s] = (centroid[f] - mid).norm() + (centroid[g] - mid).norm();
       const Vertex apex_f = mesh.to_vertex(mesh.next(h)), apex_g = mesh.to_vertex(mesh.next(o));
@@ -214,27 +241,6 @@ TriangleDistances adjacent_distances(const FsMesh& fs,
 
 }  // namespace
 
-TextureSamples fs_texture_samples(const FsMesh& fs,
-                                  const VertexData<VertexDistortion>& distortion) {
-  const SurfaceMesh& mesh = fs.mesh;
-  TextureSamples t;
-  t.offsets.push_back(0);
-  for (const Face f : mesh.faces()) {
-    t.positions.push_back(face_centroid(mesh, f));
-    t.areas.push_back(face_area(mesh, f));
-    Eigen::Vector2d value = Eigen::Vector2d::Zero();
-    for (const Vertex v : mesh.face_vertices(f)) {
-      value += Eigen::Vector2d(distortion[v].lambda_min, distortion[v].radius_ratio) / 3;
-    }
-    t.values.push_back(value);
-    for (const Face g : mesh.face_neighbours(f)) {
-      if (g.is_valid()) t.neighbours.push_back(g.idx());
-    }
-    t.offsets.push_back(t.neighbours.size());
-  }
-  return t;
-}
-
 TextureSamples input_texture_samples(const SurfaceMesh& mesh, const VertexData<Vec6>& points,
                                      const MappingDistortionOptions& options) {
   const VertexData<VertexDistortion> distortion = mapping_distortion(mesh, points, options);
@@ -257,14 +263,15 @@ TextureSamples input_texture_samples(const SurfaceMesh& mesh, const VertexData<V
 TriangleDistances triangle_distances(const FsMesh& fs, const TriangleDistanceOptions& options) {
   check(options);
   const VertexData<VertexDistortion> distortion = mapping_distortion(fs, options.distortion);
-  return adjacent_distances(fs, distortion, fs_texture_samples(fs, distortion), options);
+  return adjacent_distances(fs, distortion, face_samples(fs, distortion), true, options);
 }
 
 TriangleDistances triangle_distances(const FsMesh& fs, const TextureSamples& samples,
                                      const TriangleDistanceOptions& options) {
   check(options);
   check(samples);
-  return adjacent_distances(fs, mapping_distortion(fs, options.distortion), samples, options);
+  return adjacent_distances(fs, mapping_distortion(fs, options.distortion), samples, false,
+                            options);
 }
 
 }  // namespace reliefseg

@@ -186,16 +186,6 @@ TEST(TriangleDistance, DifferencesUnderTheTextureFloorCountAsNone) {
   EXPECT_GT(e.near / e.far_textured, before.near / before.far_textured);
 }
 
-TEST(TriangleDistance, TheFsMeshsOwnSamplesAreTheDefault) {
-  const SurfaceMesh m = half_bumpy_plane();
-  const FsMesh fs = test::as_fs_mesh(m);
-  const TextureSamples own = fs_texture_samples(fs, mapping_distortion(fs));
-  EXPECT_EQ(own.size(), m.n_faces());
-  const TriangleDistances a = triangle_distances(fs, texture_only());
-  const TriangleDistances b = triangle_distances(fs, own, texture_only());
-  EXPECT_EQ(a.graph.lengths, b.graph.lengths);
-}
-
 TEST(TriangleDistance, RefusesBadWeights) {
   const FsMesh fs = test::as_fs_mesh(make_plane({.nx = 3, .ny = 3}));
   TriangleDistanceOptions o;
@@ -211,7 +201,7 @@ TEST(TriangleDistance, RefusesBadWeights) {
   EXPECT_THROW(triangle_distances(fs, o), InvalidInput);
   o = {}, o.texture_floor = -1;
   EXPECT_THROW(triangle_distances(fs, o), InvalidInput);
-  TextureSamples samples = fs_texture_samples(fs, mapping_distortion(fs));
+  TextureSamples samples = input_texture_samples(fs.mesh, fs.points);
   samples.neighbours.front() = Index(samples.size());
   EXPECT_THROW(triangle_distances(fs, samples), InvalidInput) << "a neighbour out of range";
   EXPECT_THROW(triangle_distances(fs, TextureSamples{}), InvalidInput) << "no samples";

@@ -77,8 +77,9 @@ struct TriangleDistances {
 /// - D_tex = |V_i - V_j| (eq. 7), V the area-weighted mean and weighted standard deviation of
 ///   lambda_min and of the radius ratio rho over the samples within texture_radius of each
 ///   triangle's centroid on its side of the edge, reached from the sample nearest the centroid
-///   through such samples: by default the FS mesh's triangles (fs_texture_samples, the paper's
-///   choice), or the given ones.
+///   through such samples: by default the FS mesh's own triangles (the paper's choice; each
+///   with the mean of its corners' distortion, and never the triangle across the edge), or the
+///   given ones (input_texture_samples).
 /// A term whose mean is negligible (below 1e-9: no curvature or no texture anywhere) contributes
 /// nothing.
 /// \throw InvalidInput if a weight is negative, c1 + c2 > 1, eta is outside (0, 1], c <= 0,
