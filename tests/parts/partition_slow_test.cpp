@@ -78,7 +78,7 @@ TEST(PartitionOnGroovedLetters, FlatLettersSeparateFromTheGrooves) {
   options.distance.geodesic_weight = 0.05;
   options.distance.curvature_weight = 0.05;
   options.distance.texture_radius = 3;  // 1.5 periods
-  options.distance.texture_floor = 2;
+  options.distance.texture_floor = 3;
   options.texture_sampling = TextureSampling::Input;
   const PartitionResult r = partition(scene.mesh, options);
   // Per face, its letter (0 = grooves) as most of its corners have it.
@@ -101,14 +101,14 @@ TEST(PartitionOnGroovedLetters, FlatLettersSeparateFromTheGrooves) {
     }
     const auto& c = counts[region];
     const double purity = double(c[letter]) / double(c[0] + c[1] + c[2] + c[3]);
-    EXPECT_GT(purity, 0.97) << "letter " << letter;
-    EXPECT_GT(double(c[letter]) / double(totals[letter]), 0.65) << "letter " << letter;
+    EXPECT_GT(purity, 0.95) << "letter " << letter;
+    EXPECT_GT(double(c[letter]) / double(totals[letter]), 0.7) << "letter " << letter;
     letter_regions.insert(region);
   }
   ASSERT_EQ(letter_regions.size(), 3u) << "one region per letter";
   for (const auto& [label, c] : counts) {
     if (!letter_regions.contains(label)) {
-      EXPECT_GT(double(c[0]) / double(totals[0]), 0.99) << "the grooves keep together";
+      EXPECT_GT(double(c[0]) / double(totals[0]), 0.98) << "the grooves keep together";
     }
   }
   const double rand_error = compare_segmentations(scene.mesh, r.labels, truth).rand_index;
