@@ -25,8 +25,10 @@ struct PartitionOptions {
                                          ///< has fewer triangles than this
   FsEmbeddingOptions embedding;          ///< w and the normals
   TriangleDistanceOptions distance;      ///< c1, c2, eta, n, ...
+  KMeansOptions kmeans;                  ///< seed, max_k, iterations, probes (its k, seeds unused)
+  /// Where the texture statistics are sampled; with Input, the input's vertices are sampled for
+  /// every level, their distortion computed once (with distance.distortion's n).
   TextureSampling texture_sampling = TextureSampling::FsMesh;
-  KMeansOptions kmeans;  ///< seed, max_k, iterations, probes (its k, seeds unused)
   /// Boundary smoothing on the input; band_rings 0 (the default here) = twice the finest FS
   /// level's mean edge length over the input's, at least 3.
   BoundarySmoothingOptions smoothing{.band_rings = 0};

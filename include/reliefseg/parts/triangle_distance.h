@@ -39,15 +39,11 @@ struct TextureSamples {
   std::vector<Vec3> positions;
   std::vector<Eigen::Vector2d> values;  ///< (lambda_min, rho)
   std::vector<double> areas;
-  std::vector<std::size_t>
-      offsets;  ///< point i's neighbours: neighbours[offsets[i] .. offsets[i+1])
+  /// Point i's neighbours are neighbours[offsets[i] .. offsets[i + 1]).
+  std::vector<std::size_t> offsets;
   std::vector<Index> neighbours;
   std::size_t size() const { return positions.size(); }
 };
-
-/// The FS mesh's own triangles, as the paper samples them: each at its centroid, with the mean
-/// of its corners' distortion and its area; neighbours across edges.
-TextureSamples fs_texture_samples(const FsMesh& fs, const VertexData<VertexDistortion>& distortion);
 
 /// The vertices of a finer mesh (the input, with its FsEmbedding's points), each with the
 /// distortion of its own n-ring and a third of its faces' area; neighbours along edges. For a
