@@ -80,6 +80,7 @@ TEST(PartitionOnGroovedLetters, FlatLettersSeparateFromTheGrooves) {
   options.distance.texture_radius = 3;  // 1.5 periods
   options.distance.texture_floor = 3;
   options.texture_sampling = TextureSampling::Input;
+  options.smoothing.rounds = 0;  // smoothing in R^6 draws the outlines into the flat letters
   const PartitionResult r = partition(scene.mesh, options);
   // Per face, its letter (0 = grooves) as most of its corners have it.
   std::vector<int> truth(scene.mesh.n_faces());
@@ -102,7 +103,7 @@ TEST(PartitionOnGroovedLetters, FlatLettersSeparateFromTheGrooves) {
     const auto& c = counts[region];
     const double purity = double(c[letter]) / double(c[0] + c[1] + c[2] + c[3]);
     EXPECT_GT(purity, 0.95) << "letter " << letter;
-    EXPECT_GT(double(c[letter]) / double(totals[letter]), 0.7) << "letter " << letter;
+    EXPECT_GT(double(c[letter]) / double(totals[letter]), 0.8) << "letter " << letter;
     letter_regions.insert(region);
   }
   ASSERT_EQ(letter_regions.size(), 3u) << "one region per letter";
@@ -112,7 +113,7 @@ TEST(PartitionOnGroovedLetters, FlatLettersSeparateFromTheGrooves) {
     }
   }
   const double rand_error = compare_segmentations(scene.mesh, r.labels, truth).rand_index;
-  EXPECT_LT(rand_error, 0.15);
+  EXPECT_LT(rand_error, 0.1);
   RecordProperty("rand_index", fmt::format("{:.4f}", rand_error));
 }
 
