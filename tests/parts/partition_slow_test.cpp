@@ -74,7 +74,7 @@ TEST(PartitionOnGroovedLetters, FlatLettersSeparateFromTheGrooves) {
   const GroovedLetters scene = make_grooved_letters({.noise = 0.02});
   PartitionOptions options;
   options.k = 4;
-  options.coarse_faces = 40000;  // about 8 triangles across a groove period
+  options.coarse_faces = 40000;  // the FS mesh must follow the 2 mm grooves
   options.distance.geodesic_weight = 0.05;
   options.distance.curvature_weight = 0.05;
   options.distance.texture_radius = 3;  // 1.5 periods
