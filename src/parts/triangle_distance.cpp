@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -21,21 +22,20 @@ using TextureVector = Eigen::Vector4d;
 constexpr double kNegligible = 1e-9;
 
 /// Eq. 7's vector for one side of an edge: area-weighted statistics of the samples within the
-/// radius of one triangle's centroid on its side of the edge, reached from the sample nearest
-/// the centroid through such samples. Reused per thread.
+/// radius of one triangle's centroid on its side of the edge, reached from a start sample through
+/// such samples. Reused per thread.
 class SideSampler {
  public:
-  SideSampler(const TextureSamples& samples, const VertexKdTree& tree, double radius,
-              double deviation_weight)
+  SideSampler(const TextureSamples& samples, double radius, double deviation_weight)
       : samples_(samples),
-        tree_(tree),
         radius_(radius),
         deviation_weight_(deviation_weight),
         stamp_of_(samples.size(), 0) {}
 
-  /// The vector of the side of edge (a, b) where `centroid` lies; `across` (if valid) is never
-  /// taken nor walked through.
-  TextureVector sample(const Vec3& a, const Vec3& b, const Vec3& centroid, Index across) {
+  /// The vector of the side of edge (a, b) where `centroid` lies, walked from `start` (taken
+  /// only if on that side); `across` (if valid) is never taken nor walked through.
+  TextureVector sample(const Vec3& a, const Vec3& b, const Vec3& centroid, Index start,
+                       Index across) {
     ++stamp_;
     if (across != kInvalidIndex) stamp_of_[across] = stamp_;
     const Vec3 midpoint = 0.5 * (a + b);
@@ -45,8 +45,7 @@ class SideSampler {
       const Vec3& p = samples_.positions[i];
       return (p - midpoint).dot(side) > 0 && (p - centroid).squaredNorm() <= r2;
     };
-    const Index start = tree_.nearest(centroid).vertex.idx();
-    queue_.assign({start});  // walked from even if it lies on the other side
+    queue_.assign({start});
     stamp_of_[start] = stamp_;
     for (std::size_t head = 0; head < queue_.size(); ++head) {
       const Index i = queue_[head];
@@ -75,7 +74,6 @@ class SideSampler {
 
  private:
   const TextureSamples& samples_;
-  const VertexKdTree& tree_;
   const double radius_;
   const double deviation_weight_;
   std::vector<unsigned> stamp_of_;
@@ -134,8 +132,9 @@ TextureSamples face_samples(const FsMesh& fs, const VertexData<VertexDistortion>
   return t;
 }
 
-/// `own_faces`: the samples are the FS mesh's faces, in order; then the face across an edge
-/// is never taken for its side, even where a sharp fold puts its centroid there.
+/// `own_faces`: the samples are the FS mesh's faces, in order; then each side is walked from the
+/// face itself and the face across the edge is never taken, even where a sharp fold puts its
+/// centroid on the side. Other samples are walked from the one nearest the centroid.
 TriangleDistances adjacent_distances(const FsMesh& fs,
                                      const VertexData<VertexDistortion>& distortion,
                                      const TextureSamples& samples, bool own_faces,
@@ -145,7 +144,8 @@ TriangleDistances adjacent_distances(const FsMesh& fs,
   const FaceData<Vec3> normal = face_normals(mesh);
   FaceData<Vec3> centroid(mesh.n_faces());
   for (const Face f : mesh.faces()) centroid[f] = face_centroid(mesh, f);
-  const VertexKdTree tree(samples.positions);
+  std::optional<VertexKdTree> tree;
+  if (!own_faces) tree.emplace(samples.positions);
   const double radius =
       options.texture_radius > 0 ? options.texture_radius : 4 * mean_edge_length(mesh);
 
@@ -164,7 +164,7 @@ TriangleDistances adjacent_distances(const FsMesh& fs,
   }
 #pragma omp parallel
   {
-    SideSampler sampler(samples, tree, radius, options.deviation_weight);
+    SideSampler sampler(samples, radius, options.deviation_weight);
 #pragma omp for schedule(static)
     for (std::size_t s = 0; s < n; ++s) {
       const Halfedge h = slot_halfedge[s];
@@ -172,8 +172,9 @@ TriangleDistances adjacent_distances(const FsMesh& fs,
       const Vec3 a = mesh.position(mesh.from_vertex(h)), b = mesh.position(mesh.to_vertex(h));
       const Halfedge o = mesh.opposite(h);
       const Face g = mesh.face(o);  // invalid across the border
-      side_vector[s] =
-          sampler.sample(a, b, centroid[f], own_faces && g.is_valid() ? g.idx() : kInvalidIndex);
+      const Index start = own_faces ? f.idx() : tree->nearest(centroid[f]).vertex.idx();
+      side_vector[s] = sampler.sample(a, b, centroid[f], start,
+                                      own_faces && g.is_valid() ? g.idx() : kInvalidIndex);
       if (!g.is_valid()) continue;
       const Vec3 mid = 0.5 * (a + b);
       geodesic[s] = (centroid[f] - mid).norm() + (centroid[g] - mid).norm();
