@@ -23,7 +23,7 @@ void add_non_manifold_option(CLI::App& command, NonManifoldPolicy& policy) {
   command
       .add_option("--non-manifold", policy,
                   "non-manifold edges and vertices: split them apart (reported) or refuse the mesh")
-      ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
+      ->transform(one_of(names))
       ->default_str("split");
 }
 
@@ -35,7 +35,7 @@ void add_texture_options(CLI::App& command, TextureFeatureOptions& options) {
   const std::map<std::string, Neighbourhood> kinds{{"geodesic", Neighbourhood::Geodesic},
                                                    {"euclidean", Neighbourhood::Euclidean}};
   command.add_option("--balls", options.neighbourhood, "geodesic or euclidean balls")
-      ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
+      ->transform(one_of(kinds))
       ->default_str("geodesic");
 }
 
@@ -68,14 +68,14 @@ void add_classifier_options(CLI::App& command, ClassificationOptions& options, b
   command
       .add_option("--select", options.strategy,
                   "features: all 81, chosen by SFFS, or those with single-feature kappa > 0.75")
-      ->transform(CLI::CheckedTransformer(strategy_names(), CLI::ignore_case))
+      ->transform(one_of(strategy_names()))
       ->default_str("sffs");
   const std::map<std::string, RegionFilter> regions{{"all", RegionFilter::None},
                                                     {"marked", RegionFilter::Marked}};
   command
       .add_option("--regions", options.regions,
                   "only relief regions holding a relief spot, or every region the SVM finds")
-      ->transform(CLI::CheckedTransformer(regions, CLI::ignore_case))
+      ->transform(one_of(regions))
       ->default_str("marked");
   command
       .add_option("--region-gap", options.region_gap,

@@ -1,8 +1,12 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <map>
 #include <string>
+#include <type_traits>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/io.h"
@@ -32,6 +36,26 @@ struct GlobalOptions {
 
 /// Sets up the stderr logger: progress and notes unless --quiet; errors always.
 void setup_logging(const GlobalOptions& options);
+
+/// A transform for an enum option: one of `names`, in any case, becomes its value; anything
+/// else (the enum's numbers included) is refused with a message listing the names, as is the
+/// option's help.
+template <typename Enum>
+CLI::Validator one_of(std::map<std::string, Enum> names) {
+  std::string list;
+  for (const auto& [name, value] : names) list += (list.empty() ? "" : ",") + name;
+  list = "{" + list + "}";
+  return CLI::Validator(
+      [names = std::move(names), list](std::string& input) -> std::string {
+        std::string key = input;
+        std::ranges::transform(key, key.begin(), [](unsigned char c) { return std::tolower(c); });
+        const auto it = names.find(key);
+        if (it == names.end()) return "'" + input + "' is not one of " + list;
+        input = std::to_string(static_cast<std::underlying_type_t<Enum>>(it->second));
+        return {};
+      },
+      list);
+}
 
 /// Adds `--non-manifold split|refuse` to a subcommand.
 void add_non_manifold_option(CLI::App& command, NonManifoldPolicy& policy);

@@ -177,7 +177,7 @@ void add_smoothing_options(CLI::App& command, SmoothedBoundaryOptions& options) 
   command
       .add_option("--smoothing", options.scheme,
                   "smoothing scheme: laplacian (paper 000 eq. 17) or taubin (less shrinkage)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, SmoothingScheme>{
+      ->transform(one_of(std::map<std::string, SmoothingScheme>{
           {"laplacian", SmoothingScheme::Laplacian}, {"taubin", SmoothingScheme::Taubin}}))
       ->default_str("laplacian");
 }
@@ -206,10 +206,10 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       ->required();
   command->add_option("-o,--out", c->out, "output folder")->required();
   command->add_option("--method", c->options.method, "segmentation approach")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, ExtractionMethod>{{"classify", ExtractionMethod::Classify},
-                                                  {"smooth", ExtractionMethod::Smooth},
-                                                  {"auto", ExtractionMethod::Auto}}))
+      ->transform(
+          one_of(std::map<std::string, ExtractionMethod>{{"classify", ExtractionMethod::Classify},
+                                                         {"smooth", ExtractionMethod::Smooth},
+                                                         {"auto", ExtractionMethod::Auto}}))
       ->default_str("auto");
   command
       ->add_option("--relief-height", c->relief_height,

@@ -220,10 +220,8 @@ void register_partition(CLI::App& app, const GlobalOptions& global) {
       ->add_option("--texture-samples", c->options.texture_sampling,
                    "where the texture statistics are sampled: fs (the FS mesh's triangles, the "
                    "paper) or input (the input's vertices, for textures finer than the FS mesh)")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, TextureSampling>{{"fs", TextureSampling::FsMesh},
-                                                 {"input", TextureSampling::Input}},
-          CLI::ignore_case))
+      ->transform(one_of(std::map<std::string, TextureSampling>{{"fs", TextureSampling::FsMesh},
+                                                                {"input", TextureSampling::Input}}))
       ->default_str("fs");
   command
       ->add_option("--texture-floor", c->options.distance.texture_floor,

@@ -142,8 +142,8 @@ void register_remesh(CLI::App& app, const GlobalOptions&) {
   command
       ->add_option("--normals", c->remeshing.embedding.normals,
                    "normal estimate: one-ring, or quadric (a 2-ring fit, for noisy scans)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, FsNormals>{
-          {"one-ring", FsNormals::OneRing}, {"quadric", FsNormals::QuadricFit}}))
+      ->transform(one_of(std::map<std::string, FsNormals>{{"one-ring", FsNormals::OneRing},
+                                                          {"quadric", FsNormals::QuadricFit}}))
       ->default_str("one-ring");
   command->add_option("--iterations", c->remeshing.iterations, "remeshing rounds")
       ->default_val(c->remeshing.iterations)

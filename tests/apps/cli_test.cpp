@@ -270,10 +270,19 @@ TEST_F(Cli, ClassifyRefusesUnusableSpotsWithoutWritingAnything) {
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
-  EXPECT_EQ(run("classify " + quoted(scene / "mesh.ply") + " --spots " +
-                quoted(scene / "spots.json") + " --select best -o " + quoted(out))
-                .code,
-            2);
+  // An enum option takes its names in any case, never the enum's numbers.
+  for (const std::string select : {"best", "1"}) {
+    const CliRun r =
+        run("classify " + quoted(scene / "mesh.ply") + " --spots " + quoted(scene / "spots.json") +
+            " --select " + select + " -o " + quoted(out));
+    EXPECT_EQ(r.code, 2) << select;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find("'" + select + "' is not one of {all,kappa,sffs}"), std::string::npos)
+        << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_NE(run("classify --help").out.find("--select ENUM:{all,kappa,sffs}=sffs"),
+            std::string::npos);
 }
 
 TEST_F(Cli, KappaTablePrintsTheNineByNineGrid) {
@@ -523,7 +532,7 @@ TEST_F(Cli, PartitionSamplesTheTextureOnTheInputWithAFloor) {
   const fs::path out = dir_ / "letter-parts";
   const CliRun r =
       run("-q partition " + quoted(scene / "mesh.ply") +
-          " -k 4 --faces 2000 --texture-samples input --texture-floor 2 -o " + quoted(out));
+          " -k 4 --faces 2000 --texture-samples Input --texture-floor 2 -o " + quoted(out));
   ASSERT_EQ(r.code, 0) << r.err;
   const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
   EXPECT_EQ(report["parameters"]["texture_samples"], "input");
