@@ -115,8 +115,10 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
   write_labels(dir / "faces.seg", per_input);
   write_mesh(dir / "segmentation.ply", input, {.face_colors = colours, .face_labels = r.labels});
   write_file_atomically(dir / "hierarchy.json", hierarchy_json(r).dump(1) + "\n");
-  std::size_t leaves = 0;
-  for (const PartRegion& region : r.regions) leaves += region.label >= 0;
+  // Parts are the leaves holding input faces: on an input coarser than the FS mesh a leaf's
+  // triangles can cover none.
+  std::size_t parts = 0;
+  for (const PartRegion& region : r.regions) parts += region.label >= 0 && region.input_faces > 0;
   nlohmann::json terms = nlohmann::json::array();
   for (const TriangleDistanceTerms& t : r.mean_terms) {
     terms.push_back({{"geodesic", t.geodesic}, {"curvature", t.curvature}, {"texture", t.texture}});
@@ -147,7 +149,7 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
         {"smoothing_rounds", c.options.smoothing.rounds},
         {"band_rings", r.band_rings},
         {"bending_weight", c.options.smoothing.bending_weight}}},
-      {"parts", leaves},
+      {"parts", parts},
       {"mean_distance_terms", terms},
       {"smoothing",
        {{"segments", r.smoothing.segments},
@@ -165,7 +167,7 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}},
       {"peak_memory_mib", peak_memory_mib()}};
   write_file_atomically(dir / "report.json", report.dump(1) + "\n");
-  spdlog::info("wrote {} parts to {}", leaves, c.out);
+  spdlog::info("wrote {} parts to {}", parts, c.out);
 }
 
 }  // namespace

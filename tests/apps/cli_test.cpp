@@ -507,6 +507,20 @@ TEST_F(Cli, PartitionWritesSegmentationTreeAndReport) {
   EXPECT_LE(parts, 10);
 }
 
+TEST_F(Cli, PartitionCountsThePartsThatHoldInputFaces) {
+  // One input triangle, two leaves on its (finer) FS mesh: only one can hold the face.
+  const fs::path mesh = dir_ / "triangle.off", out = dir_ / "parts";
+  std::ofstream(mesh) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  ASSERT_EQ(run("-q partition " + quoted(mesh) + " -k 2 -o " + quoted(out)).code, 0);
+  EXPECT_EQ(lines(slurp(out / "faces.seg")), 1u);
+  EXPECT_EQ(nlohmann::json::parse(slurp(out / "report.json"))["parts"], 1);
+  const nlohmann::json tree = nlohmann::json::parse(slurp(out / "hierarchy.json"));
+  ASSERT_EQ(tree["regions"][0]["children"].size(), 2u);
+  std::size_t faces = 0;
+  for (const nlohmann::json& region : tree["regions"]) faces += region.value("input_faces", 0u);
+  EXPECT_EQ(faces, 1u);
+}
+
 TEST_F(Cli, SynthTextureScenesGiveAPerFaceTruthForPartition) {
   for (const auto& [scene, parts] : {std::pair<std::string, int>{"texture-bands", 3},
                                      std::pair<std::string, int>{"grooved-letters", 4}}) {
