@@ -187,10 +187,20 @@ void check_curves(const ClosestPointQuery& surface, const std::vector<Curve>& cu
   const double unit = mean_edge_length(surface.mesh());
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const Curve& c = curves[i];
+    // Points that repeat their predecessor (within a millionth of an edge; a closed contour's
+    // first point follows its last) count once; a non-finite one is left to the snapping below
+    // to name.
+    const auto repeats = [&](std::size_t k, std::size_t previous) {
+      return (c.points[k] - c.points[previous]).norm() <= 1e-6 * unit;
+    };
+    std::size_t distinct = 0;
+    for (std::size_t k = 0; k < c.points.size(); ++k) distinct += k == 0 || !repeats(k, k - 1);
+    if (c.closed && distinct > 1 && repeats(0, c.points.size() - 1)) --distinct;
     const std::size_t needed = c.closed ? 3 : 2;
-    if (c.points.size() < needed) {
-      throw InvalidInput(fmt::format("contour {}: a{} contour needs at least {} points, it has {}",
-                                     i, c.closed ? " closed" : "n open", needed, c.points.size()));
+    if (distinct < needed) {
+      throw InvalidInput(
+          fmt::format("contour {}: a{} contour needs at least {} distinct points, it has {}", i,
+                      c.closed ? " closed" : "n open", needed, distinct));
     }
     for (std::size_t k = 0; k < c.points.size(); ++k) {
       snap(surface, c.points[k], unit, fmt::format("contour {} point {}", i, k));

@@ -120,9 +120,16 @@ TEST_F(Annotations, BadCurvesAreRefusedByName) {
   };
   EXPECT_EQ(error({}), "no contour given");
   EXPECT_EQ(error({{.closed = true, .points = {{0, 0, 0}, {1, 0, 0}}}}),
-            "contour 0: a closed contour needs at least 3 points, it has 2");
+            "contour 0: a closed contour needs at least 3 distinct points, it has 2");
   EXPECT_EQ(error({{.closed = false, .points = {{0, 0, 0}}}}),
-            "contour 0: an open contour needs at least 2 points, it has 1");
+            "contour 0: an open contour needs at least 2 distinct points, it has 1");
+  // Repeated points count once; a point's repeat after others is a new one.
+  const Vec3 a(0.2, 0.2, 0), b(0.4, 0.2, 0);
+  EXPECT_EQ(error({{.closed = true, .points = {a, a, a, a}}}),
+            "contour 0: a closed contour needs at least 3 distinct points, it has 1");
+  EXPECT_EQ(error({{.closed = true, .points = {a, b, b, a + Vec3(0, 1e-9, 0)}}}),
+            "contour 0: a closed contour needs at least 3 distinct points, it has 2");
+  EXPECT_EQ(error({{.closed = false, .points = {a, b, a}}}), "");
   EXPECT_NE(
       error({{.closed = false, .points = {{0, 0, 0}, {0.5, 0.5, 3}}}}).find("contour 0 point 1"),
       std::string::npos);
