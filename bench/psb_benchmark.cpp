@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     fmt::print(stderr,
                "usage: reliefseg_psb DATA_DIR [--seed S] [--c1 X] [--c2 Y] [--eta E] "
                "[--c C] [--rings N] [-w W] [--faces N] [--texture-radius R] "
-               "[--rounds R] [--skip-cgal 1]\n");
+               "[--rounds R] [--beta B] [--skip-cgal 1]\n");
     return 2;
   }
   const fs::path dir = argv[1];
@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
     if (flag == "--texture-radius") options.distance.texture_radius = std::stod(argv[i + 1]);
     if (flag == "--probes") options.kmeans.probes = std::stoul(argv[i + 1]);
     if (flag == "--rounds") options.smoothing.rounds = std::stoi(argv[i + 1]);
+    if (flag == "--beta") options.smoothing.bending_weight = std::stod(argv[i + 1]);
     if (flag == "--skip-cgal") skip_cgal = std::stoi(argv[i + 1]) != 0;
   }
   fmt::print("| model | method | cut discrepancy | Hamming | 1 - Rand | GCE | LCE | seconds |\n");
