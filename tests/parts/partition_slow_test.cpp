@@ -80,7 +80,7 @@ TEST(PartitionOnGroovedLetters, FlatLettersSeparateFromTheGrooves) {
   options.distance.texture_radius = 3;  // 1.5 periods
   options.distance.texture_floor = 3;
   options.texture_sampling = TextureSampling::Input;
-  options.smoothing.rounds = 0;  // smoothing in R^6 draws the outlines into the flat letters
+  options.smoothing.rounds = 0;  // its tension term shrinks the letters (docs/partition.md)
   const PartitionResult r = partition(scene.mesh, options);
   // Per face, its letter (0 = grooves) as most of its corners have it.
   std::vector<int> truth(scene.mesh.n_faces());
