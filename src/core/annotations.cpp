@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/dijkstra.h"
@@ -185,6 +186,7 @@ SpotVertices resolve_spots(const SurfaceMesh& mesh, const TrainingSpots& spots) 
 void check_curves(const ClosestPointQuery& surface, const std::vector<Curve>& curves) {
   if (curves.empty()) throw InvalidInput("no contour given");
   const double unit = mean_edge_length(surface.mesh());
+  std::optional<MeshBorder> border;  // made for the first open contour
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const Curve& c = curves[i];
     // Points that repeat their predecessor (within a millionth of an edge; a closed contour's
@@ -204,6 +206,22 @@ void check_curves(const ClosestPointQuery& surface, const std::vector<Curve>& cu
     }
     for (std::size_t k = 0; k < c.points.size(); ++k) {
       snap(surface, c.points[k], unit, fmt::format("contour {} point {}", i, k));
+    }
+    if (c.closed) continue;
+    if (!border) border.emplace(surface.mesh());
+    if (border->empty()) {
+      throw InvalidInput(fmt::format(
+          "contour {} is open, but the mesh has no border for its ends: close the contour", i));
+    }
+    for (const bool last : {false, true}) {
+      const Vec3& end = last ? c.points.back() : c.points.front();
+      const double distance = (border->nearest(end) - end).norm();
+      if (distance > kMaxSnapDistance * unit) {
+        throw InvalidInput(fmt::format(
+            "contour {}: an open contour runs from the mesh's border to its border, but its {} "
+            "point is {:.1f} mean edge lengths from it (more than {})",
+            i, last ? "last" : "first", distance / unit, kMaxSnapDistance));
+      }
     }
   }
 }

@@ -179,6 +179,25 @@ ClosestPoint ClosestPointQuery::search(const Vec3& p, ClosestPoint best) const {
   return best;
 }
 
+MeshBorder::MeshBorder(const SurfaceMesh& mesh) {
+  for (Halfedge h : mesh.halfedges()) {
+    if (!mesh.is_boundary(h)) continue;
+    segments_.push_back({mesh.position(mesh.from_vertex(h)), mesh.position(mesh.to_vertex(h))});
+  }
+}
+
+Vec3 MeshBorder::nearest(const Vec3& p) const {
+  Vec3 best = p;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const auto& [a, b] : segments_) {
+    const Vec3 ab = b - a;
+    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+    const Vec3 q = a + t * ab;
+    if ((q - p).norm() < best_distance) best_distance = (q - p).norm(), best = q;
+  }
+  return best;
+}
+
 std::vector<Index> closest_faces(const SurfaceMesh& from, const SurfaceMesh& onto) {
   return closest_faces(from, ClosestPointQuery(onto));
 }

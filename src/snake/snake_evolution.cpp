@@ -7,6 +7,7 @@
 #include <chrono>
 #include <limits>
 
+#include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/errors.h"
 
 namespace reliefseg {
@@ -74,35 +75,6 @@ double side_sign(const SnakeCurve& curve, const SurfaceMesh& mesh, const VertexD
   return side == SnakeSide::Enclosed ? enclosed : -enclosed;
 }
 
-/// The mesh boundary as segments, for the ends of open snakes to slide along.
-class MeshBoundary {
- public:
-  explicit MeshBoundary(const SurfaceMesh& mesh) {
-    for (Halfedge h : mesh.halfedges()) {
-      if (!mesh.is_boundary(h)) continue;
-      segments_.push_back({mesh.position(mesh.from_vertex(h)), mesh.position(mesh.to_vertex(h))});
-    }
-  }
-  /// Whether p lies on the boundary (within `tolerance`).
-  bool contains(const Vec3& p, double tolerance) const {
-    return !segments_.empty() && (nearest(p) - p).norm() <= tolerance;
-  }
-  Vec3 nearest(const Vec3& p) const {
-    Vec3 best = p;
-    double best_distance = std::numeric_limits<double>::infinity();
-    for (const auto& [a, b] : segments_) {
-      const Vec3 ab = b - a;
-      const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-      const Vec3 q = a + t * ab;
-      if ((q - p).norm() < best_distance) best_distance = (q - p).norm(), best = q;
-    }
-    return best;
-  }
-
- private:
-  std::vector<std::pair<Vec3, Vec3>> segments_;
-};
-
 SnaxelFrame frame_at(const SnakeCurve& curve, std::size_t i, const SurfaceMesh& mesh,
                      const VertexData<Vec3>& normals, double sign) {
   SnaxelFrame frame;
@@ -125,7 +97,7 @@ class GreedyEvolution {
         terms_(terms),
         options_(options),
         step_(options.step > 0 ? options.step : 0.5 * options.segment_length),
-        boundary_(mesh) {}
+        border_(mesh) {}
 
   EvolutionReport run() {
     EvolutionReport report;
@@ -173,7 +145,7 @@ class GreedyEvolution {
       frames_[i] = frame_at(curve_, i, mesh_, normals_, sign);
       // An open snake's end on the mesh boundary slides along it.
       sliding_[i] = !curve_.closed && (i == 0 || i + 1 == n) &&
-                    boundary_.contains(curve_.position(i), 1e-3 * options_.segment_length);
+                    border_.contains(curve_.position(i), 1e-3 * options_.segment_length);
       if (frames_[i].inward.squaredNorm() > 0) place_candidates(i);
     }
     for (EnergyTerm* term : terms_) term->begin_pass(curve_, frames_);
@@ -227,7 +199,7 @@ class GreedyEvolution {
       candidates_[i * width() + std::size_t(c)] =
           c == k_max
               ? here
-              : surface_.closest(sliding_[i] ? boundary_.nearest(target) : target, here.point.face);
+              : surface_.closest(sliding_[i] ? border_.nearest(target) : target, here.point.face);
     }
   }
 
@@ -282,7 +254,7 @@ class GreedyEvolution {
   std::span<EnergyTerm* const> terms_;
   const EvolutionOptions& options_;
   double step_;
-  MeshBoundary boundary_;
+  MeshBorder border_;
   double advance_ = 0;  // sum of the moves' inward components in this iteration
   // This pass's frames, sliding ends and candidates (width() per snaxel).
   std::vector<SnaxelFrame> frames_;

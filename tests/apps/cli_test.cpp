@@ -342,17 +342,21 @@ TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
                            " --truth-boundary " + quoted(scene / "gt_boundary.json") +
                            " --boundary " + quoted(out / "boundary.json"));
   ASSERT_EQ(score.code, 0) << score.err;
-  // A contour far off the mesh, and one on the bird scene's flat background away from the
-  // bird (it collapses): exit 3 with one line saying so, nothing written.
+  // A contour far off the mesh, one on the bird scene's flat background away from the bird
+  // (it collapses), and an open one that stops short of the border: exit 3 with one line
+  // saying so, nothing written.
   const fs::path bird = dir_ / "bird";
   ASSERT_EQ(run("-q synth bird-dimples --vertices 15000 -o " + quoted(bird)).code, 0);
-  const fs::path off = dir_ / "off.json", lost = dir_ / "lost.json";
+  const fs::path off = dir_ / "off.json", lost = dir_ / "lost.json", open = dir_ / "open.json";
   std::ofstream(off)
       << R"({"contours": [{"closed": true, "points": [[0,0,50],[10,0,50],[0,10,50]]}]})";
   std::ofstream(lost)
       << R"({"contours": [{"closed": true, "points": [[3,3,0],[9,3,0],[9,9,0],[3,9,0]]}]})";
+  std::ofstream(open)
+      << R"({"contours": [{"closed": false, "points": [[10,10,0],[30,12,0],[50,10,0]]}]})";
   for (const auto& [contour, expected] :
-       {std::pair{off, "from the mesh"}, std::pair{lost, "collapsed"}}) {
+       {std::pair{off, "from the mesh"}, std::pair{lost, "collapsed"},
+        std::pair{open, "its first point is"}}) {
     const fs::path nowhere = dir_ / ("out-" + contour.stem().string());
     const CliRun bad =
         run("extract " + quoted(bird / "mesh.ply") + " --spots " + quoted(bird / "spots.json") +

@@ -129,11 +129,25 @@ TEST_F(Annotations, BadCurvesAreRefusedByName) {
             "contour 0: a closed contour needs at least 3 distinct points, it has 1");
   EXPECT_EQ(error({{.closed = true, .points = {a, b, b, a + Vec3(0, 1e-9, 0)}}}),
             "contour 0: a closed contour needs at least 3 distinct points, it has 2");
-  EXPECT_EQ(error({{.closed = false, .points = {a, b, a}}}), "");
+  const Vec3 edge(0, 0.2, 0);  // on the plane's border
+  EXPECT_EQ(error({{.closed = false, .points = {edge, b, edge}}}), "");
   EXPECT_NE(
       error({{.closed = false, .points = {{0, 0, 0}, {0.5, 0.5, 3}}}}).find("contour 0 point 1"),
       std::string::npos);
-  EXPECT_EQ(error({{.closed = false, .points = {{0, 0, 0.01}, {0.5, 0.5, 0}}}}), "");
+  // A point a little off the surface is snapped; an open contour's ends may stop short of the
+  // border by up to kMaxSnapDistance mean edge lengths (0.025 here).
+  EXPECT_EQ(error({{.closed = false, .points = {{0, 0, 0.01}, {0.5, 0.9, 0}}}}), "");
+  EXPECT_NE(error({{.closed = false, .points = {edge, {0.5, 0.5, 0}}}})
+                .find("contour 0: an open contour runs from the mesh's border to its border, but "
+                      "its last point is 17.6 mean edge lengths from it (more than 5)"),
+            std::string::npos);  // 0.5 from the border, mean edges 0.028 (diagonals included)
+  const SurfaceMesh sphere = make_sphere(3);
+  EXPECT_EQ(error_of([&] {
+              check_curves(ClosestPointQuery(sphere),
+                           {{.points = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}},
+                            {.closed = false, .points = {{1, 0, 0}, {0, 1, 0}}}});
+            }),
+            "contour 1 is open, but the mesh has no border for its ends: close the contour");
 }
 
 }  // namespace

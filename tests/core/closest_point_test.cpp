@@ -125,6 +125,19 @@ TEST(ClosestPoint, PointsOnTheSurfaceSnapToThemselves) {
   }
 }
 
+TEST(MeshBorder, NearestPointOnTheBoundaryEdges) {
+  const MeshBorder square(make_plane({.nx = 10, .ny = 10, .jitter = 0.3}));
+  ASSERT_FALSE(square.empty());
+  EXPECT_LT((square.nearest(Vec3(0.3, 0.1, 0.5)) - Vec3(0.3, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((square.nearest(Vec3(1.5, 1.2, 0)) - Vec3(1, 1, 0)).norm(), 1e-12);  // a corner
+  EXPECT_TRUE(square.contains(Vec3(1, 0.45, 1e-9), 1e-6));
+  EXPECT_FALSE(square.contains(Vec3(0.99, 0.45, 0), 1e-6));
+  const MeshBorder sphere(make_sphere(2));
+  EXPECT_TRUE(sphere.empty());
+  EXPECT_EQ(sphere.nearest(Vec3(1, 2, 3)), Vec3(1, 2, 3));
+  EXPECT_FALSE(sphere.contains(Vec3(1, 0, 0), 1));
+}
+
 TEST(ClosestPoint, RefusesAMeshWithoutFaces) {
   PolygonSoup soup;
   soup.points = {{0, 0, 0}};

@@ -53,9 +53,10 @@ struct SpotVertices {
 ///        message names the spot ("relief spot 2").
 SpotVertices resolve_spots(const SurfaceMesh& mesh, const TrainingSpots& spots);
 
-/// Checks curves against a mesh: enough points (3 closed, 2 open) and every point within
-/// kMaxSnapDistance mean edge lengths of the surface (of the query's mesh, through the query).
-/// \throw InvalidInput naming the curve.
+/// Checks curves against a mesh: enough distinct points (3 closed, 2 open), every point within
+/// kMaxSnapDistance mean edge lengths of the surface (of the query's mesh, through the query),
+/// and an open curve's ends within as many of the mesh's border (a mesh without one takes
+/// closed curves only). \throw InvalidInput naming the curve.
 void check_curves(const ClosestPointQuery& surface, const std::vector<Curve>& curves);
 
 }  // namespace reliefseg

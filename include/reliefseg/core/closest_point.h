@@ -1,5 +1,6 @@
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -50,6 +51,23 @@ class ClosestPointQuery {
   std::vector<Face> faces_;
   std::vector<std::array<Vertex, 3>> corners_;  ///< of faces_[i], for the leaves' tests
   std::vector<Node> nodes_;
+};
+
+/// The mesh's border (its boundary edges) as segments: where the ends of open contours lie and
+/// slide. A linear scan per query, for the few points that need it.
+class MeshBorder {
+ public:
+  explicit MeshBorder(const SurfaceMesh& mesh);
+  bool empty() const { return segments_.empty(); }
+  /// The nearest point to p on the border; p itself when the mesh has none.
+  Vec3 nearest(const Vec3& p) const;
+  /// Whether p lies on the border, within `tolerance`.
+  bool contains(const Vec3& p, double tolerance) const {
+    return !empty() && (nearest(p) - p).norm() <= tolerance;
+  }
+
+ private:
+  std::vector<std::pair<Vec3, Vec3>> segments_;
 };
 
 /// For each face of `from`, the face of `onto` nearest its centroid: how faces of one mesh of

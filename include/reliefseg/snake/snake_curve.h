@@ -28,9 +28,8 @@ double curve_length(const SnakeCurve& curve);
 /// The user's points snapped to the surface and joined by shortest paths along mesh edges
 /// (core/dijkstra.h) between consecutive points (and from the last to the first when closed),
 /// then resampled to `segment_length` (paper 000 §4.3.1: the initial contour).
-/// \throw InvalidInput if the curve has too few points (3 closed, 2 open), a point is farther
-///        than kMaxSnapDistance mean edge lengths from the surface, consecutive points are not
-///        connected on the mesh, or segment_length is not positive.
+/// \throw InvalidInput as check_curves (core/annotations.h), if consecutive points are not
+///        connected on the mesh, or if segment_length is not positive.
 SnakeCurve initial_snake(const SurfaceMesh& mesh, const ClosestPointQuery& surface,
                          const Curve& curve, double segment_length);
 
