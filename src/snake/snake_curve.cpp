@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
@@ -82,6 +83,13 @@ SnakeCurve initial_snake(const SurfaceMesh& mesh, const ClosestPointQuery& surfa
   check_curves(surface, {curve});
   std::vector<ClosestPoint> snapped;
   for (const Vec3& p : curve.points) snapped.push_back(surface.closest(p));
+  if (!curve.closed) {
+    // An open curve's ends go on to the border, along which they slide (check_curves has made
+    // sure it is near).
+    const MeshBorder border(mesh);
+    snapped.front() = surface.closest(border.nearest(snapped.front().position));
+    snapped.back() = surface.closest(border.nearest(snapped.back().position));
+  }
   EdgePaths edge_path(mesh);
   SnakeCurve joined{.closed = curve.closed};
   const std::size_t legs = curve.closed ? snapped.size() : snapped.size() - 1;

@@ -124,10 +124,38 @@ class GreedyEvolution {
         break;
       }
     }
+    if (!curve_.closed) trim_border_runs();
     return report;
   }
 
  private:
+  /// Cuts off each end's run of snaxels along the border (three or more within 1.5 segments
+  /// of it): the border bounds the region there itself, and an end whose neighbours have come
+  /// to lie along the border can no longer slide. The new end is the border point nearest the
+  /// run's last snaxel.
+  void trim_border_runs() {
+    if (border_.empty()) return;
+    auto& s = curve_.snaxels;
+    auto near = [&](std::size_t i) {
+      return (border_.nearest(s[i].position) - s[i].position).norm() <=
+             1.5 * options_.segment_length;
+    };
+    for (const bool back : {false, true}) {
+      std::size_t k = 0;  // the run's length, leaving at least two snaxels after it
+      while (k + 2 < s.size() && near(back ? s.size() - 1 - k : k)) ++k;
+      if (k < 3) continue;
+      const std::size_t last = back ? s.size() - k : k - 1;  // the run's last snaxel
+      const ClosestPoint end = surface_.closest(border_.nearest(s[last].position));
+      if (back) {
+        s.erase(s.begin() + std::ptrdiff_t(last), s.end());
+        s.push_back(end);
+      } else {
+        s.erase(s.begin(), s.begin() + std::ptrdiff_t(last) + 1);
+        s.insert(s.begin(), end);
+      }
+    }
+  }
+
   /// One pass over the snaxels, in order; returns how many moved. Each snaxel's frame depends
   /// on its neighbours, so the frames and candidates of all snaxels are first found in
   /// parallel from the curve as it stands (the closest-point queries are most of the time);

@@ -65,7 +65,7 @@ const std::map<std::string, Expected> kScenes = {
     // All seven meet the targets: their region floor is its 0.95.
     {"bird-dimples", {{0.85, 0.85, 0.87, 0.65}, 0.3, 0.67, 0.95}},
     {"lady-weak-step", {{0.81, 0.78, 0.33, 0.55}, 0.47, 1.45, 0.95}},
-    {"band-grooves", {{0.83, 0.85, 0.87, 0.79}, 0.72, 0.95, 0.95}},  // two open contours
+    {"band-grooves", {{0.83, 0.85, 0.87, 0.79}, 0.36, 0.74, 0.95}},  // two open contours
     {"figure-pits", {{0.90, 0.92, 0.84, 0.72}, 0.42, 0.75, 0.95}},
     {"men-two-textures", {{0.75, 0.84, 0.79, 0.75}, 0.5, 1.0, 0.95}},
     {"letters-knurl", {{0.72, 0.89, 0.86, 0.72}, 0.39, 0.8, 0.95}},  // split between its letters

@@ -25,7 +25,7 @@ struct Expected {
 };
 constexpr Expected kClearSteps[] = {
     {"bird-dimples", 0.95, 0.5, 1.25},      {"men-two-textures", 0.95, 0.47, 0.9, 2},
-    {"letters-knurl", 0.95, 0.67, 1.02, 2}, {"band-grooves", 0.97, 0.42, 0.77},
+    {"letters-knurl", 0.95, 0.67, 1.02, 2}, {"band-grooves", 0.97, 0.28, 0.66},
     {"vase-bird", 0.96, 0.3, 0.75},         {"figure-pits", 0.96, 0.37, 0.72},
 };
 

@@ -30,14 +30,16 @@ TEST(SnakeCurve, InitialSnakeFollowsTheSurfaceBetweenTheUsersPoints) {
   }
 }
 
-TEST(SnakeCurve, OpenCurvesKeepTheirEnds) {
+TEST(SnakeCurve, OpenCurvesEndOnTheBorder) {
   const SurfaceMesh plane = make_plane({.nx = 20, .ny = 20, .jitter = 0.3});
   const ClosestPointQuery surface(plane);
-  const Curve line{.closed = false, .points = {Vec3(0.1, 0.5, 0), Vec3(0.9, 0.52, 0)}};
+  // An end on the border stays; one short of it (two edge lengths) goes on to it.
+  const Curve line{.closed = false, .points = {Vec3(0, 0.5, 0), Vec3(0.9, 0.52, 0)}};
   const SnakeCurve snake = initial_snake(plane, surface, line, 0.1);
   EXPECT_FALSE(snake.closed);
   EXPECT_TRUE(snake.position(0).isApprox(line.points[0], 1e-12));
-  EXPECT_TRUE(snake.position(snake.size() - 1).isApprox(line.points[1], 1e-12));
+  EXPECT_LT((snake.position(snake.size() - 1) - Vec3(1, 0.52, 0)).norm(), 1e-9);
+  EXPECT_NEAR(curve_length(snake), 1.0, 0.05);
   EXPECT_EQ(snake.previous(0), 0u);
   EXPECT_EQ(snake.next(snake.size() - 1), snake.size() - 1);
   // Resampling a resampled curve changes little (it cuts the corners of the edge path).

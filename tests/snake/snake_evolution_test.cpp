@@ -104,6 +104,24 @@ TEST(SnakeEvolution, AnOpenSnakeMovesToItsSideUpToAStraightBoundary) {
   EXPECT_NEAR(curve_length(snake), 1.0, 0.05);
 }
 
+TEST(SnakeEvolution, AnOpenSnakesRunAlongTheBorderIsCutOff) {
+  const DiscScene s;
+  // Up the plane's left side, 0.02 in from it, then across: nothing moves it (no energy), and
+  // the run along the side gives way to an end where the curve leaves the side. The right
+  // end, where the curve meets the side square on, stays.
+  const Curve hook{.closed = false,
+                   .points = {Vec3(0, 0.1, 0), Vec3(0.02, 0.15, 0), Vec3(0.02, 0.45, 0),
+                              Vec3(0.5, 0.45, 0), Vec3(1, 0.45, 0)}};
+  SnakeCurve snake = initial_snake(s.mesh, s.surface, hook, 0.04);
+  const EvolutionReport report = evolve_snake(snake, s.mesh, s.surface, s.normals, {},
+                                              {.segment_length = 0.04, .side = SnakeSide::Left});
+  EXPECT_TRUE(report.converged);
+  EXPECT_NEAR(snake.position(0).x(), 0, 1e-9);
+  EXPECT_NEAR(snake.position(0).y(), 0.45, 0.03);
+  for (std::size_t i = 0; i < snake.size(); ++i) EXPECT_GT(snake.position(i).y(), 0.4) << i;
+  EXPECT_LT((snake.position(snake.size() - 1) - Vec3(1, 0.45, 0)).norm(), 1e-9);
+}
+
 /// Checks that each visit sees the frame of the curve as it stands then (neighbours moved
 /// earlier in the same pass included), within the 1.8 degrees the evolution lets it turn
 /// before finding it again, and candidates that lie along it.

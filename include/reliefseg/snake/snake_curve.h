@@ -27,7 +27,8 @@ double curve_length(const SnakeCurve& curve);
 
 /// The user's points snapped to the surface and joined by shortest paths along mesh edges
 /// (core/dijkstra.h) between consecutive points (and from the last to the first when closed),
-/// then resampled to `segment_length` (paper 000 §4.3.1: the initial contour).
+/// then resampled to `segment_length` (paper 000 §4.3.1: the initial contour). An open curve's
+/// ends are first moved to the nearest points of the mesh's border, where they slide.
 /// \throw InvalidInput as check_curves (core/annotations.h), if consecutive points are not
 ///        connected on the mesh, or if segment_length is not positive.
 SnakeCurve initial_snake(const SurfaceMesh& mesh, const ClosestPointQuery& surface,

@@ -48,7 +48,9 @@ struct EvolutionReport {
 /// within a quarter segment of a segment of the curve they do not touch, or of the obstacles,
 /// is skipped, so the curve stays simple and off the others. The ends of an open snake that
 /// lie on the mesh boundary slide along it, never more than a step ahead of their neighbour
-/// along the slide. The curve is resampled to the segment length after every iteration.
+/// along the slide; when the evolution stops, a run of three or more snaxels from an end within
+/// 1.5 segments of the boundary is cut off and the end put on the boundary next to the run's
+/// last snaxel. The curve is resampled to the segment length after every iteration.
 /// Stops when at most `converged_moves` of the snaxels moved, when the moves' net advance
 /// across the curve stayed under 2% of a step per snaxel in each of 10 iterations or over the
 /// last 10 together (both converged), or after `max_iterations`.
