@@ -8,6 +8,7 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/kd_tree.h"
+#include "reliefseg/core/topology.h"
 
 namespace reliefseg {
 
@@ -110,11 +111,19 @@ VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
                                            const std::vector<SnakeCurve>& contours,
                                            std::span<const SnakeSide> sides) {
   const ContourField field(mesh, contours, sides);
+  // Components no contour lies on (a scan's loose fragments) are background.
+  const Components components = connected_components(mesh);
+  std::vector<char> bounded(components.count, 0);
+  for (const SnakeCurve& c : contours) {
+    for (const ClosestPoint& s : c.snaxels) bounded[components.face_component[s.point.face]] = 1;
+  }
   VertexData<double> distance(mesh.n_vertices(), 0.0);
 #pragma omp parallel for schedule(static)
   for (std::int64_t vi = 0; vi < std::int64_t(mesh.n_vertices()); ++vi) {
     const Vertex v(static_cast<Index>(vi));
-    distance[v] = signed_distance(field.contour_segments, field.tree, contours, mesh.position(v));
+    const double d =
+        signed_distance(field.contour_segments, field.tree, contours, mesh.position(v));
+    distance[v] = bounded[components.vertex_component[v]] ? d : -std::max(std::abs(d), 1e-12);
   }
   return distance;
 }

@@ -35,15 +35,22 @@ void classify_and_trace(const SurfaceMesh& mesh, const SpotVertices& spots,
 constexpr std::size_t kSpeckVertices = 10;
 
 /// Moves the vertices of every speck to the other side of the zero set; returns how many.
+/// A region with no other around it (a small loose component) is no speck.
 std::size_t absorb_specks(const SurfaceMesh& mesh, VertexData<double>& distance) {
   std::vector<int> side(mesh.n_vertices());
   for (Vertex v : mesh.vertices()) side[v.idx()] = distance[v] >= 0;
   const Regions regions = label_regions(mesh, side);
   std::vector<std::size_t> size(regions.count, 0);
   for (Vertex v : mesh.vertices()) ++size[regions.vertex_region[v]];
+  std::vector<char> surrounded(regions.count, 0);
+  for (Halfedge h : mesh.halfedges()) {
+    const Index from = regions.vertex_region[mesh.from_vertex(h)];
+    if (from != regions.vertex_region[mesh.to_vertex(h)]) surrounded[from] = 1;
+  }
   std::size_t moved = 0;
   for (Vertex v : mesh.vertices()) {
-    if (size[regions.vertex_region[v]] >= kSpeckVertices) continue;
+    const Index region = regions.vertex_region[v];
+    if (size[region] >= kSpeckVertices || !surrounded[region]) continue;
     distance[v] = side[v.idx()] ? -std::max(std::abs(distance[v]), 1e-12) : std::abs(distance[v]);
     ++moved;
   }

@@ -1,4 +1,5 @@
 // The CLI's conventions: exit codes, one error line, --json, atomic outputs.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -7,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -378,6 +380,40 @@ TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
   EXPECT_EQ(lines(crossing.err), 1u) << crossing.err;
   EXPECT_NE(crossing.err.find("classified as relief"), std::string::npos) << crossing.err;
   EXPECT_FALSE(fs::exists(dir_ / "across"));
+}
+
+TEST_F(Cli, ExtractLeavesALooseFragmentInTheBackground) {
+  // The bird scene with a triangle of scan debris beside the plaque: no contour lies on it, so
+  // it is background, and no speck either (nothing around it to join).
+  const fs::path scene = dir_ / "bird", off = dir_ / "debris.off", out = dir_ / "out";
+  ASSERT_EQ(run("-q synth bird-dimples --vertices 15000 -o " + quoted(scene)).code, 0);
+  ASSERT_EQ(run("-q convert " + quoted(scene / "mesh.ply") + " " + quoted(off)).code, 0);
+  std::istringstream in(slurp(off));
+  std::string magic;
+  std::size_t vertices = 0, faces = 0, edges = 0;
+  in >> magic >> vertices >> faces >> edges;
+  std::vector<std::string> rows;
+  for (std::string row; std::getline(in, row);) {
+    if (!row.empty()) rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), vertices + faces);
+  rows.insert(rows.begin() + std::ptrdiff_t(vertices), {"120 10 0", "121 10 0", "120 11 0"});
+  rows.push_back(fmt::format("3 {} {} {}", vertices, vertices + 1, vertices + 2));
+  std::ofstream file(off);
+  file << "OFF\n" << vertices + 3 << " " << faces + 1 << " 0\n";
+  for (const std::string& row : rows) file << row << "\n";
+  file.close();
+  const CliRun r = run("-q extract " + quoted(off) + " --contour " +
+                       quoted(scene / "contour.json") + " --method smooth -o " + quoted(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // no warning of extra parts
+  std::istringstream labels(slurp(out / "labels.txt"));
+  std::vector<int> label{std::istream_iterator<int>(labels), std::istream_iterator<int>()};
+  ASSERT_EQ(label.size(), vertices + 3);
+  EXPECT_EQ(label[vertices] + label[vertices + 1] + label[vertices + 2], 0);
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["relief_components"], 1);
+  EXPECT_EQ(report["speck_vertices"], 0);
 }
 
 TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/synth/primitives.h"
 #include "snake/snake_test_support.h"
 
@@ -54,6 +55,35 @@ TEST(ContourRegion, AClosedContourBoundsWhatItEnclosesWhicheverItsOrientation) {
     }
     EXPECT_EQ(wrong, 0) << reversed;
   }
+}
+
+TEST(ContourRegion, ComponentsWithoutAContourAreBackground) {
+  // The plane and, floating over what the contour encloses, a loose square: its vertices'
+  // nearest contour points put them inside, but no contour lies on their component.
+  const SurfaceMesh plane = make_plane({.nx = 30, .ny = 30});
+  std::vector<Vec3> points;
+  std::vector<std::array<Index, 3>> triangles;
+  for (Vertex v : plane.vertices()) points.push_back(plane.position(v));
+  for (Face f : plane.faces()) {
+    const auto [a, b, c] = plane.face_vertices(f);
+    triangles.push_back({a.idx(), b.idx(), c.idx()});
+  }
+  const Index first = Index(points.size());
+  for (const Vec3& p : {Vec3(0.45, 0.45, 0.2), Vec3(0.55, 0.45, 0.2), Vec3(0.55, 0.55, 0.2),
+                        Vec3(0.45, 0.55, 0.2)}) {
+    points.push_back(p);
+  }
+  triangles.push_back({first, Index(first + 1), Index(first + 2)});
+  triangles.push_back({first, Index(first + 2), Index(first + 3)});
+  const SurfaceMesh mesh = make_mesh(points, triangles);
+  const ClosestPointQuery surface(mesh);
+  const std::vector<SnakeCurve> contours{snake_of(surface, test::circle(0.5, 0.5, 0.3, 40))};
+  const std::vector<SnakeSide> sides{SnakeSide::Enclosed};
+  const std::vector<int> labels = contour_region(mesh, contours, sides);
+  EXPECT_EQ(labels[plane.n_vertices() / 2], 1);  // the plane's centre
+  for (Index v = first; v < first + 4; ++v) EXPECT_EQ(labels[v], 0) << v;
+  const VertexData<double> distance = signed_contour_distance(mesh, contours, sides);
+  for (Index v = first; v < first + 4; ++v) EXPECT_LT(distance[Vertex(v)], 0) << v;
 }
 
 TEST(ContourRegion, OpenContoursBoundTheSideTheyMovedInto) {

@@ -12,14 +12,16 @@ namespace reliefseg {
 /// direction across the curve towards `sides[k]` (the side snake k moved into), averaged over
 /// the two segments at a snaxel (a pseudo-normal, so points nearest a corner are placed
 /// right). Closed contours thus bound what they enclose; open ones, with the mesh boundary,
-/// the part on their side.
+/// the part on their side. Vertices of connected components that no contour lies on are on
+/// the background side (negative).
 /// \throw InvalidInput if there are no contours, a contour has fewer than 2 snaxels, the side
 ///        count differs, or a side is Enclosed or Outside for an open contour.
 VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
                                            const std::vector<SnakeCurve>& contours,
                                            std::span<const SnakeSide> sides);
 
-/// The same at the vertices `at` only, in their order.
+/// The same at the vertices `at` only, in their order, by the nearest contour alone (without
+/// the rule for components: for vertices near the contours).
 std::vector<double> signed_contour_distance(const SurfaceMesh& mesh,
                                             const std::vector<SnakeCurve>& contours,
                                             std::span<const SnakeSide> sides,
