@@ -31,7 +31,7 @@ void add_texture_options(CLI::App& command, TextureFeatureOptions& options) {
   command
       .add_option("-r,--radius", options.radius,
                   "largest ball radius r (default 8 x mean edge length)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(false));
   const std::map<std::string, Neighbourhood> kinds{{"geodesic", Neighbourhood::Geodesic},
                                                    {"euclidean", Neighbourhood::Euclidean}};
   command.add_option("--balls", options.neighbourhood, "geodesic or euclidean balls")
@@ -81,7 +81,7 @@ void add_classifier_options(CLI::App& command, ClassificationOptions& options, b
       .add_option("--region-gap", options.region_gap,
                   "with --regions marked, also keep relief regions within this many r of a "
                   "kept one")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_number(true))
       ->capture_default_str();
   command.add_flag("--svm-search", svm_search,
                    "choose (C, gamma) by cross-validated grid search (default C = 1, "

@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -55,6 +57,21 @@ CLI::Validator one_of(std::map<std::string, Enum> names) {
         return {};
       },
       list);
+}
+
+/// A check for a number option: finite and positive (or, with `zero_allowed`, not negative).
+/// CLI11's PositiveNumber lets NaN through and words its refusal as a range up to DBL_MAX.
+inline CLI::Validator finite_number(bool zero_allowed) {
+  const std::string kind = zero_allowed ? "non-negative" : "positive";
+  return CLI::Validator(
+      [zero_allowed, kind](std::string& input) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(input.c_str(), &end);
+        const bool parsed = !input.empty() && end == input.c_str() + input.size();
+        if (parsed && std::isfinite(x) && (x > 0 || (zero_allowed && x == 0))) return {};
+        return "'" + input + "' is not a " + kind + " number";
+      },
+      zero_allowed ? "NONNEGATIVE" : "POSITIVE");
 }
 
 /// Adds `--non-manifold split|refuse` to a subcommand.

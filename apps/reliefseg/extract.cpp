@@ -173,7 +173,7 @@ void add_smoothing_options(CLI::App& command, SmoothedBoundaryOptions& options) 
   command
       .add_option("--smooth-iterations", options.smoothing_iterations,
                   "smoothing iterations (default: from the texture radius, 5-40)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(false));
   command
       .add_option("--smoothing", options.scheme,
                   "smoothing scheme: laplacian (paper 000 eq. 17) or taubin (less shrinkage)")
@@ -214,18 +214,18 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
   command
       ->add_option("--relief-height", c->relief_height,
                    "relief height h (default: estimated from the step across the contour)")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(false));
   command
       ->add_option("--max-foot-shift", c->max_foot_shift,
                    "the farthest the optimised contours move out to the wall's foot, in mean "
                    "edge lengths; 0 = keep them where the optimisation left them")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_number(true))
       ->capture_default_str();
   command
       ->add_option("--wall-reach", c->wall_reach,
                    "how far across the optimised contours, in h, a snaxel at a texture bump's "
                    "foot looks for the relief's wall to move onto; 0 = no such move")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_number(true))
       ->capture_default_str();
   add_smoothing_options(*command, c->options.smoothing);
   add_classifier_options(*command, c->options.classification, c->svm_search);

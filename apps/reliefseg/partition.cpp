@@ -217,7 +217,7 @@ void register_partition(CLI::App& app, const GlobalOptions& global) {
                    "radius of the texture statistics each side of an edge, in the model's "
                    "units (about a texture period); 0 = 4 edge lengths of the FS mesh")
       ->default_val(c->options.distance.texture_radius)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(true));
   command
       ->add_option("--texture-samples", c->options.texture_sampling,
                    "where the texture statistics are sampled: fs (the FS mesh's triangles, the "
@@ -230,7 +230,7 @@ void register_partition(CLI::App& app, const GlobalOptions& global) {
                    "texture differences up to this many times their median count as none (the "
                    "noise inside one texture); 0 = the paper's texture distance")
       ->default_val(c->options.distance.texture_floor)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(true));
   command
       ->add_option("--smoothing-rounds", c->options.smoothing.rounds,
                    "boundary smoothing passes on the input mesh (0 = none)")

@@ -86,6 +86,27 @@ TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
   }
 }
 
+TEST_F(Cli, NumberOptionsRefuseNonFiniteValues) {
+  // Checked before any file is read: NaN, infinities, zero where it must be positive, junk.
+  for (const auto& [args, message] :
+       {std::pair{"extract m.ply --contour c.json --relief-height nan -o o",
+                  "--relief-height: 'nan' is not a positive number"},
+        std::pair{"extract m.ply --contour c.json --relief-height 0 -o o",
+                  "--relief-height: '0' is not a positive number"},
+        std::pair{"classify m.ply --spots s.json -r inf -o o",
+                  "--radius: 'inf' is not a positive number"},
+        std::pair{"classify m.ply --spots s.json --region-gap -1 -o o",
+                  "--region-gap: '-1' is not a non-negative number"},
+        std::pair{"partition m.ply --texture-floor 2x -o o",
+                  "--texture-floor: '2x' is not a non-negative number"}}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(run("-q classify --help").out.find("1797693"), std::string::npos);
+}
+
 TEST_F(Cli, BadInputExitsThreeWithOneLineNamingTheFile) {
   for (const auto& entry : fs::directory_iterator(test::test_data_dir() / "malformed")) {
     const CliRun r = run("info " + quoted(entry.path()));
