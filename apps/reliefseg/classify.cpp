@@ -81,8 +81,9 @@ nlohmann::json report(const ClassifyCommand& command, const std::string& strateg
   return json;
 }
 
-void write_outputs(const ClassifyCommand& command, const SurfaceMesh& mesh,
+void write_outputs(const ClassifyCommand& command, const BuiltMesh& built,
                    const ReliefClassification& r, const nlohmann::json& json) {
+  const SurfaceMesh& mesh = built.mesh;
   const std::filesystem::path dir = command.out;
   create_output_folder(dir);
   std::vector<Rgb> colours(r.labels.size());
@@ -90,10 +91,11 @@ void write_outputs(const ClassifyCommand& command, const SurfaceMesh& mesh,
     colours[i] = r.labels[i] ? Rgb{230, 140, 40} : Rgb{170, 170, 170};
   }
   for (Vertex v : r.outliers) colours[v.idx()] = Rgb{220, 0, 220};
-  write_labels(dir / "classification.txt", r.labels);
+  const std::span<const int> labels = of_input_vertices(std::span(r.labels), built);
+  write_labels(dir / "classification.txt", labels);
   write_mesh(dir / "classification.ply", mesh,
              {.vertex_colors = colours, .vertex_labels = r.labels});
-  write_npy(dir / "decision_values.npy", r.decision_values);
+  write_npy(dir / "decision_values.npy", r.decision_values.head(Eigen::Index(labels.size())));
   write_file_atomically(dir / "classification.json", json.dump(1) + "\n");
 }
 
@@ -124,7 +126,7 @@ void register_classify(CLI::App& app, const GlobalOptions& global) {
     const std::string strategy = strategy_name(options.strategy);
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_outputs(*c, built.mesh, r, report(*c, strategy, r, built.mesh.n_vertices(), total));
+    write_outputs(*c, built, r, report(*c, strategy, r, built.mesh.n_vertices(), total));
     std::string names;
     for (const FeatureId& id : r.features) names += (names.empty() ? "" : ",") + id.name();
     spdlog::info(

@@ -7,11 +7,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <span>
 #include <string>
 #include <type_traits>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/io.h"
+#include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/relief/relief_classification.h"
 
 namespace reliefseg::cli {
@@ -89,6 +91,14 @@ void add_classifier_options(CLI::App& command, ClassificationOptions& options, b
 
 /// "all", "sffs" or "kappa".
 std::string strategy_name(FeatureStrategy strategy);
+
+/// Per-vertex values for the input file: those of its own vertices, the first
+/// `input_vertices` of the mesh; the copies the reader appended when it split a non-manifold
+/// vertex are left out (the original's value stands for them).
+template <typename T>
+std::span<const T> of_input_vertices(std::span<const T> values, const BuiltMesh& built) {
+  return values.first(std::min(values.size(), built.report.input_vertices));
+}
 
 /// Creates `dir` (and its parents) if needed. \throw IoError if it cannot.
 void create_output_folder(const std::filesystem::path& dir);

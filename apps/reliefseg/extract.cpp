@@ -146,8 +146,9 @@ void write_snakes(const std::filesystem::path& dir, const ReliefExtraction& x) {
   write_file_atomically(dir / "snake.json", snakes.dump(1) + "\n");
 }
 
-void write_outputs(const ExtractCommand& c, const SurfaceMesh& mesh, const ReliefExtraction& x,
+void write_outputs(const ExtractCommand& c, const BuiltMesh& built, const ReliefExtraction& x,
                    const nlohmann::json& json) {
+  const SurfaceMesh& mesh = built.mesh;
   const std::filesystem::path dir = c.out;
   create_output_folder(dir);
   if (x.smoothing) write_mesh(dir / "smoothed.ply", x.smoothing->smoothed);
@@ -156,7 +157,7 @@ void write_outputs(const ExtractCommand& c, const SurfaceMesh& mesh, const Relie
     for (std::size_t i = 0; i < colours.size(); ++i) {
       colours[i] = x.labels[i] ? Rgb{230, 140, 40} : Rgb{170, 170, 170};
     }
-    write_labels(dir / "labels.txt", x.labels);
+    write_labels(dir / "labels.txt", of_input_vertices(std::span(x.labels), built));
     std::vector<Curve> boundary;
     for (const SnakeCurve& s : x.boundary.final) boundary.push_back(to_curve(s));
     write_curves(dir / "boundary.json", boundary);
@@ -254,7 +255,7 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const nlohmann::json json = report(*c, built.mesh, x, total);
-    write_outputs(*c, built.mesh, x, json);
+    write_outputs(*c, built, x, json);
     if (!x.failure.empty()) {
       throw NoResult(fmt::format("{}: no relief written (report in {})", x.failure, c->out));
     }

@@ -61,8 +61,14 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
       columns.push_back(
           {{"id", id.index()}, {"name", id.name()}, {"description", id.description()}});
     }
+    // Rows for the input file's own vertices (not the copies of split non-manifold ones).
+    std::vector<Eigen::Index> kept;
     nlohmann::json rows = nlohmann::json::array();
-    for (Vertex v : f.vertices) rows.push_back(v.idx());
+    for (std::size_t i = 0; i < f.vertices.size(); ++i) {
+      if (f.vertices[i].idx() >= built.report.input_vertices) continue;
+      kept.push_back(Eigen::Index(i));
+      rows.push_back(f.vertices[i].idx());
+    }
     const nlohmann::json sidecar = {
         {"mesh", options->mesh},
         {"radius", f.radius},
@@ -71,11 +77,11 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
         {"columns", columns},
         {"vertices", rows},
         {"seconds", seconds}};
-    write_npy(options->out, f.values);
+    write_npy(options->out, f.values(kept, Eigen::all));
     write_file_atomically(std::filesystem::path(options->out).replace_extension(".json"),
                           sidecar.dump(1) + "\n");
     spdlog::info("{} features of {} vertices (r = {:.4g}) in {:.2f} s; written to {}",
-                 f.features.size(), f.vertices.size(), f.radius, seconds, options->out);
+                 f.features.size(), kept.size(), f.radius, seconds, options->out);
   });
 }
 

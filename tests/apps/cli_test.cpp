@@ -403,13 +403,13 @@ TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
   EXPECT_FALSE(fs::exists(dir_ / "across"));
 }
 
-TEST_F(Cli, ExtractLeavesALooseFragmentInTheBackground) {
-  // The bird scene with a triangle of scan debris beside the plaque: no contour lies on it, so
-  // it is background, and no speck either (nothing around it to join).
-  const fs::path scene = dir_ / "bird", off = dir_ / "debris.off", out = dir_ / "out";
-  ASSERT_EQ(run("-q synth bird-dimples --vertices 15000 -o " + quoted(scene)).code, 0);
-  ASSERT_EQ(run("-q convert " + quoted(scene / "mesh.ply") + " " + quoted(off)).code, 0);
-  std::istringstream in(slurp(off));
+/// Writes `off` as the OFF file `source` with one triangle added: its new corners `extra`
+/// (appended to the vertices) and, by index, `shared` corners of the source. Returns the
+/// source's vertex count.
+std::size_t add_triangle(const fs::path& source, const fs::path& off,
+                         const std::vector<std::string>& extra,
+                         const std::vector<std::size_t>& shared = {}) {
+  std::istringstream in(slurp(source));
   std::string magic;
   std::size_t vertices = 0, faces = 0, edges = 0;
   in >> magic >> vertices >> faces >> edges;
@@ -417,24 +417,69 @@ TEST_F(Cli, ExtractLeavesALooseFragmentInTheBackground) {
   for (std::string row; std::getline(in, row);) {
     if (!row.empty()) rows.push_back(row);
   }
-  ASSERT_EQ(rows.size(), vertices + faces);
-  rows.insert(rows.begin() + std::ptrdiff_t(vertices), {"120 10 0", "121 10 0", "120 11 0"});
-  rows.push_back(fmt::format("3 {} {} {}", vertices, vertices + 1, vertices + 2));
+  EXPECT_EQ(rows.size(), vertices + faces);
+  rows.insert(rows.begin() + std::ptrdiff_t(vertices), extra.begin(), extra.end());
+  std::string triangle = "3";
+  for (std::size_t v : shared) triangle += " " + std::to_string(v);
+  for (std::size_t k = 0; k < extra.size(); ++k) triangle += " " + std::to_string(vertices + k);
+  rows.push_back(triangle);
   std::ofstream file(off);
-  file << "OFF\n" << vertices + 3 << " " << faces + 1 << " 0\n";
+  file << "OFF\n" << vertices + extra.size() << " " << faces + 1 << " 0\n";
   for (const std::string& row : rows) file << row << "\n";
-  file.close();
-  const CliRun r = run("-q extract " + quoted(off) + " --contour " +
+  return vertices;
+}
+
+std::vector<int> read_ints(const std::string& text) {
+  std::istringstream in(text);
+  return {std::istream_iterator<int>(in), std::istream_iterator<int>()};
+}
+
+TEST_F(Cli, ExtractLeavesALooseFragmentInTheBackground) {
+  // The bird scene with a triangle of scan debris beside the plaque: no contour lies on it, so
+  // it is background, and no speck either (nothing around it to join).
+  const fs::path scene = dir_ / "bird", off = dir_ / "scene.off", debris = dir_ / "debris.off";
+  ASSERT_EQ(run("-q synth bird-dimples --vertices 15000 -o " + quoted(scene)).code, 0);
+  ASSERT_EQ(run("-q convert " + quoted(scene / "mesh.ply") + " " + quoted(off)).code, 0);
+  const std::size_t vertices = add_triangle(off, debris, {"120 10 0", "121 10 0", "120 11 0"});
+  const fs::path out = dir_ / "out";
+  const CliRun r = run("-q extract " + quoted(debris) + " --contour " +
                        quoted(scene / "contour.json") + " --method smooth -o " + quoted(out));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // no warning of extra parts
-  std::istringstream labels(slurp(out / "labels.txt"));
-  std::vector<int> label{std::istream_iterator<int>(labels), std::istream_iterator<int>()};
+  const std::vector<int> label = read_ints(slurp(out / "labels.txt"));
   ASSERT_EQ(label.size(), vertices + 3);
   EXPECT_EQ(label[vertices] + label[vertices + 1] + label[vertices + 2], 0);
   const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
   EXPECT_EQ(report["relief_components"], 1);
   EXPECT_EQ(report["speck_vertices"], 0);
+}
+
+TEST_F(Cli, PerVertexOutputsFollowTheInputsVertices) {
+  // A triangle hung on the plaque's corner vertex 0 makes it non-manifold: the reader splits
+  // it (one vertex added after the input's), and every per-vertex file still has one line or
+  // row per input vertex.
+  const fs::path scene = dir_ / "bird", off = dir_ / "scene.off", hung = dir_ / "hung.off";
+  ASSERT_EQ(run("-q synth bird-dimples --vertices 15000 -o " + quoted(scene)).code, 0);
+  ASSERT_EQ(run("-q convert " + quoted(scene / "mesh.ply") + " " + quoted(off)).code, 0);
+  const std::size_t input = add_triangle(off, hung, {"-1 -1 0", "-2 -0.5 0"}, {0}) + 2;
+  const nlohmann::json info = nlohmann::json::parse(run("info --json " + quoted(hung)).out);
+  ASSERT_EQ(info["vertices"], input + 1);
+  const CliRun extract =
+      run("-q extract " + quoted(hung) + " --contour " + quoted(scene / "contour.json") +
+          " --method smooth -o " + quoted(dir_ / "extract"));
+  ASSERT_EQ(extract.code, 0) << extract.err;
+  EXPECT_EQ(read_ints(slurp(dir_ / "extract" / "labels.txt")).size(), input);
+  const CliRun classify = run("-q classify " + quoted(hung) + " --spots " +
+                              quoted(scene / "spots.json") + " -o " + quoted(dir_ / "classify"));
+  ASSERT_EQ(classify.code, 0) << classify.err;
+  EXPECT_EQ(read_ints(slurp(dir_ / "classify" / "classification.txt")).size(), input);
+  EXPECT_NE(slurp(dir_ / "classify" / "decision_values.npy").find(fmt::format("({}, 1)", input)),
+            std::string::npos);
+  const fs::path npy = dir_ / "features.npy";
+  ASSERT_EQ(run("-q features " + quoted(hung) + " --features F_11 -o " + quoted(npy)).code, 0);
+  EXPECT_NE(slurp(npy).find(fmt::format("({}, 1)", input)), std::string::npos);
+  const nlohmann::json sidecar = nlohmann::json::parse(slurp(dir_ / "features.json"));
+  EXPECT_EQ(sidecar["vertices"].size(), input);
 }
 
 TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
