@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "reliefseg/core/surface_mesh.h"
@@ -14,6 +15,11 @@ namespace reliefseg::test {
 inline std::filesystem::path data_dir() {
   return RELIEFSEG_DATA_DIR;
 }
+/// The folders of ../shared/data that hold meshes (OFF), and how many each holds.
+inline std::map<std::string, std::size_t> shared_mesh_folders() {
+  return {{"meshes", 6}, {"psb-dev", 19}, {"psb-train", 129}, {"shrec18-dev", 2}};
+}
+
 /// Files committed with the tests (tests/data).
 inline std::filesystem::path test_data_dir() {
   return std::filesystem::path(RELIEFSEG_SOURCE_DIR) / "tests" / "data";
