@@ -96,13 +96,15 @@ add_library(reliefseg STATIC
   src/relief/relief_classification.cpp
   src/relief/feature_kappa_table.cpp
   src/relief/marked_regions.cpp
+  src/relief/contour.cpp
+  src/relief/contour_region.cpp
   src/relief/relief_height.cpp
   src/relief/relief_foot.cpp
   src/relief/relief_wall.cpp
+  src/relief/contour_optimisation.cpp
   src/relief/mesh_smoothing.cpp
   src/relief/smoothed_boundary.cpp
-  src/relief/relief_boundary.cpp
-  src/relief/contour_region.cpp
+  src/relief/classified_boundary.cpp
   src/relief/cut_mesh.cpp
   src/relief/relief_extraction.cpp
   src/parts/editable_mesh.cpp
@@ -144,6 +146,7 @@ target_compile_options(reliefseg PRIVATE ${RELIEFSEG_WARNINGS})
 add_executable(reliefseg_cli
   apps/reliefseg/main.cpp
   apps/reliefseg/cli.cpp
+  apps/reliefseg/reports.cpp
   apps/reliefseg/info.cpp
   apps/reliefseg/convert.cpp
   apps/reliefseg/synth.cpp

@@ -4,7 +4,7 @@
 // 1.5 s, timed by scripts/bench-cli).
 #include <benchmark/benchmark.h>
 
-#include "reliefseg/relief/relief_boundary.h"
+#include "reliefseg/relief/classified_boundary.h"
 #include "reliefseg/relief/relief_classification.h"
 #include "reliefseg/relief/smoothed_boundary.h"
 #include "reliefseg/synth/relief_scene.h"
@@ -28,16 +28,17 @@ void BM_TraceReliefBoundary60k(benchmark::State& state) {
   ReliefBoundary b;
   input();  // the scene and its classification, outside the timing
   for (auto _ : state) {
-    b = trace_relief_boundary(input().scene.mesh, input().classification.labels,
-                              input().classification.radius, input().scene.contours);
+    b = trace_classified_boundary(SurfaceContext(input().scene.mesh), input().classification.labels,
+                                  input().scene.contours,
+                                  {.texture_radius = input().classification.radius});
     benchmark::DoNotOptimize(b.final.data());
   }
   state.counters["contours"] = double(b.final.size());
   state.counters["coarse_s"] = b.coarse_seconds;
   state.counters["optimisation_s"] = b.optimisation_seconds;
   state.counters["coarse_iterations"] = b.coarse_reports[0].iterations;
-  state.counters["final_iterations"] = b.final_reports[0].iterations;
-  state.counters["final_snaxels"] = double(b.final[0].size());
+  state.counters["final_iterations"] = b.optimisation_reports[0].iterations;
+  state.counters["final_snaxels"] = double(b.final[0].curve.size());
 }
 BENCHMARK(BM_TraceReliefBoundary60k)->Unit(benchmark::kSecond)->Iterations(3);
 
@@ -54,7 +55,7 @@ BENCHMARK(BM_SmoothMesh60k)->Unit(benchmark::kMillisecond);
 void BM_TraceSmoothedBoundary60k(benchmark::State& state) {
   SmoothedBoundary s;
   for (auto _ : state) {
-    s = trace_smoothed_boundary(input().scene.mesh, input().scene.contours);
+    s = trace_smoothed_boundary(SurfaceContext(input().scene.mesh), input().scene.contours, {});
     benchmark::DoNotOptimize(s.boundary.final.data());
   }
   state.counters["smoothing_s"] = s.smoothing_seconds;

@@ -34,7 +34,7 @@ add_executable(reliefseg_tests
   relief/relief_foot_test.cpp
   relief/relief_wall_test.cpp
   relief/mesh_smoothing_test.cpp
-  relief/relief_boundary_test.cpp
+  relief/classified_boundary_test.cpp
   relief/smoothed_boundary_test.cpp
   relief/contour_region_test.cpp
   relief/cut_mesh_test.cpp

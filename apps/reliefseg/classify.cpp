@@ -7,6 +7,7 @@
 #include "cli.h"
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/core/npy.h"
+#include "reports.h"
 
 namespace reliefseg::cli {
 
@@ -15,69 +16,15 @@ namespace {
 struct ClassifyCommand {
   std::string mesh, spots, out;
   ClassificationOptions options;
-  bool svm_search = false;
 };
 
-nlohmann::json to_json(const ConfusionMatrix& c) {
-  return {{"true_relief", c.true_relief},
-          {"false_relief", c.false_relief},
-          {"false_background", c.false_background},
-          {"true_background", c.true_background}};
-}
-
-nlohmann::json to_json(const FeatureId& id) {
-  return {{"id", id.index()}, {"name", id.name()}, {"description", id.description()}};
-}
-
-nlohmann::json report(const ClassifyCommand& command, const std::string& strategy,
-                      const ReliefClassification& r, std::size_t vertices, double total) {
-  nlohmann::json features = nlohmann::json::array(), trace = nlohmann::json::array();
-  for (const FeatureId& id : r.features) features.push_back(to_json(id));
-  for (const SelectionStep& step : r.selection_trace) {
-    trace.push_back({{"move", step.move == SelectionStep::Move::Add ? "add" : "remove"},
-                     {"feature", FeatureId::from_index(int(step.column)).name()},
-                     {"kappa", step.kappa}});
-  }
-  nlohmann::json outliers = nlohmann::json::array();
-  for (Vertex v : r.outliers) outliers.push_back(v.idx());
-  nlohmann::json json = {
-      {"mesh", command.mesh},
-      {"spots", command.spots},
-      {"vertices", vertices},
-      {"relief_vertices", std::count(r.labels.begin(), r.labels.end(), 1)},
-      {"radius", r.radius},
-      {"balls",
-       command.options.texture.neighbourhood == Neighbourhood::Geodesic ? "geodesic" : "euclidean"},
-      {"selection", strategy},
-      {"features", features},
-      {"svm",
-       {{"kernel", "rbf"},
-        {"c", r.svm.c},
-        {"gamma", r.svm.gamma},
-        {"tuning", command.svm_search ? "grid search" : "defaults"},
-        {"support_vectors", r.support_vectors}}},
-      {"training",
-       {{"relief_vertices", r.relief_samples},
-        {"background_vertices", r.background_samples},
-        {"search_samples", r.search_samples},
-        {"folds", command.options.folds},
-        {"seed", command.options.seed}}},
-      {"regions", command.options.regions == RegionFilter::Marked ? "marked" : "all"},
-      {"region_gap", command.options.region_gap},
-      {"kappa", {{"training", r.training_kappa}, {"cross_validation", r.cv_kappa}}},
-      {"confusion",
-       {{"training", to_json(r.training_confusion)},
-        {"cross_validation", to_json(r.cv_confusion)}}},
-      {"outliers", outliers},
-      {"seconds",
-       {{"training_features", r.seconds.training_features},
-        {"selection", r.seconds.selection},
-        {"training", r.seconds.training},
-        {"mesh_features", r.seconds.mesh_features},
-        {"prediction", r.seconds.prediction},
-        {"total", total}}}};
-  if (!trace.empty()) json["sffs_trace"] = trace;
-  if (!r.feature_kappas.empty()) json["feature_kappas"] = r.feature_kappas;
+nlohmann::json report(const ClassifyCommand& command, const ReliefClassification& r,
+                      std::size_t vertices, double total) {
+  nlohmann::json json = classification_json(r, command.options);
+  json["mesh"] = command.mesh;
+  json["spots"] = command.spots;
+  json["vertices"] = vertices;
+  json["seconds"]["total"] = total;
   return json;
 }
 
@@ -86,10 +33,7 @@ void write_outputs(const ClassifyCommand& command, const BuiltMesh& built,
   const SurfaceMesh& mesh = built.mesh;
   const std::filesystem::path dir = command.out;
   create_output_folder(dir);
-  std::vector<Rgb> colours(r.labels.size());
-  for (std::size_t i = 0; i < colours.size(); ++i) {
-    colours[i] = r.labels[i] ? Rgb{230, 140, 40} : Rgb{170, 170, 170};
-  }
+  std::vector<Rgb> colours = relief_colours(r.labels);
   for (Vertex v : r.outliers) colours[v.idx()] = Rgb{220, 0, 220};
   const std::span<const int> labels = of_input_vertices(std::span(r.labels), built);
   write_labels(dir / "classification.txt", labels);
@@ -111,7 +55,7 @@ void register_classify(CLI::App& app, const GlobalOptions& global) {
   command->add_option("MESH", c->mesh, "mesh file")->required();
   command->add_option("--spots", c->spots, "training spots (spots.json)")->required();
   command->add_option("-o,--out", c->out, "output folder")->required();
-  add_classifier_options(*command, c->options, c->svm_search);
+  add_classifier_options(*command, c->options);
   command->callback([c, &global] {
     const auto start = std::chrono::steady_clock::now();
     ProgressBar progress(global, 6);
@@ -119,14 +63,12 @@ void register_classify(CLI::App& app, const GlobalOptions& global) {
     const BuiltMesh built = read_mesh(c->mesh);
     const SpotVertices spots = resolve_spots(built.mesh, read_spots(c->spots));
     ClassificationOptions options = c->options;
-    options.tuning = c->svm_search ? SvmTuning::GridSearch : SvmTuning::Defaults;
     options.progress = [&](std::string_view stage) { progress.stage(std::string(stage)); };
     const ReliefClassification r = classify_relief(built.mesh, spots, options);
     progress.stage("writing " + c->out);
-    const std::string strategy = strategy_name(options.strategy);
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_outputs(*c, built, r, report(*c, strategy, r, built.mesh.n_vertices(), total));
+    write_outputs(*c, built, r, report(*c, r, built.mesh.n_vertices(), total));
     std::string names;
     for (const FeatureId& id : r.features) names += (names.empty() ? "" : ",") + id.name();
     spdlog::info(

@@ -1,5 +1,6 @@
 #include "cli.h"
 
+#include <fmt/format.h>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -7,6 +8,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <string_view>
+#include <utility>
 
 namespace reliefseg::cli {
 
@@ -18,12 +21,10 @@ void setup_logging(const GlobalOptions& options) {
 }
 
 void add_non_manifold_option(CLI::App& command, NonManifoldPolicy& policy) {
-  const std::map<std::string, NonManifoldPolicy> names{{"split", NonManifoldPolicy::Split},
-                                                       {"refuse", NonManifoldPolicy::Refuse}};
   command
       .add_option("--non-manifold", policy,
                   "non-manifold edges and vertices: split them apart (reported) or refuse the mesh")
-      ->transform(one_of(names))
+      ->transform(one_of<NonManifoldPolicy>())
       ->default_str("split");
 }
 
@@ -32,10 +33,8 @@ void add_texture_options(CLI::App& command, TextureFeatureOptions& options) {
       .add_option("-r,--radius", options.radius,
                   "largest ball radius r (default 8 x mean edge length)")
       ->check(finite_number(false));
-  const std::map<std::string, Neighbourhood> kinds{{"geodesic", Neighbourhood::Geodesic},
-                                                   {"euclidean", Neighbourhood::Euclidean}};
   command.add_option("--balls", options.neighbourhood, "geodesic or euclidean balls")
-      ->transform(one_of(kinds))
+      ->transform(one_of<Neighbourhood>())
       ->default_str("geodesic");
 }
 
@@ -53,29 +52,16 @@ void add_training_options(CLI::App& command, ClassificationOptions& options) {
       ->capture_default_str();
 }
 
-namespace {
-
-const std::map<std::string, FeatureStrategy>& strategy_names() {
-  static const std::map<std::string, FeatureStrategy> names{{"all", FeatureStrategy::All},
-                                                            {"sffs", FeatureStrategy::Sffs},
-                                                            {"kappa", FeatureStrategy::Kappa}};
-  return names;
-}
-
-}  // namespace
-
-void add_classifier_options(CLI::App& command, ClassificationOptions& options, bool& svm_search) {
+void add_classifier_options(CLI::App& command, ClassificationOptions& options) {
   command
       .add_option("--select", options.strategy,
                   "features: all 81, chosen by SFFS, or those with single-feature kappa > 0.75")
-      ->transform(one_of(strategy_names()))
+      ->transform(one_of<FeatureStrategy>())
       ->default_str("sffs");
-  const std::map<std::string, RegionFilter> regions{{"all", RegionFilter::None},
-                                                    {"marked", RegionFilter::Marked}};
   command
       .add_option("--regions", options.regions,
                   "only relief regions holding a relief spot, or every region the SVM finds")
-      ->transform(one_of(regions))
+      ->transform(one_of<RegionFilter>())
       ->default_str("marked");
   command
       .add_option("--region-gap", options.region_gap,
@@ -83,17 +69,24 @@ void add_classifier_options(CLI::App& command, ClassificationOptions& options, b
                   "kept one")
       ->check(finite_number(true))
       ->capture_default_str();
-  command.add_flag("--svm-search", svm_search,
-                   "choose (C, gamma) by cross-validated grid search (default C = 1, "
-                   "gamma = 1/#features)");
+  command.add_flag_callback(
+      "--svm-search", [&options] { options.tuning = SvmTuning::GridSearch; },
+      "choose (C, gamma) by cross-validated grid search (default C = 1, "
+      "gamma = 1/#features)");
   add_training_options(command, options);
 }
 
-std::string strategy_name(FeatureStrategy strategy) {
-  for (const auto& [name, value] : strategy_names()) {
-    if (value == strategy) return name;
+std::string with_option_names(std::string message) {
+  static const std::pair<std::string_view, std::string_view> kOptions[] = {
+      {"give the relief height h", "--relief-height"},
+      {"the split policy for non-manifold input", "--non-manifold split"},
+      {"at least 1000 vertices", "--vertices"},
+  };
+  for (const auto& [words, option] : kOptions) {
+    const std::size_t at = message.find(words);
+    if (at != std::string::npos) message.insert(at + words.size(), fmt::format(" ({})", option));
   }
-  return "?";
+  return message;
 }
 
 void create_output_folder(const std::filesystem::path& dir) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <type_traits>
 
+#include "enum_names.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/io.h"
 #include "reliefseg/core/mesh_builder.h"
@@ -41,11 +42,12 @@ struct GlobalOptions {
 /// Sets up the stderr logger: progress and notes unless --quiet; errors always.
 void setup_logging(const GlobalOptions& options);
 
-/// A transform for an enum option: one of `names`, in any case, becomes its value; anything
-/// else (the enum's numbers included) is refused with a message listing the names, as is the
-/// option's help.
+/// A transform for an enum option: one of the names in the enum's table (enum_names.h), in any
+/// case, becomes its value; anything else (the enum's numbers included) is refused with a
+/// message listing the names, as is the option's help.
 template <typename Enum>
-CLI::Validator one_of(std::map<std::string, Enum> names) {
+CLI::Validator one_of() {
+  std::map<std::string, Enum> names = names_of<Enum>();
   std::string list;
   for (const auto& [name, value] : names) list += (list.empty() ? "" : ",") + name;
   list = "{" + list + "}";
@@ -76,6 +78,10 @@ inline CLI::Validator finite_number(bool zero_allowed) {
       zero_allowed ? "NONNEGATIVE" : "POSITIVE");
 }
 
+/// A library message with the parameters it names (the library's own words, such as "give the
+/// relief height") followed by the option that sets them ("(--relief-height)").
+std::string with_option_names(std::string message);
+
 /// Adds `--non-manifold split|refuse` to a subcommand.
 void add_non_manifold_option(CLI::App& command, NonManifoldPolicy& policy);
 
@@ -85,12 +91,10 @@ void add_texture_options(CLI::App& command, TextureFeatureOptions& options);
 /// Adds the texture options and `--seed`, `--folds`, `--search-samples`.
 void add_training_options(CLI::App& command, ClassificationOptions& options);
 
-/// Adds `--select all|sffs|kappa`, `--regions marked|all`, `--region-gap`, `--svm-search` (sets
-/// `svm_search`) and the training options: what `classify` and `extract` share.
-void add_classifier_options(CLI::App& command, ClassificationOptions& options, bool& svm_search);
-
-/// "all", "sffs" or "kappa".
-std::string strategy_name(FeatureStrategy strategy);
+/// Adds `--select all|sffs|kappa`, `--regions marked|all`, `--region-gap`, `--svm-search` (the
+/// grid search as `options.tuning`) and the training options: what `classify` and `extract`
+/// share.
+void add_classifier_options(CLI::App& command, ClassificationOptions& options);
 
 /// Per-vertex values for the input file: those of its own vertices, the first
 /// `input_vertices` of the mesh; the copies the reader appended when it split a non-manifold

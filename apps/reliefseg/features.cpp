@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "cli.h"
 #include "reliefseg/core/annotations.h"
@@ -44,15 +45,16 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
     ProgressBar progress(global, 3);
     progress.stage("reading " + options->mesh);
     const BuiltMesh built = read_mesh(options->mesh);
+    std::optional<std::vector<Vertex>> at;  // the spots' vertices, or every vertex
     if (!options->spots.empty()) {
       const SpotVertices spots = resolve_spots(built.mesh, read_spots(options->spots));
-      texture.vertices = spots.relief;
-      texture.vertices.insert(texture.vertices.end(), spots.background.begin(),
-                              spots.background.end());
+      at = spots.relief;
+      at->insert(at->end(), spots.background.begin(), spots.background.end());
     }
     progress.stage("computing features");
     const auto start = std::chrono::steady_clock::now();
-    const FeatureMatrix f = texture_features(built.mesh, texture);
+    const FeatureMatrix f =
+        at ? texture_features(built.mesh, texture, *at) : texture_features(built.mesh, texture);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.stage("writing " + options->out);

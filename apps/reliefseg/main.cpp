@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     error(e.what());
     return cli::kNoResult;
   } catch (const InvalidInput& e) {
-    error(e.what());
+    error(cli::with_option_names(e.what()).c_str());
     return cli::kBadInput;
   } catch (const std::bad_alloc&) {
     error("out of memory");

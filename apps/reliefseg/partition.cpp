@@ -142,7 +142,7 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
         {"sigmoid_threshold", d.sigmoid_threshold},
         {"distortion_rings", d.distortion.rings},
         {"texture_radius", d.texture_radius},
-        {"texture_samples", c.options.texture_sampling == TextureSampling::Input ? "input" : "fs"},
+        {"texture_samples", name_of(c.options.texture_sampling)},
         {"texture_floor", d.texture_floor},
         {"seed", c.options.kmeans.seed},
         {"probes", c.options.kmeans.probes},
@@ -222,8 +222,7 @@ void register_partition(CLI::App& app, const GlobalOptions& global) {
       ->add_option("--texture-samples", c->options.texture_sampling,
                    "where the texture statistics are sampled: fs (the FS mesh's triangles, the "
                    "paper) or input (the input's vertices, for textures finer than the FS mesh)")
-      ->transform(one_of(std::map<std::string, TextureSampling>{{"fs", TextureSampling::FsMesh},
-                                                                {"input", TextureSampling::Input}}))
+      ->transform(one_of<TextureSampling>())
       ->default_str("fs");
   command
       ->add_option("--texture-floor", c->options.distance.texture_floor,

@@ -103,7 +103,7 @@ void run(const RemeshCommand& c) {
        {{"target_faces", c.remeshing.target_faces},
         {"levels", c.hierarchy.levels},
         {"sensitivity", c.remeshing.embedding.sensitivity},
-        {"normals", c.remeshing.embedding.normals == FsNormals::OneRing ? "one-ring" : "quadric"},
+        {"normals", name_of(c.remeshing.embedding.normals)},
         {"iterations", c.remeshing.iterations},
         {"relaxation_sweeps", c.hierarchy.relaxation_sweeps}}},
       {"target_length_r6", coarsest.target_length},
@@ -142,8 +142,7 @@ void register_remesh(CLI::App& app, const GlobalOptions&) {
   command
       ->add_option("--normals", c->remeshing.embedding.normals,
                    "normal estimate: one-ring, or quadric (a 2-ring fit, for noisy scans)")
-      ->transform(one_of(std::map<std::string, FsNormals>{{"one-ring", FsNormals::OneRing},
-                                                          {"quadric", FsNormals::QuadricFit}}))
+      ->transform(one_of<FsNormals>())
       ->default_str("one-ring");
   command->add_option("--iterations", c->remeshing.iterations, "remeshing rounds")
       ->default_val(c->remeshing.iterations)

@@ -184,8 +184,8 @@ std::vector<Index> glue_edges(const std::vector<Index>& corner_vertex, const Cor
     const Index c = Index(first_bad);
     const EdgeUse use(c, corner_vertex, out);
     throw InvalidInput(fmt::format(
-        "{}{} edge between vertices {} and {} ({} faces); refused (--non-manifold split repairs "
-        "it)",
+        "{}{} edge between vertices {} and {} ({} faces); refused (the split policy for "
+        "non-manifold input repairs it)",
         prefix(options), use.same + use.reverse > 2 ? "non-manifold" : "inconsistently oriented",
         corner_vertex[c], corner_vertex[next_corner(c)], use.same + use.reverse));
   }
@@ -234,8 +234,8 @@ void split_fans(std::vector<Index>& corner_vertex, const CornersByVertex& out,
       if (fans++ == 0) continue;  // the first fan keeps the vertex
       if (options.non_manifold == NonManifoldPolicy::Refuse) {
         throw InvalidInput(fmt::format(
-            "{}non-manifold vertex {} (its faces form several fans); refused (--non-manifold "
-            "split repairs it)",
+            "{}non-manifold vertex {} (its faces form several fans); refused (the split policy "
+            "for non-manifold input repairs it)",
             prefix(options), v));
       }
       const Index copy = Index(positions.size());

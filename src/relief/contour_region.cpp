@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 #include "reliefseg/core/errors.h"
@@ -22,12 +23,11 @@ struct ContourSegments {
 };
 
 ContourSegments segments(const SurfaceMesh& mesh, const VertexData<Vec3>& normals,
-                         const std::vector<SnakeCurve>& contours,
-                         std::span<const SnakeSide> sides) {
+                         std::span<const Contour> contours) {
   ContourSegments s;
   for (std::size_t k = 0; k < contours.size(); ++k) {
-    const SnakeCurve& c = contours[k];
-    const std::vector<SnaxelFrame> frames = snaxel_frames(c, mesh, normals, sides[k]);
+    const SnakeCurve& c = contours[k].curve;
+    const std::vector<SnaxelFrame> frames = snaxel_frames(c, mesh, normals, contours[k].side);
     std::vector<Vec3> across;
     const std::size_t count = c.closed ? c.size() : c.size() - 1;
     for (std::size_t i = 0; i < count; ++i) {
@@ -50,11 +50,11 @@ ContourSegments segments(const SurfaceMesh& mesh, const VertexData<Vec3>& normal
 /// The signed distance of p to its nearest contour segment (among those at its 8 nearest
 /// snaxels), positive on the segment's side.
 double signed_distance(const ContourSegments& s, const VertexKdTree& tree,
-                       const std::vector<SnakeCurve>& contours, const Vec3& p) {
+                       std::span<const Contour> contours, const Vec3& p) {
   double best = std::numeric_limits<double>::infinity(), side = 0;
   for (const Neighbour& n : tree.k_nearest(p, 8)) {
     const std::size_t point = n.vertex.idx(), k = s.contour[point], i = s.index[point];
-    const SnakeCurve& c = contours[k];
+    const SnakeCurve& c = contours[k].curve;
     // The segments at snaxel i: before it (i - 1 to i) and after it (i to i + 1).
     for (const bool after : {false, true}) {
       if (!c.closed && ((!after && i == 0) || (after && i + 1 == c.size()))) continue;
@@ -79,43 +79,36 @@ double signed_distance(const ContourSegments& s, const VertexKdTree& tree,
   return side > 0 ? best : -best;
 }
 
-}  // namespace
-
-namespace {
-
 /// The contours' segments and a tree of their snaxels, checked, for signed_distance.
 struct ContourField {
   ContourSegments contour_segments;
   VertexKdTree tree;
-  ContourField(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
-               std::span<const SnakeSide> sides)
-      : contour_segments(checked_segments(mesh, contours, sides)), tree(contour_segments.points) {}
+  ContourField(const SurfaceMesh& mesh, std::span<const Contour> contours)
+      : contour_segments(checked_segments(mesh, contours)), tree(contour_segments.points) {}
 
   static ContourSegments checked_segments(const SurfaceMesh& mesh,
-                                          const std::vector<SnakeCurve>& contours,
-                                          std::span<const SnakeSide> sides) {
+                                          std::span<const Contour> contours) {
     if (contours.empty()) throw InvalidInput("no contour bounds a relief region");
-    if (sides.size() != contours.size()) {
-      throw InvalidInput(fmt::format("{} sides for {} contours", sides.size(), contours.size()));
+    for (const Contour& c : contours) {
+      if (c.curve.size() < 2) {
+        throw InvalidInput("a contour of fewer than 2 snaxels bounds nothing");
+      }
     }
-    for (const SnakeCurve& c : contours) {
-      if (c.size() < 2) throw InvalidInput("a contour of fewer than 2 snaxels bounds nothing");
-    }
-    return segments(mesh, vertex_normals(mesh), contours, sides);
+    return segments(mesh, vertex_normals(mesh), contours);
   }
 };
 
 }  // namespace
 
 VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
-                                           const std::vector<SnakeCurve>& contours,
-                                           std::span<const SnakeSide> sides) {
-  const ContourField field(mesh, contours, sides);
+                                           std::span<const Contour> contours) {
+  const ContourField field(mesh, contours);
   // Components no contour lies on (a scan's loose fragments) are background.
   const Components components = connected_components(mesh);
   std::vector<char> bounded(components.count, 0);
-  for (const SnakeCurve& c : contours) {
-    for (const ClosestPoint& s : c.snaxels) bounded[components.face_component[s.point.face]] = 1;
+  for (const Contour& c : contours) {
+    for (const ClosestPoint& s : c.curve.snaxels)
+      bounded[components.face_component[s.point.face]] = 1;
   }
   VertexData<double> distance(mesh.n_vertices(), 0.0);
 #pragma omp parallel for schedule(static)
@@ -129,10 +122,9 @@ VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
 }
 
 std::vector<double> signed_contour_distance(const SurfaceMesh& mesh,
-                                            const std::vector<SnakeCurve>& contours,
-                                            std::span<const SnakeSide> sides,
+                                            std::span<const Contour> contours,
                                             std::span<const Vertex> at) {
-  const ContourField field(mesh, contours, sides);
+  const ContourField field(mesh, contours);
   std::vector<double> distance(at.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < std::int64_t(at.size()); ++i) {
@@ -142,15 +134,14 @@ std::vector<double> signed_contour_distance(const SurfaceMesh& mesh,
   return distance;
 }
 
-std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
-                                std::span<const SnakeSide> sides) {
-  const VertexData<double> distance = signed_contour_distance(mesh, contours, sides);
+std::vector<int> contour_region(const SurfaceMesh& mesh, std::span<const Contour> contours) {
+  const VertexData<double> distance = signed_contour_distance(mesh, contours);
   std::vector<int> labels(mesh.n_vertices());
   for (Vertex v : mesh.vertices()) labels[v.idx()] = distance[v] >= 0;
   return labels;
 }
 
-std::vector<bool> hole_contours(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours) {
+std::vector<bool> hole_contours(const SurfaceMesh& mesh, std::span<const SnakeCurve> contours) {
   std::vector<int> depth(contours.size(), 0);
   const auto closed =
       std::count_if(contours.begin(), contours.end(), [](const SnakeCurve& c) { return c.closed; });
@@ -158,8 +149,8 @@ std::vector<bool> hole_contours(const SurfaceMesh& mesh, const std::vector<Snake
   const VertexData<Vec3> normals = vertex_normals(mesh);
   for (std::size_t k = 0; k < contours.size(); ++k) {
     if (!contours[k].closed || contours[k].size() < 2) continue;
-    const std::vector<SnakeCurve> outer{contours[k]};
-    const ContourSegments s = segments(mesh, normals, outer, std::array{SnakeSide::Enclosed});
+    const std::array outer{Contour{contours[k], SnakeSide::Enclosed}};
+    const ContourSegments s = segments(mesh, normals, outer);
     const VertexKdTree tree(s.points);
     for (std::size_t j = 0; j < contours.size(); ++j) {
       if (j == k || !contours[j].closed || contours[j].snaxels.empty()) continue;
@@ -169,6 +160,23 @@ std::vector<bool> hole_contours(const SurfaceMesh& mesh, const std::vector<Snake
   std::vector<bool> holes(contours.size());
   for (std::size_t k = 0; k < contours.size(); ++k) holes[k] = depth[k] % 2 == 1;
   return holes;
+}
+
+std::vector<Contour> initial_contours(
+    const SurfaceContext& at, std::span<const Curve> contours, double segment_length,
+    const std::function<SnakeSide(const SnakeCurve&)>& open_side) {
+  std::vector<SnakeCurve> snakes;
+  for (const Curve& c : contours)
+    snakes.push_back(initial_snake(at.mesh, at.surface, c, segment_length));
+  const std::vector<bool> holes = hole_contours(at.mesh, snakes);
+  std::vector<Contour> result;
+  for (std::size_t k = 0; k < snakes.size(); ++k) {
+    const SnakeSide side = !snakes[k].closed ? open_side(snakes[k])
+                           : holes[k]        ? SnakeSide::Outside
+                                             : SnakeSide::Enclosed;
+    result.push_back({std::move(snakes[k]), side});
+  }
+  return result;
 }
 
 }  // namespace reliefseg

@@ -10,8 +10,7 @@ FeatureKappaTable feature_kappa_table(const SurfaceMesh& mesh, const SpotVertice
   const detail::TrainingSamples samples = detail::training_samples(spots);
   TextureFeatureOptions texture = options.texture;
   texture.features = {};
-  texture.vertices = samples.vertices;
-  const FeatureMatrix f = texture_features(mesh, texture);
+  const FeatureMatrix f = texture_features(mesh, texture, samples.vertices);
   detail::check_not_constant(f.values, f.features);
   const detail::SearchSample sample = detail::search_sample(f.values, samples.labels, options);
 

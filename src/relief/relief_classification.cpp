@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
+#include <span>
 
 #include "relief_detail.h"
 #include "reliefseg/core/errors.h"
@@ -14,8 +16,6 @@
 namespace reliefseg {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 class ReliefClassifier {
  public:
@@ -34,8 +34,8 @@ class ReliefClassifier {
       stage("classifying every vertex");
     } else {
       stage("computing the selected features at every vertex");
-      const auto start = Clock::now();
-      mesh_x = features(result_.features, {}).values;
+      const auto start = detail::Clock::now();
+      mesh_x = features(result_.features).values;
       result_.seconds.mesh_features = detail::seconds_since(start);
       stage("classifying every vertex");
     }
@@ -48,12 +48,13 @@ class ReliefClassifier {
     if (options_.progress) options_.progress(name);
   }
 
-  /// `ids` at `vertices`; empty = every feature, every vertex.
-  FeatureMatrix features(std::vector<FeatureId> ids, std::vector<Vertex> vertices) {
+  /// `ids` (empty = every feature) at `vertices`, or at every vertex.
+  FeatureMatrix features(std::vector<FeatureId> ids,
+                         std::optional<std::span<const Vertex>> vertices = std::nullopt) {
     TextureFeatureOptions texture = options_.texture;
     texture.features = std::move(ids);
-    texture.vertices = std::move(vertices);
-    FeatureMatrix f = texture_features(mesh_, texture);
+    FeatureMatrix f =
+        vertices ? texture_features(mesh_, texture, *vertices) : texture_features(mesh_, texture);
     result_.radius = f.radius;
     return f;
   }
@@ -61,11 +62,11 @@ class ReliefClassifier {
   /// The 81 features at the training vertices (into x_); with FeatureStrategy::All they are
   /// computed at every vertex at once and returned for the prediction.
   Eigen::MatrixXd candidate_features() {
-    const auto start = Clock::now();
+    const auto start = detail::Clock::now();
     Eigen::MatrixXd mesh_x;
     if (options_.strategy == FeatureStrategy::All) {
       stage("computing the 81 features at every vertex");
-      mesh_x = features({}, {}).values;
+      mesh_x = features({}).values;
       std::vector<Eigen::Index> rows;
       for (Vertex v : samples_.vertices) rows.push_back(Eigen::Index(v.idx()));
       x_ = mesh_x(rows, Eigen::all);
@@ -80,7 +81,7 @@ class ReliefClassifier {
 
   void select_features() {
     stage("selecting features");
-    const auto start = Clock::now();
+    const auto start = detail::Clock::now();
     const detail::SearchSample sample = detail::search_sample(x_, samples_.labels, options_);
     result_.search_samples = sample.labels.size();
     std::vector<Eigen::Index> columns;
@@ -122,7 +123,7 @@ class ReliefClassifier {
 
   SvmClassifier train() {
     stage("training the SVM");
-    const auto start = Clock::now();
+    const auto start = detail::Clock::now();
     SvmClassifier svm = SvmClassifier::train(x_, samples_.labels, result_.svm);
     result_.svm = svm.parameters();
     result_.support_vectors = svm.support_vectors();
@@ -137,7 +138,7 @@ class ReliefClassifier {
   }
 
   void predict(const SvmClassifier& svm, const Eigen::MatrixXd& mesh_x) {
-    const auto start = Clock::now();
+    const auto start = detail::Clock::now();
     result_.decision_values = svm.decision_values(mesh_x);
     result_.labels.resize(std::size_t(mesh_x.rows()));
     for (Eigen::Index i = 0; i < mesh_x.rows(); ++i) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <initializer_list>
 #include <numeric>
 #include <span>
@@ -12,6 +13,7 @@
 #include "../core/detail/timing.h"
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/relief/contour_region.h"
+#include "reliefseg/snake/energy_terms.h"
 #include "reliefseg/snake/snake_evolution.h"
 
 namespace reliefseg::detail {
@@ -49,8 +51,8 @@ class ContourBalls {
   static constexpr double kBackgroundBall = 1.5;     ///< radius, in h
   static constexpr std::size_t kMinBackground = 10;  ///< vertices that make a background plane
 
-  ContourBalls(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
-               std::span<const SnakeSide> sides, std::span<const Vertex> centres, double h)
+  ContourBalls(const SurfaceMesh& mesh, std::span<const Contour> contours,
+               std::span<const Vertex> centres, double h)
       : balls_(centres.size()), slot_(mesh.n_vertices(), kInvalidIndex), h_(h) {
 #pragma omp parallel
     {
@@ -68,7 +70,7 @@ class ContourBalls {
         if (slot_[v.idx()] == kInvalidIndex) slot_[v.idx()] = Index(held.size()), held.push_back(v);
       }
     }
-    distance_ = signed_contour_distance(mesh, contours, sides, held);
+    distance_ = signed_contour_distance(mesh, contours, held);
   }
 
   std::size_t size() const {
@@ -127,24 +129,73 @@ SnakeSide side_scoring_more(const SnakeCurve& snake, const SurfaceMesh& mesh,
   return left >= 0 ? SnakeSide::Left : SnakeSide::Right;
 }
 
-/// Evolves each of a relief's snakes in turn by `evolve(k, snake, others)`, those moving
-/// outwards (in the relief's holes) first, each given the others as they stand, to keep
+/// Evolves each of a relief's contours in turn by `evolve(k, contour, others)`, those moving
+/// outwards (in the relief's holes) first, each given the others' curves as they stand, to keep
 /// clear of (EvolutionOptions::obstacles): the contours never cross, and a contour moving in
 /// meets the holes' contours on the relief rather than inside the holes.
 template <class Evolve>
-void evolve_apart(std::vector<SnakeCurve>& snakes, std::span<const SnakeSide> sides,
-                  Evolve evolve) {
-  std::vector<std::size_t> order(snakes.size());
+void evolve_apart(std::vector<Contour>& contours, Evolve evolve) {
+  std::vector<std::size_t> order(contours.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_partition(order.begin(), order.end(),
-                        [&](std::size_t k) { return sides[k] == SnakeSide::Outside; });
+                        [&](std::size_t k) { return contours[k].side == SnakeSide::Outside; });
   for (std::size_t k : order) {
     std::vector<SnakeCurve> others;
-    for (std::size_t j = 0; j < snakes.size(); ++j) {
-      if (j != k) others.push_back(snakes[j]);
+    for (std::size_t j = 0; j < contours.size(); ++j) {
+      if (j != k) others.push_back(contours[j].curve);
     }
-    evolve(k, snakes[k], std::span<const SnakeCurve>(others));
+    evolve(k, contours[k], std::span<const SnakeCurve>(others));
   }
+}
+
+/// A snake phase's energy: tension, bending and deflation by `weights` (the deflation balanced
+/// against the other two, snake/energy_terms.h, or not) and a per-vertex feature field.
+class PhaseEnergy {
+ public:
+  enum class Deflation { Fixed, Balanced };
+
+  PhaseEnergy(const SnakeWeights& weights, Deflation deflation, double feature_weight,
+              const SurfaceMesh& mesh, const VertexData<double>& field)
+      : tension_(weights.tension),
+        bending_(weights.bending),
+        deflation_(deflation == Deflation::Balanced
+                       ? DeflationEnergy(weights.deflation, {&tension_, &bending_})
+                       : DeflationEnergy(weights.deflation)),
+        feature_(feature_weight, mesh, field) {}
+  PhaseEnergy(const PhaseEnergy&) = delete;
+  PhaseEnergy& operator=(const PhaseEnergy&) = delete;
+
+  std::vector<EnergyTerm*> terms() { return {&tension_, &bending_, &deflation_, &feature_}; }
+
+ private:
+  TensionEnergy tension_;
+  BendingEnergy bending_;
+  DeflationEnergy deflation_;
+  FieldEnergy feature_;
+};
+
+/// Adds evolution `later` of a contour to the report of its earlier ones: the iterations and
+/// seconds summed, the convergence and moves of the last.
+inline void add_evolution(EvolutionReport& total, const EvolutionReport& later) {
+  total = {.iterations = total.iterations + later.iterations,
+           .converged = later.converged,
+           .moves = later.moves,
+           .seconds = total.seconds + later.seconds};
+}
+
+/// A normalised field (relief/contour_optimisation.h, relief/smoothed_boundary.h): `values`
+/// divided by the 99th percentile of their magnitudes (or by 1 when that is 0).
+inline void normalise_by_p99(std::span<double> values) {
+  std::vector<double> magnitudes(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) magnitudes[i] = std::abs(values[i]);
+  const double p99 = magnitudes.empty() ? 0 : quantile(magnitudes, 0.99);
+  const double scale = p99 > 0 ? p99 : 1.0;
+  for (double& v : values) v /= scale;
+}
+
+/// The step energy of a normalised planarity P: -sign(P) P^2 (paper 000 eq. 15).
+inline double step_energy(double p) {
+  return -(p > 0 ? 1 : -1) * p * p;
 }
 
 }  // namespace reliefseg::detail

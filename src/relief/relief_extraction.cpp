@@ -16,18 +16,22 @@ namespace reliefseg {
 namespace {
 
 void progress(const ExtractionOptions& options, std::string_view stage) {
-  if (options.classification.progress) options.classification.progress(stage);
+  if (options.progress) options.progress(stage);
 }
 
-void classify_and_trace(const SurfaceMesh& mesh, const SpotVertices& spots,
-                        const std::vector<Curve>& contours, const ExtractionOptions& options,
+void classify_and_trace(const SurfaceContext& at, const SpotVertices& spots,
+                        std::span<const Curve> contours, const ExtractionOptions& options,
                         ReliefExtraction& result) {
   result.method = ExtractionMethod::Classify;
-  result.classification = classify_relief(mesh, spots, options.classification);
+  ClassificationOptions classification = options.classification;
+  classification.texture.radius = options.boundary.texture_radius;
+  classification.progress = options.progress;
+  result.classification = classify_relief(at.mesh, spots, classification);
   progress(options, "moving the snakes");
-  result.boundary =
-      trace_relief_boundary(mesh, result.classification->labels, result.classification->radius,
-                            contours, options.boundary);
+  BoundaryOptions boundary = options.boundary;
+  boundary.texture_radius = result.classification->radius;
+  result.boundary = trace_classified_boundary(at, result.classification->labels, contours, boundary,
+                                              options.classified);
 }
 
 /// Regions of either side with fewer vertices than this are specks of a contour's wiggle (a
@@ -64,9 +68,8 @@ struct Region {
   std::size_t specks = 0, parts = 0;
 };
 
-Region region_of(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
-                 std::span<const SnakeSide> sides) {
-  Region r{.distance = signed_contour_distance(mesh, contours, sides)};
+Region region_of(const SurfaceMesh& mesh, std::span<const Contour> contours) {
+  Region r{.distance = signed_contour_distance(mesh, contours)};
   r.specks = absorb_specks(mesh, r.distance);
   r.labels.resize(mesh.n_vertices());
   for (Vertex v : mesh.vertices()) r.labels[v.idx()] = r.distance[v] >= 0;  // as the cut
@@ -83,15 +86,17 @@ Region region_of(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contour
 
 /// One part per closed contour around a relief (not those in its holes), or one between open
 /// contours.
-std::size_t expected_parts(std::span<const SnakeSide> sides) {
+std::size_t expected_parts(std::span<const Contour> contours) {
   return std::max<std::size_t>(
-      1, std::size_t(std::count(sides.begin(), sides.end(), SnakeSide::Enclosed)));
+      1, std::size_t(std::count_if(contours.begin(), contours.end(), [](const Contour& c) {
+        return c.side == SnakeSide::Enclosed;
+      })));
 }
 
 /// The region the final contours bound and the cut along them.
 void cut_out(const SurfaceMesh& mesh, ReliefExtraction& result) {
   const auto start = std::chrono::steady_clock::now();
-  Region region = region_of(mesh, result.boundary.final, result.boundary.sides);
+  Region region = region_of(mesh, result.boundary.final);
   const std::size_t inside = std::size_t(std::count(region.labels.begin(), region.labels.end(), 1));
   if (inside == 0) {
     throw InvalidInput(
@@ -103,7 +108,7 @@ void cut_out(const SurfaceMesh& mesh, ReliefExtraction& result) {
   }
   result.speck_vertices = region.specks;
   result.relief_components = region.parts;
-  result.expected_components = expected_parts(result.boundary.sides);
+  result.expected_components = expected_parts(result.boundary.final);
   result.labels = std::move(region.labels);
   result.cut = cut_along_zero_set(mesh, region.distance);
   result.region_seconds = detail::seconds_since(start);
@@ -112,40 +117,40 @@ void cut_out(const SurfaceMesh& mesh, ReliefExtraction& result) {
 }  // namespace
 
 ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<SpotVertices>& spots,
-                                const std::vector<Curve>& contours,
-                                const ExtractionOptions& options) {
+                                std::span<const Curve> contours, const ExtractionOptions& options) {
   ReliefExtraction result;
+  const SurfaceContext at(mesh);
   if (options.method == ExtractionMethod::Classify) {
     if (!spots) throw InvalidInput("the classification approach needs training spots");
-    classify_and_trace(mesh, *spots, contours, options, result);
+    classify_and_trace(at, *spots, contours, options, result);
   } else {
     progress(options, "smoothing and moving the snakes");
     result.method = ExtractionMethod::Smooth;
-    result.smoothing = trace_smoothed_boundary(mesh, contours, options.smoothing);
+    result.smoothing = trace_smoothed_boundary(at, contours, options.boundary, options.smoothed);
     result.boundary = result.smoothing->boundary;
-    const std::string& failure = result.smoothing->failure;
+    const std::optional<Failure>& failure = result.smoothing->failure;
     const bool auto_fallback = options.method == ExtractionMethod::Auto && spots;
-    if (!failure.empty() && auto_fallback) {
+    if (failure && auto_fallback) {
       result.fallback = failure;
-      classify_and_trace(mesh, *spots, contours, options, result);
-    } else if (!failure.empty()) {
-      result.failure =
-          options.method == ExtractionMethod::Auto
-              ? fmt::format("{} (no training spots to fall back on classification)", failure)
-              : failure;
+      classify_and_trace(at, *spots, contours, options, result);
+    } else if (failure) {
+      result.failure = failure;
+      if (options.method == ExtractionMethod::Auto) {
+        result.failure->message += " (no training spots to fall back on classification)";
+      }
       return result;
     } else if (auto_fallback) {
       // A region in more parts than the contours round it is most often smoothing's snake
       // caught in what is left of the texture, on its way from a contour far from the relief,
       // and run over the relief or pinched into strands (docs/smoothing.md). Counted on the
       // optimised contours: the move out to the foot can join a strand to the rest.
-      const std::size_t parts =
-          region_of(mesh, result.boundary.optimised, result.boundary.sides).parts;
-      const std::size_t expected = expected_parts(result.boundary.sides);
+      const std::size_t parts = region_of(mesh, result.boundary.optimised).parts;
+      const std::size_t expected = expected_parts(result.boundary.optimised);
       if (parts > expected) {
-        result.fallback =
-            fmt::format("the relief region has {} connected parts, {} expected", parts, expected);
-        classify_and_trace(mesh, *spots, contours, options, result);
+        result.fallback = Failure{
+            FailureReason::TooManyParts,
+            fmt::format("the relief region has {} connected parts, {} expected", parts, expected)};
+        classify_and_trace(at, *spots, contours, options, result);
       }
     }
   }

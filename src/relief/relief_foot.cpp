@@ -63,10 +63,9 @@ Hinge fit_hinge(const std::vector<ProfilePoint>& profile, double inner, double o
 
 }  // namespace
 
-FootEstimate estimate_foot(const SurfaceMesh& mesh, const VertexData<Vec3>& normals,
-                           const std::vector<SnakeCurve>& contours,
-                           std::span<const SnakeSide> sides, double relief_height,
-                           const FootOptions& options) {
+FootEstimate estimate_foot(const SurfaceContext& at, std::span<const Contour> contours,
+                           double relief_height, const FootOptions& options) {
+  const SurfaceMesh& mesh = at.mesh;
   const double h = relief_height;
   if (!(h > 0)) throw InvalidInput(fmt::format("relief height {} is not positive", h));
   if (!(options.inner >= 0) || !(options.outer >= 0) || !(options.max_shift >= 0)) {
@@ -74,23 +73,24 @@ FootEstimate estimate_foot(const SurfaceMesh& mesh, const VertexData<Vec3>& norm
   }
   FootEstimate estimate;
   if (options.max_shift == 0) return estimate;
-  const double edge = mean_edge_length(mesh);
+  const double edge = at.edge;
   const double inner = options.inner, outer = options.outer;
   // The balls round the sampled snaxels, and the signed distance at the vertices they hold.
   std::vector<Vertex> centres;
-  for (const SnakeCurve& contour : contours) {
-    const std::size_t stride = std::max<std::size_t>(1, contour.size() / kSnaxels);
-    for (std::size_t k = 0; k < contour.size(); k += stride) {
-      centres.push_back(nearest_vertex(mesh, contour.snaxels[k].point));
+  for (const Contour& contour : contours) {
+    const SnakeCurve& curve = contour.curve;
+    const std::size_t stride = std::max<std::size_t>(1, curve.size() / kSnaxels);
+    for (std::size_t k = 0; k < curve.size(); k += stride) {
+      centres.push_back(nearest_vertex(mesh, curve.snaxels[k].point));
     }
   }
-  const detail::ContourBalls balls(mesh, contours, sides, centres, h);
+  const detail::ContourBalls balls(mesh, contours, centres, h);
   const auto bins = std::size_t(std::lround((inner + outer) / kBin));
   std::vector<std::vector<double>> heights(bins);
   for (std::size_t i = 0; i < balls.size(); ++i) {
     const std::vector<Vertex> background = balls.background(i);
     if (background.empty()) continue;
-    const detail::Plane plane = detail::mean_normal_plane(mesh, background, normals);
+    const detail::Plane plane = detail::mean_normal_plane(mesh, background, at.normals);
     for (Vertex v : balls.ball(i)) {
       const double bin = std::floor((-balls.distance(v) / edge + inner) / kBin);
       if (bin >= 0 && bin < double(bins)) {
@@ -118,22 +118,13 @@ FootEstimate estimate_foot(const SurfaceMesh& mesh, const VertexData<Vec3>& norm
   return estimate;
 }
 
-std::vector<SnakeCurve> move_across(const SurfaceMesh& mesh, const ClosestPointQuery& surface,
-                                    const VertexData<Vec3>& normals,
-                                    const std::vector<SnakeCurve>& contours,
-                                    std::span<const SnakeSide> sides, double distance,
-                                    double segment_length) {
+std::vector<Contour> move_across(const SurfaceContext& at, std::span<const Contour> contours,
+                                 double distance) {
   if (!(distance >= 0)) throw InvalidInput(fmt::format("distance {} is negative", distance));
-  if (!(segment_length > 0)) {
-    throw InvalidInput(fmt::format("segment length {} is not positive", segment_length));
-  }
-  if (sides.size() != contours.size()) {
-    throw InvalidInput(fmt::format("{} sides for {} contours", sides.size(), contours.size()));
-  }
-  std::vector<SnakeCurve> moved;
-  for (std::size_t k = 0; k < contours.size(); ++k) {
-    const SnakeCurve& curve = contours[k];
-    const std::vector<SnaxelFrame> frames = snaxel_frames(curve, mesh, normals, sides[k]);
+  std::vector<Contour> moved;
+  for (const Contour& contour : contours) {
+    const SnakeCurve& curve = contour.curve;
+    const std::vector<SnaxelFrame> frames = snaxel_frames(curve, at.mesh, at.normals, contour.side);
     SnakeCurve out = curve;
     for (std::size_t i = 0; i < curve.size(); ++i) {
       double step = distance;
@@ -150,10 +141,10 @@ std::vector<SnakeCurve> move_across(const SurfaceMesh& mesh, const ClosestPointQ
           }
         }
       }
-      out.snaxels[i] = surface.closest_near(curve.position(i) - step * frames[i].inward,
-                                            curve.snaxels[i].point.face);
+      out.snaxels[i] = at.surface.closest_near(curve.position(i) - step * frames[i].inward,
+                                               curve.snaxels[i].point.face);
     }
-    moved.push_back(resample(surface, out, segment_length));
+    moved.push_back({resample(at.surface, out, at.edge), contour.side});
   }
   return moved;
 }

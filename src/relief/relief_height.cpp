@@ -60,18 +60,19 @@ class SnaxelStep {
 
 }  // namespace
 
-ReliefStep estimate_relief_step(std::span<const SnakeCurve> snakes, const SurfaceMesh& mesh,
-                                std::span<const int> labels, const VertexData<Vec3>& normals,
-                                double radius) {
+ReliefStep estimate_relief_step(const SurfaceContext& at, std::span<const Contour> contours,
+                                std::span<const int> labels, double radius) {
+  const SurfaceMesh& mesh = at.mesh;
   if (!(radius > 0))
     throw InvalidInput(fmt::format("relief height radius {} is not positive", radius));
   if (labels.size() != mesh.n_vertices()) {
     throw InvalidInput(
         fmt::format("{} labels for a mesh of {} vertices", labels.size(), mesh.n_vertices()));
   }
-  SnaxelStep step(mesh, labels, normals, radius);
+  SnaxelStep step(mesh, labels, at.normals, radius);
   std::vector<double> heights, textures;
-  for (const SnakeCurve& snake : snakes) {
+  for (const Contour& contour : contours) {
+    const SnakeCurve& snake = contour.curve;
     // At most 64 snaxels per snake, evenly spread: the median needs no more.
     const std::size_t stride = std::max<std::size_t>(1, snake.size() / 64);
     for (std::size_t k = 0; k < snake.size(); k += stride) {

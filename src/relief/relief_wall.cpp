@@ -45,186 +45,229 @@ std::vector<ClosestPoint> walk_across(const SurfaceMesh& mesh, const ClosestPoin
   return points;
 }
 
-}  // namespace
+/// The steps of move_onto_walls over one set of contours.
+class WallMover {
+ public:
+  WallMover(const SurfaceContext& at, std::span<const Contour> contours, double h, double halo,
+            const WallOptions& options)
+      : at_(at), contours_(contours), h_(h), halo_(halo), options_(options) {
+    result_.contours.assign(contours.begin(), contours.end());
+    result_.changed.assign(contours.size(), false);
+    result_.reports.resize(contours.size());
+    for (const Contour& c : contours) result_.snaxels += c.curve.size();
+  }
 
-WallMove move_onto_walls(const SurfaceMesh& mesh, const ClosestPointQuery& surface,
-                         const VertexData<Vec3>& normals, const std::vector<SnakeCurve>& contours,
-                         std::span<const SnakeSide> sides, double relief_height,
-                         double segment_length, const WallOptions& options) {
-  const double h = relief_height;
-  if (!(h > 0)) throw InvalidInput(fmt::format("relief height {} is not positive", h));
-  if (!(segment_length > 0)) {
-    throw InvalidInput(fmt::format("segment length {} is not positive", segment_length));
+  WallMove run() {
+    if (options_.reach == 0) return std::move(result_);
+    walk();
+    if (!find_off_wall()) return std::move(result_);
+    const std::vector<Vertex> crossed = send_on();
+    if (std::count(result_.changed.begin(), result_.changed.end(), true) > 0) evolve(crossed);
+    return std::move(result_);
   }
-  if (!(options.reach >= 0) || !(options.level > 0) || options.window < 0 || !(options.halo >= 0)) {
-    throw InvalidInput(
-        "the wall's reach, halo and window must not be negative, its level positive");
-  }
-  if (sides.size() != contours.size()) {
-    throw InvalidInput(fmt::format("{} sides for {} contours", sides.size(), contours.size()));
-  }
-  WallMove result{.curves = contours, .changed = std::vector<bool>(contours.size(), false)};
-  for (const SnakeCurve& contour : contours) result.snaxels += contour.size();
-  if (options.reach == 0) return result;
-  const double edge = mean_edge_length(mesh), step = kStep * edge;
-  const auto samples = std::size_t(std::floor(options.reach * h / step)) + 1;
 
-  // Every snaxel, its frame and the ball round it.
+ private:
   struct At {
     std::size_t contour, snaxel;
   };
-  std::vector<At> at;
-  std::vector<std::vector<SnaxelFrame>> frames;
-  for (std::size_t k = 0; k < contours.size(); ++k) {
-    frames.push_back(snaxel_frames(contours[k], mesh, normals, sides[k]));
-    for (std::size_t i = 0; i < contours[k].size(); ++i) at.push_back({k, i});
-  }
-  std::vector<Vertex> centres;
-  for (const At& a : at)
-    centres.push_back(nearest_vertex(mesh, contours[a.contour].snaxels[a.snaxel].point));
-  const detail::ContourBalls balls(mesh, contours, sides, centres, h);
 
-  // The walks, with heights over each snaxel's background plane.
-  std::vector<std::optional<Walk>> walks(at.size());
+  /// Every snaxel's walk across its curve, with heights over its background plane.
+  void walk() {
+    const double step = kStep * at_.edge;
+    const auto samples = std::size_t(std::floor(options_.reach * h_ / step)) + 1;
+    std::vector<std::vector<SnaxelFrame>> frames;
+    for (std::size_t k = 0; k < contours_.size(); ++k) {
+      const Contour& c = contours_[k];
+      frames.push_back(snaxel_frames(c.curve, at_.mesh, at_.normals, c.side));
+      for (std::size_t i = 0; i < c.curve.size(); ++i) at_snaxel_.push_back({k, i});
+    }
+    std::vector<Vertex> centres;
+    for (const At& a : at_snaxel_) centres.push_back(nearest_vertex(at_.mesh, snaxel(a).point));
+    const detail::ContourBalls balls(at_.mesh, contours_, centres, h_);
+    walks_.resize(at_snaxel_.size());
 #pragma omp parallel for schedule(dynamic, 16)
-  for (std::size_t j = 0; j < at.size(); ++j) {
-    const SnaxelFrame& frame = frames[at[j].contour][at[j].snaxel];
-    if (frame.inward.isZero()) continue;
-    const std::vector<Vertex> background = balls.background(j);
-    if (background.empty()) continue;
-    const detail::Plane plane = detail::mean_normal_plane(mesh, background, normals);
-    Walk walk{.points = walk_across(mesh, surface, contours[at[j].contour].snaxels[at[j].snaxel],
-                                    frame.inward, step, samples)};
-    for (const ClosestPoint& q : walk.points) walk.heights.push_back(plane.offset(q.position) / h);
-    walks[j] = std::move(walk);
-  }
-  double sum = 0;  // its sign is the relief's: an engraving's walks go down
-  for (const std::optional<Walk>& walk : walks) {
-    if (walk)
-      for (double z : walk->heights) sum += z;
-  }
-  const double sign = sum < 0 ? -1 : 1;
-
-  // Per snaxel: whether it is off the wall, and where its walk reaches the level.
-  std::vector<bool> off(at.size(), false);
-  std::vector<std::optional<std::size_t>> reaches(at.size());
-  std::vector<double> on_wall;  // the distances at which the snaxels on the wall reach it
-  for (std::size_t j = 0; j < at.size(); ++j) {
-    if (!walks[j]) continue;
-    double peak = -std::numeric_limits<double>::infinity();
-    bool peaked = false;
-    const std::vector<double>& heights = walks[j]->heights;
-    for (std::size_t s = 0; s < heights.size(); ++s) {
-      const double z = sign * heights[s];
-      if (!reaches[j] && z >= options.level) reaches[j] = s;
-      if (!peaked) {
-        peaked = z < peak - kPeakDrop;
-        peak = std::max(peak, z);
-      }
+    for (std::size_t j = 0; j < at_snaxel_.size(); ++j) {
+      const SnaxelFrame& frame = frames[at_snaxel_[j].contour][at_snaxel_[j].snaxel];
+      if (frame.inward.isZero()) continue;
+      const std::vector<Vertex> background = balls.background(j);
+      if (background.empty()) continue;
+      const detail::Plane plane = detail::mean_normal_plane(at_.mesh, background, at_.normals);
+      Walk walk{.points = walk_across(at_.mesh, at_.surface, snaxel(at_snaxel_[j]), frame.inward,
+                                      step, samples)};
+      for (const ClosestPoint& q : walk.points)
+        walk.heights.push_back(plane.offset(q.position) / h_);
+      walks_[j] = std::move(walk);
     }
-    off[j] = peak < options.level;
-    if (!off[j] && reaches[j]) on_wall.push_back(double(*reaches[j]));
-  }
-  result.off_wall = std::size_t(std::count(off.begin(), off.end(), true));
-  if (on_wall.empty()) return result;
-  const double median = detail::quantile(on_wall, 0.5);
-
-  // The moves, in walk steps.
-  std::vector<double> moves(at.size(), 0.0);
-  for (std::size_t j = 0; j < at.size(); ++j) {
-    if (off[j] && reaches[j]) moves[j] = std::max(0.0, double(*reaches[j]) - median);
-    // A snaxel on the wall whose walk crosses flat surface to it for more than `halo` edge
-    // lengths beyond the median: a flat stretch of the classifier's halo that the
-    // optimisation's attraction did not cross.
-    if (options.halo > 0 && !off[j] && reaches[j] &&
-        double(*reaches[j]) - median > options.halo / kStep) {
-      const auto until = std::size_t(double(*reaches[j]) - median);
-      const std::vector<double>& heights = walks[j]->heights;
-      if (std::all_of(heights.begin(), heights.begin() + std::ptrdiff_t(until) + 1,
-                      [&](double z) { return sign * z < kFlat; })) {
-        moves[j] = double(*reaches[j]) - median;
-      }
+    double sum = 0;  // its sign is the relief's: an engraving's walks go down
+    for (const std::optional<Walk>& walk : walks_) {
+      if (walk)
+        for (double z : walk->heights) sum += z;
     }
+    sign_ = sum < 0 ? -1 : 1;
   }
-  // The surface the walks of the snaxels sent on cross to the foot (their moves
-  // median-filtered along each curve).
-  const int window = options.window;
-  std::vector<Vertex> crossed;
-  std::vector<std::size_t> sent(contours.size(), 0);  // per contour, the snaxels sent on
-  std::size_t first = 0;  // the index in `at` of the current contour's first snaxel
-  for (std::size_t k = 0; k < contours.size(); ++k) {
-    const auto n = std::ptrdiff_t(contours[k].size());
-    std::vector<double> near;
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const std::size_t j = first + std::size_t(i);
-      if (moves[j] == 0) continue;
-      near.clear();
-      for (std::ptrdiff_t d = -window; d <= window; ++d) {
-        const std::ptrdiff_t other = contours[k].closed
-                                         ? ((i + d) % n + n) % n
-                                         : std::clamp<std::ptrdiff_t>(i + d, 0, n - 1);
-        near.push_back(moves[first + std::size_t(other)]);
-      }
-      std::nth_element(near.begin(), near.begin() + window, near.end());
-      const auto steps = std::size_t(std::lround(std::min(near[std::size_t(window)], moves[j])));
-      if (steps == 0) continue;
-      for (std::size_t s = 0; s <= steps; ++s) {
-        crossed.push_back(nearest_vertex(mesh, walks[j]->points[s].point));
-      }
-      ++sent[k];
-      result.changed[k] = true;
-    }
-    first += contours[k].size();
-  }
-  if (std::count(result.changed.begin(), result.changed.end(), true) == 0) return result;
-  // Where the contours may go: at and beyond them, and that surface, widened by an edge
-  // length so that the walks of neighbouring snaxels cover it.
-  const VertexData<double> side = signed_contour_distance(mesh, contours, sides);
-  std::vector<bool> open(mesh.n_vertices());
-  for (Vertex v : mesh.vertices()) open[v.idx()] = side[v] <= 0.5 * edge;
-  BoundedDijkstra dijkstra(mesh);
-  for (const Reached& r : dijkstra.run(crossed, edge)) open[r.vertex.idx()] = true;
 
-  // The contours with a snaxel sent on evolve into the open surface and stop at its edge, as
-  // the coarse phase does at the classification's (relief/relief_boundary.h; here the
-  // deflation is 2, to carry them down the narrow strips the walks open against the tension);
-  // the evolution keeps them simple and apart. The field does not level off past the edge
-  // (-0.5 on the open surface, 0.5 plus the depth in edge lengths beyond it, up to
-  // kMaxDepth), so that a snaxel the internal terms pull over the edge is not carried on.
-  TensionEnergy tension(1);
-  BendingEnergy bending(0.3);
-  DeflationEnergy deflation(2);
-  VertexData<double> field(mesh.n_vertices(), 0.5 + kMaxDepth);
-  std::vector<Vertex> open_vertices;
-  for (Vertex v : mesh.vertices()) {
-    if (open[v.idx()]) field[v] = -0.5, open_vertices.push_back(v);
-  }
-  for (const Reached& r : dijkstra.run(open_vertices, kMaxDepth * edge)) {
-    if (!open[r.vertex.idx()]) field[r.vertex] = 0.5 + r.distance / edge;
-  }
-  FieldEnergy feature(3, mesh, field);
-  const std::vector<EnergyTerm*> terms{&tension, &bending, &deflation, &feature};
-  for (std::size_t k = 0; k < contours.size(); ++k) {
-    if (result.changed[k]) result.curves[k] = resample(surface, contours[k], segment_length);
-  }
-  detail::evolve_apart(
-      result.curves, sides,
-      [&](std::size_t k, SnakeCurve& snake, std::span<const SnakeCurve> others) {
-        if (!result.changed[k]) return;
-        evolve_snake(snake, mesh, surface, normals, terms,
-                     {.segment_length = segment_length, .side = sides[k], .obstacles = others});
-        // The move goes into the relief's side: a contour that ran out by more than h
-        // anywhere (where a sharp tip turns the inward direction round) is put back.
-        for (const ClosestPoint& s : snake.snaxels) {
-          if (interpolate(mesh, side, s.point) < -h) {
-            snake = contours[k];
-            result.changed[k] = false;
-            return;
-          }
+  /// Per snaxel: whether it is off the wall, and where its walk reaches the level; the median
+  /// of the latter over the snaxels on the wall. False if no snaxel is on the wall.
+  bool find_off_wall() {
+    off_.assign(at_snaxel_.size(), false);
+    reaches_.assign(at_snaxel_.size(), std::nullopt);
+    std::vector<double> on_wall;
+    for (std::size_t j = 0; j < at_snaxel_.size(); ++j) {
+      if (!walks_[j]) continue;
+      double peak = -std::numeric_limits<double>::infinity();
+      bool peaked = false;
+      const std::vector<double>& heights = walks_[j]->heights;
+      for (std::size_t s = 0; s < heights.size(); ++s) {
+        const double z = sign_ * heights[s];
+        if (!reaches_[j] && z >= options_.level) reaches_[j] = s;
+        if (!peaked) {
+          peaked = z < peak - kPeakDrop;
+          peak = std::max(peak, z);
         }
-        result.moved += sent[k];
-      });
-  return result;
+      }
+      off_[j] = peak < options_.level;
+      if (!off_[j] && reaches_[j]) on_wall.push_back(double(*reaches_[j]));
+    }
+    result_.off_wall = std::size_t(std::count(off_.begin(), off_.end(), true));
+    if (on_wall.empty()) return false;
+    median_ = detail::quantile(on_wall, 0.5);
+    return true;
+  }
+
+  /// How far, in walk steps, each snaxel is to be sent on.
+  std::vector<double> moves() const {
+    std::vector<double> moves(at_snaxel_.size(), 0.0);
+    for (std::size_t j = 0; j < at_snaxel_.size(); ++j) {
+      if (!reaches_[j]) continue;
+      const double beyond = double(*reaches_[j]) - median_;
+      if (off_[j]) moves[j] = std::max(0.0, beyond);
+      // On the wall, but across flat surface for more than `halo` edge lengths beyond the
+      // median: a flat stretch of the classifier's halo that the attraction did not cross.
+      if (halo_ > 0 && !off_[j] && beyond > halo_ / kStep) {
+        const std::vector<double>& heights = walks_[j]->heights;
+        const auto until = std::ptrdiff_t(std::size_t(beyond)) + 1;
+        if (std::all_of(heights.begin(), heights.begin() + until,
+                        [&](double z) { return sign_ * z < kFlat; })) {
+          moves[j] = beyond;
+        }
+      }
+    }
+    return moves;
+  }
+
+  /// The moves median-filtered along each curve; marks the contours with a snaxel sent on and
+  /// returns the surface their walks cross to the wall.
+  std::vector<Vertex> send_on() {
+    const std::vector<double> move = moves();
+    const int window = options_.window;
+    std::vector<Vertex> crossed;
+    sent_.assign(contours_.size(), 0);
+    std::size_t first = 0;  // the index in at_snaxel_ of the current contour's first snaxel
+    std::vector<double> near;
+    for (std::size_t k = 0; k < contours_.size(); ++k) {
+      const SnakeCurve& curve = contours_[k].curve;
+      const auto n = std::ptrdiff_t(curve.size());
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const std::size_t j = first + std::size_t(i);
+        if (move[j] == 0) continue;
+        near.clear();
+        for (std::ptrdiff_t d = -window; d <= window; ++d) {
+          const std::ptrdiff_t other =
+              curve.closed ? ((i + d) % n + n) % n : std::clamp<std::ptrdiff_t>(i + d, 0, n - 1);
+          near.push_back(move[first + std::size_t(other)]);
+        }
+        std::nth_element(near.begin(), near.begin() + window, near.end());
+        const auto steps = std::size_t(std::lround(std::min(near[std::size_t(window)], move[j])));
+        if (steps == 0) continue;
+        for (std::size_t s = 0; s <= steps; ++s) {
+          crossed.push_back(nearest_vertex(at_.mesh, walks_[j]->points[s].point));
+        }
+        ++sent_[k];
+        result_.changed[k] = true;
+      }
+      first += curve.size();
+    }
+    return crossed;
+  }
+
+  /// The contours with a snaxel sent on evolve into the open surface (at and beyond them, and
+  /// what the walks cross, widened by an edge length) and stop at its edge, as the coarse phase
+  /// does at the classification's; the evolution keeps them simple and apart. The field does
+  /// not level off past the edge (-0.5 on the open surface, 0.5 plus the depth in edge lengths
+  /// beyond it, up to kMaxDepth), so that a snaxel the internal terms pull over the edge is not
+  /// carried on.
+  void evolve(const std::vector<Vertex>& crossed) {
+    const SurfaceMesh& mesh = at_.mesh;
+    const double edge = at_.edge;
+    const VertexData<double> side = signed_contour_distance(mesh, contours_);
+    std::vector<bool> open(mesh.n_vertices());
+    for (Vertex v : mesh.vertices()) open[v.idx()] = side[v] <= 0.5 * edge;
+    BoundedDijkstra dijkstra(mesh);
+    for (const Reached& r : dijkstra.run(crossed, edge)) open[r.vertex.idx()] = true;
+    VertexData<double> field(mesh.n_vertices(), 0.5 + kMaxDepth);
+    std::vector<Vertex> open_vertices;
+    for (Vertex v : mesh.vertices()) {
+      if (open[v.idx()]) field[v] = -0.5, open_vertices.push_back(v);
+    }
+    for (const Reached& r : dijkstra.run(open_vertices, kMaxDepth * edge)) {
+      if (!open[r.vertex.idx()]) field[r.vertex] = 0.5 + r.distance / edge;
+    }
+    detail::PhaseEnergy energy(options_.weights, detail::PhaseEnergy::Deflation::Fixed,
+                               options_.stop, mesh, field);
+    const std::vector<EnergyTerm*> terms = energy.terms();
+    for (std::size_t k = 0; k < contours_.size(); ++k) {
+      if (result_.changed[k]) {
+        result_.contours[k].curve = resample(at_.surface, contours_[k].curve, edge);
+      }
+    }
+    detail::evolve_apart(
+        result_.contours, [&](std::size_t k, Contour& contour, std::span<const SnakeCurve> others) {
+          if (!result_.changed[k]) return;
+          result_.reports[k] =
+              evolve_snake(contour.curve, mesh, at_.surface, at_.normals, terms,
+                           {.segment_length = edge, .side = contour.side, .obstacles = others});
+          // The move goes into the relief's side: a contour that ran out by more than h anywhere
+          // (where a sharp tip turns the inward direction round) is put back.
+          for (const ClosestPoint& s : contour.curve.snaxels) {
+            if (interpolate(mesh, side, s.point) < -h_) {
+              contour = contours_[k];
+              result_.changed[k] = false;
+              return;
+            }
+          }
+          result_.moved += sent_[k];
+        });
+  }
+
+  const ClosestPoint& snaxel(const At& a) const {
+    return contours_[a.contour].curve.snaxels[a.snaxel];
+  }
+
+  const SurfaceContext& at_;
+  std::span<const Contour> contours_;
+  double h_, halo_;
+  const WallOptions& options_;
+  WallMove result_;
+  std::vector<At> at_snaxel_;  // every snaxel, contour by contour
+  std::vector<std::optional<Walk>> walks_;
+  double sign_ = 1;
+  std::vector<bool> off_;
+  std::vector<std::optional<std::size_t>> reaches_;
+  double median_ = 0;
+  std::vector<std::size_t> sent_;  // per contour, the snaxels sent on
+};
+
+}  // namespace
+
+WallMove move_onto_walls(const SurfaceContext& at, std::span<const Contour> contours,
+                         double relief_height, double halo, const WallOptions& options) {
+  const double h = relief_height;
+  if (!(h > 0)) throw InvalidInput(fmt::format("relief height {} is not positive", h));
+  if (!(options.reach >= 0) || !(options.level > 0) || options.window < 0 || !(halo >= 0)) {
+    throw InvalidInput(
+        "the wall's reach, halo and window must not be negative, its level positive");
+  }
+  return WallMover(at, contours, h, halo, options).run();
 }
 
 }  // namespace reliefseg

@@ -6,19 +6,18 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <string>
 
 #include "relief_detail.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/relief/contour_region.h"
 #include "reliefseg/texture/local_properties.h"
+#include "reliefseg/texture/texture_features.h"
 
 namespace reliefseg {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-using detail::seconds_since;
 
 /// A snaxel on a quarter of the planarity's 99th percentile or more lies on a concave step.
 constexpr double kOnStep = 0.25;
@@ -32,101 +31,105 @@ SnakeCurve carried_to(const SurfaceMesh& mesh, SnakeCurve snake) {
 /// The smoothed mesh with what its snake needs: closest points, normals, the step field.
 struct SmoothedSurface {
   SurfaceMesh mesh;
-  ClosestPointQuery surface{mesh};
-  VertexData<Vec3> normals = vertex_normals(mesh);
+  SurfaceContext at{mesh};
   VertexData<double> planarity;  ///< 1-ring planarity over its 99th percentile of |P|
   VertexData<double> step;       ///< -sign(P) P^2
 
-  explicit SmoothedSurface(SurfaceMesh smoothed) : mesh(std::move(smoothed)) {
+  explicit SmoothedSurface(SurfaceMesh smoothed)
+      : mesh(std::move(smoothed)), planarity(mesh.n_vertices(), 0.0), step(mesh.n_vertices(), 0.0) {
     // Planarity is biased on and next to the mesh boundary (half rings, and a boundary smoothed
     // as a curve): 0 there, so that an open snake's ends follow the curve.
-    planarity = VertexData<double>(mesh.n_vertices(), 0.0);
     for (Vertex v : mesh.vertices()) {
       const std::vector<Vertex> ring = mesh.one_ring(v);
       if (ring.empty() || mesh.is_boundary(v) ||
           std::any_of(ring.begin(), ring.end(), [&](Vertex w) { return mesh.is_boundary(w); }))
         continue;
-      planarity[v] = reliefseg::planarity(mesh, normals, v, ring);
+      planarity[v] = reliefseg::planarity(mesh, at.normals, v, ring);
     }
-    std::vector<double> magnitudes;
-    for (double p : planarity.raw()) magnitudes.push_back(std::abs(p));
-    const double p99 = magnitudes.empty() ? 0 : detail::quantile(magnitudes, 0.99);
-    step = VertexData<double>(mesh.n_vertices(), 0.0);
-    for (Vertex v : mesh.vertices()) {
-      const double p = planarity[v] /= p99 > 0 ? p99 : 1.0;
-      step[v] = -(p > 0 ? 1 : -1) * p * p;
-    }
+    detail::normalise_by_p99(planarity.raw());
+    for (Vertex v : mesh.vertices()) step[v] = detail::step_energy(planarity[v]);
   }
 };
 
+Failure failed(FailureReason reason, std::string message) {
+  return {reason, std::move(message)};
+}
+
+Failure not_raised(double height) {
+  return failed(FailureReason::NotRaised,
+                fmt::format("no raised step across the contour (the region it bounds lies {:.3g} "
+                            "below the background beside it): the smoothing approach found no "
+                            "relief",
+                            -height));
+}
+
 class SmoothedTracer {
  public:
-  SmoothedTracer(const SurfaceMesh& mesh, const SmoothedBoundaryOptions& options)
-      : mesh_(mesh),
+  SmoothedTracer(const SurfaceContext& at, const BoundaryOptions& options,
+                 const SmoothedCoarseOptions& coarse)
+      : at_(at),
         options_(options),
-        edge_(mean_edge_length(mesh)),
-        radius_(options.texture_radius > 0 ? options.texture_radius : 8 * edge_),
-        surface_(mesh),
-        normals_(vertex_normals(mesh)) {}
+        coarse_(coarse),
+        radius_(options.texture_radius > 0 ? options.texture_radius
+                                           : default_texture_radius(at.mesh)) {}
 
-  SmoothedBoundary run(const std::vector<Curve>& contours) {
-    auto start = Clock::now();
-    result_.smoothing_iterations = options_.smoothing_iterations > 0
-                                       ? options_.smoothing_iterations
-                                       : default_smoothing_iterations(radius_, edge_);
+  SmoothedBoundary run(std::span<const Curve> curves) {
+    auto start = detail::Clock::now();
+    result_.smoothing_iterations = coarse_.smoothing_iterations > 0
+                                       ? coarse_.smoothing_iterations
+                                       : default_smoothing_iterations(radius_, at_.edge);
     const SmoothedSurface smoothed(smooth_mesh(
-        mesh_, {.scheme = options_.scheme, .iterations = result_.smoothing_iterations}));
-    result_.smoothing_seconds = seconds_since(start);
-    const double segment = options_.coarse_segment > 0 ? options_.coarse_segment : 0.5 * radius_;
-    std::vector<SnakeCurve> snakes;
-    for (const Curve& contour : contours) {
-      snakes.push_back(initial_snake(mesh_, surface_, contour, segment));
+        at_.mesh, {.scheme = coarse_.scheme, .iterations = result_.smoothing_iterations}));
+    result_.smoothing_seconds = detail::seconds_since(start);
+    const double segment = coarse_.coarse_segment > 0 ? coarse_.coarse_segment : 0.5 * radius_;
+    auto on_smoothed = [&](const SnakeCurve& snake) {
+      return resample(smoothed.at.surface, carried_to(smoothed.mesh, snake), segment);
+    };
+    for (Contour& c : initial_contours(at_, curves, segment, [&](const SnakeCurve& snake) {
+           return rising_side(smoothed, on_smoothed(snake));
+         })) {
+      result_.on_smoothed.push_back({on_smoothed(c.curve), c.side});
     }
-    const std::vector<bool> holes = hole_contours(mesh_, snakes);
-    ReliefBoundary& b = result_.boundary;
-    for (std::size_t k = 0; k < snakes.size(); ++k) {
-      SnakeCurve snake = resample(smoothed.surface, carried_to(smoothed.mesh, snakes[k]), segment);
-      b.sides.push_back(!snake.closed ? rising_side(smoothed, snake)
-                        : holes[k]    ? SnakeSide::Outside
-                                      : SnakeSide::Enclosed);
-      result_.on_smoothed.push_back(std::move(snake));
-    }
-    b.coarse_reports.resize(snakes.size());
-    detail::evolve_apart(result_.on_smoothed, b.sides,
-                         [&](std::size_t k, SnakeCurve& snake, std::span<const SnakeCurve> others) {
-                           b.coarse_reports[k] =
-                               evolve_on(smoothed, snake, b.sides[k], segment, others);
+    std::vector<EvolutionReport> reports(result_.on_smoothed.size());
+    detail::evolve_apart(result_.on_smoothed,
+                         [&](std::size_t k, Contour& contour, std::span<const SnakeCurve> others) {
+                           reports[k] = evolve_on(smoothed, contour, segment, others);
                          });
-    for (const SnakeCurve& s : result_.on_smoothed) b.coarse.push_back(carried_to(mesh_, s));
+    std::vector<Contour> coarse;
+    for (const Contour& c : result_.on_smoothed) {
+      coarse.push_back({carried_to(at_.mesh, c.curve), c.side});
+    }
     result_.step_support = step_support(smoothed);
-    b.coarse_seconds = seconds_since(start);
+    const double coarse_seconds = detail::seconds_since(start);
     result_.smoothed = smoothed.mesh;
-    start = Clock::now();
-    result_.failure = optimise();
-    b.optimisation_seconds = seconds_since(start);
+    start = detail::Clock::now();
+    result_.failure = optimise(std::move(coarse));
+    ReliefBoundary& b = result_.boundary;
+    b.coarse_reports = std::move(reports);
+    b.coarse_seconds = coarse_seconds;
+    b.optimisation_seconds = detail::seconds_since(start);
     return std::move(result_);
   }
 
  private:
   /// The smooth-background snake's coarse and refinement phases for one contour.
-  EvolutionReport evolve_on(const SmoothedSurface& smoothed, SnakeCurve& snake, SnakeSide side,
-                            double segment, std::span<const SnakeCurve> others) {
-    TensionEnergy tension(options_.tension);
-    BendingEnergy bending(options_.bending);
-    DeflationEnergy deflation(options_.deflation, {&tension, &bending});
-    FieldEnergy feature(options_.step, smoothed.mesh, smoothed.step);
-    const std::vector<EnergyTerm*> terms{&tension, &bending, &deflation, &feature};
+  EvolutionReport evolve_on(const SmoothedSurface& smoothed, Contour& contour, double segment,
+                            std::span<const SnakeCurve> others) {
+    detail::PhaseEnergy energy(coarse_.weights, detail::PhaseEnergy::Deflation::Balanced,
+                               coarse_.step, smoothed.mesh, smoothed.step);
+    const std::vector<EnergyTerm*> terms = energy.terms();
     EvolutionReport report;
-    for (int phase = 0; phase <= options_.refinements; ++phase) {
+    for (int phase = 0; phase <= coarse_.refinements; ++phase) {
       if (phase > 0) {
-        if (0.5 * segment < 2 * edge_) break;
+        if (0.5 * segment < 2 * at_.edge) break;
         segment *= 0.5;
-        snake = resample(smoothed.surface, snake, segment);
+        contour.curve = resample(smoothed.at.surface, contour.curve, segment);
       }
-      report = evolve_snake(snake, smoothed.mesh, smoothed.surface, smoothed.normals, terms,
+      report = evolve_snake(contour.curve, smoothed.mesh, smoothed.at.surface, smoothed.at.normals,
+                            terms,
                             {.segment_length = segment,
-                             .side = side,
-                             .max_iterations = options_.max_iterations,
+                             .side = contour.side,
+                             .max_iterations = coarse_.max_iterations,
                              .obstacles = others});
       if (!report.converged) ++unsettled_;
     }
@@ -138,7 +141,7 @@ class SmoothedTracer {
   SnakeSide rising_side(const SmoothedSurface& smoothed, const SnakeCurve& snake) const {
     const double r = radius_;
     return detail::side_scoring_more(
-        snake, smoothed.mesh, smoothed.surface, smoothed.normals, {r, 2 * r, 4 * r},
+        snake, smoothed.mesh, smoothed.at.surface, smoothed.at.normals, {r, 2 * r, 4 * r},
         [&](std::size_t i, const SnaxelFrame& frame, const ClosestPoint& q) {
           return (q.position - snake.position(i)).dot(frame.normal);
         });
@@ -146,8 +149,8 @@ class SmoothedTracer {
 
   double step_support(const SmoothedSurface& smoothed) const {
     std::size_t on = 0, all = 0;
-    for (const SnakeCurve& s : result_.on_smoothed) {
-      for (const ClosestPoint& p : s.snaxels) {
+    for (const Contour& c : result_.on_smoothed) {
+      for (const ClosestPoint& p : c.curve.snaxels) {
         on += interpolate(smoothed.mesh, smoothed.planarity, p.point) >= kOnStep;
         ++all;
       }
@@ -155,95 +158,93 @@ class SmoothedTracer {
     return all ? double(on) / double(all) : 0.0;
   }
 
-  /// h, the optimisation on the input mesh and the checks; returns the first failure, if any.
-  std::string optimise() {
+  /// The checks on the coarse contours, h, finish_boundary on the input mesh and the checks on
+  /// its result; returns the first failure, if any.
+  std::optional<Failure> optimise(std::vector<Contour> coarse) {
     ReliefBoundary& b = result_.boundary;
-    std::vector<int> labels = contour_region(mesh_, b.coarse, b.sides);
+    b.coarse = std::move(coarse);
+    std::vector<int> labels = contour_region(at_.mesh, b.coarse);
     const auto inside = std::size_t(std::count(labels.begin(), labels.end(), 1));
-    if (inside == 0) return "the snake collapsed: its contours enclose no vertex";
-    if (inside == labels.size()) return "the snake's contours enclose the whole mesh";
-    if (unsettled_ > 0) {
-      return fmt::format(
-          "the snake did not settle on the smoothed mesh: {} of its phases ran all {} "
-          "iterations (no step holds it)",
-          unsettled_, options_.max_iterations);
+    if (inside == 0) {
+      return failed(FailureReason::Collapsed,
+                    "the snake collapsed: its contours enclose no vertex");
     }
-    if (result_.step_support < options_.min_step_support) {
-      return fmt::format(
-          "no step survived the smoothing: {:.0f}% of the contour lies on a concave step, "
-          "{:.0f}% needed ({} iterations of smoothing)",
-          100 * result_.step_support, 100 * options_.min_step_support,
-          result_.smoothing_iterations);
+    if (inside == labels.size()) {
+      return failed(FailureReason::WholeMesh, "the snake's contours enclose the whole mesh");
+    }
+    if (unsettled_ > 0) {
+      return failed(FailureReason::Unsettled,
+                    fmt::format("the snake did not settle on the smoothed mesh: {} of its phases "
+                                "ran all {} iterations (no step holds it)",
+                                unsettled_, coarse_.max_iterations));
+    }
+    if (result_.step_support < coarse_.min_step_support) {
+      return failed(FailureReason::NoStep,
+                    fmt::format("no step survived the smoothing: {:.0f}% of the contour lies on "
+                                "a concave step, {:.0f}% needed ({} iterations of smoothing)",
+                                100 * result_.step_support, 100 * coarse_.min_step_support,
+                                result_.smoothing_iterations));
     }
     b.height_estimated = !(options_.relief_height > 0);
+    b.relief_height = options_.relief_height;
     if (b.height_estimated) {
       const std::optional<ReliefStep> step = step_across(b.coarse, labels);
-      if (!step) return "the contours have no relief beside them";
+      if (!step) {
+        return failed(FailureReason::NoReliefBeside, "the contours have no relief beside them");
+      }
       b.relief_height = step->height;
       if (!(b.relief_height > 0)) return not_raised(b.relief_height);
-    } else {
-      b.relief_height = options_.relief_height;
     }
-    OptimisedContours optimised = optimise_contours(mesh_, surface_, normals_, b.coarse, b.sides,
-                                                    b.relief_height, options_.optimisation);
-    b.optimised = std::move(optimised.curves);
-    b.final_reports = std::move(optimised.reports);
-    b.wall = std::move(optimised.wall);
-    b.foot = estimate_foot(mesh_, normals_, b.optimised, b.sides, b.relief_height, options_.foot);
-    b.final = move_across(mesh_, surface_, normals_, b.optimised, b.sides, b.foot.shift,
-                          mean_edge_length(mesh_));
-    labels = contour_region(mesh_, b.final, b.sides);
+    const bool estimated = b.height_estimated;
+    b = finish_boundary(at_, std::move(b.coarse), b.relief_height, coarse_.spread, options_);
+    b.height_estimated = estimated;
+    labels = contour_region(at_.mesh, b.final);
     const std::optional<ReliefStep> step = step_across(b.final, labels);
-    if (!step) return "the final contours have no relief beside them";
+    if (!step) {
+      return failed(FailureReason::NoReliefBeside, "the final contours have no relief beside them");
+    }
     result_.step = *step;
     if (!(step->height > 0)) return not_raised(step->height);
-    if (step->height < options_.min_step_ratio * step->texture) {
-      return fmt::format(
-          "the step across the contour ({:.3g}) is not {:.3g} times higher than the texture "
-          "beside it ({:.3g}): smoothing cannot tell them apart",
-          step->height, options_.min_step_ratio, step->texture);
+    if (step->height < coarse_.min_step_ratio * step->texture) {
+      return failed(FailureReason::StepBelowTexture,
+                    fmt::format("the step across the contour ({:.3g}) is not {:.3g} times higher "
+                                "than the texture beside it ({:.3g}): smoothing cannot tell them "
+                                "apart",
+                                step->height, coarse_.min_step_ratio, step->texture));
     }
-    return {};
+    return std::nullopt;
   }
 
-  std::optional<ReliefStep> step_across(const std::vector<SnakeCurve>& snakes,
+  std::optional<ReliefStep> step_across(std::span<const Contour> contours,
                                         const std::vector<int>& labels) const {
     try {
-      return estimate_relief_step(snakes, mesh_, labels, normals_, 2 * radius_);
+      return estimate_relief_step(at_, contours, labels, 2 * radius_);
     } catch (const InvalidInput&) {  // no snaxel sees both sides
       return std::nullopt;
     }
   }
 
-  static std::string not_raised(double height) {
-    return fmt::format(
-        "no raised step across the contour (the region it bounds lies {:.3g} below the "
-        "background beside it): the smoothing approach found no relief",
-        -height);
-  }
-
-  const SurfaceMesh& mesh_;
-  const SmoothedBoundaryOptions& options_;
-  double edge_, radius_;
-  ClosestPointQuery surface_;
-  VertexData<Vec3> normals_;
+  const SurfaceContext& at_;
+  const BoundaryOptions& options_;
+  const SmoothedCoarseOptions& coarse_;
+  double radius_;
   SmoothedBoundary result_;
   int unsettled_ = 0;  // phases on the smoothed mesh that ran out of iterations
 };
 
 }  // namespace
 
-SmoothedBoundary trace_smoothed_boundary(const SurfaceMesh& mesh,
-                                         const std::vector<Curve>& contours,
-                                         const SmoothedBoundaryOptions& options) {
+SmoothedBoundary trace_smoothed_boundary(const SurfaceContext& at, std::span<const Curve> contours,
+                                         const BoundaryOptions& options,
+                                         const SmoothedCoarseOptions& coarse) {
   if (contours.empty()) throw InvalidInput("no initial contour");
-  if (options.texture_radius < 0 || options.relief_height < 0 || options.coarse_segment < 0 ||
-      options.smoothing_iterations < 0 || options.refinements < 0) {
+  if (!(options.texture_radius >= 0) || !(options.relief_height >= 0) ||
+      !(coarse.coarse_segment >= 0) || coarse.smoothing_iterations < 0 || coarse.refinements < 0) {
     throw InvalidInput(
         "the texture radius, relief height, segment length, smoothing iterations and refinements "
         "must not be negative");
   }
-  return SmoothedTracer(mesh, options).run(contours);
+  return SmoothedTracer(at, options, coarse).run(contours);
 }
 
 }  // namespace reliefseg

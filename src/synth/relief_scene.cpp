@@ -232,7 +232,7 @@ TrainingSpots make_spots(const SceneSpec& spec, const SceneField& field, double 
 ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options) {
   if (options.vertices < 1000) {
     throw InvalidInput(
-        fmt::format("synth: --vertices must be at least 1000, got {}", options.vertices));
+        fmt::format("a relief scene needs at least 1000 vertices, got {}", options.vertices));
   }
   if (!(options.noise >= 0)) throw InvalidInput("synth: noise must be non-negative");
   if (!(spec.step_height > 0) || !(spec.wall_slope_deg > 0 && spec.wall_slope_deg < 90) ||

@@ -269,18 +269,27 @@ std::vector<FeatureId> parse_features(std::string_view list) {
   return result;
 }
 
+double default_texture_radius(const SurfaceMesh& mesh) {
+  return 8 * mean_edge_length(mesh);
+}
+
 FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOptions& options) {
+  std::vector<Vertex> every;
+  every.reserve(mesh.n_vertices());
+  for (Vertex v : mesh.vertices()) every.push_back(v);
+  return texture_features(mesh, options, every);
+}
+
+FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOptions& options,
+                               std::span<const Vertex> at) {
   if (mesh.n_faces() == 0) throw InvalidInput("texture features of a mesh without faces");
   if (options.bins < 2 || options.bins > 256)
     throw InvalidInput(fmt::format("bins must be 2-256, got {}", options.bins));
   if (options.radius < 0 || !std::isfinite(options.radius)) {
     throw InvalidInput(fmt::format("radius must be positive, got {}", options.radius));
   }
-  const double radius = options.radius > 0 ? options.radius : 8 * mean_edge_length(mesh);
-  std::vector<Vertex> vertices = options.vertices;
-  if (vertices.empty()) {
-    for (Vertex v : mesh.vertices()) vertices.push_back(v);
-  }
+  const double radius = options.radius > 0 ? options.radius : default_texture_radius(mesh);
+  std::vector<Vertex> vertices(at.begin(), at.end());
   for (Vertex v : vertices) {
     if (!v.is_valid() || v.idx() >= mesh.n_vertices()) {
       throw InvalidInput(

@@ -118,25 +118,31 @@ TEST_F(Cli, BadInputExitsThreeWithOneLineNamingTheFile) {
   EXPECT_EQ(run("info /nonexistent.off").code, 3);
 }
 
-TEST_F(Cli, InfoJsonDescribesEverySharedMesh) {
-  std::size_t meshes = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(test::data_dir())) {
-    if (entry.path().extension() != ".off") continue;
-    const CliRun r = run("info --json " + quoted(entry.path()));
-    ASSERT_EQ(r.code, 0) << entry.path() << r.err;
-    const auto j = nlohmann::json::parse(r.out);
-    EXPECT_GT(j["vertices"].get<int>(), 0);
-    const int chi = j["vertices"].get<int>() - j["edges"].get<int>() + j["faces"].get<int>();
-    EXPECT_EQ(j["euler_characteristic"].get<int>(), chi);
-    // chi = 2C - B - 2g for orientable surfaces: the genus is a whole non-negative number.
-    const int twice_genus = 2 * j["components"].get<int>() - j["boundary_loops"].get<int>() - chi;
-    EXPECT_EQ(twice_genus, 2 * j["genus"].get<int>());
-    EXPECT_GE(twice_genus, 0);
-    EXPECT_GT(j["mean_edge_length"].get<double>(), 0);
-    EXPECT_TRUE(j["manifold"].get<bool>());
-    ++meshes;
+TEST_F(Cli, InfoJsonDescribesTheSharedMeshes) {
+  // psb-train's 129 benchmark models are the library's to load (SharedData): through the CLI
+  // they would take no other path than psb-dev's.
+  std::size_t meshes = 0, expected = 0;
+  for (const auto& [folder, count] : test::shared_mesh_folders()) {
+    if (folder == "psb-train") continue;
+    expected += count;
+    for (const auto& entry : fs::recursive_directory_iterator(test::data_dir() / folder)) {
+      if (entry.path().extension() != ".off") continue;
+      const CliRun r = run("info --json " + quoted(entry.path()));
+      ASSERT_EQ(r.code, 0) << entry.path() << r.err;
+      const auto j = nlohmann::json::parse(r.out);
+      EXPECT_GT(j["vertices"].get<int>(), 0);
+      const int chi = j["vertices"].get<int>() - j["edges"].get<int>() + j["faces"].get<int>();
+      EXPECT_EQ(j["euler_characteristic"].get<int>(), chi);
+      // chi = 2C - B - 2g for orientable surfaces: the genus is a whole non-negative number.
+      const int twice_genus = 2 * j["components"].get<int>() - j["boundary_loops"].get<int>() - chi;
+      EXPECT_EQ(twice_genus, 2 * j["genus"].get<int>());
+      EXPECT_GE(twice_genus, 0);
+      EXPECT_GT(j["mean_edge_length"].get<double>(), 0);
+      EXPECT_TRUE(j["manifold"].get<bool>());
+      ++meshes;
+    }
   }
-  EXPECT_EQ(meshes, 27u);
+  EXPECT_EQ(meshes, expected);
 }
 
 TEST_F(Cli, InfoReportsRepairs) {
@@ -152,6 +158,10 @@ TEST_F(Cli, InfoReportsRepairs) {
   const CliRun refused = run("info --non-manifold refuse " + quoted(book));
   EXPECT_EQ(refused.code, 3);
   EXPECT_NE(refused.err.find("non-manifold edge between vertices 0 and 1"), std::string::npos);
+  // The library names its policy; the CLI adds the option that sets it.
+  EXPECT_NE(refused.err.find("the split policy for non-manifold input (--non-manifold split)"),
+            std::string::npos)
+      << refused.err;
 }
 
 TEST_F(Cli, ConvertWritesAtomicallyOrNothing) {
@@ -516,6 +526,10 @@ TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
   const auto why = nlohmann::json::parse(slurp(failed / "report.json"));
   EXPECT_EQ(why["method"], "none");
   EXPECT_NE(no.err.find(why["failure"].get<std::string>()), std::string::npos);
+  // The reason by name, for a program to act on (the lady's step fails one of these checks).
+  const std::string reason = why["failure_reason"];
+  EXPECT_TRUE(reason == "unsettled" || reason == "no step" || reason == "step below texture")
+      << reason;
   // auto with spots falls back on classification, and says why; without spots it cannot.
   const fs::path fallback = dir_ / "fallback";
   const CliRun classified =
@@ -524,6 +538,11 @@ TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
   const auto used = nlohmann::json::parse(slurp(fallback / "report.json"));
   EXPECT_EQ(used["method"], "classify");
   EXPECT_EQ(used["fallback"], why["failure"]);
+  EXPECT_EQ(used["fallback_reason"], why["failure_reason"]);
+  // The classification as classify reports it.
+  EXPECT_EQ(used["classification"]["selection"], "sffs");
+  EXPECT_FALSE(used["classification"]["features"].empty());
+  EXPECT_TRUE(used["classification"]["features"][0].contains("description"));
   EXPECT_TRUE(fs::exists(fallback / "relief.ply"));
   EXPECT_EQ(extract(lady, "--method auto", dir_ / "auto").code, 4);
   const CliRun no_spots = extract(lady, "--method classify", dir_ / "classify");

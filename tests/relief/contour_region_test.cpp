@@ -43,9 +43,8 @@ TEST(ContourRegion, AClosedContourBoundsWhatItEnclosesWhicheverItsOrientation) {
     // A dent, so that some points are nearest a concave corner.
     circle.points[10] = Vec3(0.5, 0.65, 0);
     if (reversed) std::reverse(circle.points.begin(), circle.points.end());
-    const std::vector<SnakeCurve> contours{snake_of(surface, circle)};
-    const std::vector<SnakeSide> sides{SnakeSide::Enclosed};
-    const std::vector<int> labels = contour_region(mesh, contours, sides);
+    const std::vector<Contour> contours{{snake_of(surface, circle), SnakeSide::Enclosed}};
+    const std::vector<int> labels = contour_region(mesh, contours);
     int wrong = 0;
     for (Vertex v : mesh.vertices()) {
       double edge = 0;
@@ -77,12 +76,12 @@ TEST(ContourRegion, ComponentsWithoutAContourAreBackground) {
   triangles.push_back({first, Index(first + 2), Index(first + 3)});
   const SurfaceMesh mesh = make_mesh(points, triangles);
   const ClosestPointQuery surface(mesh);
-  const std::vector<SnakeCurve> contours{snake_of(surface, test::circle(0.5, 0.5, 0.3, 40))};
-  const std::vector<SnakeSide> sides{SnakeSide::Enclosed};
-  const std::vector<int> labels = contour_region(mesh, contours, sides);
+  const std::vector<Contour> contours{
+      {snake_of(surface, test::circle(0.5, 0.5, 0.3, 40)), SnakeSide::Enclosed}};
+  const std::vector<int> labels = contour_region(mesh, contours);
   EXPECT_EQ(labels[plane.n_vertices() / 2], 1);  // the plane's centre
   for (Index v = first; v < first + 4; ++v) EXPECT_EQ(labels[v], 0) << v;
-  const VertexData<double> distance = signed_contour_distance(mesh, contours, sides);
+  const VertexData<double> distance = signed_contour_distance(mesh, contours);
   for (Index v = first; v < first + 4; ++v) EXPECT_LT(distance[Vertex(v)], 0) << v;
 }
 
@@ -94,21 +93,19 @@ TEST(ContourRegion, OpenContoursBoundTheSideTheyMovedInto) {
     lower.points.push_back(Vec3(0.05 * k, 0.3, 0));
     upper.points.push_back(Vec3(1 - 0.05 * k, 0.7, 0));
   }
-  const std::vector<SnakeCurve> contours{snake_of(surface, lower), snake_of(surface, upper)};
   // Both travel with the band on their left.
-  const std::vector<SnakeSide> sides{SnakeSide::Left, SnakeSide::Left};
-  const std::vector<int> labels = contour_region(mesh, contours, sides);
+  const std::vector<Contour> contours{{snake_of(surface, lower), SnakeSide::Left},
+                                      {snake_of(surface, upper), SnakeSide::Left}};
+  const std::vector<int> labels = contour_region(mesh, contours);
   for (Vertex v : mesh.vertices()) {
     const double y = mesh.position(v).y();
     if (std::abs(y - 0.3) < 1e-9 || std::abs(y - 0.7) < 1e-9) continue;
     EXPECT_EQ(labels[v.idx()], y > 0.3 && y < 0.7 ? 1 : 0) << y;
   }
-  EXPECT_THROW(contour_region(mesh, contours, std::vector<SnakeSide>{SnakeSide::Left}),
-               InvalidInput);
-  EXPECT_THROW(contour_region(mesh, {}, std::vector<SnakeSide>{}), InvalidInput);
-  EXPECT_THROW(
-      contour_region(mesh, contours, std::vector<SnakeSide>{SnakeSide::Enclosed, SnakeSide::Left}),
-      InvalidInput);
+  EXPECT_THROW(contour_region(mesh, {}), InvalidInput);
+  std::vector<Contour> enclosing = contours;  // an open contour encloses nothing
+  enclosing[0].side = SnakeSide::Enclosed;
+  EXPECT_THROW(contour_region(mesh, enclosing), InvalidInput);
 }
 
 TEST(ContourRegion, AContourInsideAnotherIsAHoleOfTheRelief) {
@@ -123,17 +120,32 @@ TEST(ContourRegion, AContourInsideAnotherIsAHoleOfTheRelief) {
       snake_of(surface, {.closed = false, .points = {Vec3(0.7, 0.02, 0), Vec3(0.98, 0.1, 0)}})};
   EXPECT_EQ(hole_contours(mesh, contours), (std::vector<bool>{false, true, false, false, false}));
   // Moving outwards, the hole's contour leaves its inside out of the region.
-  const std::vector<SnakeCurve> ring(contours.begin(), contours.begin() + 2);
-  const std::vector<int> region =
-      contour_region(mesh, ring, std::vector<SnakeSide>{SnakeSide::Enclosed, SnakeSide::Outside});
+  const std::vector<int> region = contour_region(
+      mesh,
+      std::vector<Contour>{{contours[0], SnakeSide::Enclosed}, {contours[1], SnakeSide::Outside}});
   for (Vertex v : mesh.vertices()) {
     const double r = (mesh.position(v) - Vec3(0.35, 0.5, 0)).norm();
     if (std::abs(r - 0.3) < 0.02 || std::abs(r - 0.15) < 0.02) continue;  // on a polygon's chord
     EXPECT_EQ(region[v.idx()], r < 0.3 && r > 0.15) << r;
   }
   // One closed contour, or none: nothing to be a hole of.
-  EXPECT_EQ(hole_contours(mesh, {contours[1]}), std::vector<bool>{false});
+  EXPECT_EQ(hole_contours(mesh, std::span(contours).subspan(1, 1)), std::vector<bool>{false});
   EXPECT_TRUE(hole_contours(mesh, {}).empty());
+}
+
+TEST(ContourRegion, InitialContoursTakeTheirSides) {
+  const SurfaceMesh mesh = make_plane({.nx = 50, .ny = 50, .jitter = 0.3});
+  const SurfaceContext at(mesh);
+  const Curve open{.closed = false, .points = {Vec3(0.75, 0.02, 0), Vec3(0.95, 0.1, 0)}};
+  const std::vector<Contour> contours = initial_contours(
+      at,
+      std::vector<Curve>{test::circle(0.35, 0.5, 0.3, 40), test::circle(0.35, 0.5, 0.15, 30), open},
+      0.05, [](const SnakeCurve&) { return SnakeSide::Right; });
+  ASSERT_EQ(contours.size(), 3u);
+  EXPECT_EQ(contours[0].side, SnakeSide::Enclosed);
+  EXPECT_EQ(contours[1].side, SnakeSide::Outside);  // a hole
+  EXPECT_EQ(contours[2].side, SnakeSide::Right);    // as open_side says
+  EXPECT_FALSE(contours[2].curve.closed);
 }
 
 }  // namespace

@@ -16,9 +16,9 @@
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/eval/boundary_distance.h"
 #include "reliefseg/eval/label_scores.h"
+#include "reliefseg/relief/classified_boundary.h"
 #include "reliefseg/relief/contour_region.h"
 #include "reliefseg/relief/marked_regions.h"
-#include "reliefseg/relief/relief_boundary.h"
 #include "reliefseg/relief/relief_classification.h"
 #include "reliefseg/synth/relief_scene.h"
 #include "test_support.h"
@@ -93,14 +93,15 @@ TEST_P(ClassificationApproach, EveryStrategyThenBothSnakePhases) {
   // The snakes move on the labels of sffs with the marked-region filter, classify_relief's
   // defaults.
   const auto& [labels, c] = cases[0];
-  const ReliefBoundary b = trace_relief_boundary(scene.mesh, labels, c.radius, scene.contours);
+  const ReliefBoundary b = trace_classified_boundary(SurfaceContext(scene.mesh), labels,
+                                                     scene.contours, {.texture_radius = c.radius});
   std::vector<Curve> coarse, final;
-  for (const SnakeCurve& s : b.coarse) coarse.push_back(to_curve(s));
-  for (const SnakeCurve& s : b.final) final.push_back(to_curve(s));
+  for (const Contour& s : b.coarse) coarse.push_back(to_curve(s.curve));
+  for (const Contour& s : b.final) final.push_back(to_curve(s.curve));
   const double e = scene.mean_edge_length;
   const BoundaryDistance dc = boundary_distance(coarse, scene.boundary, 0.25 * e, e);
   const BoundaryDistance df = boundary_distance(final, scene.boundary, 0.25 * e, e);
-  const double kappa = score_labels(truth, contour_region(scene.mesh, b.final, b.sides)).kappa;
+  const double kappa = score_labels(truth, contour_region(scene.mesh, b.final)).kappa;
   std::printf(
       "%-18s h %.2f (true %.2f)  coarse %.2f/%.2f  final %.2f/%.2f (truth to final %.2f/%.2f) "
       " %.2f + %.2f s  region kappa %.3f\n",

@@ -29,101 +29,93 @@ struct Disc {
   }
 };
 
-/// A circle about (0.5, 0.5) on the surface, its points snapped from height z.
-std::vector<SnakeCurve> circle_on(const SurfaceMesh& mesh, double radius, double z = 0) {
+/// A circle about (0.5, 0.5) on the surface, its points snapped from height z, the relief on
+/// `side` of it.
+std::vector<Contour> circle_on(const SurfaceMesh& mesh, double radius, double z = 0,
+                               SnakeSide side = SnakeSide::Enclosed) {
   const ClosestPointQuery surface(mesh);
   SnakeCurve snake;
   for (const Vec3& p : test::circle(0.5, 0.5, radius, 160).points) {
     snake.snaxels.push_back(surface.closest(p + Vec3(0, 0, z)));
   }
-  return {snake};
+  return {{snake, side}};
 }
 
-double mean_radius(const SnakeCurve& snake) {
+double mean_radius(const Contour& contour) {
   double sum = 0;
-  for (const ClosestPoint& s : snake.snaxels) {
+  for (const ClosestPoint& s : contour.curve.snaxels) {
     sum += std::hypot(s.position.x() - 0.5, s.position.y() - 0.5);
   }
-  return sum / double(snake.size());
+  return sum / double(contour.curve.size());
 }
-
-constexpr SnakeSide kEnclosed[] = {SnakeSide::Enclosed};
 
 TEST(ReliefFoot, MovesAContourOnTheWallOutToTheFoot) {
   for (const double h : {0.05, -0.05}) {  // raised, engraved
     const Disc disc(h);
-    const VertexData<Vec3> normals = vertex_normals(disc.mesh);
-    const double edge = mean_edge_length(disc.mesh);
+    const SurfaceContext at(disc.mesh);
+    const double edge = at.edge;
     // Half an edge length up the wall, where the planarity peak puts it.
     const double t = 0.5 * edge / Disc::kWall;
-    const std::vector<SnakeCurve> on_wall =
+    const std::vector<Contour> on_wall =
         circle_on(disc.mesh, Disc::kFoot - 0.5 * edge, h * t * t * (3 - 2 * t));
-    const FootEstimate foot = estimate_foot(disc.mesh, normals, on_wall, kEnclosed, std::abs(h));
+    const FootEstimate foot = estimate_foot(at, on_wall, std::abs(h));
     EXPECT_EQ(foot.profile_bins, 15u);
     // Measured 0.55 edge lengths either way.
     EXPECT_GT(foot.shift, 0.35 * edge) << h;
     EXPECT_LT(foot.shift, 0.65 * edge) << h;
-    const ClosestPointQuery surface(disc.mesh);
-    const std::vector<SnakeCurve> moved =
-        move_across(disc.mesh, surface, normals, on_wall, kEnclosed, foot.shift, edge);
+    const std::vector<Contour> moved = move_across(at, on_wall, foot.shift);
     EXPECT_NEAR(mean_radius(moved[0]), Disc::kFoot, 0.15 * edge) << h;
+    EXPECT_EQ(moved[0].side, SnakeSide::Enclosed);
   }
 }
 
 TEST(ReliefFoot, LeavesAContourAtOrBeyondTheFootWhereItIs) {
   const Disc disc(0.05);
-  const VertexData<Vec3> normals = vertex_normals(disc.mesh);
-  const double edge = mean_edge_length(disc.mesh);
+  const SurfaceContext at(disc.mesh);
+  const double edge = at.edge;
   for (const double beyond : {0.0, 1.0}) {
-    const FootEstimate foot = estimate_foot(
-        disc.mesh, normals, circle_on(disc.mesh, Disc::kFoot + beyond * edge), kEnclosed, 0.05);
+    const FootEstimate foot =
+        estimate_foot(at, circle_on(disc.mesh, Disc::kFoot + beyond * edge), 0.05);
     EXPECT_LT(foot.onset, 0.15 * edge) << beyond;  // the fit finds the foot at or inside it
     EXPECT_LT(foot.shift, 0.15 * edge) << beyond;
   }
   // No wall at all: nothing rises, nothing moves.
   const Disc flat(0.0);
-  const FootEstimate none = estimate_foot(flat.mesh, vertex_normals(flat.mesh),
-                                          circle_on(flat.mesh, 0.25), kEnclosed, 0.05);
+  const FootEstimate none =
+      estimate_foot(SurfaceContext(flat.mesh), circle_on(flat.mesh, 0.25), 0.05);
   EXPECT_EQ(none.shift, 0.0);
   // max_shift = 0 turns it off, and caps it otherwise.
-  const std::vector<SnakeCurve> on_wall = circle_on(disc.mesh, Disc::kFoot - 0.5 * edge);
-  EXPECT_EQ(estimate_foot(disc.mesh, normals, on_wall, kEnclosed, 0.05, {.max_shift = 0}).shift,
-            0.0);
-  EXPECT_NEAR(estimate_foot(disc.mesh, normals, on_wall, kEnclosed, 0.05, {.max_shift = 0.2}).shift,
-              0.2 * edge, 1e-12);
+  const std::vector<Contour> on_wall = circle_on(disc.mesh, Disc::kFoot - 0.5 * edge);
+  EXPECT_EQ(estimate_foot(at, on_wall, 0.05, {.max_shift = 0}).shift, 0.0);
+  EXPECT_NEAR(estimate_foot(at, on_wall, 0.05, {.max_shift = 0.2}).shift, 0.2 * edge, 1e-12);
 }
 
-TEST(ReliefFoot, MovesAwayFromTheSideTheSnakeMovedIntoAndStaysSimple) {
+TEST(ReliefFoot, MovesAwayFromTheContoursSideAndStaysSimple) {
   const SurfaceMesh mesh = make_plane(kPlane);
-  const ClosestPointQuery surface(mesh);
-  const VertexData<Vec3> normals = vertex_normals(mesh);
-  const double edge = mean_edge_length(mesh);
+  const SurfaceContext at(mesh);
   // Round a relief the contour grows; in a hole it shrinks.
-  const std::vector<SnakeCurve> ring = circle_on(mesh, 0.2);
-  EXPECT_NEAR(mean_radius(move_across(mesh, surface, normals, ring, kEnclosed, 0.01, edge)[0]),
-              0.21, 0.001);
-  const SnakeSide outside[] = {SnakeSide::Outside};
-  EXPECT_NEAR(mean_radius(move_across(mesh, surface, normals, ring, outside, 0.01, edge)[0]), 0.19,
-              0.001);
+  EXPECT_NEAR(mean_radius(move_across(at, circle_on(mesh, 0.2), 0.01)[0]), 0.21, 0.001);
+  EXPECT_NEAR(mean_radius(move_across(at, circle_on(mesh, 0.2, 0, SnakeSide::Outside), 0.01)[0]),
+              0.19, 0.001);
   // A hole tighter than the move shrinks by at most half its radius, so it cannot turn
   // inside out.
-  const std::vector<SnakeCurve> small = circle_on(mesh, 0.02);
-  const std::vector<SnakeCurve> shrunk =
-      move_across(mesh, surface, normals, small, outside, 0.05, 0.005);
+  const std::vector<Contour> shrunk =
+      move_across(at, circle_on(mesh, 0.02, 0, SnakeSide::Outside), 0.05);
   EXPECT_GT(mean_radius(shrunk[0]), 0.009);
   EXPECT_LT(mean_radius(shrunk[0]), 0.011);
 }
 
 TEST(ReliefFoot, RefusesBadArguments) {
   const Disc disc(0.05);
-  const VertexData<Vec3> normals = vertex_normals(disc.mesh);
-  const std::vector<SnakeCurve> c = circle_on(disc.mesh, 0.27);
-  EXPECT_THROW(estimate_foot(disc.mesh, normals, c, kEnclosed, 0.0), InvalidInput);
-  EXPECT_THROW(estimate_foot(disc.mesh, normals, c, kEnclosed, 0.05, {.inner = -1}), InvalidInput);
-  const ClosestPointQuery surface(disc.mesh);
-  EXPECT_THROW(move_across(disc.mesh, surface, normals, c, kEnclosed, -0.01, 0.01), InvalidInput);
-  EXPECT_THROW(move_across(disc.mesh, surface, normals, c, kEnclosed, 0.01, 0.0), InvalidInput);
-  EXPECT_THROW(move_across(disc.mesh, surface, normals, c, {}, 0.01, 0.01), InvalidInput);
+  const SurfaceContext at(disc.mesh);
+  const std::vector<Contour> c = circle_on(disc.mesh, 0.27);
+  EXPECT_THROW(estimate_foot(at, c, 0.0), InvalidInput);
+  EXPECT_THROW(estimate_foot(at, c, 0.05, {.inner = -1}), InvalidInput);
+  EXPECT_THROW(move_across(at, c, -0.01), InvalidInput);
+  // An open curve has no enclosed side.
+  std::vector<Contour> open = c;
+  open[0].curve.closed = false;
+  EXPECT_THROW(move_across(at, open, 0.01), InvalidInput);
 }
 
 }  // namespace

@@ -26,19 +26,18 @@ struct StepScene {
   }
 };
 
-std::vector<SnakeCurve> line_at(const SurfaceMesh& mesh, double x) {
+std::vector<Contour> line_at(const SurfaceMesh& mesh, double x) {
   const ClosestPointQuery surface(mesh);
   SnakeCurve snake{.closed = false};
   for (int k = 1; k < 10; ++k) snake.snaxels.push_back(surface.closest(Vec3(x, 0.1 * k, 0)));
-  return {snake};
+  return {{snake, SnakeSide::Right}};
 }
 
 TEST(ReliefHeight, MeasuresTheStepOfARaisedOrEngravedRelief) {
   for (double h : {0.1, -0.05}) {
     const StepScene scene(h);
-    const VertexData<Vec3> normals = vertex_normals(scene.mesh);
-    const ReliefStep step =
-        estimate_relief_step(line_at(scene.mesh, 0.45), scene.mesh, scene.labels, normals, 0.25);
+    const SurfaceContext at(scene.mesh);
+    const ReliefStep step = estimate_relief_step(at, line_at(scene.mesh, 0.45), scene.labels, 0.25);
     EXPECT_NEAR(step.height, h, 0.05 * std::abs(h)) << h;
     EXPECT_LT(step.texture, 0.02 * std::abs(h)) << h;  // a flat background
   }
@@ -54,9 +53,8 @@ TEST(ReliefHeight, MeasuresTheTopBeyondAHaloOfFalseRelief) {
     if (p.x() > 0.4 && p.x() < 0.5) p.z() = -0.005;
     scene.labels[v.idx()] = p.x() > 0.4;
   }
-  const VertexData<Vec3> normals = vertex_normals(scene.mesh);
-  const ReliefStep step =
-      estimate_relief_step(line_at(scene.mesh, 0.35), scene.mesh, scene.labels, normals, 0.3);
+  const SurfaceContext at(scene.mesh);
+  const ReliefStep step = estimate_relief_step(at, line_at(scene.mesh, 0.35), scene.labels, 0.3);
   // Measured 0.074 (the ball reaches little of the top); the median's sign called this an
   // engraving and gave the pits' -0.005.
   EXPECT_GT(step.height, 0.05);
@@ -66,24 +64,18 @@ TEST(ReliefHeight, MeasuresTheBackgroundTexture) {
   // Ridges of amplitude a: the background's offsets spread over about 2 a.
   const double a = 0.01;
   const StepScene scene(0.1, a);
-  const VertexData<Vec3> normals = vertex_normals(scene.mesh);
-  const ReliefStep step =
-      estimate_relief_step(line_at(scene.mesh, 0.45), scene.mesh, scene.labels, normals, 0.25);
+  const SurfaceContext at(scene.mesh);
+  const ReliefStep step = estimate_relief_step(at, line_at(scene.mesh, 0.45), scene.labels, 0.25);
   EXPECT_NEAR(step.height, 0.1, 0.01);
   EXPECT_NEAR(step.texture, 2 * a, 0.2 * a);
 }
 
 TEST(ReliefHeight, RefusesASnakeThatSeesOneClass) {
   const StepScene scene(0.1);
-  const VertexData<Vec3> normals = vertex_normals(scene.mesh);
-  EXPECT_THROW(
-      estimate_relief_step(line_at(scene.mesh, 0.1), scene.mesh, scene.labels, normals, 0.1),
-      InvalidInput);
-  EXPECT_THROW(
-      estimate_relief_step(line_at(scene.mesh, 0.45), scene.mesh, scene.labels, normals, 0),
-      InvalidInput);
-  EXPECT_THROW(estimate_relief_step(line_at(scene.mesh, 0.45), scene.mesh, std::vector<int>{1, 0},
-                                    normals, 0.1),
+  const SurfaceContext at(scene.mesh);
+  EXPECT_THROW(estimate_relief_step(at, line_at(scene.mesh, 0.1), scene.labels, 0.1), InvalidInput);
+  EXPECT_THROW(estimate_relief_step(at, line_at(scene.mesh, 0.45), scene.labels, 0), InvalidInput);
+  EXPECT_THROW(estimate_relief_step(at, line_at(scene.mesh, 0.45), std::vector<int>{1, 0}, 0.1),
                InvalidInput);
 }
 

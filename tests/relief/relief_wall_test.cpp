@@ -41,7 +41,7 @@ struct DiscAndBump {
 
 /// A contour round the disc's foot, or round the disc and the ridge, `margin` beyond the
 /// ridge, as the optimisation leaves a contour where the classifier's halo wrapped it.
-std::vector<SnakeCurve> wall_contour(const SurfaceMesh& mesh, std::optional<double> margin) {
+std::vector<Contour> wall_contour(const SurfaceMesh& mesh, std::optional<double> margin) {
   const ClosestPointQuery surface(mesh);
   SnakeCurve snake;
   constexpr int kSnaxels = 180;
@@ -53,38 +53,39 @@ std::vector<SnakeCurve> wall_contour(const SurfaceMesh& mesh, std::optional<doub
     }
     snake.snaxels.push_back(surface.closest(Vec3(0.5 + r * std::cos(a), 0.5 + r * std::sin(a), 0)));
   }
-  return {snake};
+  return {{snake, SnakeSide::Enclosed}};
 }
 
 /// The distance from the disc's centre of the snaxel nearest the bump's axis (angle 0).
-double radius_on_axis(const SnakeCurve& snake) {
+double radius_on_axis(const Contour& contour) {
   double best = std::numeric_limits<double>::infinity(), radius = 0;
-  for (const ClosestPoint& s : snake.snaxels) {
+  for (const ClosestPoint& s : contour.curve.snaxels) {
     const double x = s.position.x() - 0.5, y = s.position.y() - 0.5;
     if (x > 0 && std::abs(y) < best) best = std::abs(y), radius = std::hypot(x, y);
   }
   return radius;
 }
 
-constexpr SnakeSide kRoundTheDisc[] = {SnakeSide::Enclosed};
+/// The halo rule as the classification approach sets it (relief/classified_boundary.h).
+constexpr double kHalo = 2;
 
 TEST(ReliefWall, MovesSnaxelsAtATextureBumpsFootInToTheWall) {
   for (const double h : {0.05, -0.05}) {  // raised (and a bump), engraved (and a pit)
     const DiscAndBump scene(h);
-    const ClosestPointQuery surface(scene.mesh);
-    const VertexData<Vec3> normals = vertex_normals(scene.mesh);
-    const double edge = mean_edge_length(scene.mesh);
+    const SurfaceContext at(scene.mesh);
+    const double edge = at.edge;
     // Round the bump's outer foot, as the optimisation leaves a contour there.
-    const std::vector<SnakeCurve> wrapped = wall_contour(scene.mesh, edge);
-    const WallMove wall =
-        move_onto_walls(scene.mesh, surface, normals, wrapped, kRoundTheDisc, std::abs(h), edge);
+    const std::vector<Contour> wrapped = wall_contour(scene.mesh, edge);
+    const WallMove wall = move_onto_walls(at, wrapped, std::abs(h), kHalo);
     EXPECT_EQ(wall.snaxels, 180u);
     EXPECT_GE(wall.off_wall, 10u) << h;
     EXPECT_GE(wall.moved, 3u) << h;
     ASSERT_EQ(wall.changed, std::vector<bool>{true});
+    EXPECT_TRUE(wall.reports[0].converged) << h;  // the evolution onto the wall settled
+    EXPECT_GT(wall.reports[0].iterations, 0) << h;
     // On the ridge's axis the contour is back at the foot, from 7 edge lengths beyond it.
     EXPECT_GT(radius_on_axis(wrapped[0]), DiscAndBump::kFoot + 6 * edge);
-    EXPECT_NEAR(radius_on_axis(wall.curves[0]), DiscAndBump::kFoot, 2 * edge) << h;
+    EXPECT_NEAR(radius_on_axis(wall.contours[0]), DiscAndBump::kFoot, 2 * edge) << h;
   }
 }
 
@@ -93,68 +94,51 @@ TEST(ReliefWall, SendsAContourOnAcrossAFlatHaloToo) {
   // attraction did not reach; most of its snaxels there are on the wall (nothing in the way
   // rises) but reach it 7 edge lengths later than the others.
   const DiscAndBump scene(0.05, false);
-  const ClosestPointQuery surface(scene.mesh);
-  const VertexData<Vec3> normals = vertex_normals(scene.mesh);
-  const double edge = mean_edge_length(scene.mesh);
-  const std::vector<SnakeCurve> bulged = wall_contour(scene.mesh, edge);
-  const WallMove wall =
-      move_onto_walls(scene.mesh, surface, normals, bulged, kRoundTheDisc, 0.05, edge);
+  const SurfaceContext at(scene.mesh);
+  const double edge = at.edge;
+  const std::vector<Contour> bulged = wall_contour(scene.mesh, edge);
+  const WallMove wall = move_onto_walls(at, bulged, 0.05, kHalo);
   EXPECT_LT(wall.off_wall, 10u);  // measured 4, on the bulge's flanks
   EXPECT_GE(wall.moved, 3u);
-  EXPECT_NEAR(radius_on_axis(wall.curves[0]), DiscAndBump::kFoot, 2 * edge);
+  EXPECT_NEAR(radius_on_axis(wall.contours[0]), DiscAndBump::kFoot, 2 * edge);
   // Not with a halo margin wider than the bulge.
-  EXPECT_EQ(
-      move_onto_walls(scene.mesh, surface, normals, bulged, kRoundTheDisc, 0.05, edge, {.halo = 10})
-          .moved,
-      0u);
+  EXPECT_EQ(move_onto_walls(at, bulged, 0.05, 10).moved, 0u);
+  // Nor with the rule off (as the smoothing approach has it).
+  EXPECT_EQ(move_onto_walls(at, bulged, 0.05, 0).moved, 0u);
 }
 
 TEST(ReliefWall, LeavesContoursOnTheWallAsTheyAre) {
   const DiscAndBump plain(0.05, false);
-  const ClosestPointQuery surface(plain.mesh);
-  const VertexData<Vec3> normals = vertex_normals(plain.mesh);
-  const double edge = mean_edge_length(plain.mesh);
-  const std::vector<SnakeCurve> at_foot = wall_contour(plain.mesh, std::nullopt);
-  const WallMove wall =
-      move_onto_walls(plain.mesh, surface, normals, at_foot, kRoundTheDisc, 0.05, edge);
+  const SurfaceContext at(plain.mesh);
+  const double edge = at.edge;
+  const std::vector<Contour> at_foot = wall_contour(plain.mesh, std::nullopt);
+  const WallMove wall = move_onto_walls(at, at_foot, 0.05, kHalo);
   EXPECT_EQ(wall.off_wall, 0u);
   EXPECT_EQ(wall.moved, 0u);
   EXPECT_EQ(wall.changed, std::vector<bool>{false});
-  EXPECT_EQ(wall.curves[0].size(), at_foot[0].size());
+  EXPECT_EQ(wall.contours[0].curve.size(), at_foot[0].curve.size());
+  EXPECT_EQ(wall.reports[0].iterations, 0);  // it did not evolve
   // A reach of 0 turns it off, and one too short to find the wall behind the ridge moves
   // nothing either.
   const DiscAndBump scene(0.05);
-  const ClosestPointQuery ridged(scene.mesh);
-  const VertexData<Vec3> ridged_normals = vertex_normals(scene.mesh);
-  const std::vector<SnakeCurve> wrapped = wall_contour(scene.mesh, edge);
+  const SurfaceContext ridged(scene.mesh);
+  const std::vector<Contour> wrapped = wall_contour(scene.mesh, edge);
   for (const double reach : {0.0, 1.0}) {
-    EXPECT_EQ(move_onto_walls(scene.mesh, ridged, ridged_normals, wrapped, kRoundTheDisc, 0.05,
-                              edge, {.reach = reach})
-                  .moved,
-              0u)
-        << reach;
+    EXPECT_EQ(move_onto_walls(ridged, wrapped, 0.05, kHalo, {.reach = reach}).moved, 0u) << reach;
   }
 }
 
 TEST(ReliefWall, RefusesBadArguments) {
   const DiscAndBump scene(0.05);
-  const ClosestPointQuery surface(scene.mesh);
-  const VertexData<Vec3> normals = vertex_normals(scene.mesh);
-  const std::vector<SnakeCurve> c = wall_contour(scene.mesh, std::nullopt);
-  EXPECT_THROW(move_onto_walls(scene.mesh, surface, normals, c, kRoundTheDisc, 0, 0.01),
-               InvalidInput);
-  EXPECT_THROW(move_onto_walls(scene.mesh, surface, normals, c, kRoundTheDisc, 0.05, 0),
-               InvalidInput);
-  EXPECT_THROW(move_onto_walls(scene.mesh, surface, normals, c, {}, 0.05, 0.01), InvalidInput);
-  EXPECT_THROW(
-      move_onto_walls(scene.mesh, surface, normals, c, kRoundTheDisc, 0.05, 0.01, {.reach = -1}),
-      InvalidInput);
-  EXPECT_THROW(
-      move_onto_walls(scene.mesh, surface, normals, c, kRoundTheDisc, 0.05, 0.01, {.level = 0}),
-      InvalidInput);
-  EXPECT_THROW(
-      move_onto_walls(scene.mesh, surface, normals, c, kRoundTheDisc, 0.05, 0.01, {.halo = -1}),
-      InvalidInput);
+  const SurfaceContext at(scene.mesh);
+  const std::vector<Contour> c = wall_contour(scene.mesh, std::nullopt);
+  EXPECT_THROW(move_onto_walls(at, c, 0, kHalo), InvalidInput);
+  EXPECT_THROW(move_onto_walls(at, c, 0.05, -1), InvalidInput);
+  EXPECT_THROW(move_onto_walls(at, c, 0.05, kHalo, {.reach = -1}), InvalidInput);
+  EXPECT_THROW(move_onto_walls(at, c, 0.05, kHalo, {.level = 0}), InvalidInput);
+  std::vector<Contour> open = c;
+  open[0].curve.closed = false;  // an open curve has no enclosed side
+  EXPECT_THROW(move_onto_walls(at, open, 0.05, kHalo), InvalidInput);
 }
 
 }  // namespace

@@ -38,9 +38,9 @@ TEST(SmoothedBoundaryScenes, SmoothingApproachOnEveryClearStep) {
     const ReliefScene scene = make_scene(find_scene(expected.scene));
     const ReliefExtraction x = extract_relief(scene.mesh, std::nullopt, scene.contours,
                                               {.method = ExtractionMethod::Smooth});
-    ASSERT_TRUE(x.failure.empty()) << expected.scene << ": " << x.failure;
+    ASSERT_FALSE(x.failure) << expected.scene << ": " << x.failure->message;
     std::vector<Curve> final;
-    for (const SnakeCurve& s : x.boundary.final) final.push_back(to_curve(s));
+    for (const Contour& s : x.boundary.final) final.push_back(to_curve(s.curve));
     const double e = scene.mean_edge_length;
     const BoundaryDistance d = boundary_distance(final, scene.boundary, 0.25 * e, e);
     const double kappa = score_labels(truth_of(scene), x.labels).kappa;
@@ -55,9 +55,10 @@ TEST(SmoothedBoundaryScenes, SmoothingApproachOnEveryClearStep) {
     // As many parts as the truth (bird-dimples: the contour in the hole under the bird's legs
     // bounds none of its own), and every evolution converged.
     EXPECT_EQ(x.relief_components, expected.parts) << expected.scene;
-    for (std::size_t i = 0; i < x.boundary.final_reports.size(); ++i) {
+    for (std::size_t i = 0; i < x.boundary.optimisation_reports.size(); ++i) {
       EXPECT_TRUE(x.boundary.coarse_reports[i].converged) << expected.scene << " contour " << i;
-      EXPECT_TRUE(x.boundary.final_reports[i].converged) << expected.scene << " contour " << i;
+      EXPECT_TRUE(x.boundary.optimisation_reports[i].converged)
+          << expected.scene << " contour " << i;
     }
     EXPECT_GE(kappa, expected.kappa) << expected.scene;
     EXPECT_GE(kappa, 0.95) << expected.scene;  // the targets
@@ -75,12 +76,14 @@ TEST(SmoothedBoundaryScenes, TheWeakStepFailsBySmoothingAndAutoFallsBackOnClassi
   const ReliefScene scene = make_scene(find_scene("lady-weak-step"));
   const ReliefExtraction x = extract_relief(scene.mesh, resolve_spots(scene.mesh, scene.spots),
                                             scene.contours, {.method = ExtractionMethod::Auto});
-  ASSERT_TRUE(x.failure.empty()) << x.failure;
+  ASSERT_FALSE(x.failure) << x.failure->message;
   ASSERT_TRUE(x.smoothing.has_value());
-  std::printf("smooth: %s\n", x.smoothing->failure.c_str());
-  EXPECT_FALSE(x.smoothing->failure.empty());
+  ASSERT_TRUE(x.smoothing->failure);
+  std::printf("smooth: %s\n", x.smoothing->failure->message.c_str());
   EXPECT_EQ(x.method, ExtractionMethod::Classify);
-  EXPECT_EQ(x.fallback, x.smoothing->failure);
+  ASSERT_TRUE(x.fallback);
+  EXPECT_EQ(x.fallback->reason, x.smoothing->failure->reason);
+  EXPECT_EQ(x.fallback->message, x.smoothing->failure->message);
   const double kappa = score_labels(truth_of(scene), x.labels).kappa;
   std::printf("auto: kappa %.3f\n", kappa);
   EXPECT_GE(kappa, 0.95);  // the classification approach's floor (relief_classification_slow_test)
@@ -107,15 +110,16 @@ TEST(SmoothedBoundaryScenes, AutoOnARoughRectangleFarFromTheRelief) {
   const SpotVertices spots = resolve_spots(scene.mesh, scene.spots);
   const ReliefExtraction x =
       extract_relief(scene.mesh, spots, rough, {.method = ExtractionMethod::Auto});
-  ASSERT_TRUE(x.failure.empty()) << x.failure;
+  ASSERT_FALSE(x.failure) << x.failure->message;
   std::vector<Curve> final;
-  for (const SnakeCurve& c : x.boundary.final) final.push_back(to_curve(c));
+  for (const Contour& c : x.boundary.final) final.push_back(to_curve(c.curve));
   const double e = scene.mean_edge_length;
   const BoundaryDistance d = boundary_distance(final, scene.boundary, 0.25 * e, e);
   const double kappa = score_labels(truth_of(scene), x.labels).kappa;
   std::printf("rough rectangle: %s (fallback: %s), final %.2f/%.2f, kappa %.3f\n",
-              x.method == ExtractionMethod::Classify ? "classify" : "smooth", x.fallback.c_str(),
-              d.predicted_to_truth.mean, d.predicted_to_truth.p95, kappa);
+              x.method == ExtractionMethod::Classify ? "classify" : "smooth",
+              x.fallback ? x.fallback->message.c_str() : "", d.predicted_to_truth.mean,
+              d.predicted_to_truth.p95, kappa);
   EXPECT_EQ(x.relief_components, 1u);
   EXPECT_GE(kappa, 0.95);  // the targets
   EXPECT_LE(d.predicted_to_truth.mean, 0.75);

@@ -34,13 +34,17 @@ struct TexturedDisc {
   }
 };
 
-const SmoothedBoundaryOptions kOptions{.texture_radius = TexturedDisc::kPeriod};
+const BoundaryOptions kOptions{.texture_radius = TexturedDisc::kPeriod};
+
+SmoothedBoundary trace(const SurfaceMesh& mesh, const std::vector<Curve>& contours,
+                       const SmoothedCoarseOptions& coarse = {}) {
+  return trace_smoothed_boundary(SurfaceContext(mesh), contours, kOptions, coarse);
+}
 
 TEST(SmoothedBoundary, FindsTheFootOfADiscOnATexturedPlane) {
   const TexturedDisc scene(0.06);
-  const SmoothedBoundary s =
-      trace_smoothed_boundary(scene.mesh, {test::circle(0.5, 0.5, 0.45, 16)}, kOptions);
-  ASSERT_TRUE(s.failure.empty()) << s.failure;
+  const SmoothedBoundary s = trace(scene.mesh, {test::circle(0.5, 0.5, 0.45, 16)});
+  ASSERT_FALSE(s.failure) << s.failure->message;
   EXPECT_EQ(s.smoothing_iterations,
             default_smoothing_iterations(TexturedDisc::kPeriod, mean_edge_length(scene.mesh)));
   EXPECT_EQ(s.smoothed.n_vertices(), scene.mesh.n_vertices());
@@ -56,19 +60,19 @@ TEST(SmoothedBoundary, FindsTheFootOfADiscOnATexturedPlane) {
   // mesh (measured: mean 0.012, worst 0.096), the final one (0.0062, 0.032; 0.0044, 0.026
   // when every turned frame was found again, docs/snakes.md).
   const double foot = TexturedDisc::kRadius + TexturedDisc::kWall;
-  const auto off_foot = [&](const SnakeCurve& snake) {
+  const auto off_foot = [&](const Contour& contour) {
     double sum = 0, worst = 0;
-    for (const ClosestPoint& p : snake.snaxels) {
+    for (const ClosestPoint& p : contour.curve.snaxels) {
       const double off = std::abs(std::hypot(p.position.x() - 0.5, p.position.y() - 0.5) - foot);
       sum += off, worst = std::max(worst, off);
     }
-    return std::pair{sum / double(snake.size()), worst};
+    return std::pair{sum / double(contour.curve.size()), worst};
   };
   EXPECT_LT(off_foot(b.coarse[0]).first, 0.02);
   EXPECT_LT(off_foot(b.final[0]).first, 0.0075);
   EXPECT_LT(off_foot(b.final[0]).second, 0.038);
   // The region the final contour bounds: measured 88 of 10,201 vertices on the wrong side.
-  const std::vector<int> region = contour_region(scene.mesh, b.final, b.sides);
+  const std::vector<int> region = contour_region(scene.mesh, b.final);
   std::size_t wrong = 0;
   for (Vertex v : scene.mesh.vertices()) {
     wrong += region[v.idx()] != int(scene.inside(scene.mesh.position(v)));
@@ -81,16 +85,17 @@ TEST(SmoothedBoundary, SaysSoWhenTheStepIsNoHigherThanTheTexture) {
   // A step no higher than the texture (0.012 against 0.02): the snake finds nothing that holds
   // it (measured: it runs out of iterations).
   const TexturedDisc weak(0.012, 0.01);
-  EXPECT_FALSE(trace_smoothed_boundary(weak.mesh, contour, kOptions).failure.empty());
+  EXPECT_TRUE(trace(weak.mesh, contour).failure);
   // No relief at all.
   const TexturedDisc flat(0, 0.01);
-  EXPECT_FALSE(trace_smoothed_boundary(flat.mesh, contour, kOptions).failure.empty());
+  EXPECT_TRUE(trace(flat.mesh, contour).failure);
   // The clear step (0.06 over 0.02) against a demand of 4 times the texture.
   const TexturedDisc clear(0.06);
-  SmoothedBoundaryOptions demanding = kOptions;
-  demanding.min_step_ratio = 4;
-  const std::string failure = trace_smoothed_boundary(clear.mesh, contour, demanding).failure;
-  EXPECT_NE(failure.find("is not 4 times higher than the texture"), std::string::npos) << failure;
+  const std::optional<Failure> failure = trace(clear.mesh, contour, {.min_step_ratio = 4}).failure;
+  ASSERT_TRUE(failure);
+  EXPECT_EQ(failure->reason, FailureReason::StepBelowTexture);
+  EXPECT_NE(failure->message.find("is not 4 times higher than the texture"), std::string::npos)
+      << failure->message;
 }
 
 TEST(SmoothedBoundary, AContourInAHoleMovesOutToItsWall) {
@@ -106,16 +111,19 @@ TEST(SmoothedBoundary, AContourInAHoleMovesOutToItsWall) {
     const double t = std::clamp(d / 0.03 + 1, 0.0, 1.0);
     p.z() = 0.06 * t * t * (3 - 2 * t);
   }
-  const SmoothedBoundary s = trace_smoothed_boundary(
-      mesh, {test::circle(0.5, 0.5, 0.45, 16), test::circle(0.5, 0.5, 0.08, 12)}, kOptions);
-  ASSERT_TRUE(s.failure.empty()) << s.failure;
-  EXPECT_EQ(s.boundary.sides, (std::vector<SnakeSide>{SnakeSide::Enclosed, SnakeSide::Outside}));
+  const SmoothedBoundary s =
+      trace(mesh, {test::circle(0.5, 0.5, 0.45, 16), test::circle(0.5, 0.5, 0.08, 12)});
+  ASSERT_FALSE(s.failure) << s.failure->message;
+  ASSERT_EQ(s.boundary.final.size(), 2u);
+  EXPECT_EQ(s.boundary.final[0].side, SnakeSide::Enclosed);
+  EXPECT_EQ(s.boundary.final[1].side, SnakeSide::Outside);
   for (std::size_t k = 0; k < 2; ++k) {
     double mean_r = 0;
-    for (const ClosestPoint& p : s.boundary.final[k].snaxels) {
+    for (const ClosestPoint& p : s.boundary.final[k].curve.snaxels) {
       mean_r += std::hypot(p.position.x() - 0.5, p.position.y() - 0.5);
     }
-    EXPECT_NEAR(mean_r / double(s.boundary.final[k].size()), k == 0 ? 0.33 : 0.12, 0.006) << k;
+    EXPECT_NEAR(mean_r / double(s.boundary.final[k].curve.size()), k == 0 ? 0.33 : 0.12, 0.006)
+        << k;
   }
 }
 
@@ -130,25 +138,25 @@ TEST(SmoothedBoundary, OpenContoursMoveTowardsTheRisingSide) {
   }
   const Curve below{.closed = false, .points = {Vec3(0, 0.15, 0), Vec3(1, 0.15, 0)}};
   const Curve above{.closed = false, .points = {Vec3(1, 0.85, 0), Vec3(0, 0.85, 0)}};
-  const SmoothedBoundary s = trace_smoothed_boundary(mesh, {below, above}, kOptions);
-  ASSERT_TRUE(s.failure.empty()) << s.failure;
+  const SmoothedBoundary s = trace(mesh, {below, above});
+  ASSERT_FALSE(s.failure) << s.failure->message;
   // Each moves up to the band's foot, y = 0.27 below and 0.73 above (measured 0.2665, 0.7337).
   for (std::size_t k = 0; k < 2; ++k) {
     double mean_y = 0;
-    for (const ClosestPoint& p : s.boundary.final[k].snaxels) mean_y += p.position.y();
-    EXPECT_NEAR(mean_y / double(s.boundary.final[k].size()), k == 0 ? 0.27 : 0.73, 0.006);
+    for (const ClosestPoint& p : s.boundary.final[k].curve.snaxels) mean_y += p.position.y();
+    EXPECT_NEAR(mean_y / double(s.boundary.final[k].curve.size()), k == 0 ? 0.27 : 0.73, 0.006);
   }
 }
 
 TEST(SmoothedBoundary, RefusesUnusableInput) {
   const TexturedDisc scene(0.06);
   const std::vector<Curve> contour{test::circle(0.5, 0.5, 0.45, 16)};
-  EXPECT_THROW(trace_smoothed_boundary(scene.mesh, {}), InvalidInput);
-  EXPECT_THROW(trace_smoothed_boundary(scene.mesh, contour, {.relief_height = -1}), InvalidInput);
-  EXPECT_THROW(trace_smoothed_boundary(scene.mesh, contour, {.smoothing_iterations = -2}),
-               InvalidInput);
-  EXPECT_THROW(trace_smoothed_boundary(scene.mesh, {test::circle(0.5, 0.5, 0.45, 2)}),
-               InvalidInput);
+  const SurfaceContext at(scene.mesh);
+  EXPECT_THROW(trace_smoothed_boundary(at, {}, {}), InvalidInput);
+  EXPECT_THROW(trace_smoothed_boundary(at, contour, {.relief_height = -1}), InvalidInput);
+  EXPECT_THROW(trace_smoothed_boundary(at, contour, {.texture_radius = -1}), InvalidInput);
+  EXPECT_THROW(trace(scene.mesh, contour, {.smoothing_iterations = -2}), InvalidInput);
+  EXPECT_THROW(trace(scene.mesh, {test::circle(0.5, 0.5, 0.45, 2)}), InvalidInput);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "reliefseg/core/errors.h"
@@ -56,8 +57,8 @@ TEST(TextureFeatures, SubsetsAreRowsAndColumnsOfTheWhole) {
   const FeatureMatrix all = texture_features(scene.mesh, {.radius = scene.texture_radius});
   const std::vector<Vertex> some = {Vertex(5), Vertex(1234), Vertex(3000)};
   const std::vector<FeatureId> ids = parse_features("F_99,F_11,F_45");
-  const FeatureMatrix part = texture_features(
-      scene.mesh, {.radius = scene.texture_radius, .features = ids, .vertices = some});
+  const FeatureMatrix part =
+      texture_features(scene.mesh, {.radius = scene.texture_radius, .features = ids}, some);
   for (std::size_t r = 0; r < some.size(); ++r) {
     for (std::size_t c = 0; c < ids.size(); ++c) {
       EXPECT_DOUBLE_EQ(part.values(Eigen::Index(r), Eigen::Index(c)),
@@ -240,7 +241,7 @@ TEST(TextureFeatures, RefusesBadOptions) {
   const SurfaceMesh plane = make_plane({.nx = 4, .ny = 4});
   EXPECT_THROW(texture_features(plane, {.radius = -1}), InvalidInput);
   EXPECT_THROW(texture_features(plane, {.bins = 1}), InvalidInput);
-  EXPECT_THROW(texture_features(plane, {.vertices = {Vertex(999)}}), InvalidInput);
+  EXPECT_THROW(texture_features(plane, {}, std::array{Vertex(999)}), InvalidInput);
 }
 
 }  // namespace

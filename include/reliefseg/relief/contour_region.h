@@ -1,43 +1,49 @@
 #pragma once
 
+#include <functional>
 #include <span>
 #include <vector>
 
-#include "reliefseg/snake/snake_evolution.h"
+#include "reliefseg/relief/contour.h"
 
 namespace reliefseg {
 
 /// Signed distance of every vertex to its nearest contour, positive on the relief side. The
 /// side of a point is that of the nearest point on the contour's segments, by the segment's
-/// direction across the curve towards `sides[k]` (the side snake k moved into), averaged over
+/// direction across the curve towards the contour's side, averaged over
 /// the two segments at a snaxel (a pseudo-normal, so points nearest a corner are placed
 /// right). Closed contours thus bound what they enclose; open ones, with the mesh boundary,
 /// the part on their side. Vertices of connected components that no contour lies on are on
 /// the background side (negative).
-/// \throw InvalidInput if there are no contours, a contour has fewer than 2 snaxels, the side
-///        count differs, or a side is Enclosed or Outside for an open contour.
+/// \throw InvalidInput if there are no contours, a contour has fewer than 2 snaxels, or a side
+///        is Enclosed or Outside for an open contour.
 VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
-                                           const std::vector<SnakeCurve>& contours,
-                                           std::span<const SnakeSide> sides);
+                                           std::span<const Contour> contours);
 
 /// The same at the vertices `at` only, in their order, by the nearest contour alone (without
 /// the rule for components: for vertices near the contours).
 std::vector<double> signed_contour_distance(const SurfaceMesh& mesh,
-                                            const std::vector<SnakeCurve>& contours,
-                                            std::span<const SnakeSide> sides,
+                                            std::span<const Contour> contours,
                                             std::span<const Vertex> at);
 
 /// The relief region the contours bound (paper 000 §4.3's output): 1 where the signed contour
 /// distance is not negative (a vertex on a contour counts as relief, as in cut_along_zero_set),
 /// 0 elsewhere. \throw InvalidInput as signed_contour_distance.
-std::vector<int> contour_region(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours,
-                                std::span<const SnakeSide> sides);
+std::vector<int> contour_region(const SurfaceMesh& mesh, std::span<const Contour> contours);
 
 /// Which contours are holes of the relief: the closed ones inside an odd number of the other
 /// closed contours (the counter of a letter, the gap between a figure's legs and the ground it
 /// stands on), whose relief lies outside them, so their snakes move outwards
 /// (SnakeSide::Outside). Nesting is tested at each contour's first snaxel, by the signed
 /// distance above. Open contours are not holes.
-std::vector<bool> hole_contours(const SurfaceMesh& mesh, const std::vector<SnakeCurve>& contours);
+std::vector<bool> hole_contours(const SurfaceMesh& mesh, std::span<const SnakeCurve> contours);
+
+/// The user's contours as snakes of `segment_length` on the surface (initial_snake,
+/// snake/snake_curve.h), each with the side its relief lies on: Outside for a hole
+/// (hole_contours), Enclosed for the other closed ones, `open_side(snake)` for an open one.
+/// \throw InvalidInput as initial_snake.
+std::vector<Contour> initial_contours(const SurfaceContext& at, std::span<const Curve> contours,
+                                      double segment_length,
+                                      const std::function<SnakeSide(const SnakeCurve&)>& open_side);
 
 }  // namespace reliefseg

@@ -1,11 +1,13 @@
 #pragma once
 
+#include <functional>
 #include <optional>
-#include <string>
+#include <span>
+#include <string_view>
 #include <vector>
 
+#include "reliefseg/relief/classified_boundary.h"
 #include "reliefseg/relief/cut_mesh.h"
-#include "reliefseg/relief/relief_boundary.h"
 #include "reliefseg/relief/relief_classification.h"
 #include "reliefseg/relief/smoothed_boundary.h"
 
@@ -20,16 +22,23 @@ enum class ExtractionMethod {
 
 struct ExtractionOptions {
   ExtractionMethod method = ExtractionMethod::Auto;
+  /// What both approaches share: h, r (for the classifier too: its own texture.radius is
+  /// not read), the contour optimisation and the move to the foot.
+  BoundaryOptions boundary;
+  /// The classifier (relief/relief_classification.h); its texture radius and progress are
+  /// the ones here.
   ClassificationOptions classification;
-  ReliefBoundaryOptions boundary;
-  SmoothedBoundaryOptions smoothing;
+  ClassifiedCoarseOptions classified;  ///< the classification approach's coarse phase
+  SmoothedCoarseOptions smoothed;      ///< the smoothing approach's coarse phase and checks
+  std::function<void(std::string_view stage)> progress;  ///< called as each stage starts
 };
 
 /// The relief cut out of its scan (paper 000's output), or why it could not be.
 struct ReliefExtraction {
   ExtractionMethod method = ExtractionMethod::Classify;  ///< the approach that gave the result
-  std::string failure;   ///< empty on success; else why there is no relief (nothing below is set)
-  std::string fallback;  ///< Auto falling back on classification: why smoothing's was not used
+  std::optional<Failure> failure;   ///< why there is no relief (nothing below is set)
+  std::optional<Failure> fallback;  ///< Auto falling back on classification: why smoothing's
+                                    ///< result was not used
   std::optional<ReliefClassification> classification;  ///< when the classification ran
   std::optional<SmoothedBoundary> smoothing;           ///< when the smoothing approach ran
   ReliefBoundary boundary;            ///< the boundary of the approach that gave the result
@@ -44,18 +53,18 @@ struct ReliefExtraction {
 
 /// Finds the relief boundary by `options.method` and cuts the relief out: Classify classifies
 /// the vertices from the spots (relief/relief_classification.h) and moves each initial
-/// contour to the relief boundary (relief/relief_boundary.h); Smooth runs
+/// contour to the relief boundary (relief/classified_boundary.h); Smooth runs
 /// relief/smoothed_boundary.h and, if its checks fail, returns the failure instead of a relief;
 /// Auto runs Smooth and falls back on Classify when spots are given and Smooth's checks fail
 /// or the region its optimised contours bound (before the move to the foot) has more
-/// connected parts than expected_components. Then
-/// the region the final contours bound (relief/contour_region.h) is cut out along them
-/// (relief/cut_mesh.h), after moving specks (regions of either side under 10 vertices, left by
-/// a contour's wiggle) to the side around them.
+/// connected parts than expected_components. Then the region the final contours bound
+/// (relief/contour_region.h) is cut out along them (relief/cut_mesh.h), after moving specks
+/// (regions of either side under 10 vertices, left by a contour's wiggle) to the side around
+/// them.
 /// \throw InvalidInput as those, if Classify has no spots, or if the region is empty (the
 ///        contours collapsed) or is the whole mesh.
 ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<SpotVertices>& spots,
-                                const std::vector<Curve>& contours,
+                                std::span<const Curve> contours,
                                 const ExtractionOptions& options = {});
 
 }  // namespace reliefseg

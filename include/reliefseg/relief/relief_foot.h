@@ -3,7 +3,7 @@
 #include <span>
 #include <vector>
 
-#include "reliefseg/snake/snake_evolution.h"
+#include "reliefseg/relief/contour.h"
 
 namespace reliefseg {
 
@@ -38,21 +38,15 @@ struct FootEstimate {
 /// relief's side is under 5% of h, or fewer than 8 bins hold 5 vertices.
 /// \throw InvalidInput if h is not positive or the options are negative, or as
 ///        signed_contour_distance.
-FootEstimate estimate_foot(const SurfaceMesh& mesh, const VertexData<Vec3>& normals,
-                           const std::vector<SnakeCurve>& contours,
-                           std::span<const SnakeSide> sides, double relief_height,
-                           const FootOptions& options = {});
+FootEstimate estimate_foot(const SurfaceContext& at, std::span<const Contour> contours,
+                           double relief_height, const FootOptions& options = {});
 
-/// Moves every snaxel `distance` across its curve away from the side its snake moved into
-/// (towards the background), in the tangent plane and back onto the surface, less where the
-/// curve bends that way more tightly (at most half the local radius, so the curve stays
-/// simple), then resamples each curve to `segment_length`.
-/// \throw InvalidInput if distance is negative or segment_length is not positive, or as
-///        snaxel_frames.
-std::vector<SnakeCurve> move_across(const SurfaceMesh& mesh, const ClosestPointQuery& surface,
-                                    const VertexData<Vec3>& normals,
-                                    const std::vector<SnakeCurve>& contours,
-                                    std::span<const SnakeSide> sides, double distance,
-                                    double segment_length);
+/// Moves every snaxel `distance` across its curve away from its contour's side (towards the
+/// background), in the tangent plane and back onto the surface, less where the curve bends
+/// that way more tightly (at most half the local radius, so the curve stays simple), then
+/// resamples each curve to the mean edge length.
+/// \throw InvalidInput if distance is negative, or as snaxel_frames.
+std::vector<Contour> move_across(const SurfaceContext& at, std::span<const Contour> contours,
+                                 double distance);
 
 }  // namespace reliefseg

@@ -2,7 +2,7 @@
 
 #include <span>
 
-#include "reliefseg/snake/snake_curve.h"
+#include "reliefseg/relief/contour.h"
 
 namespace reliefseg {
 
@@ -12,13 +12,13 @@ struct ReliefStep {
   double texture = 0;  ///< the background's relief: 2nd to 98th percentile of its offsets
 };
 
-/// Estimates the relief height h from the step across snakes lying near the relief's foot
+/// Estimates the relief height h from the step across contours lying near the relief's foot
 /// (paper 000 §4.3.2 uses h for the segment length, the planarity ball and the attraction
 /// reach), and the height of the background texture beside them (paper 000 §5: the smoothing
 /// approach needs a step higher than the texture). Around each snaxel (at most 64 per snake,
 /// evenly spread), the vertices within geodesic distance `radius` are split by their label; a
 /// least-squares plane is fitted to the background ones (its normal oriented like their vertex
-/// `normals`), the snaxel's step is the 90th or the 10th percentile of the relief vertices'
+/// normals), the snaxel's step is the 90th or the 10th percentile of the relief vertices'
 /// offsets from that plane, whichever lies farther from it (the top of a raised relief or
 /// the bottom of an engraving, rather than its wall), and its texture the
 /// spread of the background vertices' offsets (98th minus 2nd percentile). Both are medians
@@ -26,8 +26,7 @@ struct ReliefStep {
 /// plane's sagitta over `radius` biases both.
 /// \throw InvalidInput if radius is not positive, there is not one 0/1 label per vertex, or no
 ///        snaxel sees both classes.
-ReliefStep estimate_relief_step(std::span<const SnakeCurve> snakes, const SurfaceMesh& mesh,
-                                std::span<const int> labels, const VertexData<Vec3>& normals,
-                                double radius);
+ReliefStep estimate_relief_step(const SurfaceContext& at, std::span<const Contour> contours,
+                                std::span<const int> labels, double radius);
 
 }  // namespace reliefseg

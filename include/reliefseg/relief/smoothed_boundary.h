@@ -1,46 +1,45 @@
 #pragma once
 
-#include <string>
+#include <optional>
+#include <span>
 #include <vector>
 
+#include "reliefseg/relief/contour_optimisation.h"
 #include "reliefseg/relief/mesh_smoothing.h"
-#include "reliefseg/relief/relief_boundary.h"
+#include "reliefseg/relief/relief_height.h"
 
 namespace reliefseg {
 
-struct SmoothedBoundaryOptions {
+/// The smoothing approach's coarse phase (paper 000 §5) and its checks.
+struct SmoothedCoarseOptions {
   SmoothingScheme scheme = SmoothingScheme::Laplacian;
   int smoothing_iterations = 0;  ///< 0 = default_smoothing_iterations(r, mean edge length)
-  double texture_radius = 0;     ///< r, the texture's scale; 0 = 8 x mean edge length
-  double relief_height = 0;      ///< h; 0 = estimated from the step across the contours
   double coarse_segment = 0;     ///< segment length on the smoothed mesh; 0 = r / 2
   int refinements = 1;           ///< refinement phases: each halves the segment length
-  double tension = 1;            ///< weights of the smoothed mesh's energy terms
-  double bending = 0.3;
-  double deflation = 1;           ///< balanced against tension and bending (snake/energy_terms.h)
+  /// On the smoothed mesh; the deflation is balanced against tension and bending
+  /// (snake/energy_terms.h).
+  SnakeWeights weights;
   double step = 10;               ///< the step energy E_f = -sign(P) P^2 on the smoothed mesh
   int max_iterations = 400;       ///< per phase and contour
   double min_step_ratio = 1.5;    ///< fail unless h is at least this times the texture height
   double min_step_support = 0.5;  ///< fail unless this fraction of the contour lies on a step
-  /// Its contours come to the foot from the smoothed mesh, not through the classifier's halo:
-  /// the wall move's flat-halo rule is off (with it, a far rough rectangle's result on
-  /// bird-dimples comes out in one part but 6 edge lengths off at its 95th percentile, and
-  /// `auto` no longer falls back; docs/smoothing.md).
-  ContourOptimisationOptions optimisation{.wall = {.halo = 0}};
-  FootOptions foot;  ///< the optimised contours then move out to the foot (relief/relief_foot.h)
+  /// Its contours come to the foot from the smoothed mesh, not through a classifier's halo:
+  /// the paper's reach h, and the wall move's halo rule off.
+  CoarseSpread spread{.reach = 1, .halo = 0};
 };
 
 /// The relief boundary found by the smoothing approach, or why it was not.
 struct SmoothedBoundary {
   SurfaceMesh smoothed;  ///< the input, smoothed (same topology)
   int smoothing_iterations = 0;
-  std::vector<SnakeCurve> on_smoothed;  ///< the contours after the evolution on the smoothed mesh
-  /// coarse: on_smoothed mapped back onto the input; final: optimised there; the coarse
-  /// seconds include the smoothing and the evolution on the smoothed mesh.
+  std::vector<Contour> on_smoothed;  ///< the contours after the evolution on the smoothed mesh
+  /// coarse: on_smoothed mapped back onto the input; the rest as finish_boundary leaves it
+  /// (empty after a failed check before the optimisation); the coarse seconds include the
+  /// smoothing and the evolution on the smoothed mesh.
   ReliefBoundary boundary;
-  ReliefStep step;          ///< across the final contours, on the input mesh
-  double step_support = 0;  ///< fraction of the smoothed contours' snaxels on a concave step
-  std::string failure;      ///< empty when the result passed the checks; else why it failed
+  ReliefStep step;                 ///< across the final contours, on the input mesh
+  double step_support = 0;         ///< fraction of the smoothed contours' snaxels on a concave step
+  std::optional<Failure> failure;  ///< the first check that failed, if any
   double smoothing_seconds = 0;
 };
 
@@ -55,19 +54,19 @@ struct SmoothedBoundary {
 ///    concavities narrower than a coarse segment;
 /// 3. the snaxels keep their faces and barycentric coordinates on the input mesh (§5.3);
 ///    h is estimated from the step across them (relief/relief_height.h, within 2 r, the region
-///    they bound taken as relief) unless given, and they are optimised there exactly as in the
-///    classification approach (optimise_contours, then the move to the foot).
+///    they bound taken as relief) unless given, and finish_boundary optimises them there
+///    (relief/contour_optimisation.h) as for the classification approach.
 /// A closed contour moves into what it encloses, or outwards if it is a hole
 /// (relief/contour_region.h); an open one towards the side that rises.
-/// Checks, the first to fail named in `failure`: the contours collapsed (their region holds
-/// no vertex); a phase on the smoothed mesh ran out of iterations (nothing held the snake);
-/// fewer than min_step_support of the smoothed contours' snaxels lie on a concave
-/// step (P at least a quarter of its 99th percentile): no step survived the smoothing; the
-/// region is not raised; the step across the final contours is under min_step_ratio times the
-/// texture beside them (the step is no higher than the texture).
-/// \throw InvalidInput for an unusable contour (snake/snake_curve.h) or option.
-SmoothedBoundary trace_smoothed_boundary(const SurfaceMesh& mesh,
-                                         const std::vector<Curve>& contours,
-                                         const SmoothedBoundaryOptions& options = {});
+/// Checks, the first to fail in `failure`: the contours collapsed (their region holds no
+/// vertex) or enclose the whole mesh; a phase on the smoothed mesh ran out of iterations
+/// (nothing held the snake); fewer than min_step_support of the smoothed contours' snaxels lie
+/// on a concave step (P at least a quarter of its 99th percentile): no step survived the
+/// smoothing; no snaxel sees both sides; the region is not raised; the step across the final
+/// contours is under min_step_ratio times the texture beside them.
+/// \throw InvalidInput for an unusable contour (snake/snake_curve.h) or a negative option.
+SmoothedBoundary trace_smoothed_boundary(const SurfaceContext& at, std::span<const Curve> contours,
+                                         const BoundaryOptions& options,
+                                         const SmoothedCoarseOptions& coarse = {});
 
 }  // namespace reliefseg

@@ -8,6 +8,14 @@
 
 namespace reliefseg {
 
+/// Weights of a snake's internal terms, tension E_t and bending E_b, and of its deflation E_d
+/// (paper 000 §4.3; the terms below).
+struct SnakeWeights {
+  double tension = 1;
+  double bending = 0.3;
+  double deflation = 1;
+};
+
 /// Where a snaxel stands: the unit surface normal (interpolated vertex normals) and the unit
 /// direction across the curve, in the tangent plane, towards the side the snake moves into;
 /// zero where the curve has no tangent.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,12 +48,14 @@ std::vector<FeatureId> all_features();
 std::vector<FeatureId> parse_features(std::string_view list);
 
 struct TextureFeatureOptions {
-  double radius = 0;  ///< largest ball radius r in model units; 0 = 8 x mean edge length
+  double radius = 0;  ///< largest ball radius r in model units; 0 = default_texture_radius
   int bins = 32;      ///< histogram bins B (eq. 3)
   Neighbourhood neighbourhood = Neighbourhood::Geodesic;
   std::vector<FeatureId> features;  ///< empty = all 81
-  std::vector<Vertex> vertices;     ///< empty = every vertex
 };
+
+/// The texture radius r where none is given: 8 mean edge lengths.
+double default_texture_radius(const SurfaceMesh& mesh);
 
 /// Values of the requested features at the requested vertices.
 struct FeatureMatrix {
@@ -71,6 +74,10 @@ struct FeatureMatrix {
 /// per vertex serves all three radii; vertices run in parallel (OpenMP).
 /// \throw InvalidInput for a mesh without faces, a non-positive radius or bin count, or a vertex
 ///        out of range.
+FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOptions& options,
+                               std::span<const Vertex> at);
+
+/// The same at every vertex.
 FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOptions& options = {});
 
 }  // namespace reliefseg

@@ -4,9 +4,11 @@
 
 namespace reliefseg::detail {
 
+using Clock = std::chrono::steady_clock;
+
 /// Seconds since `start`.
-inline double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+inline double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 }  // namespace reliefseg::detail

@@ -1,4 +1,4 @@
-#include "reliefseg/relief/relief_boundary.h"
+#include "reliefseg/relief/classified_boundary.h"
 
 #include <gtest/gtest.h>
 
@@ -26,10 +26,17 @@ struct DiscRelief {
   }
 };
 
-TEST(ReliefBoundary, TwoPhasesFindTheFootOfARaisedDisc) {
+/// trace_classified_boundary with r = 0.08 (the texture radius) unless given.
+ReliefBoundary trace(const SurfaceMesh& mesh, std::span<const int> labels,
+                     const std::vector<Curve>& contours, BoundaryOptions options = {},
+                     const ClassifiedCoarseOptions& coarse = {}) {
+  if (options.texture_radius == 0) options.texture_radius = 0.08;
+  return trace_classified_boundary(SurfaceContext(mesh), labels, contours, options, coarse);
+}
+
+TEST(ClassifiedBoundary, TwoPhasesFindTheFootOfARaisedDisc) {
   const DiscRelief scene;
-  const ReliefBoundary b =
-      trace_relief_boundary(scene.mesh, scene.labels, 0.08, {test::circle(0.5, 0.5, 0.45, 16)});
+  const ReliefBoundary b = trace(scene.mesh, scene.labels, {test::circle(0.5, 0.5, 0.45, 16)});
   ASSERT_EQ(b.final.size(), 1u);
   EXPECT_TRUE(b.height_estimated);
   EXPECT_NEAR(b.relief_height, DiscRelief::kHeight, 0.1 * DiscRelief::kHeight);
@@ -39,20 +46,20 @@ TEST(ReliefBoundary, TwoPhasesFindTheFootOfARaisedDisc) {
   // paper's balls of radius h), 1.5 at most.
   const double foot = DiscRelief::kRadius + DiscRelief::kWall;
   double sum = 0;
-  for (const ClosestPoint& s : b.final[0].snaxels) {
+  for (const ClosestPoint& s : b.final[0].curve.snaxels) {
     const double off = std::abs(std::hypot(s.position.x() - 0.5, s.position.y() - 0.5) - foot);
     EXPECT_LT(off, 0.015);
     sum += off;
   }
-  EXPECT_LT(sum / double(b.final[0].size()), 0.003);
+  EXPECT_LT(sum / double(b.final[0].curve.size()), 0.003);
   // A given height is used as it is.
-  const ReliefBoundary given = trace_relief_boundary(
-      scene.mesh, scene.labels, 0.08, {test::circle(0.5, 0.5, 0.45, 16)}, {.relief_height = 0.05});
+  const ReliefBoundary given =
+      trace(scene.mesh, scene.labels, {test::circle(0.5, 0.5, 0.45, 16)}, {.relief_height = 0.05});
   EXPECT_FALSE(given.height_estimated);
   EXPECT_DOUBLE_EQ(given.relief_height, 0.05);
 }
 
-TEST(ReliefBoundary, OptimisationReachesTheFootAcrossAHaloOfFalseRelief) {
+TEST(ClassifiedBoundary, OptimisationReachesTheFootAcrossAHaloOfFalseRelief) {
   // Labels 1.5 h too wide all round, as the classifier's halo on vase-bird: the coarse snake
   // stops 1.5 h outside the foot. The default reach (2 h) brings it to the foot; the paper's
   // h leaves it in the halo.
@@ -63,28 +70,27 @@ TEST(ReliefBoundary, OptimisationReachesTheFootAcrossAHaloOfFalseRelief) {
     scene.labels[v.idx()] = std::hypot(p.x() - 0.5, p.y() - 0.5) < foot + 1.5 * DiscRelief::kHeight;
   }
   auto mean_offset = [&](double reach) {
-    ReliefBoundaryOptions options{.relief_height = DiscRelief::kHeight};
-    options.optimisation.reach = reach;
-    const ReliefBoundary b = trace_relief_boundary(scene.mesh, scene.labels, 0.08,
-                                                   {test::circle(0.5, 0.5, 0.45, 16)}, options);
+    ClassifiedCoarseOptions coarse;
+    coarse.spread.reach = reach;
+    const ReliefBoundary b = trace(scene.mesh, scene.labels, {test::circle(0.5, 0.5, 0.45, 16)},
+                                   {.relief_height = DiscRelief::kHeight}, coarse);
     double sum = 0;
-    for (const ClosestPoint& s : b.final[0].snaxels) {
+    for (const ClosestPoint& s : b.final[0].curve.snaxels) {
       sum += std::abs(std::hypot(s.position.x() - 0.5, s.position.y() - 0.5) - foot);
     }
-    return sum / double(b.final[0].size());
+    return sum / double(b.final[0].curve.size());
   };
-  EXPECT_EQ(ReliefBoundaryOptions{}.optimisation.reach, 2);
+  EXPECT_EQ(ClassifiedCoarseOptions{}.spread.reach, 2);
   EXPECT_LT(mean_offset(2), 0.01);
   EXPECT_GT(mean_offset(1), 0.05);
   EXPECT_THROW(mean_offset(0), InvalidInput);
-  ReliefBoundaryOptions no_ball;
+  BoundaryOptions no_ball;
   no_ball.optimisation.ball = 0;
-  EXPECT_THROW(trace_relief_boundary(scene.mesh, scene.labels, 0.08,
-                                     {test::circle(0.5, 0.5, 0.45, 16)}, no_ball),
+  EXPECT_THROW(trace(scene.mesh, scene.labels, {test::circle(0.5, 0.5, 0.45, 16)}, no_ball),
                InvalidInput);
 }
 
-TEST(ReliefBoundary, AContourInAHoleFilledWithReliefLabelsIsLeftToTheOptimisation) {
+TEST(ClassifiedBoundary, AContourInAHoleFilledWithReliefLabelsIsLeftToTheOptimisation) {
   // A raised ring, its hole (foot at radius 0.07) labelled relief as the classifier's halo
   // fills narrow holes. The hole's contour has no label edge to move out to: left to the
   // coarse phase it would run out over the ring.
@@ -96,39 +102,41 @@ TEST(ReliefBoundary, AContourInAHoleFilledWithReliefLabelsIsLeftToTheOptimisatio
     const double t = std::clamp((r - kHoleFoot) / kWall, 0.0, 1.0);
     p.z() = std::min(p.z(), DiscRelief::kHeight * t * t * (3 - 2 * t));
   }
-  const ReliefBoundary b =
-      trace_relief_boundary(scene.mesh, scene.labels, 0.08,
-                            {test::circle(0.5, 0.5, 0.45, 16), test::circle(0.5, 0.5, 0.04, 8)},
-                            {.relief_height = DiscRelief::kHeight});
+  const ReliefBoundary b = trace(
+      scene.mesh, scene.labels, {test::circle(0.5, 0.5, 0.45, 16), test::circle(0.5, 0.5, 0.04, 8)},
+      {.relief_height = DiscRelief::kHeight});
   ASSERT_EQ(b.final.size(), 2u);
-  EXPECT_EQ(b.sides[1], SnakeSide::Outside);
+  EXPECT_EQ(b.final[1].side, SnakeSide::Outside);
   EXPECT_EQ(b.coarse_reports[1].iterations, 0);
   double sum = 0;
-  for (const ClosestPoint& s : b.final[1].snaxels) {
+  for (const ClosestPoint& s : b.final[1].curve.snaxels) {
     sum += std::abs(std::hypot(s.position.x() - 0.5, s.position.y() - 0.5) - kHoleFoot);
   }
-  EXPECT_LT(sum / double(b.final[1].size()), 0.015);
+  EXPECT_LT(sum / double(b.final[1].curve.size()), 0.015);
 }
 
-TEST(ReliefBoundary, RefusesUnusableInput) {
+TEST(ClassifiedBoundary, RefusesUnusableInput) {
   const DiscRelief scene;
   const std::vector<Curve> contour{test::circle(0.5, 0.5, 0.45, 16)};
-  EXPECT_THROW(trace_relief_boundary(scene.mesh, scene.labels, 0.08, {}), InvalidInput);
-  EXPECT_THROW(trace_relief_boundary(scene.mesh, scene.labels, 0, contour), InvalidInput);
-  EXPECT_THROW(trace_relief_boundary(scene.mesh, std::vector<int>{0, 1}, 0.08, contour),
-               InvalidInput);
-  EXPECT_THROW(
-      trace_relief_boundary(scene.mesh, scene.labels, 0.08, contour, {.relief_height = -1}),
-      InvalidInput);
+  EXPECT_THROW(trace(scene.mesh, scene.labels, {}), InvalidInput);
+  EXPECT_THROW(trace(scene.mesh, scene.labels, contour, {.texture_radius = -1}), InvalidInput);
+  EXPECT_THROW(trace(scene.mesh, std::vector<int>{0, 1}, contour), InvalidInput);
+  EXPECT_THROW(trace(scene.mesh, scene.labels, contour, {.relief_height = -1}), InvalidInput);
   // A contour across the disc (its lower arc on the relief): refused, whatever h.
   for (double h : {0.0, DiscRelief::kHeight}) {
-    EXPECT_THROW(trace_relief_boundary(scene.mesh, scene.labels, 0.08,
-                                       {test::circle(0.5, 0.75, 0.2, 16)}, {.relief_height = h}),
-                 InvalidInput);
+    EXPECT_THROW(
+        trace(scene.mesh, scene.labels, {test::circle(0.5, 0.75, 0.2, 16)}, {.relief_height = h}),
+        InvalidInput);
   }
-  // Nothing but background: no step to measure.
+  // Nothing but background: no step to measure, and the message names the parameter to give.
   const std::vector<int> background(scene.mesh.n_vertices(), 0);
-  EXPECT_THROW(trace_relief_boundary(scene.mesh, background, 0.08, contour), InvalidInput);
+  try {
+    trace(scene.mesh, background, contour);
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("give the relief height h"), std::string::npos);
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << "a CLI flag";
+  }
 }
 
 }  // namespace
