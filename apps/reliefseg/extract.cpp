@@ -149,6 +149,43 @@ void add_smoothing_options(CLI::App& command, SmoothedCoarseOptions& options) {
       ->default_str("laplacian");
 }
 
+/// Reads the inputs, extracts the relief, writes the outputs and says what came of it.
+void run(const ExtractCommand& c, const GlobalOptions& global) {
+  const auto start = std::chrono::steady_clock::now();
+  ProgressBar progress(global, 9);
+  progress.stage("reading " + c.mesh);
+  const BuiltMesh built = read_mesh(c.mesh);
+  if (c.spots.empty() && c.options.method == ExtractionMethod::Classify) {
+    throw InvalidInput("extract --method classify needs --spots (or try --method smooth)");
+  }
+  std::optional<SpotVertices> spots;
+  if (!c.spots.empty()) spots = resolve_spots(built.mesh, read_spots(c.spots));
+  const std::vector<Curve> contours = read_curves(c.contour);
+  check_curves(ClosestPointQuery(built.mesh), contours);
+  ExtractionOptions options = c.options;
+  options.boundary.texture_radius = options.classification.texture.radius;
+  options.progress = [&](std::string_view s) { progress.stage(std::string(s)); };
+  const ReliefExtraction x = extract_relief(built.mesh, spots, contours, options);
+  progress.stage("writing " + c.out);
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const nlohmann::json json = report(c, built.mesh, x, total);
+  write_outputs(c, built, x, json);
+  if (x.failure) {
+    throw NoResult(fmt::format("{}: no relief written (report in {})", x.failure->message, c.out));
+  }
+  if (x.fallback) {
+    spdlog::warn("smoothing failed ({}); used classification", x.fallback->message);
+  }
+  for (const auto& problem : json["problems"]) spdlog::warn("{}", problem.get<std::string>());
+  spdlog::info(
+      "relief ({}): {} of {} vertices, {} faces after the cut; h = {:.3g}{}; {:.1f} s; "
+      "written to {}",
+      name_of(x.method), std::count(x.labels.begin(), x.labels.end(), 1), x.labels.size(),
+      x.cut.relief.mesh.n_faces(), x.boundary.relief_height,
+      x.boundary.height_estimated ? " (estimated)" : "", total, c.out);
+}
+
 }  // namespace
 
 void register_extract(CLI::App& app, const GlobalOptions& global) {
@@ -193,42 +230,7 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       ->capture_default_str();
   add_smoothing_options(*command, c->options.smoothed);
   add_classifier_options(*command, c->options.classification);
-  command->callback([c, &global] {
-    const auto start = std::chrono::steady_clock::now();
-    ProgressBar progress(global, 9);
-    progress.stage("reading " + c->mesh);
-    const BuiltMesh built = read_mesh(c->mesh);
-    if (c->spots.empty() && c->options.method == ExtractionMethod::Classify) {
-      throw InvalidInput("extract --method classify needs --spots (or try --method smooth)");
-    }
-    std::optional<SpotVertices> spots;
-    if (!c->spots.empty()) spots = resolve_spots(built.mesh, read_spots(c->spots));
-    const std::vector<Curve> contours = read_curves(c->contour);
-    check_curves(ClosestPointQuery(built.mesh), contours);
-    ExtractionOptions options = c->options;
-    options.boundary.texture_radius = options.classification.texture.radius;
-    options.progress = [&](std::string_view s) { progress.stage(std::string(s)); };
-    const ReliefExtraction x = extract_relief(built.mesh, spots, contours, options);
-    progress.stage("writing " + c->out);
-    const double total =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const nlohmann::json json = report(*c, built.mesh, x, total);
-    write_outputs(*c, built, x, json);
-    if (x.failure) {
-      throw NoResult(
-          fmt::format("{}: no relief written (report in {})", x.failure->message, c->out));
-    }
-    if (x.fallback) {
-      spdlog::warn("smoothing failed ({}); used classification", x.fallback->message);
-    }
-    for (const auto& problem : json["problems"]) spdlog::warn("{}", problem.get<std::string>());
-    spdlog::info(
-        "relief ({}): {} of {} vertices, {} faces after the cut; h = {:.3g}{}; {:.1f} s; "
-        "written to {}",
-        name_of(x.method), std::count(x.labels.begin(), x.labels.end(), 1), x.labels.size(),
-        x.cut.relief.mesh.n_faces(), x.boundary.relief_height,
-        x.boundary.height_estimated ? " (estimated)" : "", total, c->out);
-  });
+  command->callback([c, &global] { run(*c, global); });
 }
 
 }  // namespace reliefseg::cli

@@ -3,9 +3,7 @@
 namespace reliefseg {
 
 Vec3 position(const SurfaceMesh& mesh, const SurfacePoint& point) {
-  const auto [a, b, c] = mesh.face_vertices(point.face);
-  return point.bary[0] * mesh.position(a) + point.bary[1] * mesh.position(b) +
-         point.bary[2] * mesh.position(c);
+  return interpolate(mesh, mesh.positions(), point);
 }
 
 Vertex nearest_vertex(const SurfaceMesh& mesh, const SurfacePoint& point) {

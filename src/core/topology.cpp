@@ -50,6 +50,33 @@ Regions label_regions(const SurfaceMesh& mesh, std::span<const int> labels) {
   return result;
 }
 
+FaceRegions label_face_regions(const SurfaceMesh& mesh, std::span<const int> labels) {
+  if (labels.size() != mesh.n_faces()) {
+    throw InvalidInput(
+        fmt::format("{} labels for a mesh of {} faces", labels.size(), mesh.n_faces()));
+  }
+  FaceRegions result{.face_region = FaceData<Index>(mesh, kInvalidIndex)};
+  std::vector<Face> stack;
+  for (Face seed : mesh.faces()) {
+    if (result.face_region[seed] != kInvalidIndex) continue;
+    const Index id = result.count++;
+    result.face_region[seed] = id;
+    stack.push_back(seed);
+    while (!stack.empty()) {
+      const Face f = stack.back();
+      stack.pop_back();
+      for (Face g : mesh.face_neighbours(f)) {
+        if (!g.is_valid() || result.face_region[g] != kInvalidIndex ||
+            labels[g.idx()] != labels[f.idx()])
+          continue;
+        result.face_region[g] = id;
+        stack.push_back(g);
+      }
+    }
+  }
+  return result;
+}
+
 Components connected_components(const SurfaceMesh& mesh) {
   Regions regions = label_regions(mesh, std::vector<int>(mesh.n_vertices(), 0));
   Components result{.vertex_component = std::move(regions.vertex_region),

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/topology.h"
 
 namespace reliefseg {
 
@@ -301,29 +302,11 @@ class Smoother {
 /// it shares most edges with (islands a relabelled band may leave, or the mapping to the input).
 /// Returns the faces moved.
 std::size_t merge_islands(const SurfaceMesh& mesh, std::vector<int>& labels) {
-  std::vector<Index> piece(mesh.n_faces(), kInvalidIndex);
-  std::vector<std::size_t> size;
-  std::vector<int> label_of;
-  std::vector<Face> stack;
-  for (const Face start : mesh.faces()) {
-    if (piece[start.idx()] != kInvalidIndex) continue;
-    const Index id = Index(size.size());
-    size.push_back(0);
-    label_of.push_back(labels[start.idx()]);
-    piece[start.idx()] = id;
-    stack.assign({start});
-    while (!stack.empty()) {
-      const Face f = stack.back();
-      stack.pop_back();
-      ++size[id];
-      for (const Face g : mesh.face_neighbours(f)) {
-        if (g.is_valid() && piece[g.idx()] == kInvalidIndex && labels[g.idx()] == label_of[id]) {
-          piece[g.idx()] = id;
-          stack.push_back(g);
-        }
-      }
-    }
-  }
+  const FaceRegions pieces = label_face_regions(mesh, labels);
+  const FaceData<Index>& piece = pieces.face_region;
+  std::vector<std::size_t> size(pieces.count, 0);
+  std::vector<int> label_of(pieces.count);
+  for (const Face f : mesh.faces()) ++size[piece[f]], label_of[piece[f]] = labels[f.idx()];
   std::map<int, Index> largest;
   for (Index id = 0; id < Index(size.size()); ++id) {
     const auto [it, fresh] = largest.try_emplace(label_of[id], id);
@@ -337,7 +320,7 @@ std::size_t merge_islands(const SurfaceMesh& mesh, std::vector<int>& labels) {
   std::sort(islands.begin(), islands.end(), [&](Index x, Index y) { return size[x] < size[y]; });
   std::vector<std::vector<Face>> faces(size.size());
   for (const Face f : mesh.faces()) {
-    if (largest[label_of[piece[f.idx()]]] != piece[f.idx()]) faces[piece[f.idx()]].push_back(f);
+    if (largest[label_of[piece[f]]] != piece[f]) faces[piece[f]].push_back(f);
   }
   std::size_t moved = 0;
   for (const Index id : islands) {

@@ -35,8 +35,7 @@ void two_ring(const SurfaceMesh& mesh, Vertex v, std::vector<Vertex>& ring,
 }  // namespace
 
 Vec6 FsEmbedding::point(const SurfaceMesh& mesh, const SurfacePoint& p) const {
-  const auto [a, b, c] = mesh.face_vertices(p.face);
-  return p.bary[0] * points[a] + p.bary[1] * points[b] + p.bary[2] * points[c];
+  return interpolate(mesh, points, p);
 }
 
 Vec6 FsEmbedding::point(const Vec3& position, const Vec3& normal) const {

@@ -68,14 +68,6 @@ double DeflationEnergy::energy(const SnaxelContext& at, const ClosestPoint& cand
   return -(1 + boost_) * inward_displacement(at, candidate);
 }
 
-double interpolate(const SurfaceMesh& mesh, const VertexData<double>& field,
-                   const SurfacePoint& point) {
-  const auto corners = mesh.face_vertices(point.face);
-  double value = 0;
-  for (int k = 0; k < 3; ++k) value += point.bary[k] * field[corners[std::size_t(k)]];
-  return value;
-}
-
 double FieldEnergy::energy(const SnaxelContext&, const ClosestPoint& candidate) const {
   return interpolate(mesh_, field_, candidate.point);
 }

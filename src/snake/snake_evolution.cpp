@@ -22,10 +22,7 @@ constexpr double kRefreshCosine = 0.9995;
 
 Vec3 interpolated_normal(const SurfaceMesh& mesh, const VertexData<Vec3>& normals,
                          const SurfacePoint& p) {
-  const auto corners = mesh.face_vertices(p.face);
-  Vec3 n = Vec3::Zero();
-  for (int k = 0; k < 3; ++k) n += p.bary[k] * normals[corners[std::size_t(k)]];
-  return n.normalized();
+  return interpolate(mesh, normals, p).normalized();
 }
 
 /// Distance between segments pq and rs (Ericson, Real-Time Collision Detection, §5.1.9).

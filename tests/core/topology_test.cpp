@@ -55,5 +55,31 @@ TEST(Topology, LabelRegionsSplitAtLabelChanges) {
   EXPECT_THROW(label_regions(plane, std::vector<int>{0}), InvalidInput);
 }
 
+TEST(Topology, FaceRegionsSplitAtLabelChangesAndFollowTheFaceOrder) {
+  const SurfaceMesh plane = make_plane({.nx = 10, .ny = 10});
+  // A disc of faces labelled 1 inside a ring labelled 0, and a corner labelled 1 apart from
+  // it: three regions, ids in the order of each region's first face.
+  std::vector<int> labels;
+  for (Face f : plane.faces()) {
+    const auto [a, b, c] = plane.face_vertices(f);
+    const Vec3 centroid = (plane.position(a) + plane.position(b) + plane.position(c)) / 3;
+    labels.push_back((centroid - Vec3(0.5, 0.5, 0)).norm() < 0.25 ||
+                     (centroid.x() > 0.85 && centroid.y() > 0.85));
+  }
+  const FaceRegions regions = label_face_regions(plane, labels);
+  EXPECT_EQ(regions.count, 3u);
+  Index seen = 0;  // ids first met in face order count up
+  for (Face f : plane.faces()) {
+    if (regions.face_region[f] == seen) ++seen;
+    EXPECT_LT(regions.face_region[f], seen);
+    for (Face g : plane.face_neighbours(f)) {
+      if (!g.is_valid()) continue;
+      EXPECT_EQ(regions.face_region[f] == regions.face_region[g],
+                labels[f.idx()] == labels[g.idx()]);
+    }
+  }
+  EXPECT_THROW(label_face_regions(plane, std::vector<int>{0}), InvalidInput);
+}
+
 }  // namespace
 }  // namespace reliefseg

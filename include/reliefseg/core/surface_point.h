@@ -12,6 +12,14 @@ struct SurfacePoint {
   Vec3 bary = Vec3(1, 0, 0);
 };
 
+/// A per-vertex value interpolated linearly at a surface point: the barycentric combination of
+/// its face's corner values.
+template <typename T>
+T interpolate(const SurfaceMesh& mesh, const VertexData<T>& values, const SurfacePoint& point) {
+  const auto [a, b, c] = mesh.face_vertices(point.face);
+  return T(point.bary[0] * values[a] + point.bary[1] * values[b] + point.bary[2] * values[c]);
+}
+
 /// The point in R^3.
 Vec3 position(const SurfaceMesh& mesh, const SurfacePoint& point);
 

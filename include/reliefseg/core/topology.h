@@ -27,4 +27,13 @@ struct Regions {
 /// \throw InvalidInput if there is not one label per vertex.
 Regions label_regions(const SurfaceMesh& mesh, std::span<const int> labels);
 
+/// Connected regions of equal label over faces: faces joined by edges whose two faces carry
+/// the same label. Region ids follow the faces' order of their first face.
+struct FaceRegions {
+  FaceData<Index> face_region;  ///< 0 .. count-1
+  Index count = 0;
+};
+/// \throw InvalidInput if there is not one label per face.
+FaceRegions label_face_regions(const SurfaceMesh& mesh, std::span<const int> labels);
+
 }  // namespace reliefseg

@@ -141,10 +141,6 @@ class AttractionEnergy : public EnergyTerm {
   std::vector<Pull> pulls_;  // per snaxel
 };
 
-/// A per-vertex field interpolated at a surface point.
-double interpolate(const SurfaceMesh& mesh, const VertexData<double>& field,
-                   const SurfacePoint& point);
-
 /// The per-vertex field of eq. 14 from 0/1 classification labels: 0.5 for relief, -0.5 for
 /// background. \throw InvalidInput if there is not one 0/1 label per vertex.
 VertexData<double> classification_energy(const SurfaceMesh& mesh, std::span<const int> labels);
