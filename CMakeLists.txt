@@ -57,9 +57,30 @@ set(RELIEFSEG_READER_SOURCES
   src/core/io/ply.cpp
   src/core/io/stl.cpp
 )
+# One static library per module, each linking the modules it builds on, in the layering order
+# of CONVENTIONS.md (core, texture, learn, snake, relief, parts, eval, synth): a call into a
+# module above fails to link, and reliefseg_layering (cmake/check_layering.cmake) fails the
+# build on an include of one. src/ is the modules' private include directory (detail/: core's
+# internal helpers, shared by the modules). Each compiles as unity translation units of 8
+# sources (half the compile time of one per source, in Release and in the sanitizer build).
+function(reliefseg_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;USES")
+  add_library(reliefseg_${name} STATIC ${arg_SOURCES})
+  target_include_directories(reliefseg_${name} PUBLIC include PRIVATE src)
+  target_link_libraries(reliefseg_${name} PUBLIC ${arg_USES}
+    PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+  target_compile_options(reliefseg_${name} PRIVATE ${RELIEFSEG_WARNINGS})
+  set_target_properties(reliefseg_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  add_dependencies(reliefseg_${name} reliefseg_layering)
+endfunction()
+add_custom_target(reliefseg_layering
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake
+  COMMENT "Checking the module layering")
+
 # The core: mesh, I/O, geometry, spatial search, geodesics.
-add_library(reliefseg_core STATIC
+reliefseg_module(core USES Eigen3::Eigen fmt::fmt SOURCES
   ${RELIEFSEG_READER_SOURCES}
+  src/core/editable_mesh.cpp
   src/core/geometry.cpp
   src/core/topology.cpp
   src/core/surface_point.cpp
@@ -72,26 +93,29 @@ add_library(reliefseg_core STATIC
   src/core/label_io.cpp
   src/core/npy.cpp
 )
-target_include_directories(reliefseg_core PUBLIC include)
-target_link_libraries(reliefseg_core PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
-target_compile_options(reliefseg_core PRIVATE ${RELIEFSEG_WARNINGS})
-
-add_library(reliefseg STATIC
+reliefseg_module(texture USES reliefseg_core SOURCES
   src/texture/local_properties.cpp
   src/texture/neighbourhoods.cpp
   src/texture/ball_statistics.cpp
   src/texture/texture_features.cpp
+)
+reliefseg_module(learn USES reliefseg_core SOURCES
   src/learn/confusion_matrix.cpp
   src/learn/feature_scaling.cpp
   src/learn/svm_classifier.cpp
   src/learn/cross_validation.cpp
   src/learn/feature_selection.cpp
   src/learn/svm_grid_search.cpp
+)
+target_link_libraries(reliefseg_learn PRIVATE ${LIBSVM_LIBRARY})
+target_include_directories(reliefseg_learn SYSTEM PRIVATE ${LIBSVM_INCLUDE_DIR})
+reliefseg_module(snake USES reliefseg_core SOURCES
   src/snake/pinch_split.cpp
   src/snake/snake_curve.cpp
   src/snake/energy_terms.cpp
   src/snake/snake_evolution.cpp
+)
+reliefseg_module(relief USES reliefseg_texture reliefseg_learn reliefseg_snake SOURCES
   src/relief/training_samples.cpp
   src/relief/relief_classification.cpp
   src/relief/feature_kappa_table.cpp
@@ -107,7 +131,8 @@ add_library(reliefseg STATIC
   src/relief/classified_boundary.cpp
   src/relief/cut_mesh.cpp
   src/relief/relief_extraction.cpp
-  src/parts/editable_mesh.cpp
+)
+reliefseg_module(parts USES reliefseg_texture SOURCES
   src/parts/input_surface.cpp
   src/parts/fs_embedding.cpp
   src/parts/fs_remeshing.cpp
@@ -118,10 +143,14 @@ add_library(reliefseg STATIC
   src/parts/kmeans_segmentation.cpp
   src/parts/boundary_smoothing.cpp
   src/parts/partition.cpp
+)
+reliefseg_module(eval USES reliefseg_learn SOURCES
   src/eval/label_scores.cpp
   src/eval/boundary_distance.cpp
   src/eval/part_scores.cpp
   src/eval/psb_dataset.cpp
+)
+reliefseg_module(synth USES reliefseg_core SOURCES
   src/synth/primitives.cpp
   src/synth/shapes.cpp
   src/synth/textures.cpp
@@ -130,18 +159,14 @@ add_library(reliefseg STATIC
   src/synth/grooved_letters.cpp
   src/synth/texture_bands.cpp
 )
-# The libraries compile as unity translation units of 8 sources (half the compile time of one
-# per source, in Release and in the sanitizer build). Two sources stay alone: a private type in
-# a member (GCC's subobject-linkage warning) and a constant of the same name as
-# kmeans_segmentation.cpp's.
-set_target_properties(reliefseg_core reliefseg PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+# Two sources stay out of the unity units: a private type in a member (GCC's subobject-linkage
+# warning) and a constant of the same name as kmeans_segmentation.cpp's.
 set_source_files_properties(src/core/heat_geodesics.cpp src/parts/boundary_smoothing.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-
-target_link_libraries(reliefseg PUBLIC reliefseg_core
-  PRIVATE nanoflann::nanoflann nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX ${LIBSVM_LIBRARY})
-target_include_directories(reliefseg SYSTEM PRIVATE ${LIBSVM_INCLUDE_DIR})
-target_compile_options(reliefseg PRIVATE ${RELIEFSEG_WARNINGS})
+# The whole library.
+add_library(reliefseg INTERFACE)
+target_link_libraries(reliefseg INTERFACE reliefseg_core reliefseg_texture reliefseg_learn
+  reliefseg_snake reliefseg_relief reliefseg_parts reliefseg_eval reliefseg_synth)
 
 add_executable(reliefseg_cli
   apps/reliefseg/main.cpp

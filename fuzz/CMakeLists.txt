@@ -2,7 +2,8 @@
 # from the top-level options.
 list(TRANSFORM RELIEFSEG_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE readers)
 add_library(reliefseg_readers STATIC ${readers})
-target_include_directories(reliefseg_readers PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(reliefseg_readers PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(reliefseg_readers PUBLIC Eigen3::Eigen fmt::fmt PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(reliefseg_readers PRIVATE ${RELIEFSEG_WARNINGS})
 foreach(format Off Obj Ply Stl)

@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 
 add_executable(reliefseg_tests
   core/surface_mesh_test.cpp
+  core/editable_mesh_test.cpp
   core/mesh_builder_test.cpp
   core/geometry_test.cpp
   core/topology_test.cpp
@@ -70,6 +71,14 @@ include(GoogleTest)
 # instead of spinning for the CPU the other test needs (16% less wall time for a pair of slow tests).
 set(RELIEFSEG_TEST_ENVIRONMENT OMP_WAIT_POLICY=passive)
 gtest_discover_tests(reliefseg_tests PROPERTIES ENVIRONMENT ${RELIEFSEG_TEST_ENVIRONMENT})
+
+# The layering check (cmake/check_layering.cmake, run on every build) refuses an upward
+# include: a fixture tree whose core header includes relief.
+add_test(NAME Layering.RefusesAnUpwardInclude
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data/layering
+          -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(Layering.RefusesAnUpwardInclude PROPERTIES
+  PASS_REGULAR_EXPRESSION "include/reliefseg/core/upward.h: core includes relief, a module above it")
 
 # End-to-end checks that take tens of seconds: label "slow", run by `make test`, left out of the
 # sanitizer build.

@@ -20,6 +20,11 @@ inline std::map<std::string, std::size_t> shared_mesh_folders() {
   return {{"meshes", 6}, {"psb-dev", 19}, {"psb-train", 129}, {"shrec18-dev", 2}};
 }
 
+/// V - E + F.
+inline long euler_characteristic(const SurfaceMesh& mesh) {
+  return long(mesh.n_vertices()) - long(mesh.n_edges()) + long(mesh.n_faces());
+}
+
 /// Files committed with the tests (tests/data).
 inline std::filesystem::path test_data_dir() {
   return std::filesystem::path(RELIEFSEG_SOURCE_DIR) / "tests" / "data";

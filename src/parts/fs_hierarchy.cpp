@@ -4,7 +4,7 @@
 
 #include <chrono>
 
-#include "../core/detail/timing.h"
+#include "detail/timing.h"
 #include "input_surface.h"
 #include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/errors.h"

@@ -5,7 +5,7 @@
 #include <numeric>
 #include <vector>
 
-#include "../core/detail/statistics.h"
+#include "detail/statistics.h"
 #include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/geometry.h"
 

@@ -6,9 +6,9 @@
 #include <chrono>
 #include <cmath>
 
-#include "../core/detail/timing.h"
-#include "editable_mesh.h"
+#include "detail/timing.h"
 #include "input_surface.h"
+#include "reliefseg/core/editable_mesh.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/mesh_builder.h"
 
@@ -16,7 +16,6 @@ namespace reliefseg {
 
 namespace {
 
-using detail::EditableMesh;
 using detail::InputSurface;
 
 constexpr int kMaxPasses = 100;

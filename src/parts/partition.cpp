@@ -5,7 +5,7 @@
 #include <cmath>
 #include <optional>
 
-#include "../core/detail/timing.h"
+#include "detail/timing.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 

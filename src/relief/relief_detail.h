@@ -9,8 +9,8 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "../core/detail/statistics.h"
-#include "../core/detail/timing.h"
+#include "detail/statistics.h"
+#include "detail/timing.h"
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/relief/contour_region.h"
 #include "reliefseg/snake/energy_terms.h"

@@ -10,30 +10,26 @@
 namespace reliefseg {
 namespace {
 
-long euler_characteristic(const SurfaceMesh& mesh) {
-  return long(mesh.n_vertices()) - long(mesh.n_edges()) + long(mesh.n_faces());
-}
-
 TEST(SurfaceMesh, ClosedSurfacesHaveTheirEulerCharacteristic) {
   const SurfaceMesh sphere = make_sphere(3);
   test::expect_valid_connectivity(sphere);
-  EXPECT_EQ(euler_characteristic(sphere), 2);
+  EXPECT_EQ(test::euler_characteristic(sphere), 2);
   const SurfaceMesh torus = make_torus();
   test::expect_valid_connectivity(torus);
-  EXPECT_EQ(euler_characteristic(torus), 0);
+  EXPECT_EQ(test::euler_characteristic(torus), 0);
   for (Halfedge h : torus.halfedges()) EXPECT_FALSE(torus.is_boundary(h));
 }
 
 TEST(SurfaceMesh, OpenSurfacesHaveBoundaryHalfedges) {
   const SurfaceMesh plane = make_plane({.nx = 5, .ny = 4});
   test::expect_valid_connectivity(plane);
-  EXPECT_EQ(euler_characteristic(plane), 1);
+  EXPECT_EQ(test::euler_characteristic(plane), 1);
   std::size_t boundary = 0;
   for (Halfedge h : plane.halfedges()) boundary += plane.is_boundary(h);
   EXPECT_EQ(boundary, 2u * (5 + 4));
   const SurfaceMesh cylinder = make_cylinder({.around = 12, .along = 3});
   test::expect_valid_connectivity(cylinder);
-  EXPECT_EQ(euler_characteristic(cylinder), 0);
+  EXPECT_EQ(test::euler_characteristic(cylinder), 0);
 }
 
 TEST(SurfaceMesh, OneRingIsOrderedAroundInteriorAndBoundaryVertices) {

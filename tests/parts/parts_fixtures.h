@@ -59,9 +59,4 @@ inline FsMesh as_fs_mesh(const SurfaceMesh& mesh, double w = 0.05) {
   return fs;
 }
 
-/// Euler characteristic V - E + F.
-inline long euler_characteristic(const SurfaceMesh& m) {
-  return long(m.n_vertices()) - long(m.n_edges()) + long(m.n_faces());
-}
-
 }  // namespace reliefseg::test

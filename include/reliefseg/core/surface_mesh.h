@@ -118,9 +118,9 @@ class VertexHalfedgeRange {
   Halfedge start_;
 };
 
+class EditableMesh;
 namespace detail {
 struct MeshAssembler;
-class EditableMesh;
 }  // namespace detail
 
 /// Index-based halfedge triangle mesh with boundary (the pmp-library layout): edge e owns the
@@ -194,7 +194,7 @@ class SurfaceMesh {
 
  private:
   friend struct detail::MeshAssembler;
-  friend class detail::EditableMesh;  // remeshing's editable copy (src/parts)
+  friend class EditableMesh;  // an editable copy (core/editable_mesh.h)
 
   std::vector<Vertex> to_vertex_;
   std::vector<Halfedge> next_;

@@ -3,7 +3,7 @@
 #include <optional>
 #include <vector>
 
-#include "../detail/huge_pages.h"
+#include "detail/huge_pages.h"
 #include "readers.h"
 #include "text_reader.h"
 

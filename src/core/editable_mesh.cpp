@@ -1,8 +1,8 @@
-#include "editable_mesh.h"
+#include "reliefseg/core/editable_mesh.h"
 
 #include <cassert>
 
-namespace reliefseg::detail {
+namespace reliefseg {
 
 EditableMesh::EditableMesh(const SurfaceMesh& mesh)
     : SurfaceMesh(mesh),
@@ -226,4 +226,4 @@ EditableMesh::Compacted EditableMesh::compact() const {
   return out;
 }
 
-}  // namespace reliefseg::detail
+}  // namespace reliefseg

@@ -5,14 +5,15 @@
 
 #include "reliefseg/core/surface_mesh.h"
 
-namespace reliefseg::detail {
+namespace reliefseg {
 
 /// A triangle mesh that can be edited: edge split, collapse and flip (the pmp-library's
-/// operations and their conditions), with elements marked deleted until `compact`. SurfaceMesh
-/// stays immutable after build_mesh; remeshing edits this private copy, which navigates as a
-/// SurfaceMesh does (the same arrays, so its accessors are reused), and builds a SurfaceMesh at
-/// the end. Deleted elements keep their ids, so loops over ids must skip them. Other per-vertex
-/// data lives with the caller, indexed by vertex id; `add_vertex` appends one.
+/// operations and their conditions, NOTICE.md), with elements marked deleted until `compact`.
+/// SurfaceMesh stays immutable after build_mesh; an algorithm that edits (the feature-sensitive
+/// remeshing, parts/fs_remeshing.h) works on this copy, which navigates as a SurfaceMesh does
+/// (the same arrays, so its accessors are reused), and builds a SurfaceMesh at the end. Deleted
+/// elements keep their ids, so loops over ids must skip them. Other per-vertex data lives with the
+/// caller, indexed by vertex id; `add_vertex` appends one.
 class EditableMesh : private SurfaceMesh {
  public:
   explicit EditableMesh(const SurfaceMesh& mesh);
@@ -78,4 +79,4 @@ class EditableMesh : private SurfaceMesh {
   std::size_t live_faces_ = 0;
 };
 
-}  // namespace reliefseg::detail
+}  // namespace reliefseg
