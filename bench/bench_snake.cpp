@@ -61,7 +61,7 @@ void BM_TraceSmoothedBoundary60k(benchmark::State& state) {
   state.counters["smoothing_s"] = s.smoothing_seconds;
   state.counters["smoothed_snake_s"] = s.boundary.coarse_seconds - s.smoothing_seconds;
   state.counters["optimisation_s"] = s.boundary.optimisation_seconds;
-  state.counters["final_snaxels"] = double(s.boundary.final[0].size());
+  state.counters["final_snaxels"] = double(s.boundary.final[0].curve.size());
 }
 BENCHMARK(BM_TraceSmoothedBoundary60k)->Unit(benchmark::kSecond)->Iterations(3);
 

@@ -42,8 +42,8 @@ struct ClassificationOptions {
   SvmTuning tuning = SvmTuning::Defaults;
   RegionFilter regions = RegionFilter::Marked;
   /// RegionFilter::Marked also keeps the relief regions within this many r of a kept one
-  /// (relief/marked_regions.h): the lady-weak-step scene's arm, cut off at the shoulder by the
-  /// classifier's boundary band, is kept at 0.5 and dropped at 0.
+  /// (relief/marked_regions.h): a thin part that the classifier's boundary band cuts off at its
+  /// root (an arm at the shoulder) lies within r / 2 of the rest.
   double region_gap = 0.5;
   int folds = 3;  ///< k of the k-fold cross-validations
   /// The stratified sample of training vertices (at most this many) on which features are
