@@ -43,7 +43,8 @@ NLOHMANN_JSON_SERIALIZE_ENUM(FailureReason,
                               {FailureReason::NoReliefBeside, "no relief beside"},
                               {FailureReason::NotRaised, "not raised"},
                               {FailureReason::StepBelowTexture, "step below texture"},
-                              {FailureReason::TooManyParts, "too many parts"}})
+                              {FailureReason::TooManyParts, "too many parts"},
+                              {FailureReason::StepMissing, "step missing"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(FsNormals,
                              {{FsNormals::OneRing, "one-ring"}, {FsNormals::QuadricFit, "quadric"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(TextureSampling,

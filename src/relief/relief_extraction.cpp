@@ -3,13 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "relief_detail.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/topology.h"
 #include "reliefseg/relief/contour_region.h"
+#include "reliefseg/relief/relief_height.h"
 
 namespace reliefseg {
 
@@ -93,9 +93,8 @@ std::size_t expected_parts(std::span<const Contour> contours) {
       })));
 }
 
-/// The region the final contours bound and the cut along them.
-void cut_out(const SurfaceMesh& mesh, ReliefExtraction& result) {
-  const auto start = std::chrono::steady_clock::now();
+/// The region the final contours bound. \throw InvalidInput if it is empty or everything.
+Region final_region(const SurfaceMesh& mesh, const ReliefExtraction& result) {
   Region region = region_of(mesh, result.boundary.final);
   const std::size_t inside = std::size_t(std::count(region.labels.begin(), region.labels.end(), 1));
   if (inside == 0) {
@@ -106,12 +105,31 @@ void cut_out(const SurfaceMesh& mesh, ReliefExtraction& result) {
   if (inside == mesh.n_vertices()) {
     throw InvalidInput("the contours enclose the whole mesh: no background is left");
   }
+  return region;
+}
+
+/// The classification approach's final contours checked as the smoothing approach checks its
+/// own: a step of the relief across them all along (BoundaryOptions::max_stepless), measured
+/// within 2 r as the height estimate is.
+std::optional<Failure> check_classified(const SurfaceContext& at, const ReliefExtraction& result,
+                                        std::span<const int> region,
+                                        const ExtractionOptions& options) {
+  try {
+    const ReliefStep step =
+        estimate_relief_step(at, result.boundary.final, region, 2 * result.classification->radius);
+    return check_step_along(step, options.boundary.max_stepless);
+  } catch (const InvalidInput&) {  // no snaxel sees both sides
+    return Failure{FailureReason::NoReliefBeside, "the final contours have no relief beside them"};
+  }
+}
+
+/// The cut along the final contours, and what the region they bound counts.
+void cut_out(const SurfaceMesh& mesh, Region region, ReliefExtraction& result) {
   result.speck_vertices = region.specks;
   result.relief_components = region.parts;
   result.expected_components = expected_parts(result.boundary.final);
   result.labels = std::move(region.labels);
   result.cut = cut_along_zero_set(mesh, region.distance);
-  result.region_seconds = detail::seconds_since(start);
 }
 
 }  // namespace
@@ -155,7 +173,14 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<Spo
     }
   }
   progress(options, "cutting the relief out");
-  cut_out(mesh, result);
+  const auto start = detail::Clock::now();
+  Region region = final_region(mesh, result);
+  if (result.method == ExtractionMethod::Classify) {
+    result.failure = check_classified(at, result, region.labels, options);
+    if (result.failure) return result;
+  }
+  cut_out(mesh, std::move(region), result);
+  result.region_seconds = detail::seconds_since(start);
   return result;
 }
 

@@ -71,14 +71,17 @@ ReliefStep estimate_relief_step(const SurfaceContext& at, std::span<const Contou
   }
   SnaxelStep step(mesh, labels, at.normals, radius);
   std::vector<double> heights, textures;
+  std::vector<double> lengths;  // per snaxel seen: the length of contour it stands for
   for (const Contour& contour : contours) {
     const SnakeCurve& snake = contour.curve;
     // At most 64 snaxels per snake, evenly spread: the median needs no more.
     const std::size_t stride = std::max<std::size_t>(1, snake.size() / 64);
+    const double length = curve_length(snake) / double((snake.size() + stride - 1) / stride);
     for (std::size_t k = 0; k < snake.size(); k += stride) {
       if (const std::optional<ReliefStep> s = step.at(snake.snaxels[k])) {
         heights.push_back(s->height);
         textures.push_back(s->texture);
+        lengths.push_back(length);
       }
     }
   }
@@ -88,7 +91,25 @@ ReliefStep estimate_relief_step(const SurfaceContext& at, std::span<const Contou
         "from the relief to estimate its height",
         radius));
   }
-  return {.height = detail::quantile(heights, 0.5), .texture = detail::quantile(textures, 0.5)};
+  std::vector<double> sorted = heights;
+  const double h = detail::quantile(sorted, 0.5);
+  double weak = 0, all = 0;
+  for (std::size_t i = 0; i < heights.size(); ++i) {
+    weak += heights[i] / h >= 0.5 ? 0 : lengths[i];
+    all += lengths[i];
+  }
+  return {
+      .height = h, .texture = detail::quantile(textures, 0.5), .weak = all > 0 ? weak / all : 0.0};
+}
+
+std::optional<Failure> check_step_along(const ReliefStep& step, double max_stepless) {
+  if (!(step.weak > max_stepless)) return std::nullopt;
+  return Failure{FailureReason::StepMissing,
+                 fmt::format("along {:.0f}% of the contours no step of the relief lies across them "
+                             "(at least half its height, {:.3g}; {:.0f}% allowed): the contour "
+                             "does not follow the relief's foot there, it crossed the relief or "
+                             "cut a part of it off",
+                             100 * step.weak, 0.5 * std::abs(step.height), 100 * max_stepless)};
 }
 
 }  // namespace reliefseg

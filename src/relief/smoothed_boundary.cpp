@@ -212,7 +212,7 @@ class SmoothedTracer {
                                 "apart",
                                 step->height, coarse_.min_step_ratio, step->texture));
     }
-    return std::nullopt;
+    return check_step_along(*step, options_.max_stepless);
   }
 
   std::optional<ReliefStep> step_across(std::span<const Contour> contours,

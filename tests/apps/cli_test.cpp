@@ -340,8 +340,21 @@ TEST_F(Cli, KappaTablePrintsTheNineByNineGrid) {
 }
 
 TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
+  // At 15k vertices the default r (8 mean edge lengths, 6.6 mm) is too large for the figure's
+  // texture, and the classification approach's contour leaves the relief (region kappa 0.52):
+  // it says so instead of writing that relief.
+  const fs::path coarse = dir_ / "coarse";
+  ASSERT_EQ(run("-q synth figure-pits --vertices 15000 -o " + quoted(coarse)).code, 0);
+  const CliRun refused =
+      run("extract " + quoted(coarse / "mesh.ply") + " --spots " + quoted(coarse / "spots.json") +
+          " --contour " + quoted(coarse / "contour.json") + " --method classify -o " +
+          quoted(dir_ / "refused"));
+  EXPECT_EQ(refused.code, 4) << refused.err;
+  EXPECT_FALSE(fs::exists(dir_ / "refused" / "relief.ply"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "refused" / "report.json"))["failure_reason"],
+            "step missing");
   const fs::path scene = dir_ / "figure";
-  ASSERT_EQ(run("-q synth figure-pits --vertices 15000 -o " + quoted(scene)).code, 0);
+  ASSERT_EQ(run("-q synth figure-pits --vertices 25000 -o " + quoted(scene)).code, 0);
   const fs::path out = dir_ / "out";
   const std::string inputs =
       quoted(scene / "mesh.ply") + " --spots " + quoted(scene / "spots.json");

@@ -70,6 +70,29 @@ TEST(ReliefHeight, MeasuresTheBackgroundTexture) {
   EXPECT_NEAR(step.texture, 2 * a, 0.2 * a);
 }
 
+TEST(ReliefHeight, SaysHowMuchOfTheContourSeesNoStep) {
+  // The step only below y = 0.5; above it the surface is flat, though labelled as before: a
+  // contour along x = 0.45 has the relief's step beside it on its lower half only.
+  StepScene scene(0.1);
+  for (Vertex v : scene.mesh.vertices()) {
+    Vec3& p = scene.mesh.position(v);
+    if (p.y() > 0.5) p.z() = 0;
+  }
+  const SurfaceContext at(scene.mesh);
+  const ReliefStep along = estimate_relief_step(at, line_at(scene.mesh, 0.45), scene.labels, 0.1);
+  EXPECT_GT(along.weak, 0.3);
+  EXPECT_LT(along.weak, 0.7);
+  const std::optional<Failure> failure = check_step_along(along, 0.03);
+  ASSERT_TRUE(failure);
+  EXPECT_EQ(failure->reason, FailureReason::StepMissing);
+  // The step all along: nothing missing.
+  const StepScene clean(0.1);
+  const ReliefStep all = estimate_relief_step(SurfaceContext(clean.mesh), line_at(clean.mesh, 0.45),
+                                              clean.labels, 0.1);
+  EXPECT_EQ(all.weak, 0);
+  EXPECT_FALSE(check_step_along(all, 0.03));
+}
+
 TEST(ReliefHeight, RefusesASnakeThatSeesOneClass) {
   const StepScene scene(0.1);
   const SurfaceContext at(scene.mesh);

@@ -43,6 +43,7 @@ enum class FailureReason {
   NotRaised,         ///< the region lies below the background beside it
   StepBelowTexture,  ///< the step is no higher than the texture beside it
   TooManyParts,      ///< the region has more connected parts than contours round the relief
+  StepMissing,       ///< along part of the contours no relief step lies across them
 };
 
 struct Failure {

@@ -43,6 +43,14 @@ struct BoundaryOptions {
   double texture_radius = 0;  ///< r, model units; 0 = default_texture_radius
   ContourOptimisationOptions optimisation;
   FootOptions foot;  ///< the optimised contours then move out to the foot
+  /// A relief stands on its contour's inner side all along it. The final contours fail when
+  /// more than this fraction of their length sees no step of the relief across it (under
+  /// h / 2 between the region and the background beside it, ReliefStep::weak): there the
+  /// contour does not follow the relief's foot (a snake that ran over a thin part and across
+  /// the relief's top, or one that cut a part off). On the scenes the final contours of a
+  /// good result have at most 1% of their length without it, those that crossed the relief
+  /// 6-17% (docs/snakes.md).
+  double max_stepless = 0.03;
 };
 
 /// A relief's boundary as both approaches find it: a coarse phase of the approach's own, then

@@ -57,10 +57,12 @@ struct ReliefExtraction {
 /// relief/smoothed_boundary.h and, if its checks fail, returns the failure instead of a relief;
 /// Auto runs Smooth and falls back on Classify when spots are given and Smooth's checks fail
 /// or the region its optimised contours bound (before the move to the foot) has more
-/// connected parts than expected_components. Then the region the final contours bound
-/// (relief/contour_region.h) is cut out along them (relief/cut_mesh.h), after moving specks
-/// (regions of either side under 10 vertices, left by a contour's wiggle) to the side around
-/// them.
+/// connected parts than expected_components. By classification, the final contours are then
+/// checked as smoothing checks its own, for a relief step across them all along
+/// (BoundaryOptions::max_stepless; a failure, not a relief, when it is missing). Then the
+/// region the final contours bound (relief/contour_region.h) is cut out along them
+/// (relief/cut_mesh.h), after moving specks (regions of either side under 10 vertices, left by
+/// a contour's wiggle) to the side around them.
 /// \throw InvalidInput as those, if Classify has no spots, or if the region is empty (the
 ///        contours collapsed) or is the whole mesh.
 ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<SpotVertices>& spots,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include "reliefseg/relief/contour.h"
@@ -10,6 +11,10 @@ namespace reliefseg {
 struct ReliefStep {
   double height = 0;   ///< h: signed, negative for an engraving (model units)
   double texture = 0;  ///< the background's relief: 2nd to 98th percentile of its offsets
+  /// The fraction of the contours' length whose snaxels' own step is not a step of the
+  /// relief: under half of h, or of h's opposite sign (where a contour crossed the relief, the
+  /// region lies below the relief beside it).
+  double weak = 0;
 };
 
 /// Estimates the relief height h from the step across contours lying near the relief's foot
@@ -22,11 +27,17 @@ struct ReliefStep {
 /// offsets from that plane, whichever lies farther from it (the top of a raised relief or
 /// the bottom of an engraving, rather than its wall), and its texture the
 /// spread of the background vertices' offsets (98th minus 2nd percentile). Both are medians
-/// over the snaxels whose balls hold at least 10 vertices of each class. On a curved base the
-/// plane's sagitta over `radius` biases both.
-/// \throw InvalidInput if radius is not positive, there is not one 0/1 label per vertex, or no
+/// over the snaxels whose balls hold at least 10 vertices of each class; `weak` weighs those
+/// whose step is not at least h / 2 on h's side by the length of contour each stands for. On a
+/// curved base the plane's sagitta over `radius` biases both. \throw InvalidInput if radius is not
+/// positive, there is not one 0/1 label per vertex, or no
 ///        snaxel sees both classes.
 ReliefStep estimate_relief_step(const SurfaceContext& at, std::span<const Contour> contours,
                                 std::span<const int> labels, double radius);
+
+/// The check of BoundaryOptions::max_stepless on a step estimated across final contours:
+/// a StepMissing failure, saying how much of the contours' length has no relief step across
+/// it, when `step.weak` exceeds `max_stepless`.
+std::optional<Failure> check_step_along(const ReliefStep& step, double max_stepless);
 
 }  // namespace reliefseg

@@ -63,7 +63,8 @@ struct SmoothedBoundary {
 /// (nothing held the snake); fewer than min_step_support of the smoothed contours' snaxels lie
 /// on a concave step (P at least a quarter of its 99th percentile): no step survived the
 /// smoothing; no snaxel sees both sides; the region is not raised; the step across the final
-/// contours is under min_step_ratio times the texture beside them.
+/// contours is under min_step_ratio times the texture beside them; more than
+/// BoundaryOptions::max_stepless of their length sees no relief step (check_step_along).
 /// \throw InvalidInput for an unusable contour (snake/snake_curve.h) or a negative option.
 SmoothedBoundary trace_smoothed_boundary(const SurfaceContext& at, std::span<const Curve> contours,
                                          const BoundaryOptions& options,
