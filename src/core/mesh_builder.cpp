@@ -27,18 +27,29 @@ std::string prefix(const BuildOptions& options) {
 
 void check_points(const PolygonSoup& soup, const BuildOptions& options) {
   const std::int64_t n = std::int64_t(soup.points.size());
-  std::int64_t bad = 0, first = n;
-#pragma omp parallel for reduction(+ : bad) reduction(min : first)
+  std::int64_t bad = 0, first = n, huge = 0, first_huge = n;
+#pragma omp parallel for reduction(+ : bad, huge) reduction(min : first, first_huge)
   for (std::int64_t i = 0; i < n; ++i) {
-    if (!soup.points[std::size_t(i)].allFinite()) {
+    const Vec3& p = soup.points[std::size_t(i)];
+    if (!p.allFinite()) {
       ++bad;
       first = std::min(first, i);
+    } else if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      ++huge;
+      first_huge = std::min(first_huge, i);
     }
   }
+  const auto vertices = [](std::int64_t count) {
+    return count == 1 ? "vertex has" : "vertices have";
+  };
   if (bad > 0) {
     throw InvalidInput(fmt::format("{}{} {} NaN or infinite coordinates (first: vertex {})",
-                                   prefix(options), bad, bad == 1 ? "vertex has" : "vertices have",
-                                   first));
+                                   prefix(options), bad, vertices(bad), first));
+  }
+  if (huge > 0) {
+    throw InvalidInput(fmt::format(
+        "{}{} {} coordinates beyond {:g} in magnitude, whose squares overflow (first: vertex {})",
+        prefix(options), huge, vertices(huge), kMaxCoordinate, first_huge));
   }
 }
 

@@ -605,6 +605,32 @@ TEST_F(Cli, RemeshRefusesBadInputWithoutWritingAnything) {
           quoted(out));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(lines(r.err), 1u) << r.err;
+  // A 10 x 10 grid scaled by 1e200: the remesher's squared lengths overflowed (a crash); its
+  // coordinates are refused at load.
+  const fs::path huge = dir_ / "huge.off";
+  {
+    std::ofstream off(huge);
+    off << "OFF\n100 162 0\n";
+    for (int y = 0; y < 10; ++y) {
+      for (int x = 0; x < 10; ++x) off << x << "e200 " << y << "e200 0\n";
+    }
+    for (int y = 0; y < 9; ++y) {
+      for (int x = 0; x < 9; ++x) {
+        const int v = 10 * y + x;
+        off << "3 " << v << " " << v + 1 << " " << v + 11 << "\n3 " << v << " " << v + 11 << " "
+            << v + 10 << "\n";
+      }
+    }
+  }
+  const std::vector<std::pair<std::string, std::string>> commands{
+      {"remesh", " --faces 100 -o " + quoted(out)},
+      {"partition", " -k 2 -o " + quoted(out)},
+      {"info", ""}};
+  for (const auto& [command, options] : commands) {
+    r = run(command + " " + quoted(huge) + options);
+    EXPECT_EQ(r.code, 3) << command << ": " << r.err;
+    EXPECT_NE(r.err.find("whose squares overflow"), std::string::npos) << r.err;
+  }
   EXPECT_FALSE(fs::exists(out));
 }
 

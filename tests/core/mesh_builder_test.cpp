@@ -59,6 +59,17 @@ TEST(BuildMesh, RejectsNonFiniteCoordinatesWithCount) {
       << message;
 }
 
+TEST(BuildMesh, RejectsCoordinatesWhoseSquaresOverflow) {
+  // 1e200 squared is infinite; 1e100 squared is not, and builds.
+  const std::string message =
+      error_of(soup({{0, 0, 0}, {1e200, 0, 0}, {0, -1e151, 0}}, {{0, 1, 2}}), {.source = "m.off"});
+  EXPECT_NE(message.find("m.off: 2 vertices have coordinates beyond 1e+150 in magnitude, whose "
+                         "squares overflow (first: vertex 1)"),
+            std::string::npos)
+      << message;
+  EXPECT_NO_THROW(build_mesh(soup({{0, 0, 0}, {1e100, 0, 0}, {0, 1e100, 0}}, {{0, 1, 2}})));
+}
+
 TEST(BuildMesh, RejectsBadIndices) {
   EXPECT_NE(error_of(soup(kSquare, {{0, 1, 7}})).find("refers to vertex 7"), std::string::npos);
   EXPECT_NE(error_of(soup(kSquare, {{0, 1, 1}})).find("repeats vertex 1"), std::string::npos);

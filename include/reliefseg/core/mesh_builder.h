@@ -29,6 +29,10 @@ struct PolygonSoup {
 
 /// What to do with non-manifold edges (more than two faces, or two faces of the same
 /// orientation) and non-manifold vertices (several fans of faces).
+/// The largest coordinate magnitude a mesh may have: lengths are compared through their
+/// squares, which overflow beyond about 1.3e154.
+inline constexpr double kMaxCoordinate = 1e150;
+
 enum class NonManifoldPolicy {
   Split,   ///< cut the faces apart along such edges and give each vertex fan its own vertex
   Refuse,  ///< throw InvalidInput naming the first offending edge or vertex
@@ -74,7 +78,8 @@ struct BuiltMesh {
 /// Polygons are fan-triangulated from their first vertex. Degenerate faces are reported and
 /// kept (geometry functions give them zero weight). Non-manifold edges and vertices are split or
 /// refused as `options.non_manifold` says.
-/// \throw InvalidInput on NaN/Inf coordinates, faces with fewer than 3 vertices, out-of-range or
+/// \throw InvalidInput on NaN/Inf coordinates or any beyond kMaxCoordinate, faces with fewer than 3
+/// vertices, out-of-range or
 ///        repeated indices, or (with NonManifoldPolicy::Refuse) a non-manifold configuration.
 BuiltMesh build_mesh(PolygonSoup soup, const BuildOptions& options = {});
 
