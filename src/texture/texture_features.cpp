@@ -289,6 +289,17 @@ FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOpti
     throw InvalidInput(fmt::format("radius must be positive, got {}", options.radius));
   }
   const double radius = options.radius > 0 ? options.radius : default_texture_radius(mesh);
+  // The smallest ball's radius is r/4, and the balls compare squared distances.
+  if (!(0.0625 * radius * radius > 0) || !std::isfinite(radius * radius)) {
+    throw InvalidInput(
+        options.radius > 0
+            ? fmt::format("radius {:g} cannot be measured: its square is not a finite positive "
+                          "number",
+                          radius)
+            : fmt::format("the default radius (8 mean edge lengths) is {:g}: the mesh's edges "
+                          "have no measurable length",
+                          radius));
+  }
   std::vector<Vertex> vertices(at.begin(), at.end());
   for (Vertex v : vertices) {
     if (!v.is_valid() || v.idx() >= mesh.n_vertices()) {

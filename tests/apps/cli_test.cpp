@@ -222,6 +222,27 @@ TEST_F(Cli, ScoreRefusesContradictoryOrMismatchedInput) {
   EXPECT_NE(ok.out.find("kappa     1.0000"), std::string::npos) << ok.out;
 }
 
+TEST_F(Cli, FeaturesOfAMeshWithoutExtentSayWhy) {
+  // Every vertex of a grid in one place: the default radius is 0 (the program aborted).
+  const fs::path point = dir_ / "point.off";
+  {
+    std::ofstream off(point);
+    off << "OFF\n9 8 0\n";
+    for (int v = 0; v < 9; ++v) off << "0 0 0\n";
+    for (int y = 0; y < 2; ++y) {
+      for (int x = 0; x < 2; ++x) {
+        const int v = 3 * y + x;
+        off << "3 " << v << " " << v + 1 << " " << v + 4 << "\n3 " << v << " " << v + 4 << " "
+            << v + 3 << "\n";
+      }
+    }
+  }
+  const CliRun r = run("features " + quoted(point) + " -o " + quoted(dir_ / "f.npy"));
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("no measurable length"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "f.npy"));
+}
+
 TEST_F(Cli, FeaturesWriteANumpyMatrixAndItsColumns) {
   const fs::path scene = dir_ / "pits";
   ASSERT_EQ(run("-q synth figure-pits --vertices 3000 -o " + quoted(scene)).code, 0);

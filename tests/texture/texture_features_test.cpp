@@ -242,6 +242,13 @@ TEST(TextureFeatures, RefusesBadOptions) {
   EXPECT_THROW(texture_features(plane, {.radius = -1}), InvalidInput);
   EXPECT_THROW(texture_features(plane, {.bins = 1}), InvalidInput);
   EXPECT_THROW(texture_features(plane, {}, std::array{Vertex(999)}), InvalidInput);
+  // Radii whose balls cannot be measured are refused before any ball is collected (they were
+  // thrown from inside the parallel traversal, which ended the program).
+  EXPECT_THROW(texture_features(plane, {.radius = 1e-170}), InvalidInput);
+  EXPECT_THROW(texture_features(plane, {.radius = 1e160}), InvalidInput);
+  SurfaceMesh point = plane;  // every vertex in one place: the default radius is 0
+  for (Vertex v : point.vertices()) point.position(v) = Vec3::Zero();
+  EXPECT_THROW(texture_features(point), InvalidInput);
 }
 
 }  // namespace
