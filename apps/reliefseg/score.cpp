@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
+#include "reliefseg/core/annotations.h"
+#include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/label_io.h"
@@ -20,6 +22,23 @@ struct ScoreOptions {
 
 nlohmann::json directed_json(const DirectedDistance& d) {
   return {{"mean", d.mean}, {"p95", d.p95}};
+}
+
+/// Refuses a boundary point farther than kMaxSnapDistance mean edge lengths from the mesh.
+void check_on_surface(const ClosestPointQuery& surface, const std::vector<Curve>& curves,
+                      const std::string& file, double unit) {
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    for (std::size_t i = 0; i < curves[c].points.size(); ++i) {
+      const Vec3& p = curves[c].points[i];
+      const double off = (surface.closest(p).position - p).norm();
+      if (!(off <= kMaxSnapDistance * unit)) {
+        throw InvalidInput(fmt::format(
+            "{}: point {} of curve {} lies {:.3g} from the mesh, more than {:g} mean edge "
+            "lengths: it is not on this mesh",
+            file, i, c, off, kMaxSnapDistance));
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -55,8 +74,12 @@ void register_score(CLI::App& app, const GlobalOptions&) {
       }
       if (!options->boundary.empty()) {
         const double unit = mean_edge_length(built.mesh);
-        const BoundaryDistance d = boundary_distance(
-            read_curves(options->boundary), read_curves(options->truth_boundary), 0.1 * unit, unit);
+        const ClosestPointQuery surface(built.mesh);
+        const std::vector<Curve> predicted = read_curves(options->boundary);
+        const std::vector<Curve> truth_curves = read_curves(options->truth_boundary);
+        check_on_surface(surface, predicted, options->boundary, unit);
+        check_on_surface(surface, truth_curves, options->truth_boundary, unit);
+        const BoundaryDistance d = boundary_distance(predicted, truth_curves, 0.1 * unit, unit);
         j["boundary_distance"] = {{"unit", "mean edge length"},
                                   {"mean_edge_length", unit},
                                   {"predicted_to_truth", directed_json(d.predicted_to_truth)},

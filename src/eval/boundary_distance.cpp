@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/kd_tree.h"
 
@@ -25,7 +26,19 @@ std::vector<Segment> segments_of(const std::vector<Curve>& curves) {
   return segments;
 }
 
+/// The most samples a curve set may take: a point far off the rest (a coordinate typed wrong)
+/// would otherwise make billions.
+constexpr double kMaxSamples = 1e7;
+
 std::vector<Vec3> samples_of(const std::vector<Segment>& segments, double spacing) {
+  double total = 0;
+  for (const Segment& s : segments) total += std::ceil((s.b - s.a).norm() / spacing);
+  if (!(total <= kMaxSamples)) {
+    throw InvalidInput(fmt::format(
+        "the curves are {:.3g} sample spacings long, more than {:g}: a point lies far off the "
+        "others",
+        total, kMaxSamples));
+  }
   std::vector<Vec3> samples;
   for (const Segment& s : segments) {
     const int n = std::max(1, int(std::ceil((s.b - s.a).norm() / spacing)));

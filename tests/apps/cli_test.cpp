@@ -206,6 +206,16 @@ TEST_F(Cli, SynthWritesASceneThatScoresPerfectlyAgainstItself) {
   const auto j = nlohmann::json::parse(score.out);
   EXPECT_EQ(j["kappa"].get<double>(), 1.0);
   EXPECT_EQ(j["boundary_distance"]["predicted_to_truth"]["p95"].get<double>(), 0.0);
+  // A boundary point off the mesh (at 1e6 the sampling never ended, at 1e8 it overflowed) is
+  // refused, naming the file and the point.
+  auto far = nlohmann::json::parse(slurp(scene / "gt_boundary.json"));
+  far["contours"][0]["points"][0] = {1e6, 0, 0};
+  std::ofstream(dir_ / "far.json") << far.dump();
+  const CliRun off =
+      run("score --truth " + gt + " --labels " + gt + " --mesh " + quoted(scene / "mesh.ply") +
+          " --truth-boundary " + boundary + " --boundary " + quoted(dir_ / "far.json"));
+  EXPECT_EQ(off.code, 3) << off.err;
+  EXPECT_NE(off.err.find("far.json: point 0 of curve 0 lies"), std::string::npos) << off.err;
   EXPECT_EQ(run("synth nothing -o " + quoted(dir_ / "x")).code, 3);
   EXPECT_EQ(run("synth bird-dimples").code, 2);
 }

@@ -46,6 +46,10 @@ TEST(BoundaryDistance, ConcentricCirclesAndAnOutlier) {
 TEST(BoundaryDistance, RefusesEmptyBoundaries) {
   EXPECT_THROW(boundary_distance({}, {circle(1, 8)}, 0.1, 1), InvalidInput);
   EXPECT_THROW(boundary_distance({circle(1, 8)}, {circle(1, 8)}, 0, 1), InvalidInput);
+  // A point 1e8 away: 1e9 samples at this spacing, refused (the count overflowed an int).
+  Curve far = circle(1, 8);
+  far.points[0] = Vec3(1e8, 0, 0);
+  EXPECT_THROW(boundary_distance({far}, {circle(1, 8)}, 0.1, 1), InvalidInput);
 }
 
 }  // namespace
