@@ -209,11 +209,9 @@ ReliefBoundary trace_classified_boundary(const SurfaceContext& at, std::span<con
                                          const BoundaryOptions& options,
                                          const ClassifiedCoarseOptions& coarse) {
   if (contours.empty()) throw InvalidInput("no initial contour");
-  if (!(options.texture_radius >= 0) || !(options.relief_height >= 0) ||
-      !(coarse.coarse_segment >= 0)) {
-    throw InvalidInput(
-        "the texture radius, the relief height and the coarse segment length must not be "
-        "negative");
+  check_boundary_options(at, options);
+  if (!(coarse.coarse_segment >= 0)) {
+    throw InvalidInput("the coarse segment length must not be negative");
   }
   return ClassifiedTracer(at, labels, options, coarse).run(contours);
 }

@@ -12,6 +12,10 @@ std::vector<SnakeCurve> curves_of(std::span<const Contour> contours) {
 }
 
 SurfaceContext::SurfaceContext(const SurfaceMesh& mesh)
-    : mesh(mesh), surface(mesh), normals(vertex_normals(mesh)), edge(mean_edge_length(mesh)) {}
+    : mesh(mesh),
+      surface(mesh),
+      normals(vertex_normals(mesh)),
+      edge(mean_edge_length(mesh)),
+      extent(bounding_box(mesh).diagonal().norm()) {}
 
 }  // namespace reliefseg

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "relief_detail.h"
 #include "reliefseg/core/dijkstra.h"
@@ -127,6 +128,21 @@ OptimisedContours optimise_contours(const SurfaceContext& at, std::span<const Co
                     spread.reach, options.wall_reach, options.ball));
   }
   return Optimiser(at, contours, h, spread, options).run();
+}
+
+void check_boundary_options(const SurfaceContext& at, const BoundaryOptions& options) {
+  if (!(options.texture_radius >= 0) || !(options.relief_height >= 0)) {
+    throw InvalidInput("the texture radius and the relief height must not be negative");
+  }
+  for (const auto& [value, name] : {std::pair{options.relief_height, "relief height"},
+                                    std::pair{options.texture_radius, "texture radius"}}) {
+    if (value > at.extent) {
+      throw InvalidInput(
+          fmt::format("the {} {:g} exceeds the mesh's extent ({:.4g}, the diagonal "
+                      "of its bounding box)",
+                      name, value, at.extent));
+    }
+  }
 }
 
 ReliefBoundary finish_boundary(const SurfaceContext& at, std::vector<Contour> coarse,

@@ -138,6 +138,7 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<Spo
                                 std::span<const Curve> contours, const ExtractionOptions& options) {
   ReliefExtraction result;
   const SurfaceContext at(mesh);
+  check_boundary_options(at, options.boundary);
   if (options.method == ExtractionMethod::Classify) {
     if (!spots) throw InvalidInput("the classification approach needs training spots");
     classify_and_trace(at, *spots, contours, options, result);

@@ -74,7 +74,9 @@ class WallMover {
   /// Every snaxel's walk across its curve, with heights over its background plane.
   void walk() {
     const double step = kStep * at_.edge;
-    const auto samples = std::size_t(std::floor(options_.reach * h_ / step)) + 1;
+    // No walk goes farther than across the whole mesh.
+    const auto samples =
+        std::size_t(std::floor(std::min(options_.reach * h_, at_.extent) / step)) + 1;
     std::vector<std::vector<SnaxelFrame>> frames;
     for (std::size_t k = 0; k < contours_.size(); ++k) {
       const Contour& c = contours_[k];

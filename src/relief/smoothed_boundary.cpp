@@ -238,11 +238,19 @@ SmoothedBoundary trace_smoothed_boundary(const SurfaceContext& at, std::span<con
                                          const BoundaryOptions& options,
                                          const SmoothedCoarseOptions& coarse) {
   if (contours.empty()) throw InvalidInput("no initial contour");
-  if (!(options.texture_radius >= 0) || !(options.relief_height >= 0) ||
-      !(coarse.coarse_segment >= 0) || coarse.smoothing_iterations < 0 || coarse.refinements < 0) {
+  check_boundary_options(at, options);
+  if (!(coarse.coarse_segment >= 0) || coarse.smoothing_iterations < 0 || coarse.refinements < 0) {
     throw InvalidInput(
-        "the texture radius, relief height, segment length, smoothing iterations and refinements "
-        "must not be negative");
+        "the segment length, smoothing iterations and refinements must not be negative");
+  }
+  // The umbrella step spreads a vertex over about edge * sqrt(iterations / 2): beyond
+  // 2 (extent / edge)^2 iterations the whole mesh is one blur.
+  const double most = 2 * (at.extent / at.edge) * (at.extent / at.edge);
+  if (double(coarse.smoothing_iterations) > most) {
+    throw InvalidInput(fmt::format(
+        "{} smoothing iterations: more than the {:.0f} after which the whole mesh is smoothed "
+        "into one blur",
+        coarse.smoothing_iterations, most));
   }
   return SmoothedTracer(at, options, coarse).run(contours);
 }

@@ -593,6 +593,15 @@ TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
   EXPECT_EQ(no_spots.code, 3);
   EXPECT_NE(no_spots.err.find("needs --spots"), std::string::npos) << no_spots.err;
   EXPECT_EQ(extract(lady, "--method smooth --smooth-iterations 0", dir_ / "zero").code, 2);
+  // Values no mesh of this size can use are refused at once (they took minutes or ran out of
+  // memory): a relief height beyond the mesh's extent, more smoothing than blurs the whole
+  // mesh; a wall reach beyond the mesh only walks across it.
+  for (const char* option : {"--relief-height 1e9", "--smooth-iterations 1000000000"}) {
+    const CliRun huge = extract(figure, std::string("--method smooth ") + option, dir_ / "huge");
+    EXPECT_EQ(huge.code, 3) << option << ": " << huge.err;
+    EXPECT_EQ(lines(huge.err), 1u) << huge.err;
+  }
+  EXPECT_EQ(extract(figure, "--method smooth --wall-reach 1e9", dir_ / "far").code, 0);
 }
 
 TEST_F(Cli, RemeshWritesLevelsMapsAndAReport) {

@@ -29,7 +29,8 @@ struct SurfaceContext {
   const SurfaceMesh& mesh;
   ClosestPointQuery surface;
   VertexData<Vec3> normals;
-  double edge;  ///< mean edge length
+  double edge;    ///< mean edge length
+  double extent;  ///< the diagonal of the mesh's bounding box
 };
 
 /// Why an approach's own checks cannot vouch for its boundary (relief/smoothed_boundary.h,

@@ -36,7 +36,8 @@ struct WallMove {
 /// classifier's halo wraps the bumps next to the relief, the coarse contour does too, and the
 /// integral planarity then peaks at the bumps' feet as it does at the relief's, so the
 /// optimisation settles there (docs/snakes.md). From each snaxel the surface is walked across
-/// the curve, into its contour's side, for up to `reach` h, and its height taken over the
+/// the curve, into its contour's side, for up to `reach` h (and no farther than the mesh's
+/// extent), and its height taken over the
 /// plane of the background round the snaxel (through the centroid of the vertices within
 /// 1.5 h and beyond h / 2 on the background's side of the contours, normal to their mean
 /// vertex normal; sign-flipped for an engraving). A snaxel whose first peak of height (the

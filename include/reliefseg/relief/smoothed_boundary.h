@@ -65,7 +65,9 @@ struct SmoothedBoundary {
 /// smoothing; no snaxel sees both sides; the region is not raised; the step across the final
 /// contours is under min_step_ratio times the texture beside them; more than
 /// BoundaryOptions::max_stepless of their length sees no relief step (check_step_along).
-/// \throw InvalidInput for an unusable contour (snake/snake_curve.h) or a negative option.
+/// \throw InvalidInput for an unusable contour (snake/snake_curve.h), a negative option, more
+///        smoothing iterations than 2 (extent / mean edge)^2 (the mesh all one blur), or as
+///        check_boundary_options.
 SmoothedBoundary trace_smoothed_boundary(const SurfaceContext& at, std::span<const Curve> contours,
                                          const BoundaryOptions& options,
                                          const SmoothedCoarseOptions& coarse = {});
