@@ -32,7 +32,10 @@ void write_outputs(const ClassifyCommand& command, const BuiltMesh& built,
                    const ReliefClassification& r, const nlohmann::json& json) {
   const SurfaceMesh& mesh = built.mesh;
   const std::filesystem::path dir = command.out;
-  create_output_folder(dir);
+  start_output_set(dir, "classification.json", [](const std::string& name) {
+    return name == "classification.txt" || name == "classification.ply" ||
+           name == "decision_values.npy";
+  });
   std::vector<Rgb> colours = relief_colours(r.labels);
   for (Vertex v : r.outliers) colours[v.idx()] = Rgb{220, 0, 220};
   const std::span<const int> labels = of_input_vertices(std::span(r.labels), built);

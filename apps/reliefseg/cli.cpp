@@ -98,6 +98,25 @@ void create_output_folder(const std::filesystem::path& dir) {
   }
 }
 
+void start_output_set(const std::filesystem::path& dir, const std::string& last,
+                      const std::function<bool(const std::string& name)>& ours) {
+  create_output_folder(dir);
+  const auto remove = [&](const std::filesystem::path& file) {
+    std::error_code ec;
+    std::filesystem::remove(file, ec);
+    if (ec) {
+      throw IoError(fmt::format("{}: cannot remove an earlier run's output ({})", file.string(),
+                                ec.message()));
+    }
+  };
+  remove(dir / last);
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    const bool interrupted = name.starts_with(".") && name.find(".tmp-") != std::string::npos;
+    if (entry.is_regular_file() && (ours(name) || interrupted)) remove(entry.path());
+  }
+}
+
 ProgressBar::ProgressBar(const GlobalOptions& options, int stages)
     : enabled_(!options.quiet && ::isatty(STDERR_FILENO)), stages_(stages) {}
 

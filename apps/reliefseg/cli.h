@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <span>
 #include <string>
@@ -106,6 +107,14 @@ std::span<const T> of_input_vertices(std::span<const T> values, const BuiltMesh&
 
 /// Creates `dir` (and its parents) if needed. \throw IoError if it cannot.
 void create_output_folder(const std::filesystem::path& dir);
+
+/// Prepares `dir` for a command's set of outputs: creates it and removes what an earlier run
+/// of the command left there, its summary `last` first, then every file `ours` names and the
+/// temporary files of writes a kill interrupted. The command writes `last` after every other
+/// file, so a folder that holds `last` holds one whole set, of one run.
+/// \throw IoError if the folder cannot be created or a file removed.
+void start_output_set(const std::filesystem::path& dir, const std::string& last,
+                      const std::function<bool(const std::string& name)>& ours);
 
 /// Stage progress on stderr, drawn only when stderr is a terminal and not --quiet.
 class ProgressBar {

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "cli.h"
 #include "reliefseg/core/label_io.h"
@@ -120,7 +121,11 @@ void write_outputs(const ExtractCommand& c, const BuiltMesh& built, const Relief
                    const nlohmann::json& json) {
   const SurfaceMesh& mesh = built.mesh;
   const std::filesystem::path dir = c.out;
-  create_output_folder(dir);
+  static const std::set<std::string> kOutputs{"labels.txt",     "boundary.json",    "relief.ply",
+                                              "background.ply", "segmentation.ply", "smoothed.ply",
+                                              "snake.json"};
+  start_output_set(dir, "report.json",
+                   [](const std::string& name) { return kOutputs.contains(name); });
   if (x.smoothing) write_mesh(dir / "smoothed.ply", x.smoothing->smoothed);
   if (!x.failure) {
     const std::vector<Rgb> colours = relief_colours(x.labels);

@@ -105,7 +105,9 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
   spdlog::info("partitioned in {:.2f} s", r.seconds.total);
 
   const std::filesystem::path dir = c.out;
-  create_output_folder(dir);
+  start_output_set(dir, "report.json", [](const std::string& name) {
+    return name == "faces.seg" || name == "segmentation.ply" || name == "hierarchy.json";
+  });
   // One id per input face: a polygon takes its first triangle's.
   std::vector<int> per_input(built.report.input_faces, 0);
   for (std::size_t t = built.input_face.size(); t-- > 0;)

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "cli.h"
 #include "reliefseg/core/closest_point.h"
@@ -84,7 +85,12 @@ void run(const RemeshCommand& c) {
 
   start = std::chrono::steady_clock::now();
   const std::filesystem::path dir = c.out;
-  create_output_folder(dir);
+  // levelK.ply, levelK_to_input.txt, input_to_levelK.txt, levelK_parents.txt, for any K.
+  start_output_set(dir, "report.json", [](const std::string& name) {
+    static const std::regex kLevel(
+        R"((level\d+(\.ply|_to_input\.txt|_parents\.txt))|input_to_level\d+\.txt)");
+    return std::regex_match(name, kLevel);
+  });
   // Input triangles of a polygonal input are named by their polygon.
   std::vector<Index> first_triangle(built.report.input_faces, 0);
   for (std::size_t t = built.input_face.size(); t-- > 0;)

@@ -561,11 +561,19 @@ TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
   // The weak step: smoothing says why it failed (exit 4, one line), writes its report and
   // smoothed mesh, and no relief.
   const fs::path failed = dir_ / "failed";
+  // The folder first holds a whole earlier set (the figure's relief) and a temporary file a
+  // killed run left: the failed run leaves neither beside its report.
+  ASSERT_EQ(extract(figure, "--method smooth", failed).code, 0);
+  std::ofstream(failed / ".labels.txt.tmp-abc123") << "partial";
+  std::ofstream(failed / "notes.txt") << "the user's own file";
   const CliRun no = extract(lady, "--method smooth", failed);
   EXPECT_EQ(no.code, 4) << no.err;
   EXPECT_EQ(lines(no.err), 1u) << no.err;
   EXPECT_FALSE(fs::exists(failed / "relief.ply"));
   EXPECT_FALSE(fs::exists(failed / "labels.txt"));
+  EXPECT_FALSE(fs::exists(failed / "boundary.json"));
+  EXPECT_FALSE(fs::exists(failed / ".labels.txt.tmp-abc123"));
+  EXPECT_TRUE(fs::exists(failed / "notes.txt"));  // not ours: left alone
   EXPECT_TRUE(fs::exists(failed / "smoothed.ply"));
   const auto why = nlohmann::json::parse(slurp(failed / "report.json"));
   EXPECT_EQ(why["method"], "none");
@@ -633,6 +641,14 @@ TEST_F(Cli, RemeshWritesLevelsMapsAndAReport) {
     EXPECT_EQ(nlohmann::json::parse(info.out)["faces"], faces);
   }
   EXPECT_FALSE(fs::exists(out / "level0_parents.txt"));
+  // Again with no finer level: the folder holds this run's set alone (level 1 and 2's files,
+  // which referred to the old level 0, are gone).
+  ASSERT_EQ(run("-q remesh " + quoted(mesh) + " --faces 600 -o " + quoted(out)).code, 0);
+  EXPECT_TRUE(fs::exists(out / "level0.ply"));
+  for (const char* old :
+       {"level1.ply", "level2_parents.txt", "input_to_level1.txt", "level2_to_input.txt"}) {
+    EXPECT_FALSE(fs::exists(out / old)) << old;
+  }
 }
 
 TEST_F(Cli, RemeshRefusesBadInputWithoutWritingAnything) {
