@@ -80,6 +80,56 @@ nlohmann::json hierarchy_json(const PartitionResult& r) {
   return {{"fs_level_faces", r.fs_level_faces}, {"regions", regions}};
 }
 
+/// report.json: the input, every parameter, the parts, the distance terms, the smoothing's
+/// counts, seconds per stage and the peak memory.
+nlohmann::json report_json(const PartitionCommand& c, const BuiltMesh& built,
+                           const PartitionResult& r, std::size_t parts, const nlohmann::json& terms,
+                           std::chrono::steady_clock::time_point start) {
+  const SurfaceMesh& input = built.mesh;
+  const TriangleDistanceOptions& d = c.options.distance;
+  return {{"mesh", c.mesh},
+          {"input", {{"vertices", input.n_vertices()}, {"faces", built.report.input_faces}}},
+          {"parameters",
+           {{"k", c.options.k == 0 ? nlohmann::json("auto") : nlohmann::json(c.options.k)},
+            {"max_k", c.options.kmeans.max_k},
+            {"levels", c.options.levels},
+            {"coarse_faces", c.options.coarse_faces},
+            {"max_region_faces", c.options.max_region_faces},
+            {"sensitivity", c.options.embedding.sensitivity},
+            {"weights",
+             {{"c1", d.geodesic_weight},
+              {"c2", d.curvature_weight},
+              {"texture", 1 - d.geodesic_weight - d.curvature_weight}}},
+            {"convex_weight", d.convex_weight},
+            {"sigmoid_threshold", d.sigmoid_threshold},
+            {"distortion_rings", d.distortion.rings},
+            {"texture_radius", d.texture_radius},
+            {"texture_samples", name_of(c.options.texture_sampling)},
+            {"texture_floor", d.texture_floor},
+            {"seed", c.options.kmeans.seed},
+            {"probes", c.options.kmeans.probes},
+            {"smoothing_rounds", c.options.smoothing.rounds},
+            {"band_rings", r.band_rings},
+            {"bending_weight", c.options.smoothing.bending_weight}}},
+          {"parts", parts},
+          {"mean_distance_terms", terms},
+          {"smoothing",
+           {{"segments", r.smoothing.segments},
+            {"branching_vertices", r.smoothing.branching_vertices},
+            {"faces_changed", r.smoothing.faces_changed},
+            {"island_faces", r.smoothing.island_faces}}},
+          {"seconds",
+           {{"remeshing", r.seconds.remeshing},
+            {"distances", r.seconds.distances},
+            {"clustering", r.seconds.clustering},
+            {"mapping", r.seconds.mapping},
+            {"smoothing", r.seconds.smoothing},
+            {"partition", r.seconds.total},
+            {"total",
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}},
+          {"peak_memory_mib", peak_memory_mib()}};
+}
+
 void run(PartitionCommand& c, const GlobalOptions& global) {
   if (c.k > 0 && c.auto_k) throw CLI::ValidationError("partition", "give -k or --auto-k, not both");
   if (!c.weights.empty()) {
@@ -125,54 +175,50 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
   for (const TriangleDistanceTerms& t : r.mean_terms) {
     terms.push_back({{"geodesic", t.geodesic}, {"curvature", t.curvature}, {"texture", t.texture}});
   }
-  const TriangleDistanceOptions& d = c.options.distance;
-  const nlohmann::json report = {
-      {"mesh", c.mesh},
-      {"input", {{"vertices", input.n_vertices()}, {"faces", built.report.input_faces}}},
-      {"parameters",
-       {{"k", c.options.k == 0 ? nlohmann::json("auto") : nlohmann::json(c.options.k)},
-        {"max_k", c.options.kmeans.max_k},
-        {"levels", c.options.levels},
-        {"coarse_faces", c.options.coarse_faces},
-        {"max_region_faces", c.options.max_region_faces},
-        {"sensitivity", c.options.embedding.sensitivity},
-        {"weights",
-         {{"c1", d.geodesic_weight},
-          {"c2", d.curvature_weight},
-          {"texture", 1 - d.geodesic_weight - d.curvature_weight}}},
-        {"convex_weight", d.convex_weight},
-        {"sigmoid_threshold", d.sigmoid_threshold},
-        {"distortion_rings", d.distortion.rings},
-        {"texture_radius", d.texture_radius},
-        {"texture_samples", name_of(c.options.texture_sampling)},
-        {"texture_floor", d.texture_floor},
-        {"seed", c.options.kmeans.seed},
-        {"probes", c.options.kmeans.probes},
-        {"smoothing_rounds", c.options.smoothing.rounds},
-        {"band_rings", r.band_rings},
-        {"bending_weight", c.options.smoothing.bending_weight}}},
-      {"parts", parts},
-      {"mean_distance_terms", terms},
-      {"smoothing",
-       {{"segments", r.smoothing.segments},
-        {"branching_vertices", r.smoothing.branching_vertices},
-        {"faces_changed", r.smoothing.faces_changed},
-        {"island_faces", r.smoothing.island_faces}}},
-      {"seconds",
-       {{"remeshing", r.seconds.remeshing},
-        {"distances", r.seconds.distances},
-        {"clustering", r.seconds.clustering},
-        {"mapping", r.seconds.mapping},
-        {"smoothing", r.seconds.smoothing},
-        {"partition", r.seconds.total},
-        {"total",
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}}},
-      {"peak_memory_mib", peak_memory_mib()}};
-  write_file_atomically(dir / "report.json", report.dump(1) + "\n");
+  write_file_atomically(dir / "report.json",
+                        report_json(c, built, r, parts, terms, start).dump(1) + "\n");
   spdlog::info("wrote {} parts to {}", parts, c.out);
 }
 
 }  // namespace
+
+/// The distance's, the texture's and the boundary smoothing's options.
+void add_distance_options(CLI::App& command, PartitionOptions& options) {
+  command
+      .add_option("-w,--sensitivity", options.embedding.sensitivity,
+                  "feature sensitivity w, on the model scaled to a unit box")
+      ->default_val(options.embedding.sensitivity)
+      ->check(CLI::Range(0.0, 1.0));
+  command
+      .add_option("--texture-radius", options.distance.texture_radius,
+                  "radius of the texture statistics each side of an edge, in the model's "
+                  "units (about a texture period); 0 = 4 edge lengths of the FS mesh")
+      ->default_val(options.distance.texture_radius)
+      ->check(finite_number(true));
+  command
+      .add_option("--texture-samples", options.texture_sampling,
+                  "where the texture statistics are sampled: fs (the FS mesh's triangles, the "
+                  "paper) or input (the input's vertices, for textures finer than the FS mesh)")
+      ->transform(one_of<TextureSampling>())
+      ->default_str("fs");
+  command
+      .add_option("--texture-floor", options.distance.texture_floor,
+                  "texture differences up to this many times their median count as none (the "
+                  "noise inside one texture); 0 = the paper's texture distance")
+      ->default_val(options.distance.texture_floor)
+      ->check(finite_number(true));
+  command
+      .add_option("--smoothing-rounds", options.smoothing.rounds,
+                  "boundary smoothing passes on the input mesh (0 = none)")
+      ->default_val(options.smoothing.rounds)
+      ->check(CLI::Range(0, 10));
+  command
+      .add_option("--band-rings", options.smoothing.band_rings,
+                  "how far (vertex rings) a boundary may move when smoothed; 0 = twice the "
+                  "finest FS level's edge length")
+      ->default_val(options.smoothing.band_rings)
+      ->check(CLI::Range(0, 100));
+}
 
 void register_partition(CLI::App& app, const GlobalOptions& global) {
   auto c = std::make_shared<PartitionCommand>();
@@ -209,40 +255,7 @@ void register_partition(CLI::App& app, const GlobalOptions& global) {
                    "refine a part on the finest FS level where it has fewer triangles")
       ->default_val(c->options.max_region_faces)
       ->check(CLI::Range(std::size_t(1), std::size_t(100'000'000)));
-  command
-      ->add_option("-w,--sensitivity", c->options.embedding.sensitivity,
-                   "feature sensitivity w, on the model scaled to a unit box")
-      ->default_val(c->options.embedding.sensitivity)
-      ->check(CLI::Range(0.0, 1.0));
-  command
-      ->add_option("--texture-radius", c->options.distance.texture_radius,
-                   "radius of the texture statistics each side of an edge, in the model's "
-                   "units (about a texture period); 0 = 4 edge lengths of the FS mesh")
-      ->default_val(c->options.distance.texture_radius)
-      ->check(finite_number(true));
-  command
-      ->add_option("--texture-samples", c->options.texture_sampling,
-                   "where the texture statistics are sampled: fs (the FS mesh's triangles, the "
-                   "paper) or input (the input's vertices, for textures finer than the FS mesh)")
-      ->transform(one_of<TextureSampling>())
-      ->default_str("fs");
-  command
-      ->add_option("--texture-floor", c->options.distance.texture_floor,
-                   "texture differences up to this many times their median count as none (the "
-                   "noise inside one texture); 0 = the paper's texture distance")
-      ->default_val(c->options.distance.texture_floor)
-      ->check(finite_number(true));
-  command
-      ->add_option("--smoothing-rounds", c->options.smoothing.rounds,
-                   "boundary smoothing passes on the input mesh (0 = none)")
-      ->default_val(c->options.smoothing.rounds)
-      ->check(CLI::Range(0, 10));
-  command
-      ->add_option("--band-rings", c->options.smoothing.band_rings,
-                   "how far (vertex rings) a boundary may move when smoothed; 0 = twice the "
-                   "finest FS level's edge length")
-      ->default_val(c->options.smoothing.band_rings)
-      ->check(CLI::Range(0, 100));
+  add_distance_options(*command, c->options);
   add_non_manifold_option(*command, c->non_manifold);
   command->callback([c, &global] { run(*c, global); });
 }

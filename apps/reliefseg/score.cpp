@@ -41,6 +41,56 @@ void check_on_surface(const ClosestPointQuery& surface, const std::vector<Curve>
   }
 }
 
+/// Reads both label files (and with --mesh the boundaries), scores them and prints the scores.
+void run(const ScoreOptions& options) {
+  const std::vector<int> truth = read_labels(options.truth);
+  const std::vector<int> labels = read_labels(options.labels);
+  nlohmann::json j;
+  if (!options.mesh.empty()) {
+    const BuiltMesh built = read_mesh(options.mesh);
+    if (truth.size() != built.mesh.n_vertices()) {
+      throw InvalidInput(fmt::format("{}: {} labels for the {} vertices of {}", options.truth,
+                                     truth.size(), built.mesh.n_vertices(), options.mesh));
+    }
+    if (!options.boundary.empty()) {
+      const double unit = mean_edge_length(built.mesh);
+      const ClosestPointQuery surface(built.mesh);
+      const std::vector<Curve> predicted = read_curves(options.boundary);
+      const std::vector<Curve> truth_curves = read_curves(options.truth_boundary);
+      check_on_surface(surface, predicted, options.boundary, unit);
+      check_on_surface(surface, truth_curves, options.truth_boundary, unit);
+      const BoundaryDistance d = boundary_distance(predicted, truth_curves, 0.1 * unit, unit);
+      j["boundary_distance"] = {{"unit", "mean edge length"},
+                                {"mean_edge_length", unit},
+                                {"predicted_to_truth", directed_json(d.predicted_to_truth)},
+                                {"truth_to_predicted", directed_json(d.truth_to_predicted)}};
+    }
+  }
+  const LabelScores s = score_labels(truth, labels);
+  const ConfusionMatrix& c = s.confusion;
+  j["kappa"] = s.kappa;
+  j["iou"] = s.iou;
+  j["accuracy"] = s.accuracy;
+  j["confusion"] = {{"true_relief", c.true_relief},
+                    {"false_relief", c.false_relief},
+                    {"false_background", c.false_background},
+                    {"true_background", c.true_background}};
+  if (options.json) return fmt::print("{}\n", j.dump(2));
+  fmt::print("kappa     {:.4f}\nIoU       {:.4f}\naccuracy  {:.4f}\n", s.kappa, s.iou, s.accuracy);
+  fmt::print("                   truth relief  truth background\n");
+  fmt::print("predicted relief   {:>12}  {:>16}\n", c.true_relief, c.false_relief);
+  fmt::print("predicted backgr.  {:>12}  {:>16}\n", c.false_background, c.true_background);
+  if (j.contains("boundary_distance")) {
+    const auto& d = j["boundary_distance"];
+    fmt::print(
+        "boundary distance (mean edge lengths): predicted->truth mean {:.3f} p95 {:.3f}; "
+        "truth->predicted mean {:.3f} p95 {:.3f}\n",
+        d["predicted_to_truth"]["mean"].get<double>(), d["predicted_to_truth"]["p95"].get<double>(),
+        d["truth_to_predicted"]["mean"].get<double>(),
+        d["truth_to_predicted"]["p95"].get<double>());
+  }
+}
+
 }  // namespace
 
 void register_score(CLI::App& app, const GlobalOptions&) {
@@ -62,56 +112,7 @@ void register_score(CLI::App& app, const GlobalOptions&) {
   truth_boundary->needs(mesh)->needs(boundary);
   boundary->needs(mesh)->needs(truth_boundary);
   command->add_flag("--json", options->json, "print JSON");
-  command->callback([options] {
-    const std::vector<int> truth = read_labels(options->truth);
-    const std::vector<int> labels = read_labels(options->labels);
-    nlohmann::json j;
-    if (!options->mesh.empty()) {
-      const BuiltMesh built = read_mesh(options->mesh);
-      if (truth.size() != built.mesh.n_vertices()) {
-        throw InvalidInput(fmt::format("{}: {} labels for the {} vertices of {}", options->truth,
-                                       truth.size(), built.mesh.n_vertices(), options->mesh));
-      }
-      if (!options->boundary.empty()) {
-        const double unit = mean_edge_length(built.mesh);
-        const ClosestPointQuery surface(built.mesh);
-        const std::vector<Curve> predicted = read_curves(options->boundary);
-        const std::vector<Curve> truth_curves = read_curves(options->truth_boundary);
-        check_on_surface(surface, predicted, options->boundary, unit);
-        check_on_surface(surface, truth_curves, options->truth_boundary, unit);
-        const BoundaryDistance d = boundary_distance(predicted, truth_curves, 0.1 * unit, unit);
-        j["boundary_distance"] = {{"unit", "mean edge length"},
-                                  {"mean_edge_length", unit},
-                                  {"predicted_to_truth", directed_json(d.predicted_to_truth)},
-                                  {"truth_to_predicted", directed_json(d.truth_to_predicted)}};
-      }
-    }
-    const LabelScores s = score_labels(truth, labels);
-    const ConfusionMatrix& c = s.confusion;
-    j["kappa"] = s.kappa;
-    j["iou"] = s.iou;
-    j["accuracy"] = s.accuracy;
-    j["confusion"] = {{"true_relief", c.true_relief},
-                      {"false_relief", c.false_relief},
-                      {"false_background", c.false_background},
-                      {"true_background", c.true_background}};
-    if (options->json) return fmt::print("{}\n", j.dump(2));
-    fmt::print("kappa     {:.4f}\nIoU       {:.4f}\naccuracy  {:.4f}\n", s.kappa, s.iou,
-               s.accuracy);
-    fmt::print("                   truth relief  truth background\n");
-    fmt::print("predicted relief   {:>12}  {:>16}\n", c.true_relief, c.false_relief);
-    fmt::print("predicted backgr.  {:>12}  {:>16}\n", c.false_background, c.true_background);
-    if (j.contains("boundary_distance")) {
-      const auto& d = j["boundary_distance"];
-      fmt::print(
-          "boundary distance (mean edge lengths): predicted->truth mean {:.3f} p95 {:.3f}; "
-          "truth->predicted mean {:.3f} p95 {:.3f}\n",
-          d["predicted_to_truth"]["mean"].get<double>(),
-          d["predicted_to_truth"]["p95"].get<double>(),
-          d["truth_to_predicted"]["mean"].get<double>(),
-          d["truth_to_predicted"]["p95"].get<double>());
-    }
-  });
+  command->callback([options] { run(*options); });
 }
 
 }  // namespace reliefseg::cli
