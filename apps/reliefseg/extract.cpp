@@ -66,6 +66,7 @@ nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const Re
                          {"vertices", mesh.n_vertices()},
                          {"relief_height", b.relief_height},
                          {"relief_height_estimated", b.height_estimated},
+                         {"relief_side", x.against_normals ? "against normals" : "normals"},
                          {"coarse", nlohmann::json(b.coarse_reports)},
                          {"optimisation", nlohmann::json(b.optimisation_reports)},
                          {"foot",
@@ -184,11 +185,15 @@ void run(const ExtractCommand& c, const GlobalOptions& global) {
   }
   for (const auto& problem : json["problems"]) spdlog::warn("{}", problem.get<std::string>());
   spdlog::info(
-      "relief ({}): {} of {} vertices, {} faces after the cut; h = {:.3g}{}; {:.1f} s; "
+      "relief ({}): {} of {} vertices, {} faces after the cut; h = {:.3g}{}{}; {:.1f} s; "
       "written to {}",
       name_of(x.method), std::count(x.labels.begin(), x.labels.end(), 1), x.labels.size(),
       x.cut.relief.mesh.n_faces(), x.boundary.relief_height,
-      x.boundary.height_estimated ? " (estimated)" : "", total, c.out);
+      x.boundary.height_estimated ? " (estimated)" : "",
+      x.against_normals ? ", standing against the faces' normals (an engraving, or faces "
+                          "oriented inwards)"
+                        : "",
+      total, c.out);
 }
 
 }  // namespace

@@ -352,4 +352,14 @@ SurfaceMesh make_mesh(std::vector<Vec3> points, std::span<const std::array<Index
   return build_mesh(std::move(soup), {.non_manifold = NonManifoldPolicy::Refuse}).mesh;
 }
 
+SurfaceMesh reverse_orientation(const SurfaceMesh& mesh) {
+  std::vector<std::array<Index, 3>> triangles;
+  triangles.reserve(mesh.n_faces());
+  for (Face f : mesh.faces()) {
+    const auto [a, b, c] = mesh.face_vertices(f);
+    triangles.push_back({c.idx(), b.idx(), a.idx()});
+  }
+  return make_mesh(mesh.positions().raw(), triangles);
+}
+
 }  // namespace reliefseg

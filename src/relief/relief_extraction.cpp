@@ -117,6 +117,12 @@ std::optional<Failure> check_classified(const SurfaceContext& at, const ReliefEx
   try {
     const ReliefStep step =
         estimate_relief_step(at, result.boundary.final, region, 2 * result.classification->radius);
+    if (!(step.height > 0)) {
+      return Failure{FailureReason::NotRaised,
+                     fmt::format("the region lies {:.3g} below the background beside it, on the "
+                                 "side the faces' normals point to",
+                                 -step.height)};
+    }
     return check_step_along(step, options.boundary.max_stepless);
   } catch (const InvalidInput&) {  // no snaxel sees both sides
     return Failure{FailureReason::NoReliefBeside, "the final contours have no relief beside them"};
@@ -132,10 +138,11 @@ void cut_out(const SurfaceMesh& mesh, Region region, ReliefExtraction& result) {
   result.cut = cut_along_zero_set(mesh, region.distance);
 }
 
-}  // namespace
-
-ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<SpotVertices>& spots,
-                                std::span<const Curve> contours, const ExtractionOptions& options) {
+/// One attempt on `mesh`, the input or the input with its faces reversed; the cut is of
+/// `input`, by the region's signed distance (the same vertices either way).
+ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
+                            const std::optional<SpotVertices>& spots,
+                            std::span<const Curve> contours, const ExtractionOptions& options) {
   ReliefExtraction result;
   const SurfaceContext at(mesh);
   check_boundary_options(at, options.boundary);
@@ -180,9 +187,27 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<Spo
     result.failure = check_classified(at, result, region.labels, options);
     if (result.failure) return result;
   }
-  cut_out(mesh, std::move(region), result);
+  cut_out(input, std::move(region), result);
   result.region_seconds = detail::seconds_since(start);
   return result;
+}
+
+}  // namespace
+
+ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<SpotVertices>& spots,
+                                std::span<const Curve> contours, const ExtractionOptions& options) {
+  ReliefExtraction result = extract_on(mesh, mesh, spots, contours, options);
+  if (!result.failure || result.failure->reason != FailureReason::NotRaised) return result;
+  // The region lies below the background on the side the faces' normals point to: an
+  // engraving, or a scan whose faces point inwards. On the surface with its faces reversed the
+  // relief stands raised.
+  progress(options, "trying the other side of the surface");
+  const SurfaceMesh reversed = reverse_orientation(mesh);
+  ReliefExtraction other = extract_on(reversed, mesh, spots, contours, options);
+  if (other.failure) return result;  // neither side gives a relief: the first side's failure
+  other.against_normals = true;
+  if (other.smoothing) other.smoothing->smoothed = reverse_orientation(other.smoothing->smoothed);
+  return other;
 }
 
 }  // namespace reliefseg

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
 #include "reliefseg/core/topology.h"
+#include "reliefseg/synth/primitives.h"
 #include "test_support.h"
 
 namespace reliefseg {
@@ -68,6 +71,22 @@ TEST(BuildMesh, RejectsCoordinatesWhoseSquaresOverflow) {
             std::string::npos)
       << message;
   EXPECT_NO_THROW(build_mesh(soup({{0, 0, 0}, {1e100, 0, 0}, {0, 1e100, 0}}, {{0, 1, 2}})));
+}
+
+TEST(BuildMesh, ReverseOrientationFlipsEveryNormalAndKeepsTheIds) {
+  const SurfaceMesh sphere = make_sphere(1.0);
+  const SurfaceMesh reversed = reverse_orientation(sphere);
+  ASSERT_EQ(reversed.n_vertices(), sphere.n_vertices());
+  ASSERT_EQ(reversed.n_faces(), sphere.n_faces());
+  for (Face f : sphere.faces()) {
+    EXPECT_NEAR((face_normal(reversed, f) + face_normal(sphere, f)).norm(), 0, 1e-12);
+    const auto [a, b, c] = sphere.face_vertices(f);
+    const auto [x, y, z] = reversed.face_vertices(f);
+    EXPECT_EQ(std::set<Index>({a.idx(), b.idx(), c.idx()}),
+              std::set<Index>({x.idx(), y.idx(), z.idx()}));
+  }
+  for (Vertex v : sphere.vertices()) EXPECT_EQ(reversed.position(v), sphere.position(v));
+  test::expect_valid_connectivity(reversed);
 }
 
 TEST(BuildMesh, RejectsBadIndices) {

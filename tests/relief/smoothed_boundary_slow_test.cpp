@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/eval/boundary_distance.h"
 #include "reliefseg/eval/label_scores.h"
 #include "reliefseg/relief/relief_extraction.h"
@@ -130,6 +132,27 @@ TEST(SmoothedBoundaryScenes, AutoOnARoughRectangleFarFromTheRelief) {
   const std::vector<Curve> across{rectangle(50, lo.y() - m, hi.x() + m, hi.y() + m)};
   for (ExtractionMethod method : {ExtractionMethod::Auto, ExtractionMethod::Classify}) {
     EXPECT_THROW(extract_relief(scene.mesh, spots, across, {.method = method}), InvalidInput);
+  }
+}
+
+TEST(SmoothedBoundaryScenes, FacesOrientedInwardsGiveTheSameRelief) {
+  // A scan's faces may point either way: with every face of bird-dimples reversed the relief
+  // lies below the background along the normals, and each approach finds it on the other side
+  // (smoothing failed with "no raised step", classification gave region kappa 0.80).
+  const ReliefScene scene = make_scene(find_scene("bird-dimples"));
+  const SurfaceMesh inwards = reverse_orientation(scene.mesh);
+  const SpotVertices spots = resolve_spots(inwards, scene.spots);
+  for (const ExtractionMethod method : {ExtractionMethod::Smooth, ExtractionMethod::Classify}) {
+    const ReliefExtraction out =
+        extract_relief(scene.mesh, spots, scene.contours, {.method = method});
+    const ReliefExtraction in = extract_relief(inwards, spots, scene.contours, {.method = method});
+    ASSERT_FALSE(in.failure) << in.failure->message;
+    EXPECT_TRUE(in.against_normals);
+    EXPECT_FALSE(out.against_normals);
+    EXPECT_GE(score_labels(truth_of(scene), in.labels).kappa, 0.95);
+    EXPECT_GE(score_labels(out.labels, in.labels).kappa, 0.99);  // the same relief either way
+    // The cut is of the input: the relief's faces keep the input's orientation.
+    EXPECT_LT(face_normal(in.cut.relief.mesh, Face(0)).z(), 0) << "inward faces stay inward";
   }
 }
 

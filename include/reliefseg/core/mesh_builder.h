@@ -86,4 +86,8 @@ BuiltMesh build_mesh(PolygonSoup soup, const BuildOptions& options = {});
 /// Convenience for generators and tests: a manifold triangle mesh, or InvalidInput.
 SurfaceMesh make_mesh(std::vector<Vec3> points, std::span<const std::array<Index, 3>> triangles);
 
+/// The same vertices and faces (same ids), every face's corners in reverse order: the surface
+/// seen from its other side, every normal flipped.
+SurfaceMesh reverse_orientation(const SurfaceMesh& mesh);
+
 }  // namespace reliefseg

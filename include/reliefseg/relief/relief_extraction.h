@@ -48,7 +48,10 @@ struct ReliefExtraction {
   /// One per closed contour round the relief (not those in its holes); one for open contours.
   std::size_t expected_components = 0;
   std::size_t speck_vertices = 0;  ///< vertices of specks moved to the side around them
-  double region_seconds = 0;       ///< the region and the cut
+  /// The relief stands on the side opposite the faces' normals (an engraving, or a scan whose
+  /// faces point inwards): it was found on the surface with its faces reversed.
+  bool against_normals = false;
+  double region_seconds = 0;  ///< the region and the cut
 };
 
 /// Finds the relief boundary by `options.method` and cuts the relief out: Classify classifies
@@ -63,6 +66,11 @@ struct ReliefExtraction {
 /// region the final contours bound (relief/contour_region.h) is cut out along them
 /// (relief/cut_mesh.h), after moving specks (regions of either side under 10 vertices, left by
 /// a contour's wiggle) to the side around them.
+/// Every step measures heights along the faces' normals and takes the relief to stand above
+/// the background. When the result is a region below the background (NotRaised: an engraving,
+/// or faces oriented inwards), the whole extraction runs again on the surface with its faces
+/// reversed (core/mesh_builder.h reverse_orientation), where it stands raised, and that result
+/// is returned, `against_normals` set, if it passes its checks; the cut is of the input mesh.
 /// \throw InvalidInput as those, if Classify has no spots, or if the region is empty (the
 ///        contours collapsed) or is the whole mesh.
 ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<SpotVertices>& spots,
