@@ -23,57 +23,59 @@ std::vector<std::vector<Halfedge>> boundary_loops(const SurfaceMesh& mesh) {
   return loops;
 }
 
-Regions label_regions(const SurfaceMesh& mesh, std::span<const int> labels) {
-  if (labels.size() != mesh.n_vertices()) {
-    throw InvalidInput(
-        fmt::format("{} labels for a mesh of {} vertices", labels.size(), mesh.n_vertices()));
-  }
-  Regions result{.vertex_region = VertexData<Index>(mesh, kInvalidIndex)};
-  std::vector<Vertex> stack;
-  for (Vertex seed : mesh.vertices()) {
-    if (result.vertex_region[seed] != kInvalidIndex) continue;
-    const Index id = result.count++;
-    result.vertex_region[seed] = id;
+namespace {
+
+/// Gives every element its region's id, regions being elements joined through
+/// `neighbours(element, visit)` with equal labels, numbered in the order of their first
+/// element; returns how many there are.
+template <class Element, class Elements, class Neighbours>
+Index fill_regions(const Elements& elements, std::span<const int> labels,
+                   ElementData<Element, Index>& region, Neighbours neighbours) {
+  Index count = 0;
+  std::vector<Element> stack;
+  for (Element seed : elements) {
+    if (region[seed] != kInvalidIndex) continue;
+    const Index id = count++;
+    region[seed] = id;
     stack.push_back(seed);
     while (!stack.empty()) {
-      const Vertex v = stack.back();
+      const Element e = stack.back();
       stack.pop_back();
-      for (Halfedge h : mesh.outgoing_halfedges(v)) {
-        const Vertex w = mesh.to_vertex(h);
-        if (result.vertex_region[w] != kInvalidIndex || labels[w.idx()] != labels[v.idx()])
-          continue;
-        result.vertex_region[w] = id;
-        stack.push_back(w);
-      }
+      neighbours(e, [&](Element n) {
+        if (!n.is_valid() || region[n] != kInvalidIndex || labels[n.idx()] != labels[e.idx()])
+          return;
+        region[n] = id;
+        stack.push_back(n);
+      });
     }
   }
+  return count;
+}
+
+void check_label_count(std::size_t labels, std::size_t elements, const char* what) {
+  if (labels != elements) {
+    throw InvalidInput(fmt::format("{} labels for a mesh of {} {}", labels, elements, what));
+  }
+}
+
+}  // namespace
+
+Regions label_regions(const SurfaceMesh& mesh, std::span<const int> labels) {
+  check_label_count(labels.size(), mesh.n_vertices(), "vertices");
+  Regions result{.vertex_region = VertexData<Index>(mesh, kInvalidIndex)};
+  result.count =
+      fill_regions(mesh.vertices(), labels, result.vertex_region, [&](Vertex v, auto visit) {
+        for (Halfedge h : mesh.outgoing_halfedges(v)) visit(mesh.to_vertex(h));
+      });
   return result;
 }
 
 FaceRegions label_face_regions(const SurfaceMesh& mesh, std::span<const int> labels) {
-  if (labels.size() != mesh.n_faces()) {
-    throw InvalidInput(
-        fmt::format("{} labels for a mesh of {} faces", labels.size(), mesh.n_faces()));
-  }
+  check_label_count(labels.size(), mesh.n_faces(), "faces");
   FaceRegions result{.face_region = FaceData<Index>(mesh, kInvalidIndex)};
-  std::vector<Face> stack;
-  for (Face seed : mesh.faces()) {
-    if (result.face_region[seed] != kInvalidIndex) continue;
-    const Index id = result.count++;
-    result.face_region[seed] = id;
-    stack.push_back(seed);
-    while (!stack.empty()) {
-      const Face f = stack.back();
-      stack.pop_back();
-      for (Face g : mesh.face_neighbours(f)) {
-        if (!g.is_valid() || result.face_region[g] != kInvalidIndex ||
-            labels[g.idx()] != labels[f.idx()])
-          continue;
-        result.face_region[g] = id;
-        stack.push_back(g);
-      }
-    }
-  }
+  result.count = fill_regions(mesh.faces(), labels, result.face_region, [&](Face f, auto visit) {
+    for (Face g : mesh.face_neighbours(f)) visit(g);
+  });
   return result;
 }
 
