@@ -75,11 +75,8 @@ class ClassifiedTracer {
                          std::span<const SnakeCurve> others) const {
     detail::PhaseEnergy energy(coarse_.weights, detail::PhaseEnergy::Deflation::Fixed,
                                coarse_.classification, at_.mesh, classification_);
-    return evolve_snake(contour.curve, at_.mesh, at_.surface, at_.normals, energy.terms(),
-                        {.segment_length = segment,
-                         .side = contour.side,
-                         .max_iterations = coarse_.max_iterations,
-                         .obstacles = others});
+    return detail::evolve_contour(contour, at_, energy.terms(), segment, coarse_.max_iterations,
+                                  others);
   }
 
   /// Splits the enclosing coarse contours that pinched themselves between two reliefs
@@ -208,8 +205,7 @@ ReliefBoundary trace_classified_boundary(const SurfaceContext& at, std::span<con
                                          std::span<const Curve> contours,
                                          const BoundaryOptions& options,
                                          const ClassifiedCoarseOptions& coarse) {
-  if (contours.empty()) throw InvalidInput("no initial contour");
-  check_boundary_options(at, options);
+  check_boundary_inputs(at, contours, options);
   if (!(coarse.coarse_segment >= 0)) {
     throw InvalidInput("the coarse segment length must not be negative");
   }

@@ -95,11 +95,8 @@ class Optimiser {
         result_.contours, [&](std::size_t k, Contour& contour, std::span<const SnakeCurve> others) {
           if (!which[k]) return;
           detail::add_evolution(result_.reports[k],
-                                evolve_snake(contour.curve, mesh, at_.surface, at_.normals, terms,
-                                             {.segment_length = at_.edge,
-                                              .side = contour.side,
-                                              .max_iterations = options_.max_iterations,
-                                              .obstacles = others}));
+                                detail::evolve_contour(contour, at_, terms, at_.edge,
+                                                       options_.max_iterations, others));
         });
   }
 
@@ -130,7 +127,9 @@ OptimisedContours optimise_contours(const SurfaceContext& at, std::span<const Co
   return Optimiser(at, contours, h, spread, options).run();
 }
 
-void check_boundary_options(const SurfaceContext& at, const BoundaryOptions& options) {
+void check_boundary_inputs(const SurfaceContext& at, std::span<const Curve> contours,
+                           const BoundaryOptions& options) {
+  if (contours.empty()) throw InvalidInput("no initial contour");
   if (!(options.texture_radius >= 0) || !(options.relief_height >= 0)) {
     throw InvalidInput("the texture radius and the relief height must not be negative");
   }

@@ -174,6 +174,18 @@ class PhaseEnergy {
   FieldEnergy feature_;
 };
 
+/// Evolves a contour on `at` into its side at `segment_length`, for at most `max_iterations`,
+/// clear of the other contours `others` (snake/snake_evolution.h).
+inline EvolutionReport evolve_contour(Contour& contour, const SurfaceContext& at,
+                                      std::span<EnergyTerm* const> terms, double segment_length,
+                                      int max_iterations, std::span<const SnakeCurve> others) {
+  return evolve_snake(contour.curve, at.mesh, at.surface, at.normals, terms,
+                      {.segment_length = segment_length,
+                       .side = contour.side,
+                       .max_iterations = max_iterations,
+                       .obstacles = others});
+}
+
 /// Adds evolution `later` of a contour to the report of its earlier ones: the iterations and
 /// seconds summed, the convergence and moves of the last.
 inline void add_evolution(EvolutionReport& total, const EvolutionReport& later) {

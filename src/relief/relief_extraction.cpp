@@ -145,7 +145,7 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
                             std::span<const Curve> contours, const ExtractionOptions& options) {
   ReliefExtraction result;
   const SurfaceContext at(mesh);
-  check_boundary_options(at, options.boundary);
+  check_boundary_inputs(at, contours, options.boundary);
   if (options.method == ExtractionMethod::Classify) {
     if (!spots) throw InvalidInput("the classification approach needs training spots");
     classify_and_trace(at, *spots, contours, options, result);

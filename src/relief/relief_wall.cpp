@@ -225,9 +225,8 @@ class WallMover {
     detail::evolve_apart(
         result_.contours, [&](std::size_t k, Contour& contour, std::span<const SnakeCurve> others) {
           if (!result_.changed[k]) return;
-          result_.reports[k] =
-              evolve_snake(contour.curve, mesh, at_.surface, at_.normals, terms,
-                           {.segment_length = edge, .side = contour.side, .obstacles = others});
+          result_.reports[k] = detail::evolve_contour(contour, at_, terms, edge,
+                                                      EvolutionOptions{}.max_iterations, others);
           // The move goes into the relief's side: a contour that ran out by more than h anywhere
           // (where a sharp tip turns the inward direction round) is put back.
           for (const ClosestPoint& s : contour.curve.snaxels) {

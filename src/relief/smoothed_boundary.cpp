@@ -125,12 +125,8 @@ class SmoothedTracer {
         segment *= 0.5;
         contour.curve = resample(smoothed.at.surface, contour.curve, segment);
       }
-      report = evolve_snake(contour.curve, smoothed.mesh, smoothed.at.surface, smoothed.at.normals,
-                            terms,
-                            {.segment_length = segment,
-                             .side = contour.side,
-                             .max_iterations = coarse_.max_iterations,
-                             .obstacles = others});
+      report = detail::evolve_contour(contour, smoothed.at, terms, segment, coarse_.max_iterations,
+                                      others);
       if (!report.converged) ++unsettled_;
     }
     return report;
@@ -237,8 +233,7 @@ class SmoothedTracer {
 SmoothedBoundary trace_smoothed_boundary(const SurfaceContext& at, std::span<const Curve> contours,
                                          const BoundaryOptions& options,
                                          const SmoothedCoarseOptions& coarse) {
-  if (contours.empty()) throw InvalidInput("no initial contour");
-  check_boundary_options(at, options);
+  check_boundary_inputs(at, contours, options);
   if (!(coarse.coarse_segment >= 0) || coarse.smoothing_iterations < 0 || coarse.refinements < 0) {
     throw InvalidInput(
         "the segment length, smoothing iterations and refinements must not be negative");

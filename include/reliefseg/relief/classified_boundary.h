@@ -36,7 +36,7 @@ struct ClassifiedCoarseOptions {
 /// \throw InvalidInput for an unusable contour (snake/snake_curve.h), a contour round the
 ///        relief or an open one that runs over relief labels for more than r (it crosses the
 ///        relief), labels that are not one 0/1 per vertex, a negative segment length, as
-///        check_boundary_options, or a height that cannot be estimated.
+///        check_boundary_inputs, or a height that cannot be estimated.
 ReliefBoundary trace_classified_boundary(const SurfaceContext& at, std::span<const int> labels,
                                          std::span<const Curve> contours,
                                          const BoundaryOptions& options,

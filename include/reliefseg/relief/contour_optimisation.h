@@ -53,10 +53,11 @@ struct BoundaryOptions {
   double max_stepless = 0.03;
 };
 
-/// Checks what both approaches share before either runs. \throw InvalidInput if h, r or the
-/// largest foot shift is negative, or h or r exceeds the mesh's extent (its bounding box's
+/// Checks what both approaches take before either runs. \throw InvalidInput if there is no
+/// contour, h or r is negative, or h or r exceeds the mesh's extent (its bounding box's
 /// diagonal; such a value is a unit mistake, and would make every ball the whole mesh).
-void check_boundary_options(const SurfaceContext& at, const BoundaryOptions& options);
+void check_boundary_inputs(const SurfaceContext& at, std::span<const Curve> contours,
+                           const BoundaryOptions& options);
 
 /// A relief's boundary as both approaches find it: a coarse phase of the approach's own, then
 /// the same optimisation, wall move and move to the foot (finish_boundary).

@@ -67,7 +67,7 @@ struct SmoothedBoundary {
 /// BoundaryOptions::max_stepless of their length sees no relief step (check_step_along).
 /// \throw InvalidInput for an unusable contour (snake/snake_curve.h), a negative option, more
 ///        smoothing iterations than 2 (extent / mean edge)^2 (the mesh all one blur), or as
-///        check_boundary_options.
+///        check_boundary_inputs.
 SmoothedBoundary trace_smoothed_boundary(const SurfaceContext& at, std::span<const Curve> contours,
                                          const BoundaryOptions& options,
                                          const SmoothedCoarseOptions& coarse = {});
