@@ -21,8 +21,8 @@ struct Contour {
 std::vector<SnakeCurve> curves_of(std::span<const Contour> contours);
 
 /// The surface the contour phases work on, with what every phase queries of it: the mesh, its
-/// closest-point query, its angle-weighted vertex normals and its mean edge length. Holds a
-/// reference to the mesh. \throw InvalidInput if the mesh has no faces.
+/// closest-point query, its angle-weighted vertex normals, its mean edge length and extent.
+/// Holds a reference to the mesh. \throw InvalidInput if the mesh has no faces.
 struct SurfaceContext {
   explicit SurfaceContext(const SurfaceMesh& mesh);
 

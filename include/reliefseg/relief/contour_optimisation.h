@@ -47,9 +47,9 @@ struct BoundaryOptions {
   /// more than this fraction of their length sees no step of the relief across it (under
   /// h / 2 between the region and the background beside it, ReliefStep::weak): there the
   /// contour does not follow the relief's foot (a snake that ran over a thin part and across
-  /// the relief's top, or one that cut a part off). On the scenes the final contours of a
-  /// good result have at most 1% of their length without it, those that crossed the relief
-  /// 6-17% (docs/snakes.md).
+  /// the relief's top, or one that cut a part off). Over the scenes, seeds and contour starts
+  /// of docs/snakes.md, results of region kappa 0.93 or more had at most 2.7% of their length
+  /// without it, those under 0.9 more than 4%.
   double max_stepless = 0.03;
 };
 
