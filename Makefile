@@ -9,8 +9,10 @@ CMAKE_FLAGS = -G Ninja -DRELIEFSEG_DATA_DIR=$(DATA)
 setup:
 	@scripts/setup
 
+# The Release build compiles the benchmarks too, so that no change leaves them behind (CI
+# builds this; `make bench` runs them).
 build: setup
-	@cmake -S . -B build/release $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake -S . -B build/release $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON >/dev/null
 	@cmake --build build/release -j $(JOBS)
 
 demo: build

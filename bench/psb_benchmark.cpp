@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   }
   const fs::path dir = argv[1];
   PartitionOptions options;
-  bool skip_cgal = false;
+  [[maybe_unused]] bool skip_cgal = false;  // read only where CGAL is built in
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--seed") options.kmeans.seed = std::stoull(argv[i + 1]);
