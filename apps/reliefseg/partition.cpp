@@ -133,8 +133,8 @@ nlohmann::json report_json(const PartitionCommand& c, const BuiltMesh& built,
 void run(PartitionCommand& c, const GlobalOptions& global) {
   if (c.k > 0 && c.auto_k) throw CLI::ValidationError("partition", "give -k or --auto-k, not both");
   if (!c.weights.empty()) {
-    if (c.weights.size() != 2 || c.weights[0] < 0 || c.weights[1] < 0 ||
-        c.weights[0] + c.weights[1] > 1) {
+    if (c.weights.size() != 2 || !(c.weights[0] >= 0) || !(c.weights[1] >= 0) ||
+        !(c.weights[0] + c.weights[1] <= 1)) {
       throw CLI::ValidationError("--weights", "needs c1,c2 >= 0 with c1 + c2 <= 1");
     }
     c.options.distance.geodesic_weight = c.weights[0];
@@ -188,6 +188,7 @@ void add_distance_options(CLI::App& command, PartitionOptions& options) {
       .add_option("-w,--sensitivity", options.embedding.sensitivity,
                   "feature sensitivity w, on the model scaled to a unit box")
       ->default_val(options.embedding.sensitivity)
+      ->check(finite_number(true))
       ->check(CLI::Range(0.0, 1.0));
   command
       .add_option("--texture-radius", options.distance.texture_radius,

@@ -144,6 +144,7 @@ void register_remesh(CLI::App& app, const GlobalOptions&) {
       ->add_option("-w,--sensitivity", c->remeshing.embedding.sensitivity,
                    "feature sensitivity w, on the model scaled to a unit box (paper: 0.03-0.1)")
       ->default_val(c->remeshing.embedding.sensitivity)
+      ->check(finite_number(true))
       ->check(CLI::Range(0.0, 1.0));
   command
       ->add_option("--normals", c->remeshing.embedding.normals,

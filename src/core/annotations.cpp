@@ -22,6 +22,10 @@ json parse_json(const std::filesystem::path& path) {
     return json::parse(read_file(path));
   } catch (const json::parse_error& e) {
     throw InvalidInput(fmt::format("{}: invalid JSON at byte {}", path.string(), e.byte));
+  } catch (const json::exception& e) {  // a number out of range (1e999)
+    const std::string what = e.what();
+    throw InvalidInput(
+        fmt::format("{}: invalid JSON: {}", path.string(), what.substr(what.find("] ") + 2)));
   }
 }
 
@@ -51,9 +55,16 @@ std::vector<Spot> spots_of(const json& root, const char* kind, const std::filesy
     const json& j = list[i];
     if (!j.is_object()) fail(path, item, "expected an object");
     Spot spot;
+    if (j.contains("vertex") && j.contains("center")) {
+      fail(path, item, "has both 'vertex' and 'center': give one");
+    }
     if (j.contains("vertex")) {
       if (!j["vertex"].is_number_unsigned()) fail(path, item, "'vertex' must be a vertex id");
-      spot.vertex = j["vertex"].get<Index>();
+      const auto id = j["vertex"].get<std::uint64_t>();
+      if (id >= std::uint64_t(kInvalidIndex)) {
+        fail(path, item, fmt::format("vertex id {} is out of range", id));
+      }
+      spot.vertex = Index(id);
     } else if (j.contains("center")) {
       spot.center = point_of(j["center"], path, item + ".center");
     } else {

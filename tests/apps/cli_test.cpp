@@ -664,6 +664,10 @@ TEST_F(Cli, RemeshRefusesBadInputWithoutWritingAnything) {
           quoted(out));
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(lines(r.err), 1u) << r.err;
+  // NaN passed the range checks of -w and --weights.
+  const std::string fandisk = quoted(test::data_dir() / "meshes" / "fandisk.off");
+  EXPECT_EQ(run("remesh " + fandisk + " --faces 500 -w nan -o " + quoted(out)).code, 2);
+  EXPECT_EQ(run("partition " + fandisk + " -k 3 --weights nan,0.1 -o " + quoted(out)).code, 2);
   // A 10 x 10 grid scaled by 1e200: the remesher's squared lengths overflowed (a crash); its
   // coordinates are refused at load.
   const fs::path huge = dir_ / "huge.off";

@@ -74,6 +74,21 @@ TEST_F(Annotations, MalformedFilesNameTheItem) {
             std::string::npos);
   EXPECT_NE(error_of([&] { read_curves(file("e.json", "[]")); }).find("expected {\"contours\""),
             std::string::npos);
+  // A vertex id beyond 32 bits wrapped round to a small one; both a vertex and a centre took
+  // the vertex; a number beyond a double escaped as nlohmann's own error.
+  EXPECT_NE(error_of([&] {
+              read_spots(file("f.json", R"({"relief": [{"vertex": 4294997296, "radius": 1}]})"));
+            }).find("relief[0]: vertex id 4294997296 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              read_spots(file("g.json",
+                              R"({"relief": [{"vertex": 3, "center": [0, 0, 0], "radius": 1}]})"));
+            }).find("relief[0]: has both 'vertex' and 'center'"),
+            std::string::npos);
+  const std::string overflow = error_of([&] {
+    read_spots(file("h.json", R"({"relief": [{"center": [1e999, 0, 0], "radius": 1}]})"));
+  });
+  EXPECT_NE(overflow.find("h.json: invalid JSON: number overflow"), std::string::npos) << overflow;
 }
 
 TEST_F(Annotations, SpotsCoverTheirGeodesicDisc) {

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <map>
+#include <utility>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
@@ -121,6 +122,22 @@ TEST(ReadMesh, MessagesSayWhatIsWrongAndWhere) {
   for (const auto& [file, fragment] : expected) {
     const std::string message = error_of(test::test_data_dir() / "malformed" / file);
     EXPECT_NE(message.find(fragment), std::string::npos) << file << ": " << message;
+  }
+}
+
+TEST(ReadMesh, TextWithoutFacesIsNoMesh) {
+  // An OBJ reader skips lines it does not know: any text, or an OFF that declares nothing,
+  // read as a mesh without faces and was accepted.
+  for (const auto& [bytes, format] :
+       {std::pair{std::string("Name:\tbash\nState:\tR (running)\n"), MeshFormat::Obj},
+        std::pair{std::string("v 0 0 0\nv 1 0 0\n"), MeshFormat::Obj},
+        std::pair{std::string("OFF\n0 0 0\n"), MeshFormat::Off}}) {
+    try {
+      read_mesh_from_memory(bytes, format, "m");
+      ADD_FAILURE() << "accepted: " << bytes;
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("m: no faces"), std::string::npos) << e.what();
+    }
   }
 }
 

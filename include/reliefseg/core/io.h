@@ -28,7 +28,8 @@ struct ReadOptions {
 PolygonSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_view name);
 
 /// Reads, validates and builds a mesh (see build_mesh).
-/// \throw InvalidInput if the file cannot be read, is malformed or fails validation.
+/// \throw InvalidInput if the file cannot be read, is malformed, has no face (an empty mesh, or
+///        text that is no mesh: an OBJ reader skips what it does not know) or fails validation.
 BuiltMesh read_mesh(const std::filesystem::path& path, const ReadOptions& options = {});
 
 /// Same as read_mesh on bytes already in memory; `name` prefixes every message.

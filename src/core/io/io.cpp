@@ -44,7 +44,12 @@ PolygonSoup parse_mesh(std::string_view bytes, MeshFormat format, std::string_vi
 
 BuiltMesh read_mesh_from_memory(std::string_view bytes, MeshFormat format, std::string_view name,
                                 const ReadOptions& options) {
-  return build_mesh(parse_mesh(bytes, format, name),
+  PolygonSoup soup = parse_mesh(bytes, format, name);
+  // An OBJ reader skips what it does not know, so any text reads as an OBJ without faces.
+  if (soup.n_faces() == 0) {
+    throw InvalidInput(fmt::format("{}: no faces: an empty mesh, or not a mesh at all", name));
+  }
+  return build_mesh(std::move(soup),
                     {.non_manifold = options.non_manifold, .source = std::string(name)});
 }
 
