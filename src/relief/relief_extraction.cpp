@@ -203,7 +203,12 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<Spo
   // relief stands raised.
   progress(options, "trying the other side of the surface");
   const SurfaceMesh reversed = reverse_orientation(mesh);
-  ReliefExtraction other = extract_on(reversed, mesh, spots, contours, options);
+  ReliefExtraction other;
+  try {
+    other = extract_on(reversed, mesh, spots, contours, options);
+  } catch (const InvalidInput&) {  // the contours do not suit the other side either
+    return result;
+  }
   if (other.failure) return result;  // neither side gives a relief: the first side's failure
   other.against_normals = true;
   if (other.smoothing) other.smoothing->smoothed = reverse_orientation(other.smoothing->smoothed);
