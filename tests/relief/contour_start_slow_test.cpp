@@ -26,7 +26,7 @@ std::vector<Curve> started_at(std::vector<Curve> contours, std::size_t k, bool r
 TEST(ContourStart, EveryStartAndDirectionGivesTheReliefOrSaysItFailed) {
   // bird-dimples: 32 points round the bird (and a contour in the hole under it). From 6 of the
   // 64 starts and directions the smoothing approach's snake crosses the bird's worn-down beak
-  // on the smoothed mesh and runs over the body (region kappa 0.36-0.39, 7-22% of the final
+  // on the smoothed mesh and runs over the body (region kappa 0.36-0.39, 6.6-22% of the final
   // contours without a relief step beside them); its check of the step along the final
   // contours (BoundaryOptions::max_stepless, 3%) refuses those, and from 6 more its snake does
   // not settle. The classification approach gives 0.976-0.984 from every one.
