@@ -156,6 +156,7 @@ reliefseg_module(synth USES reliefseg_core SOURCES
   src/synth/textures.cpp
   src/synth/iso_contours.cpp
   src/synth/relief_scene.cpp
+  src/synth/random_scene.cpp
   src/synth/grooved_letters.cpp
   src/synth/texture_bands.cpp
 )

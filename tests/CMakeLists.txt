@@ -16,6 +16,7 @@ add_executable(reliefseg_tests
   core/annotations_test.cpp
   core/label_io_test.cpp
   synth/relief_scene_test.cpp
+  synth/random_scene_test.cpp
   synth/grooved_letters_test.cpp
   synth/texture_bands_test.cpp
   texture/local_properties_test.cpp

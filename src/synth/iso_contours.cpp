@@ -91,6 +91,23 @@ std::vector<Polyline2d> iso_contours(const std::function<double(const Vec2&)>& f
   return result;
 }
 
+bool goes_round_a_hole(const Polyline2d& line, const std::function<double(const Vec2&)>& f,
+                       double cell) {
+  if (!line.closed || line.points.empty()) return false;
+  const Vec2 left = *std::min_element(line.points.begin(), line.points.end(),
+                                      [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
+  return f(left - Vec2(cell, 0)) < 0;
+}
+
+double enclosed_area(const Polyline2d& line) {
+  double twice = 0;
+  for (std::size_t i = 0; i < line.points.size(); ++i) {
+    const Vec2 &a = line.points[i], &b = line.points[(i + 1) % line.points.size()];
+    twice += a.x() * b.y() - a.y() * b.x();
+  }
+  return std::abs(twice) / 2;
+}
+
 std::vector<Vec2> resample(const Polyline2d& line, std::size_t count) {
   std::vector<Vec2> points = line.points;
   if (line.closed) points.push_back(points.front());

@@ -63,7 +63,7 @@ const std::vector<SceneSpec>& scene_catalogue() {
        .texture = TextureKind::Bumps,
        .shape = ReliefShape::Bird,
        .texture_depth = 0.5,
-       .top_detail = true},
+       .top = ReliefTop::Engraved},
       {.name = "figure-pits",
        .description = "a figure on a cylinder with stochastic pits well below its 2.4 mm step",
        .base = SceneBase::Cylinder,
@@ -91,6 +91,8 @@ std::string_view to_string(SceneBase base) {
       return "cylinder";
     case SceneBase::Vase:
       return "vase";
+    case SceneBase::FreeForm:
+      return "free-form";
   }
   return "";
 }
@@ -109,6 +111,22 @@ std::string_view to_string(TextureKind texture) {
       return "pits";
     case TextureKind::TwoTextures:
       return "two-textures";
+    case TextureKind::Scales:
+      return "scales";
+    case TextureKind::Noise:
+      return "noise";
+  }
+  return "";
+}
+
+std::string_view to_string(ReliefTop top) {
+  switch (top) {
+    case ReliefTop::Flat:
+      return "flat";
+    case ReliefTop::Engraved:
+      return "engraved";
+    case ReliefTop::Textured:
+      return "textured";
   }
   return "";
 }
@@ -123,19 +141,24 @@ class SceneField {
         seed_(seed),
         wall_(spec.step_height / std::tan(spec.wall_slope_deg * std::numbers::pi / 180)) {}
 
-  double distance(const Vec2& p) const { return synth_detail::shape_distance(spec_.shape, p); }
+  double distance(const Vec2& p) const {
+    return spec_.outline ? spec_.outline(p) : synth_detail::shape_distance(spec_.shape, p);
+  }
   double wall_width() const { return wall_; }
 
   /// Displacement along the base normal: texture outside, a step of height h over the wall,
-  /// optional engraved rings on the top.
+  /// engraved rings or fine bumps on the top a millimetre in from the wall.
   double height(const Vec2& p) const {
     const double s = distance(p);
     const double rise = std::clamp(-s / wall_, 0.0, 1.0);
     const double step = spec_.step_height * rise * rise * (3 - 2 * rise);  // smoothstep wall
     double top = 0;
-    if (spec_.top_detail && s < -wall_ - 1.0) {
-      const double ring = 0.5 + 0.5 * std::cos(2 * std::numbers::pi * s / 1.6);
-      top = -0.25 * std::pow(ring, 6);
+    if (spec_.top == ReliefTop::Engraved && s < -wall_ - 1.0) {
+      const double ring = 0.5 + 0.5 * std::cos(2 * std::numbers::pi * s / spec_.top_period);
+      top = -spec_.top_depth * std::pow(ring, 6);
+    } else if (spec_.top == ReliefTop::Textured && s < -wall_) {
+      top = std::min(1.0, (-s - wall_) / 1.0) *
+            synth_detail::cap_grid(p, spec_.top_period, spec_.top_depth);
     }
     return (1 - rise) * synth_detail::texture_height(spec_, p, seed_) + step + top;
   }
@@ -152,15 +175,12 @@ class SceneField {
 };
 
 std::vector<Curve> to_curves(const SceneField& field,
-                             const std::vector<synth_detail::Polyline2d>& lines,
-                             std::size_t resample_to) {
+                             const std::vector<synth_detail::Polyline2d>& lines) {
   std::vector<Curve> curves;
   for (const auto& line : lines) {
     if (line.points.size() < 2) continue;
     Curve curve{.closed = line.closed};
-    const std::vector<Vec2> points =
-        resample_to ? synth_detail::resample(line, resample_to) : line.points;
-    for (const Vec2& p : points) curve.points.push_back(field.surface(p));
+    for (const Vec2& p : line.points) curve.points.push_back(field.surface(p));
     curves.push_back(std::move(curve));
   }
   return curves;
@@ -185,8 +205,36 @@ std::vector<Vec2> spread(const std::vector<Vec2>& candidates, std::size_t count)
   return chosen;
 }
 
-/// Spots well inside each class; the radius shrinks until thin reliefs hold a spot.
-TrainingSpots make_spots(const SceneSpec& spec, const SceneField& field, double unit) {
+/// Up to `count` spot centres drawn at random from the candidates, `gap` apart where they fit
+/// (else closer), as a user clicks.
+std::vector<Vec2> scatter(std::vector<Vec2> candidates, std::size_t count, double gap,
+                          std::mt19937_64& random) {
+  for (std::size_t i = candidates.size(); i > 1; --i) {  // Fisher-Yates, the same everywhere
+    std::swap(candidates[i - 1], candidates[random() % i]);
+  }
+  std::vector<Vec2> chosen;
+  for (double spacing : {gap, gap / 2, gap / 4}) {
+    for (const Vec2& c : candidates) {
+      if (chosen.size() == count) return chosen;
+      if (std::all_of(chosen.begin(), chosen.end(),
+                      [&](const Vec2& s) { return (c - s).norm() >= spacing; })) {
+        chosen.push_back(c);
+      }
+    }
+  }
+  return chosen;
+}
+
+/// Spots well inside each class; the radius shrinks until thin reliefs hold a spot. Random
+/// spots have their centres on the relief's top, off its wall.
+TrainingSpots make_spots(const SceneSpec& spec, const SceneField& field, double unit,
+                         std::uint64_t seed) {
+  const SceneInput& input = spec.input;
+  std::mt19937_64 random(seed * 0xD1B54A32D192ED03ULL + 11);
+  const auto pick = [&](const std::vector<Vec2>& candidates, std::size_t count, double radius) {
+    return input.random_spots ? scatter(candidates, count, 2 * radius, random)
+                              : spread(candidates, count);
+  };
   // Grid points at least `margin` inside the patch that pass `keep`.
   auto candidates = [](double margin, auto&& keep) {
     std::vector<Vec2> result;
@@ -198,33 +246,79 @@ TrainingSpots make_spots(const SceneSpec& spec, const SceneField& field, double 
     return result;
   };
   TrainingSpots spots;
+  const double wanted = input.spot_radius_periods * spec.texture_period;
   // Relief spots fit inside the relief (wall included): thin reliefs get smaller spots.
   double deepest = 0;
   for (const Vec2& p : candidates(1.0, [](const Vec2&) { return true; })) {
     deepest = std::max(deepest, -field.distance(p));
   }
-  const double radius = std::max(std::min(1.5 * spec.texture_period, 0.6 * deepest), 2 * unit);
-  const std::vector<Vec2> inside =
-      candidates(radius + 1, [&](const Vec2& p) { return field.distance(p) < -(radius + 0.3); });
-  for (const Vec2& c : spread(inside, 3)) {
+  const double radius = std::max(std::min(wanted, 0.6 * deepest), 2 * unit);
+  const double off_wall = input.random_spots ? field.wall_width() + 0.3 : 0.0;
+  const std::vector<Vec2> inside = candidates(radius + 1, [&](const Vec2& p) {
+    return field.distance(p) < -std::max(radius + 0.3, off_wall);
+  });
+  for (const Vec2& c : pick(inside, input.relief_spots, radius)) {
     spots.relief.push_back({.center = field.surface(c), .radius = radius});
   }
-  const double background_radius = 1.5 * spec.texture_period;
   const auto background = [&](bool upper) {
-    return candidates(background_radius + 1, [&](const Vec2& p) {
-      return field.distance(p) > background_radius + 2 &&
-             (spec.texture != TextureKind::TwoTextures ||
-              synth_detail::in_upper_region(p) == upper);
+    return candidates(wanted + 1, [&](const Vec2& p) {
+      return field.distance(p) > wanted + 2 && (spec.texture != TextureKind::TwoTextures ||
+                                                synth_detail::in_upper_region(p) == upper);
     });
   };
   // Both background textures of a two-texture scene get spots.
   const bool two = spec.texture == TextureKind::TwoTextures;
   for (bool upper : two ? std::vector<bool>{true, false} : std::vector<bool>{true}) {
-    for (const Vec2& c : spread(background(upper), two ? 2 : 4)) {
-      spots.background.push_back({.center = field.surface(c), .radius = background_radius});
+    const std::size_t count =
+        two ? (input.background_spots + (upper ? 1 : 0)) / 2 : input.background_spots;
+    for (const Vec2& c : pick(background(upper), count, wanted)) {
+      spots.background.push_back({.center = field.surface(c), .radius = wanted});
     }
   }
   return spots;
+}
+
+/// The user's contour along an offset outline: `count` points, more where a chord between two
+/// would come within `clearance` of the relief, its first point `start` of the way round.
+std::vector<Vec2> user_contour(const SceneField& field, const synth_detail::Polyline2d& line,
+                               const SceneInput& input, double clearance) {
+  std::size_t count = std::max<std::size_t>(input.contour_points, line.closed ? 3 : 2);
+  std::vector<Vec2> points;
+  const auto chords_clear = [&] {
+    for (std::size_t i = 0; i + (line.closed ? 0 : 1) < points.size(); ++i) {
+      const Vec2 &a = points[i], &b = points[(i + 1) % points.size()];
+      for (int k = 1; k < 8; ++k) {
+        if (field.distance(a + (b - a) * (k / 8.0)) < clearance) return false;
+      }
+    }
+    return true;
+  };
+  for (;; count = count * 3 / 2) {
+    points = synth_detail::resample(line, count);
+    if (count >= 4 * line.points.size() || chords_clear()) break;
+  }
+  if (line.closed) {
+    const auto shift = std::ptrdiff_t(std::lround(input.contour_start * double(points.size())));
+    std::rotate(points.begin(), points.begin() + shift % std::ptrdiff_t(points.size()),
+                points.end());
+  }
+  if (input.clockwise) std::reverse(points.begin(), points.end());
+  return points;
+}
+
+std::vector<Curve> user_contours(const SceneField& field,
+                                 const std::vector<synth_detail::Polyline2d>& lines,
+                                 const SceneInput& input, double clearance) {
+  std::vector<Curve> curves;
+  for (const auto& line : lines) {
+    if (line.points.size() < 2) continue;
+    Curve curve{.closed = line.closed};
+    for (const Vec2& p : user_contour(field, line, input, clearance)) {
+      curve.points.push_back(field.surface(p));
+    }
+    curves.push_back(std::move(curve));
+  }
+  return curves;
 }
 
 }  // namespace
@@ -262,31 +356,32 @@ ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options) {
   const auto distance = [&](const Vec2& p) { return field.distance(p); };
   const double cell = 0.2;
   scene.boundary =
-      to_curves(field, synth_detail::iso_contours(distance, kPatchWidth, kPatchHeight, cell), 0);
+      to_curves(field, synth_detail::iso_contours(distance, kPatchWidth, kPatchHeight, cell));
   // The user's rough contours: the outline pushed out by 3 h onto the background, and a loop
   // inside each hole of the relief (the background it encloses), h / 2 off its wall.
   const auto offset_by = [&](double offset) {
     return [&field, offset](const Vec2& p) { return field.distance(p) - offset; };
   };
-  // A closed loop of an offset outline whose outside (beyond its leftmost point) lies within
-  // the outline goes round a hole of it.
   const auto goes_round_a_hole = [&](const synth_detail::Polyline2d& line, double offset) {
-    if (!line.closed) return false;
-    const Vec2 left = *std::min_element(line.points.begin(), line.points.end(),
-                                        [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
-    return offset_by(offset)(left - Vec2(cell, 0)) < 0;
+    return synth_detail::goes_round_a_hole(line, offset_by(offset), cell);
   };
-  const double around = 3 * spec.step_height, in_holes = 0.5 * spec.step_height;
+  const double around = spec.input.contour_offset_h * spec.step_height;
+  const double in_holes = 0.5 * spec.step_height;
   std::vector<synth_detail::Polyline2d> outlines =
       synth_detail::iso_contours(offset_by(around), kPatchWidth, kPatchHeight, cell);
   std::erase_if(outlines, [&](const auto& line) { return goes_round_a_hole(line, around); });
   std::vector<synth_detail::Polyline2d> holes =
       synth_detail::iso_contours(offset_by(in_holes), kPatchWidth, kPatchHeight, cell);
-  std::erase_if(holes, [&](const auto& line) { return !goes_round_a_hole(line, in_holes); });
+  // Loops in holes smaller than a texture period squared are the iso-lines' sampling, or holes
+  // too small for a user to draw a contour in.
+  std::erase_if(holes, [&](const auto& line) {
+    return !goes_round_a_hole(line, in_holes) ||
+           synth_detail::enclosed_area(line) < spec.texture_period * spec.texture_period;
+  });
   scene.hole_contours = holes.size();
   outlines.insert(outlines.end(), holes.begin(), holes.end());
-  scene.contours = to_curves(field, outlines, 32);
-  scene.spots = make_spots(spec, field, scene.mean_edge_length);
+  scene.contours = user_contours(field, outlines, spec.input, 0.25 * spec.step_height);
+  scene.spots = make_spots(spec, field, scene.mean_edge_length, options.seed);
   return scene;
 }
 

@@ -130,6 +130,18 @@ BasePoint base_point(SceneBase base, const Vec2& p) {
       const Vec3 radial(std::sin(angle), 0, std::cos(angle));
       return {rho * radial + Vec3(0, v, 0), Vec3(radial - slope * Vec3(0, 1, 0)).normalized()};
     }
+    case SceneBase::FreeForm: {  // z = 5 sin(a x + 0.4) cos(b y - 0.3) + 3 sin(c (x + y))
+      constexpr double a = 2 * std::numbers::pi / 160, b = 2 * std::numbers::pi / 140,
+                       c = 2 * std::numbers::pi / 120;
+      const double x = p.x();
+      const double z =
+          5 * std::sin(a * x + 0.4) * std::cos(b * v - 0.3) + 3 * std::sin(c * (x + v));
+      const double zx =
+          5 * a * std::cos(a * x + 0.4) * std::cos(b * v - 0.3) + 3 * c * std::cos(c * (x + v));
+      const double zy =
+          -5 * b * std::sin(a * x + 0.4) * std::sin(b * v - 0.3) + 3 * c * std::cos(c * (x + v));
+      return {Vec3(x, v, z), Vec3(-zx, -zy, 1).normalized()};
+    }
   }
   return {};
 }

@@ -24,16 +24,12 @@ struct BasePoint {
 };
 
 /// The base surface at parameter point p: the plane z = 0, a cylinder of radius 35 about y
-/// (unrolled isometrically), or a vase of radius 30 +- 6 along y.
+/// (unrolled isometrically), a vase of radius 30 +- 6 along y, or a height field of waves
+/// 120-160 mm long and up to 8 mm high over the plane.
 BasePoint base_point(SceneBase base, const Vec2& p);
 
 /// Signed distance (approximate away from the outline) from p to the relief outline in the
 /// parameter plane: negative inside the relief.
 double shape_distance(ReliefShape shape, const Vec2& p);
-
-/// Whether the shape crosses the whole patch (its outline is open, ending on the border).
-inline bool crosses_patch(ReliefShape shape) {
-  return shape == ReliefShape::Band;
-}
 
 }  // namespace reliefseg::synth_detail

@@ -12,13 +12,6 @@ double cap(double r, double a, double depth) {
   return r < a ? depth * (1 - (r / a) * (r / a)) : 0.0;
 }
 
-/// Regular grid of caps: dimples (negative depth) or bumps (positive).
-double cap_grid(const Vec2& p, double period, double depth) {
-  const Vec2 cell = (p / period).array().floor();
-  const Vec2 centre = (cell.array() + 0.5) * period;
-  return cap((p - centre).norm(), 0.38 * period, depth);
-}
-
 /// Parallel grooves across u: narrow valleys of the given depth.
 double grooves(const Vec2& p, double period, double depth) {
   const double g = 0.5 + 0.5 * std::cos(2 * std::numbers::pi * p.x() / period);
@@ -66,15 +59,46 @@ double pits(const Vec2& p, double period, double depth, std::uint64_t seed) {
   return height;
 }
 
-}  // namespace
-
-bool in_upper_region(const Vec2& p) {
-  return p.y() > 0.42 * kPatchHeight + 3 * std::sin(3 * std::numbers::pi * p.x() / kPatchWidth);
+/// Fish scales: rows 0.7 period apart, every other row shifted by half a period, of discs of
+/// radius 0.75 period hanging down from their centres; a lower row's scale lies over the one
+/// above. Each scale is a dome from -depth at its rim to 0 at its centre, so that each rim is a
+/// small step.
+double scales(const Vec2& p, double period, double depth) {
+  const double row_spacing = 0.7 * period, radius = 0.75 * period;
+  const auto row = std::int64_t(std::floor(p.y() / row_spacing));
+  for (std::int64_t j = row; j <= row + 2; ++j) {  // the lowest covering row is on top
+    const double shift = (j % 2 != 0) ? 0.5 * period : 0.0;
+    const double cy = double(j) * row_spacing;
+    const double ci = std::round((p.x() - shift) / period);
+    for (double i : {ci - 1, ci, ci + 1}) {
+      const Vec2 centre(i * period + shift, cy);
+      const double r = (p - centre).norm();
+      if (r < radius && p.y() <= cy)
+        return depth * (std::sqrt(1 - (r / radius) * (r / radius)) - 1);
+    }
+  }
+  return -depth;
 }
 
-double texture_height(const SceneSpec& spec, const Vec2& p, std::uint64_t seed) {
-  const double period = spec.texture_period, depth = spec.texture_depth;
-  switch (spec.texture) {
+/// Smooth value noise: random heights in [-depth, 0] at the nodes of a grid of the given period,
+/// blended by smoothstep, plus an octave at half the period and half the amplitude.
+double value_noise(const Vec2& p, double period, double depth, std::uint64_t seed) {
+  const auto octave = [&](double cell, int k) {
+    const double x = p.x() / cell, y = p.y() / cell;
+    const auto i = std::int64_t(std::floor(x)), j = std::int64_t(std::floor(y));
+    const auto smooth = [](double t) { return t * t * (3 - 2 * t); };
+    const double u = smooth(x - double(i)), v = smooth(y - double(j));
+    const auto node = [&](std::int64_t a, std::int64_t b) { return unit(seed, a, b, k); };
+    return (1 - v) * ((1 - u) * node(i, j) + u * node(i + 1, j)) +
+           v * ((1 - u) * node(i, j + 1) + u * node(i + 1, j + 1));
+  };
+  return -depth * (2 * octave(period, 5) + octave(0.5 * period, 6)) / 3;
+}
+
+/// The texture kinds but two-textures at p (already in the pattern's frame).
+double single_texture(TextureKind kind, const Vec2& p, double period, double depth,
+                      std::uint64_t seed) {
+  switch (kind) {
     case TextureKind::Dimples:
       return cap_grid(p, period, -depth);
     case TextureKind::Bumps:
@@ -85,12 +109,41 @@ double texture_height(const SceneSpec& spec, const Vec2& p, std::uint64_t seed) 
       return knurl(p, period, depth);
     case TextureKind::Pits:
       return pits(p, period, depth, seed);
+    case TextureKind::Scales:
+      return scales(p, period, depth);
+    case TextureKind::Noise:
+      return value_noise(p, period, depth, seed);
     case TextureKind::TwoTextures:
-      // 'Men': small bumps in the sky, coarser grooves on the floor.
-      return in_upper_region(p) ? cap_grid(p, 0.75 * period, 0.7 * depth)
-                                : grooves(p, 1.25 * period, depth);
+      break;
   }
   return 0;
+}
+
+}  // namespace
+
+double cap_grid(const Vec2& p, double period, double depth) {
+  const Vec2 cell = (p / period).array().floor();
+  const Vec2 centre = (cell.array() + 0.5) * period;
+  return cap((p - centre).norm(), 0.38 * period, depth);
+}
+
+bool in_upper_region(const Vec2& p) {
+  return p.y() > 0.42 * kPatchHeight + 3 * std::sin(3 * std::numbers::pi * p.x() / kPatchWidth);
+}
+
+double texture_height(const SceneSpec& spec, const Vec2& p, std::uint64_t seed) {
+  const double period = spec.texture_period, depth = spec.texture_depth;
+  Vec2 q = p;
+  if (spec.texture_angle_deg != 0) {
+    const double a = spec.texture_angle_deg * std::numbers::pi / 180;
+    q = Vec2(std::cos(a) * p.x() + std::sin(a) * p.y(), -std::sin(a) * p.x() + std::cos(a) * p.y());
+  }
+  if (spec.texture == TextureKind::TwoTextures) {
+    // 'Men': small bumps in the sky, coarser grooves on the floor.
+    return in_upper_region(p) ? cap_grid(q, 0.75 * period, 0.7 * depth)
+                              : grooves(q, 1.25 * period, depth);
+  }
+  return single_texture(spec.texture, q, period, depth, seed);
 }
 
 }  // namespace reliefseg::synth_detail

@@ -187,7 +187,7 @@ TEST_F(Cli, ConvertWritesAtomicallyOrNothing) {
 TEST_F(Cli, SynthWritesASceneThatScoresPerfectlyAgainstItself) {
   const CliRun list = run("synth --list");
   EXPECT_EQ(list.code, 0);
-  EXPECT_EQ(lines(list.out), 9u);  // the seven relief scenes, texture-bands, grooved-letters
+  EXPECT_EQ(lines(list.out), 10u);  // the seven relief scenes, random, two part scenes
   const fs::path scene = dir_ / "bird";
   const CliRun made = run("synth bird-dimples --vertices 5000 --seed 2 -o " + quoted(scene));
   ASSERT_EQ(made.code, 0) << made.err;

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,12 +12,28 @@
 
 namespace reliefseg {
 
-/// The surface the relief sits on.
-enum class SceneBase { Plane, Cylinder, Vase };
-/// The background's geometric texture.
-enum class TextureKind { Dimples, Bumps, Grooves, Knurl, Pits, TwoTextures };
+/// The surface the relief sits on: a free-form patch is a gently curved height field
+/// (curvature radius above 50 mm).
+enum class SceneBase { Plane, Cylinder, Vase, FreeForm };
+/// The background's geometric texture. Scales: rows of overlapping domes with a step at each
+/// rim; noise: smooth value noise of the given period.
+enum class TextureKind { Dimples, Bumps, Grooves, Knurl, Pits, TwoTextures, Scales, Noise };
 /// The relief's outline.
 enum class ReliefShape { Bird, Figure, TwoFigures, Letters, Band };
+/// The relief's top: flat, engraved with rings, or carrying a fine bump texture of its own.
+enum class ReliefTop { Flat, Engraved, Textured };
+
+/// What the user gives: training spots and rough contours. Defaults are the catalogue's.
+struct SceneInput {
+  std::size_t relief_spots = 3;
+  std::size_t background_spots = 4;  ///< a two-texture scene: half of them on each texture
+  double spot_radius_periods = 1.5;  ///< in texture periods; relief spots shrink to fit the relief
+  double contour_offset_h = 3;       ///< how far out the contours run around the relief, in h
+  std::size_t contour_points = 32;   ///< points of each contour (more where chords would cut in)
+  double contour_start = 0;          ///< where along each closed contour its first point lies, 0-1
+  bool clockwise = false;            ///< contours drawn the other way round
+  bool random_spots = false;         ///< spots anywhere in their class (else spread out)
+};
 
 /// One scene of the catalogue. Lengths in millimetres on a 100 x 70 mm patch.
 struct SceneSpec {
@@ -24,11 +42,18 @@ struct SceneSpec {
   SceneBase base = SceneBase::Plane;
   TextureKind texture = TextureKind::Dimples;
   ReliefShape shape = ReliefShape::Bird;
-  double step_height = 2.4;     ///< relief height h above the background (paper 000 §5: 2.4 mm)
-  double wall_slope_deg = 60;   ///< steepness of the relief's wall; 90 = vertical
-  double texture_depth = 0.6;   ///< depth (or height) of the texture elements
-  double texture_period = 4.0;  ///< spacing of the texture elements
-  bool top_detail = false;      ///< shallow engraved detail on the relief's top
+  double step_height = 2.4;      ///< relief height h above the background (paper 000 §5: 2.4 mm)
+  double wall_slope_deg = 60;    ///< steepness of the relief's wall; 90 = vertical
+  double texture_depth = 0.6;    ///< depth (or height) of the texture elements
+  double texture_period = 4.0;   ///< spacing of the texture elements
+  double texture_angle_deg = 0;  ///< rotation of the texture pattern in the parameter plane
+  ReliefTop top = ReliefTop::Flat;
+  double top_period = 1.6;  ///< period of the top's rings or bumps
+  double top_depth = 0.25;  ///< depth of the top's rings, height of its bumps
+  /// When set, the relief outline in place of `shape`: the signed distance (negative inside, of
+  /// unit gradient near the outline) at a point of the 100 x 70 mm parameter patch.
+  std::function<double(const Eigen::Vector2d&)> outline;
+  SceneInput input;
 };
 
 /// The scenes `reliefseg synth` knows, in `--list` order.
@@ -64,5 +89,6 @@ ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options = {});
 
 std::string_view to_string(SceneBase base);
 std::string_view to_string(TextureKind texture);
+std::string_view to_string(ReliefTop top);
 
 }  // namespace reliefseg
