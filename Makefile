@@ -4,7 +4,7 @@ DATA ?= $(abspath ../shared/data)
 FUZZ_SECONDS ?= 30
 CMAKE_FLAGS = -G Ninja -DRELIEFSEG_DATA_DIR=$(DATA)
 
-.PHONY: setup build demo test test-sanitize fuzz bench format format-check clean
+.PHONY: setup build demo test test-sanitize fuzz bench accuracy format format-check clean
 
 setup:
 	@scripts/setup
@@ -50,6 +50,14 @@ bench:
 	@build/bench/bench/reliefseg_psb $(DATA)/psb-dev
 	@cmake --build build/bench --target reliefseg_cli -j $(JOBS) >/dev/null
 	@scripts/bench-cli build/bench/reliefseg $(DATA)
+
+# extract by each method over the random scene family, scored against the truth
+# (docs/accuracy.md): SEEDS, VERTICES and JOBS as reliefseg_accuracy takes them.
+SEEDS ?= 10001-10040
+VERTICES ?= 14000,57000
+accuracy: build
+	@build/release/bench/reliefseg_accuracy build/release/reliefseg --seeds $(SEEDS) \
+	  --vertices $(VERTICES) --jobs 1 --json out/accuracy.json
 
 format:
 	@git ls-files '*.h' '*.cpp' | xargs clang-format -i

@@ -33,3 +33,9 @@ if(CGAL_FOUND)
   target_link_libraries(reliefseg_psb PRIVATE CGAL::CGAL)
   target_compile_definitions(reliefseg_psb PRIVATE RELIEFSEG_WITH_CGAL)
 endif()
+
+# The relief pipeline's accuracy over the random scene family (issue 26; `make accuracy`): it
+# drives the CLI, so that it measures what users run.
+add_executable(reliefseg_accuracy relief_accuracy.cpp)
+target_link_libraries(reliefseg_accuracy PRIVATE fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_options(reliefseg_accuracy PRIVATE ${RELIEFSEG_WARNINGS})
