@@ -39,6 +39,7 @@ add_executable(reliefseg_tests
   relief/classified_boundary_test.cpp
   relief/smoothed_boundary_test.cpp
   relief/contour_region_test.cpp
+  relief/relief_extraction_test.cpp
   relief/cut_mesh_test.cpp
   relief/relief_classification_test.cpp
   parts/fs_embedding_test.cpp

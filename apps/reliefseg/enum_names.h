@@ -44,6 +44,8 @@ NLOHMANN_JSON_SERIALIZE_ENUM(FailureReason,
                               {FailureReason::NotRaised, "not raised"},
                               {FailureReason::StepBelowTexture, "step below texture"},
                               {FailureReason::TooManyParts, "too many parts"},
+                              {FailureReason::MissingParts, "missing parts"},
+                              {FailureReason::ReliefLeftOut, "relief left out"},
                               {FailureReason::StepMissing, "step missing"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(FsNormals,
                              {{FsNormals::OneRing, "one-ring"}, {FsNormals::QuadricFit, "quadric"}})

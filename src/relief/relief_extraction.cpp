@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "relief_detail.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/topology.h"
 #include "reliefseg/relief/contour_region.h"
+#include "reliefseg/relief/marked_regions.h"
 #include "reliefseg/relief/relief_height.h"
 
 namespace reliefseg {
@@ -19,6 +21,44 @@ void progress(const ExtractionOptions& options, std::string_view stage) {
   if (options.progress) options.progress(stage);
 }
 
+/// The fewest vertices of a classified relief region that a contour marks, and of classified
+/// relief that counts as left out: those of a disc of radius r, and at least 20.
+std::size_t disc_vertices(const SurfaceContext& at, double r) {
+  const double vertex_area = std::sqrt(3.0) / 2 * at.edge * at.edge;  // two faces a vertex
+  return std::max<std::size_t>(20, std::size_t(std::numbers::pi * r * r / vertex_area));
+}
+
+/// The relief spots, and for each closed contour round a relief with no relief spot inside, a
+/// vertex of each region classified relief that it encloses at least disc_vertices of: a user
+/// draws a contour round each relief and need not click a
+/// spot on each. Smaller regions inside are the classifier's specks; round a relief with a spot,
+/// the spot alone marks it, as in classify_relief.
+std::vector<Vertex> relief_marks(const SurfaceContext& at, std::span<const Curve> curves,
+                                 std::span<const int> raw, const SpotVertices& spots, double r) {
+  std::vector<Vertex> marks = spots.relief;
+  std::vector<Curve> closed;
+  std::copy_if(curves.begin(), curves.end(), std::back_inserter(closed),
+               [](const Curve& c) { return c.closed; });
+  if (closed.empty()) return marks;
+  const std::size_t smallest = disc_vertices(at, r);
+  const Regions regions = label_regions(at.mesh, raw);
+  for (const Contour& contour : initial_contours(at, closed, 2 * at.edge, nullptr)) {
+    if (contour.side != SnakeSide::Enclosed) continue;
+    const std::vector<int> inside = contour_region(at.mesh, std::span(&contour, 1));
+    if (std::any_of(spots.relief.begin(), spots.relief.end(),
+                    [&](Vertex v) { return inside[v.idx()] != 0; })) {
+      continue;
+    }
+    std::vector<std::size_t> count(regions.count, 0);
+    for (Vertex v : at.mesh.vertices()) {
+      if (inside[v.idx()] && raw[v.idx()] && ++count[regions.vertex_region[v]] == smallest) {
+        marks.push_back(v);
+      }
+    }
+  }
+  return marks;
+}
+
 void classify_and_trace(const SurfaceContext& at, const SpotVertices& spots,
                         std::span<const Curve> contours, const ExtractionOptions& options,
                         ReliefExtraction& result) {
@@ -26,7 +66,16 @@ void classify_and_trace(const SurfaceContext& at, const SpotVertices& spots,
   ClassificationOptions classification = options.classification;
   classification.texture.radius = options.boundary.texture_radius;
   classification.progress = options.progress;
+  // The marked-region filter runs here, where the contours can mark reliefs too.
+  const bool marked = classification.regions == RegionFilter::Marked;
+  classification.regions = RegionFilter::None;
   result.classification = classify_relief(at.mesh, spots, classification);
+  if (marked) {
+    ReliefClassification& c = *result.classification;
+    c.labels = keep_marked_regions(at.mesh, c.labels,
+                                   relief_marks(at, contours, c.labels, spots, c.radius),
+                                   classification.region_gap * c.radius);
+  }
   progress(options, "moving the snakes");
   BoundaryOptions boundary = options.boundary;
   boundary.texture_radius = result.classification->radius;
@@ -129,6 +178,28 @@ std::optional<Failure> check_classified(const SurfaceContext& at, const ReliefEx
   }
 }
 
+/// How far outside the final contours, in r, classified relief counts as left out: beyond the
+/// band of about r / 2 where the classifier errs along the relief's boundary.
+constexpr double kLeftOutDepth = 1.5;
+
+/// Relief the (marked) classification found that the final region leaves out: at least
+/// disc_vertices classified relief more than kLeftOutDepth r outside the final contours, most
+/// often a lobe the snake did not follow past a narrow neck.
+std::optional<Failure> check_left_out(const SurfaceContext& at, const ReliefExtraction& result,
+                                      const Region& region) {
+  const ReliefClassification& c = *result.classification;
+  std::size_t left_out = 0;
+  for (Vertex v : at.mesh.vertices()) {
+    left_out += c.labels[v.idx()] && region.distance[v] < -kLeftOutDepth * c.radius;
+  }
+  if (left_out < disc_vertices(at, c.radius)) return std::nullopt;
+  return Failure{FailureReason::ReliefLeftOut,
+                 fmt::format("{} vertices classified relief lie more than {} r outside the final "
+                             "contours: the snake left part of the relief out (or the "
+                             "classification is wrong there)",
+                             left_out, kLeftOutDepth)};
+}
+
 /// The cut along the final contours, and what the region they bound counts.
 void cut_out(const SurfaceMesh& mesh, Region region, ReliefExtraction& result) {
   result.speck_vertices = region.specks;
@@ -170,11 +241,12 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
       // caught in what is left of the texture, on its way from a contour far from the relief,
       // and run over the relief or pinched into strands (docs/smoothing.md). Counted on the
       // optimised contours: the move out to the foot can join a strand to the rest.
+      // Fewer parts: a contour lost its relief.
       const std::size_t parts = region_of(mesh, result.boundary.optimised).parts;
       const std::size_t expected = expected_parts(result.boundary.optimised);
-      if (parts > expected) {
+      if (parts != expected) {
         result.fallback = Failure{
-            FailureReason::TooManyParts,
+            parts > expected ? FailureReason::TooManyParts : FailureReason::MissingParts,
             fmt::format("the relief region has {} connected parts, {} expected", parts, expected)};
         classify_and_trace(at, *spots, contours, options, result);
       }
@@ -183,8 +255,21 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
   progress(options, "cutting the relief out");
   const auto start = detail::Clock::now();
   Region region = final_region(mesh, result);
+  const std::size_t expected = expected_parts(result.boundary.final);
+  if (region.parts < expected) {
+    result.failure = Failure{
+        FailureReason::MissingParts,
+        fmt::format("the relief region has {} connected parts, fewer than the {} contours round "
+                    "reliefs: a contour lost its relief{}",
+                    region.parts, expected,
+                    result.method == ExtractionMethod::Classify
+                        ? " (a relief spot on each relief may help)"
+                        : "")};
+    return result;
+  }
   if (result.method == ExtractionMethod::Classify) {
     result.failure = check_classified(at, result, region.labels, options);
+    if (!result.failure) result.failure = check_left_out(at, result, region);
     if (result.failure) return result;
   }
   cut_out(input, std::move(region), result);

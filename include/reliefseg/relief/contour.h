@@ -44,6 +44,8 @@ enum class FailureReason {
   NotRaised,         ///< the region lies below the background beside it
   StepBelowTexture,  ///< the step is no higher than the texture beside it
   TooManyParts,      ///< the region has more connected parts than contours round the relief
+  MissingParts,      ///< fewer parts than contours round the relief: a contour lost its relief
+  ReliefLeftOut,     ///< relief the classification found lies well outside the final contours
   StepMissing,       ///< along part of the contours no relief step lies across them
 };
 

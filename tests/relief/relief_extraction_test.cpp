@@ -1,0 +1,70 @@
+#include "reliefseg/relief/relief_extraction.h"
+
+#include <gtest/gtest.h>
+
+#include "reliefseg/synth/relief_scene.h"
+
+namespace reliefseg {
+namespace {
+
+/// The two figures of men-two-textures, the left one (x < 50) drawn first.
+ReliefScene two_figures() {
+  ReliefScene scene = make_scene(find_scene("men-two-textures"), {.vertices = 25000});
+  EXPECT_EQ(scene.contours.size(), 2u);
+  std::sort(scene.contours.begin(), scene.contours.end(),
+            [](const Curve& a, const Curve& b) { return a.points[0].x() < b.points[0].x(); });
+  return scene;
+}
+
+/// Spots on the left figure only.
+TrainingSpots left_spots(const ReliefScene& scene) {
+  TrainingSpots spots = scene.spots;
+  std::erase_if(spots.relief, [](const Spot& s) { return s.center.x() > 50; });
+  EXPECT_FALSE(spots.relief.empty());
+  return spots;
+}
+
+TEST(ReliefExtraction, AContourMarksAReliefWithoutASpot) {
+  const ReliefScene scene = two_figures();
+  const ReliefExtraction x =
+      extract_relief(scene.mesh, resolve_spots(scene.mesh, left_spots(scene)), scene.contours,
+                     {.method = ExtractionMethod::Classify});
+  ASSERT_FALSE(x.failure) << x.failure->message;
+  EXPECT_EQ(x.relief_components, 2u);
+  // The right figure, with no spot of its own, is found (the spots alone drop it).
+  std::size_t right = 0, found = 0;
+  for (Vertex v : scene.mesh.vertices()) {
+    if (!scene.labels[v.idx()] || scene.mesh.position(v).x() < 50) continue;
+    ++right;
+    found += x.labels[v.idx()];
+  }
+  EXPECT_GT(double(found), 0.85 * double(right));
+}
+
+TEST(ReliefExtraction, AContourRoundNoReliefIsAFailure) {
+  ReliefScene scene = two_figures();
+  // The right contour replaced by a square on the background between the figures: its snake
+  // collapses (fewer parts than contours) or stays on no step.
+  scene.contours[1] = {.closed = true,
+                       .points = {{46, 20, 0}, {54, 20, 0}, {54, 28, 0}, {46, 28, 0}}};
+  const ReliefExtraction x =
+      extract_relief(scene.mesh, resolve_spots(scene.mesh, left_spots(scene)), scene.contours,
+                     {.method = ExtractionMethod::Classify});
+  ASSERT_TRUE(x.failure);
+  EXPECT_TRUE(x.failure->reason == FailureReason::MissingParts ||
+              x.failure->reason == FailureReason::StepMissing)
+      << x.failure->message;
+  EXPECT_TRUE(x.labels.empty());
+}
+
+TEST(ReliefExtraction, AReliefMarkedBySpotsButLeftOutIsAFailure) {
+  ReliefScene scene = two_figures();
+  scene.contours.pop_back();  // spots on both figures, a contour round the left one only
+  const ReliefExtraction x = extract_relief(scene.mesh, resolve_spots(scene.mesh, scene.spots),
+                                            scene.contours, {.method = ExtractionMethod::Classify});
+  ASSERT_TRUE(x.failure);
+  EXPECT_EQ(x.failure->reason, FailureReason::ReliefLeftOut) << x.failure->message;
+}
+
+}  // namespace
+}  // namespace reliefseg
