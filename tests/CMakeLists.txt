@@ -88,7 +88,7 @@ if(NOT RELIEFSEG_SLOW_TESTS)
   return()
 endif()
 add_executable(reliefseg_slow_tests relief/relief_classification_slow_test.cpp
-  relief/contour_start_slow_test.cpp
+  relief/contour_start_slow_test.cpp relief/relief_extraction_slow_test.cpp
   relief/smoothed_boundary_slow_test.cpp parts/partition_slow_test.cpp)
 target_include_directories(reliefseg_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reliefseg_slow_tests PRIVATE reliefseg GTest::gtest GTest::gtest_main)

@@ -1,0 +1,62 @@
+// Fixed draws of the random scene family (synth/random_scene.h) by each method at 14k vertices,
+// with floors 0.02 under what `make accuracy` measured on them (training seeds 1-20; the
+// figures reported in docs/accuracy.md are of seeds 10001-10040). A draw the pipeline fails on
+// must say so: no result, not a wrong one.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <optional>
+
+#include "reliefseg/eval/label_scores.h"
+#include "reliefseg/relief/relief_extraction.h"
+#include "reliefseg/synth/random_scene.h"
+
+namespace reliefseg {
+namespace {
+
+struct Expected {
+  std::uint64_t seed;
+  ExtractionMethod method;
+  std::optional<double> kappa;  ///< the floor; none: the run must fail
+};
+
+class RandomScenes : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(RandomScenes, EachMethodReachesItsFloorOrFails) {
+  static const std::vector<Expected> expected = {{1, ExtractionMethod::Classify, std::nullopt},
+                                                 {1, ExtractionMethod::Smooth, std::nullopt},
+                                                 {1, ExtractionMethod::Auto, std::nullopt},
+                                                 {2, ExtractionMethod::Classify, 0.968},
+                                                 {2, ExtractionMethod::Smooth, std::nullopt},
+                                                 {2, ExtractionMethod::Auto, 0.968},
+                                                 {4, ExtractionMethod::Classify, 0.923},
+                                                 {4, ExtractionMethod::Smooth, 0.923},
+                                                 {4, ExtractionMethod::Auto, 0.923},
+                                                 {13, ExtractionMethod::Smooth, 0.953},
+                                                 {13, ExtractionMethod::Auto, 0.953},
+                                                 {13, ExtractionMethod::Classify, std::nullopt}};
+  const RandomScene random = make_random_scene({.seed = GetParam(), .vertices = 14000});
+  const ReliefScene& scene = random.scene;
+  const SpotVertices spots = resolve_spots(scene.mesh, scene.spots);
+  for (const Expected& e : expected) {
+    if (e.seed != GetParam()) continue;
+    const ReliefExtraction x =
+        extract_relief(scene.mesh, spots, scene.contours, {.method = e.method});
+    if (!e.kappa) {
+      EXPECT_TRUE(x.failure) << "method " << int(e.method);
+      continue;
+    }
+    ASSERT_FALSE(x.failure) << x.failure->message;
+    const double kappa =
+        score_labels(std::vector<int>(scene.labels.begin(), scene.labels.end()), x.labels).kappa;
+    std::printf("random-%llu method %d: kappa %.3f\n", static_cast<unsigned long long>(e.seed),
+                int(e.method), kappa);
+    EXPECT_GE(kappa, *e.kappa);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, RandomScenes, ::testing::Values(1, 2, 4, 13),
+                         [](const auto& info) { return "random_" + std::to_string(info.param); });
+
+}  // namespace
+}  // namespace reliefseg
