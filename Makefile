@@ -52,10 +52,12 @@ bench:
 	@scripts/bench-cli build/bench/reliefseg $(DATA)
 
 # extract by each method over the random scene family, scored against the truth
-# (docs/accuracy.md): SEEDS, VERTICES and JOBS as reliefseg_accuracy takes them.
+# (docs/accuracy.md), one extract at a time so that the seconds are a single run's: SEEDS and
+# VERTICES as reliefseg_accuracy takes them.
 SEEDS ?= 10001-10040
 VERTICES ?= 14000,57000
 accuracy: build
+	@mkdir -p out
 	@build/release/bench/reliefseg_accuracy build/release/reliefseg --seeds $(SEEDS) \
 	  --vertices $(VERTICES) --jobs 1 --json out/accuracy.json
 
