@@ -208,7 +208,7 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       "planarity (snaxels left at a texture bump's foot moved onto the relief's wall and "
       "optimised again), then a move out to the wall's foot. smooth: smooth the texture away, find "
       "the step on the smoothed mesh, map back, optimise and move out likewise. auto: smooth, and "
-      "classify if its checks fail or its region has more "
+      "classify if its checks fail or its region has more or fewer "
       "parts than contours round the relief (needs --spots). A "
       "failed smooth or auto run writes report.json saying why and exits with 4");
   command->add_option("MESH", c->mesh, "mesh file")->required();
