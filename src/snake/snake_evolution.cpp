@@ -6,6 +6,8 @@
 #include <array>
 #include <chrono>
 #include <limits>
+#include <numeric>
+#include <unordered_map>
 
 #include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/errors.h"
@@ -81,6 +83,67 @@ SnaxelFrame frame_at(const SnakeCurve& curve, std::size_t i, const SurfaceMesh& 
   if (inward.squaredNorm() > 0) frame.inward = inward.normalized();
   return frame;
 }
+
+/// The segments of some curves in a uniform grid of cubes, each in every cell that its box,
+/// widened by a slack, overlaps: a segment whose ends stay within the slack of where they were
+/// when it was added lies in the cells round any box it comes near. Cells are hashed (a
+/// collision only puts more segments in a cell).
+class SegmentGrid {
+ public:
+  struct Segment {
+    const SnakeCurve* curve;
+    std::size_t index;  ///< from snaxel index to index + 1
+  };
+
+  explicit SegmentGrid(double cell) : cell_(cell) {}
+
+  void add(const SnakeCurve& curve, std::size_t j, double slack) {
+    const Vec3& q = curve.position(j);
+    const Vec3& r = curve.position((j + 1) % curve.size());
+    const Vec3 widen = Vec3::Constant(slack);
+    for_cells(q.cwiseMin(r) - widen, q.cwiseMax(r) + widen, [&](std::uint64_t key) {
+      cells_[key].push_back({&curve, j});
+    });
+  }
+
+  /// Whether f holds for every segment in the cells the box [lo, hi] overlaps (some more than
+  /// once).
+  template <typename F>
+  bool all_near(const Vec3& lo, const Vec3& hi, F&& f) const {
+    bool all = true;
+    for_cells(lo, hi, [&](std::uint64_t key) {
+      if (!all) return;
+      const auto cell = cells_.find(key);
+      if (cell == cells_.end()) return;
+      for (const Segment& s : cell->second) {
+        if (!f(s)) {
+          all = false;
+          return;
+        }
+      }
+    });
+    return all;
+  }
+
+ private:
+  template <typename F>
+  void for_cells(const Vec3& lo, const Vec3& hi, F&& f) const {
+    const Eigen::Vector3i a = (lo / cell_).array().floor().cast<int>();
+    const Eigen::Vector3i b = (hi / cell_).array().floor().cast<int>();
+    for (int x = a.x(); x <= b.x(); ++x) {
+      for (int y = a.y(); y <= b.y(); ++y) {
+        for (int z = a.z(); z <= b.z(); ++z) {
+          f((std::uint64_t(std::uint32_t(x)) * 0x9E3779B97F4A7C15ULL) ^
+            (std::uint64_t(std::uint32_t(y)) * 0xC2B2AE3D27D4EB4FULL) ^
+            (std::uint64_t(std::uint32_t(z)) * 0x165667B19E3779F9ULL));
+        }
+      }
+    }
+  }
+
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<Segment>> cells_;
+};
 
 class GreedyEvolution {
  public:
@@ -174,8 +237,10 @@ class GreedyEvolution {
       if (frames_[i].inward.squaredNorm() > 0) place_candidates(i);
     }
     for (EnergyTerm* term : terms_) term->begin_pass(curve_, frames_);
+    build_grid(2 * options_.candidates * step_);
     std::size_t moves = 0;
     std::vector<double> total;
+    std::vector<std::size_t> order;
     for (std::size_t i = 0; i < n; ++i) {
       const SnaxelFrame now = frame_at(curve_, i, mesh_, normals_, sign);
       if (now.inward.squaredNorm() == 0) continue;
@@ -194,18 +259,32 @@ class GreedyEvolution {
           total[c] += term->weight() * term->energy(context, candidates[c]);
         }
       }
+      // The candidate of lowest total (the first of equals) that keeps the curve simple, or
+      // stay unless one is strictly better. Tried from the lowest total, so that keeps_simple,
+      // linear in the curves' length, runs about once a snaxel, not once a better candidate.
       const std::size_t stay = std::size_t(options_.candidates);
-      std::size_t best = stay;  // stay, unless a candidate is strictly better
-      for (std::size_t c = 0; c < width(); ++c) {
-        if (total[c] < total[best] && keeps_simple(i, candidates[c].position) &&
+      order.resize(width());
+      std::iota(order.begin(), order.end(), std::size_t(0));
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return total[a] < total[b] || (std::isnan(total[b]) && !std::isnan(total[a]));
+      });
+      std::size_t best = stay;
+      for (std::size_t c : order) {
+        if (!(total[c] < total[stay])) break;
+        if (keeps_simple(i, candidates[c].position) &&
             (!sliding_[i] || follows(i, candidates[c].position))) {
           best = c;
+          break;
         }
       }
       if (best != stay) {
-        advance_ += (candidates[best].position - curve_.position(i)).dot(frame.inward);
+        const Vec3 move = candidates[best].position - curve_.position(i);
+        advance_ += move.dot(frame.inward);
         curve_.snaxels[i] = candidates[best];
         ++moves;
+        // A move beyond the grid's slack (a candidate projected far onto the surface): the
+        // grid is built again around the curve as it is now.
+        if (move.norm() > slack_) build_grid(2 * move.norm());
       }
     }
     return moves;
@@ -238,38 +317,44 @@ class GreedyEvolution {
     return (p - curve_.position(neighbour)).dot(slide.normalized()) <= step_;
   }
 
+  /// The segments of the curve and of the obstacles in a grid of cells a few segments wide,
+  /// the curve's with `slack`: as far as a snaxel may move in this pass.
+  void build_grid(double slack) {
+    slack_ = slack;
+    grid_ = SegmentGrid(2 * slack + 2 * options_.segment_length);
+    for (std::size_t j = 0; j < segments(curve_); ++j) grid_.add(curve_, j, slack);
+    for (const SnakeCurve& other : options_.obstacles) {
+      for (std::size_t j = 0; j < segments(other); ++j) grid_.add(other, j, 0);
+    }
+  }
+
+  static std::size_t segments(const SnakeCurve& c) {
+    return c.size() < 2 ? 0 : c.closed ? c.size() : c.size() - 1;
+  }
+
   /// Whether moving snaxel i to p keeps its two new segments a quarter segment away from
   /// every segment of the curve that does not share a snaxel with them, and from every
-  /// segment of the obstacles.
+  /// segment of the obstacles (those in the grid's cells round them).
   bool keeps_simple(std::size_t i, const Vec3& p) const {
     const std::size_t prev = curve_.previous(i), next = curve_.next(i);
     const Vec3& a = curve_.position(prev);
     const Vec3& b = curve_.position(next);
     const double clearance = 0.25 * options_.segment_length;
-    const double reach = (a - p).norm() + (b - p).norm() + clearance;
-    // Whether segment (j, j + 1) of `other` is clear of the new segments (a, p) and (p, b).
-    auto clear = [&](const SnakeCurve& other, std::size_t j) {
-      const Vec3& q = other.position(j);
-      const Vec3& r = other.position((j + 1) % other.size());
-      if ((q - p).norm() > reach + (r - q).norm()) return true;  // too far to come close
-      return segment_distance(a, p, q, r) >= clearance && segment_distance(p, b, q, r) >= clearance;
-    };
-    auto segments = [](const SnakeCurve& c) {
-      return c.size() < 2 ? 0 : c.closed ? c.size() : c.size() - 1;
-    };
-    const std::size_t n = curve_.size();
-    for (std::size_t j = 0; j < segments(curve_); ++j) {
-      const std::size_t k = (j + 1) % n;
-      // Segments (prev, i) and (i, next) and those touching prev or next are adjacent.
-      if (j == prev || j == i || k == i || k == prev || j == next || k == next) continue;
-      if (!clear(curve_, j)) return false;
-    }
-    for (const SnakeCurve& other : options_.obstacles) {
-      for (std::size_t j = 0; j < segments(other); ++j) {
-        if (!clear(other, j)) return false;
-      }
-    }
-    return true;
+    const Vec3 widen = Vec3::Constant(clearance);
+    return grid_.all_near(a.cwiseMin(b).cwiseMin(p) - widen, a.cwiseMax(b).cwiseMax(p) + widen,
+                          [&](const SegmentGrid::Segment& s) {
+                            const std::size_t j = s.index, k = (j + 1) % s.curve->size();
+                            // Segments (prev, i) and (i, next) and those touching prev or next are
+                            // adjacent.
+                            if (s.curve == &curve_ && (j == prev || j == i || k == i || k == prev ||
+                                                       j == next || k == next)) {
+                              return true;
+                            }
+                            const Vec3& q = s.curve->position(j);
+                            const Vec3& r = s.curve->position(k);
+                            return segment_distance(a, p, q, r) >= clearance &&
+                                   segment_distance(p, b, q, r) >= clearance;
+                          });
   }
 
   SnakeCurve& curve_;
@@ -285,6 +370,8 @@ class GreedyEvolution {
   std::vector<SnaxelFrame> frames_;
   std::vector<char> sliding_;
   std::vector<ClosestPoint> candidates_;
+  SegmentGrid grid_{1};  // this pass's segments (build_grid)
+  double slack_ = 0;
   static constexpr int kStallIterations = 10;
 };
 
