@@ -217,6 +217,11 @@ class WallMover {
     detail::PhaseEnergy energy(options_.weights, detail::PhaseEnergy::Deflation::Fixed,
                                options_.stop, mesh, field);
     const std::vector<EnergyTerm*> terms = energy.terms();
+    // A snaxel moves at most an edge length an iteration (two candidates half an edge apart):
+    // four times the iterations the walk's reach takes are enough for a move onto the wall,
+    // and an evolution still going then runs out over the surface (to be put back below).
+    const int max_iterations = std::min(EvolutionOptions{}.max_iterations,
+                                        int(std::ceil(4 * options_.reach * h_ / edge)) + 10);
     for (std::size_t k = 0; k < contours_.size(); ++k) {
       if (result_.changed[k]) {
         result_.contours[k].curve = resample(at_.surface, contours_[k].curve, edge);
@@ -225,8 +230,8 @@ class WallMover {
     detail::evolve_apart(
         result_.contours, [&](std::size_t k, Contour& contour, std::span<const SnakeCurve> others) {
           if (!result_.changed[k]) return;
-          result_.reports[k] = detail::evolve_contour(contour, at_, terms, edge,
-                                                      EvolutionOptions{}.max_iterations, others);
+          result_.reports[k] =
+              detail::evolve_contour(contour, at_, terms, edge, max_iterations, others);
           // The move goes into the relief's side: a contour that ran out by more than h anywhere
           // (where a sharp tip turns the inward direction round) is put back.
           for (const ClosestPoint& s : contour.curve.snaxels) {
