@@ -157,15 +157,22 @@ Region final_region(const SurfaceMesh& mesh, const ReliefExtraction& result) {
   return region;
 }
 
+/// How far across the classification approach's final contours, in h, the relief's step is
+/// looked for: a wall of 30 degrees is 1.7 h wide, and the foot may lie an h off.
+constexpr double kStepWindow = 3;
+
 /// The classification approach's final contours checked as the smoothing approach checks its
 /// own: a step of the relief across them all along (BoundaryOptions::max_stepless), measured
-/// within 2 r as the height estimate is.
+/// within 2 r as the height estimate is, but at most kStepWindow h: the classifier's halo
+/// reaches up to about r beyond the relief, and a contour left on its edge would otherwise see
+/// the step from there (on the random family, results of kappa 0.74-0.92 with exit 0).
 std::optional<Failure> check_classified(const SurfaceContext& at, const ReliefExtraction& result,
                                         std::span<const int> region,
                                         const ExtractionOptions& options) {
   try {
-    const ReliefStep step =
-        estimate_relief_step(at, result.boundary.final, region, 2 * result.classification->radius);
+    const double r = result.classification->radius, h = result.boundary.relief_height;
+    const double window = h > 0 ? std::min(2 * r, kStepWindow * h) : 2 * r;
+    const ReliefStep step = estimate_relief_step(at, result.boundary.final, region, window);
     if (!(step.height > 0)) {
       return Failure{FailureReason::NotRaised,
                      fmt::format("the region lies {:.3g} below the background beside it, on the "
@@ -268,8 +275,8 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
     return result;
   }
   if (result.method == ExtractionMethod::Classify) {
-    result.failure = check_classified(at, result, region.labels, options);
-    if (!result.failure) result.failure = check_left_out(at, result, region);
+    result.failure = check_left_out(at, result, region);
+    if (!result.failure) result.failure = check_classified(at, result, region.labels, options);
     if (result.failure) return result;
   }
   cut_out(input, std::move(region), result);

@@ -7,12 +7,15 @@
 namespace reliefseg {
 namespace {
 
-/// The two figures of men-two-textures, the left one (x < 50) drawn first.
-ReliefScene two_figures() {
-  ReliefScene scene = make_scene(find_scene("men-two-textures"), {.vertices = 25000});
-  EXPECT_EQ(scene.contours.size(), 2u);
-  std::sort(scene.contours.begin(), scene.contours.end(),
-            [](const Curve& a, const Curve& b) { return a.points[0].x() < b.points[0].x(); });
+/// The two figures of men-two-textures, the contour round the left one (x < 50) first.
+const ReliefScene& two_figures() {
+  static const ReliefScene scene = [] {
+    ReliefScene s = make_scene(find_scene("men-two-textures"), {.vertices = 40000});
+    EXPECT_EQ(s.contours.size(), 2u);
+    std::sort(s.contours.begin(), s.contours.end(),
+              [](const Curve& a, const Curve& b) { return a.points[0].x() < b.points[0].x(); });
+    return s;
+  }();
   return scene;
 }
 
