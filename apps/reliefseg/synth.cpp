@@ -41,7 +41,7 @@ void print_list() {
     fmt::print("{:<18} {}\n", spec.name, spec.description);
   }
   fmt::print("{:<18} {}\n", kRandom,
-             "a relief scene drawn from the random family by --seed (docs/synth.md); --count N "
+             "a relief scene drawn from the random family by --seed (docs/accuracy.md); --count N "
              "writes N scenes, seeds S to S + N - 1, to DIR/random-S, ...");
   fmt::print("{:<18} {}\n", kTextureBands,
              "three bands of bumps, grooves and knurl on a cylinder, no step between them (for "

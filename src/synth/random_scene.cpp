@@ -26,6 +26,7 @@ class Draw {
  public:
   explicit Draw(std::uint64_t seed) : engine_(seed * 0x9E3779B97F4A7C15ULL + 0x5EED) {}
   double uniform(double a, double b) { return a + (b - a) * double(engine_() >> 11) * 0x1.0p-53; }
+  /// a to b; the factor keeps the product below b - a + 1 whatever the rounding.
   int integer(int a, int b) { return a + int(uniform(0, 1) * (b - a + 1) * 0.999999999); }
   bool chance(double p) { return uniform(0, 1) < p; }
   double angle() { return uniform(0, 2 * std::numbers::pi); }

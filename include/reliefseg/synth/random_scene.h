@@ -12,7 +12,7 @@ struct RandomSceneOptions {
   std::size_t vertices = 0;  ///< 0 = drawn, log-uniform in 10k-120k
 };
 
-/// A scene of the random family and what was drawn for it (docs/synth.md lists the
+/// A scene of the random family and what was drawn for it (docs/accuracy.md lists the
 /// distribution).
 struct RandomScene {
   SceneSpec spec;           ///< base, texture, h, wall, top, the outline and the user's input
