@@ -41,17 +41,17 @@ std::vector<Vertex> relief_marks(const SurfaceContext& at, std::span<const Curve
                [](const Curve& c) { return c.closed; });
   if (closed.empty()) return marks;
   const std::size_t smallest = disc_vertices(at, r);
-  const Regions regions = label_regions(at.mesh, raw);
+  std::optional<Regions> regions;  // found for the first contour without a spot
   for (const Contour& contour : initial_contours(at, closed, 2 * at.edge, nullptr)) {
     if (contour.side != SnakeSide::Enclosed) continue;
-    const std::vector<int> inside = contour_region(at.mesh, std::span(&contour, 1));
-    if (std::any_of(spots.relief.begin(), spots.relief.end(),
-                    [&](Vertex v) { return inside[v.idx()] != 0; })) {
-      continue;
-    }
-    std::vector<std::size_t> count(regions.count, 0);
+    const std::span<const Contour> one(&contour, 1);
+    const std::vector<double> at_spots = signed_contour_distance(at.mesh, one, spots.relief);
+    if (std::any_of(at_spots.begin(), at_spots.end(), [](double d) { return d >= 0; })) continue;
+    if (!regions) regions = label_regions(at.mesh, raw);
+    const std::vector<int> inside = contour_region(at.mesh, one);
+    std::vector<std::size_t> count(regions->count, 0);
     for (Vertex v : at.mesh.vertices()) {
-      if (inside[v.idx()] && raw[v.idx()] && ++count[regions.vertex_region[v]] == smallest) {
+      if (inside[v.idx()] && raw[v.idx()] && ++count[regions->vertex_region[v]] == smallest) {
         marks.push_back(v);
       }
     }

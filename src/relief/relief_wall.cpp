@@ -218,8 +218,9 @@ class WallMover {
                                options_.stop, mesh, field);
     const std::vector<EnergyTerm*> terms = energy.terms();
     // A snaxel moves at most an edge length an iteration (two candidates half an edge apart):
-    // four times the iterations the walk's reach takes are enough for a move onto the wall,
-    // and an evolution still going then runs out over the surface (to be put back below).
+    // four times the iterations the walk's reach takes are enough for a move onto the wall.
+    // An evolution still going then is running out over the surface: it stops unsettled, and
+    // is put back below if it ran out by more than h.
     const int max_iterations = std::min(EvolutionOptions{}.max_iterations,
                                         int(std::ceil(4 * options_.reach * h_ / edge)) + 10);
     for (std::size_t k = 0; k < contours_.size(); ++k) {

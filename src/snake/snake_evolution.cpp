@@ -128,14 +128,17 @@ class SegmentGrid {
  private:
   template <typename F>
   void for_cells(const Vec3& lo, const Vec3& hi, F&& f) const {
-    const Eigen::Vector3i a = (lo / cell_).array().floor().cast<int>();
-    const Eigen::Vector3i b = (hi / cell_).array().floor().cast<int>();
-    for (int x = a.x(); x <= b.x(); ++x) {
-      for (int y = a.y(); y <= b.y(); ++y) {
-        for (int z = a.z(); z <= b.z(); ++z) {
-          f((std::uint64_t(std::uint32_t(x)) * 0x9E3779B97F4A7C15ULL) ^
-            (std::uint64_t(std::uint32_t(y)) * 0xC2B2AE3D27D4EB4FULL) ^
-            (std::uint64_t(std::uint32_t(z)) * 0x165667B19E3779F9ULL));
+    // Cell indices clamped to 2^40 either way, so that coordinates far from the origin (up to
+    // the readers' 1e150) do not overflow; cells beyond share an index, which only merges them.
+    const auto index = [&](double x) {
+      return std::int64_t(std::clamp(std::floor(x / cell_), -0x1p40, 0x1p40));
+    };
+    const auto hash = [](std::int64_t i, std::uint64_t k) { return std::uint64_t(i) * k; };
+    for (std::int64_t x = index(lo.x()); x <= index(hi.x()); ++x) {
+      for (std::int64_t y = index(lo.y()); y <= index(hi.y()); ++y) {
+        for (std::int64_t z = index(lo.z()); z <= index(hi.z()); ++z) {
+          f(hash(x, 0x9E3779B97F4A7C15ULL) ^ hash(y, 0xC2B2AE3D27D4EB4FULL) ^
+            hash(z, 0x165667B19E3779F9ULL));
         }
       }
     }
