@@ -27,7 +27,8 @@ struct RandomScene {
 /// and depth 0.1-1 h; any base; walls 30-85 degrees; flat, engraved or textured tops; 2-5 spots a
 /// class of radius 0.4-2 periods; rough contours 1-8 h out with 8-64 points starting anywhere.
 /// Everything but the mesh's sampling is drawn from the seed alone, so one seed at two vertex
-/// counts is one scene at two resolutions.
+/// counts is one scene at two resolutions (but for relief spots, at least 2 mean edge lengths
+/// in radius).
 /// \throw InvalidInput if vertices is given and below 1000.
 RandomScene make_random_scene(const RandomSceneOptions& options);
 
