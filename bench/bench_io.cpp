@@ -1,10 +1,13 @@
-// Loading a 1M-vertex binary PLY (issue 2: under 0.5 s on the 2-core machine).
+// Loading a 1M-vertex binary PLY (issue 2: under 0.5 s on the 2-core machine), and building
+// a mesh round one vertex of degree 1M (issue 32: linear in the degree).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "reliefseg/core/io.h"
+#include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/synth/primitives.h"
 
 namespace {
@@ -42,6 +45,25 @@ void BM_WriteBinaryPly1M(benchmark::State& state) {
   fs::remove(out);
 }
 BENCHMARK(BM_WriteBinaryPly1M)->Unit(benchmark::kMillisecond);
+
+void BM_BuildFan1M(benchmark::State& state) {
+  const reliefseg::Index n = 1 << 20;
+  reliefseg::PolygonSoup fan;
+  fan.points.emplace_back(0, 0, 0);
+  for (reliefseg::Index i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * double(i) / double(n);
+    fan.points.emplace_back(std::cos(a), std::sin(a), 0);
+  }
+  for (reliefseg::Index i = 0; i < n; ++i) {
+    fan.add_face(std::vector<reliefseg::Index>{0, 1 + i, 1 + (i + 1) % n});
+  }
+  for (auto _ : state) {
+    const reliefseg::BuiltMesh built = reliefseg::build_mesh(fan);
+    benchmark::DoNotOptimize(built.mesh.n_halfedges());
+  }
+  state.counters["degree"] = double(n);
+}
+BENCHMARK(BM_BuildFan1M)->Unit(benchmark::kMillisecond);
 
 struct Cleanup {
   ~Cleanup() {

@@ -129,11 +129,22 @@ void count_degenerate(const std::vector<Vec3>& points, const std::vector<Index>&
   if (count > 0) report.first_degenerate_face = Index(first);
 }
 
+Index next_corner(Index c) {
+  return c - c % 3 + (c + 1) % 3;
+}
+Index prev_corner(Index c) {
+  return c - c % 3 + (c + 2) % 3;
+}
+
 /// Corner halfedges grouped by origin vertex (compressed rows): corner 3t+i is also the
-/// halfedge of triangle t from its vertex i to vertex i+1.
+/// halfedge of triangle t from its vertex i to vertex i+1. Each row is held twice: in corner
+/// order (`of`), and sorted by the halfedge's target vertex (`from_to`), so that finding the
+/// corners of one edge is a binary search, not a scan of the vertex's fan (which made a
+/// vertex of degree d cost d^2).
 struct CornersByVertex {
   std::vector<Index> offsets;
   std::vector<Index> corners;
+  std::vector<Index> by_target;
 
   CornersByVertex(std::size_t n_vertices, const std::vector<Index>& corner_vertex) {
     detail::assign_huge(offsets, n_vertices + 1, Index(0));
@@ -142,18 +153,31 @@ struct CornersByVertex {
     std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
     std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
     for (Index c = 0; c < corner_vertex.size(); ++c) corners[fill[corner_vertex[c]]++] = c;
+    by_target = corners;
+    const std::int64_t n = std::int64_t(n_vertices);
+#pragma omp parallel for schedule(dynamic, 4096)
+    for (std::int64_t v = 0; v < n; ++v) {
+      std::sort(by_target.begin() + offsets[std::size_t(v)],
+                by_target.begin() + offsets[std::size_t(v) + 1], [&](Index c, Index d) {
+                  const Index a = corner_vertex[next_corner(c)], b = corner_vertex[next_corner(d)];
+                  return a != b ? a < b : c < d;
+                });
+    }
   }
   std::span<const Index> of(Index v) const {
     return {corners.data() + offsets[v], corners.data() + offsets[v + 1]};
   }
+  /// The corners running from `a` to `b`, lowest first.
+  std::span<const Index> from_to(Index a, Index b, const std::vector<Index>& corner_vertex) const {
+    const Index* row = by_target.data();
+    const auto target = [&](Index c) { return corner_vertex[next_corner(c)]; };
+    const Index* first = std::partition_point(row + offsets[a], row + offsets[a + 1],
+                                              [&](Index c) { return target(c) < b; });
+    const Index* last =
+        std::partition_point(first, row + offsets[a + 1], [&](Index c) { return target(c) == b; });
+    return {first, std::size_t(last - first)};
+  }
 };
-
-Index next_corner(Index c) {
-  return c - c % 3 + (c + 1) % 3;
-}
-Index prev_corner(Index c) {
-  return c - c % 3 + (c + 2) % 3;
-}
 
 /// The corners running a->b and b->a for the edge of corner c.
 struct EdgeUse {
@@ -161,12 +185,12 @@ struct EdgeUse {
 
   EdgeUse(Index c, const std::vector<Index>& corner_vertex, const CornersByVertex& out) {
     const Index a = corner_vertex[c], b = corner_vertex[next_corner(c)];
-    for (Index d : out.of(a)) {
-      if (corner_vertex[next_corner(d)] == b && same++ == 0) first_same = d;
-    }
-    for (Index d : out.of(b)) {
-      if (corner_vertex[next_corner(d)] == a && reverse++ == 0) first_reverse = d;
-    }
+    const auto forward = out.from_to(a, b, corner_vertex);
+    const auto backward = out.from_to(b, a, corner_vertex);
+    same = Index(forward.size());
+    reverse = Index(backward.size());
+    if (same > 0) first_same = forward.front();
+    if (reverse > 0) first_reverse = backward.front();
   }
   bool is_manifold() const { return same <= 1 && reverse <= 1; }
 };

@@ -168,6 +168,35 @@ TEST(BuildMesh, HandlesDuplicateFacesAndIsolatedVertices) {
   EXPECT_EQ(built.report.non_manifold_edges + built.report.inconsistent_edges, 3u);
 }
 
+/// A closed fan of n triangles round vertex 0 on the unit circle, and a second page glued to
+/// its first spoke (0, 1): one vertex of degree n, one non-manifold edge.
+PolygonSoup fan_with_a_page(Index n) {
+  PolygonSoup s;
+  s.points.emplace_back(0, 0, 0);
+  for (Index i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * double(i) / double(n);
+    s.points.emplace_back(std::cos(a), std::sin(a), 0);
+  }
+  s.points.emplace_back(0.5, 0, 1);
+  for (Index i = 0; i < n; ++i) s.add_face(std::vector<Index>{0, 1 + i, 1 + (i + 1) % n});
+  s.add_face(std::vector<Index>{0, 1, n + 1});
+  return s;
+}
+
+TEST(BuildMesh, GluesAVertexOfHighDegreeAndFindsItsNonManifoldEdge) {
+  // 100k triangles round one vertex (building cost the square of its degree: 17 s at 131k).
+  const Index n = 100'000;
+  const BuiltMesh built = build_mesh(fan_with_a_page(n));
+  test::expect_valid_connectivity(built.mesh);
+  EXPECT_EQ(built.report.non_manifold_edges, 1u);
+  EXPECT_EQ(built.report.inconsistent_edges, 0u);
+  // The page is cut off along the spoke: the fan stays closed round vertex 0.
+  EXPECT_EQ(built.mesh.valence(Vertex(0)), n);
+  EXPECT_FALSE(built.mesh.is_boundary(Vertex(0)));
+  EXPECT_EQ(built.mesh.n_vertices(), std::size_t(n) + 4);
+  EXPECT_EQ(connected_components(built.mesh).count, 2u);
+}
+
 TEST(BuildMesh, MakeMeshRefusesNonManifoldInput) {
   const std::vector<std::array<Index, 3>> triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
   EXPECT_THROW(make_mesh(book().points, triangles), InvalidInput);
