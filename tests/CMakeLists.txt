@@ -15,6 +15,7 @@ add_executable(reliefseg_tests
   core/shared_data_test.cpp
   core/annotations_test.cpp
   core/label_io_test.cpp
+  detail/parallel_test.cpp
   synth/relief_scene_test.cpp
   synth/random_scene_test.cpp
   synth/grooved_letters_test.cpp
@@ -56,7 +57,8 @@ add_executable(reliefseg_tests
   eval/psb_dataset_test.cpp
   apps/cli_test.cpp
 )
-target_include_directories(reliefseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# src/ for the tests of the private helpers in src/detail/.
+target_include_directories(reliefseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(reliefseg_tests PRIVATE reliefseg nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
 add_dependencies(reliefseg_tests reliefseg_cli)
 # The tests' own code is set-up and checks: -O1 compiles it in half the time of Release's -O3

@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 
@@ -204,10 +205,12 @@ std::vector<Index> closest_faces(const SurfaceMesh& from, const SurfaceMesh& ont
 
 std::vector<Index> closest_faces(const SurfaceMesh& from, const ClosestPointQuery& query) {
   std::vector<Index> out(from.n_faces());
+  detail::ParallelErrors errors;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < from.n_faces(); ++i) {
-    out[i] = query.closest(face_centroid(from, Face(i))).point.face.idx();
+    errors.run([&] { out[i] = query.closest(face_centroid(from, Face(i))).point.face.idx(); });
   }
+  errors.rethrow();
   return out;
 }
 

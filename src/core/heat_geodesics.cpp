@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/topology.h"
@@ -101,13 +102,15 @@ struct HeatGeodesicSolver::Impl {
     heat_matrix.diagonal() += M;
     poisson_matrix.diagonal() += (1e-10 / (mean_mass > 0 ? mean_mass : 1.0)) * M;
     // The two factorisations are independent: one per core.
+    detail::ParallelErrors errors;
 #pragma omp parallel sections num_threads(2)
     {
 #pragma omp section
-      heat.compute(heat_matrix);
+      errors.run([&] { heat.compute(heat_matrix); });
 #pragma omp section
-      poisson.compute(poisson_matrix);
+      errors.run([&] { poisson.compute(poisson_matrix); });
     }
+    errors.rethrow();
     if (heat.info() != Eigen::Success || poisson.info() != Eigen::Success) {
       throw SolverError(fmt::format("heat method: the {} system could not be factorised",
                                     heat.info() != Eigen::Success ? "heat flow" : "Poisson"));

@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <exception>
 #include <random>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 
 namespace reliefseg {
@@ -50,17 +50,10 @@ ConfusionMatrix validate_fold(const Eigen::MatrixXd& x, std::span<const int> lab
 /// Runs job(0 .. count-1) in parallel; rethrows the first exception a job threw.
 template <typename Job>
 void parallel_jobs(std::ptrdiff_t count, const Job& job) {
-  std::exception_ptr failure;
+  detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic)
-  for (std::ptrdiff_t k = 0; k < count; ++k) {
-    try {
-      job(k);
-    } catch (...) {
-#pragma omp critical(reliefseg_parallel_jobs)
-      if (!failure) failure = std::current_exception();
-    }
-  }
-  if (failure) std::rethrow_exception(failure);
+  for (std::ptrdiff_t k = 0; k < count; ++k) errors.run([&] { job(k); });
+  errors.rethrow();
 }
 
 void check_candidates(const Eigen::MatrixXd& x, std::span<const SvmCandidate> candidates) {

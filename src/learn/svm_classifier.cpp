@@ -5,6 +5,7 @@
 
 #include <mutex>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 
 namespace reliefseg {
@@ -112,17 +113,22 @@ Eigen::VectorXd SvmClassifier::decision_values(const Eigen::MatrixXd& x) const {
         fmt::format("SVM prediction: {} features given, the model has {}", x.cols(), dimension()));
   }
   Eigen::VectorXd values(x.rows());
+  detail::ParallelErrors errors;
 #pragma omp parallel
   {
-    std::vector<svm_node> nodes(std::size_t(x.cols() + 1));
+    std::vector<svm_node> nodes;
+    errors.run([&] { nodes.resize(std::size_t(x.cols() + 1)); });
 #pragma omp for schedule(static)
     for (Eigen::Index i = 0; i < x.rows(); ++i) {
-      to_nodes(scaling_, x, i, nodes.data());
-      double value = 0;
-      svm_predict_values(model_->svm, nodes.data(), &value);
-      values(i) = model_->sign * value;
+      errors.run([&] {
+        to_nodes(scaling_, x, i, nodes.data());
+        double value = 0;
+        svm_predict_values(model_->svm, nodes.data(), &value);
+        values(i) = model_->sign * value;
+      });
     }
   }
+  errors.rethrow();
   return values;
 }
 

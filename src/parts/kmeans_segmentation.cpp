@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 
 namespace reliefseg {
@@ -185,18 +186,23 @@ Clustering lloyd(const LocalGraph& g, std::vector<Index> reps, const KMeansOptio
     // Each probe's distances to its region's faces, summed afterwards in probe order so that
     // the result does not depend on how the threads shared the probes.
     std::vector<std::vector<double>> reached(probes.size());
+    detail::ParallelErrors errors;
 #pragma omp parallel
     {
-      Dijkstra dijkstra(g);
+      std::optional<Dijkstra> dijkstra;
+      errors.run([&] { dijkstra.emplace(g); });
 #pragma omp for schedule(dynamic)
       for (std::size_t i = 0; i < probes.size(); ++i) {
-        const int r = probes[i].first;
-        dijkstra.run(
-            std::span(&probes[i].second, 1), [&](Index f) { return labels[f] == r; }, sizes[r]);
-        reached[i].reserve(members[r].size());
-        for (const Index f : members[r]) reached[i].push_back(dijkstra.distance()[f]);
+        errors.run([&] {
+          const int r = probes[i].first;
+          dijkstra->run(
+              std::span(&probes[i].second, 1), [&](Index f) { return labels[f] == r; }, sizes[r]);
+          reached[i].reserve(members[r].size());
+          for (const Index f : members[r]) reached[i].push_back(dijkstra->distance()[f]);
+        });
       }
     }
+    errors.rethrow();
     std::vector<double> cost(n, 0);
     for (std::size_t i = 0; i < probes.size(); ++i) {
       const std::vector<Index>& region = members[probes[i].first];

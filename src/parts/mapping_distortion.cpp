@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 
@@ -145,15 +146,20 @@ VertexData<VertexDistortion> mapping_distortion(const SurfaceMesh& mesh,
   }
   const VertexData<Vec3> normals = vertex_normals(mesh);
   VertexData<VertexDistortion> result(mesh.n_vertices());
+  detail::ParallelErrors errors;
 #pragma omp parallel
   {
-    DiskWalker walker(mesh, points, options.rings);
+    std::optional<DiskWalker> walker;
+    errors.run([&] { walker.emplace(mesh, points, options.rings); });
 #pragma omp for schedule(static)
     for (Index i = 0; i < Index(mesh.n_vertices()); ++i) {
-      const Vertex v(i);
-      if (!mesh.is_isolated(v)) result[v] = walker.distortion(v, normals[v]);
+      errors.run([&] {
+        const Vertex v(i);
+        if (!mesh.is_isolated(v)) result[v] = walker->distortion(v, normals[v]);
+      });
     }
   }
+  errors.rethrow();
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/kd_tree.h"
@@ -162,34 +163,39 @@ TriangleDistances adjacent_distances(const FsMesh& fs,
     Halfedge h = mesh.halfedge(f);
     for (int i = 0; i < 3; ++i, h = mesh.next(h)) slot_halfedge[3 * f.idx() + i] = h;
   }
+  detail::ParallelErrors errors;
 #pragma omp parallel
   {
-    SideSampler sampler(samples, radius, options.deviation_weight);
+    std::optional<SideSampler> sampler;
+    errors.run([&] { sampler.emplace(samples, radius, options.deviation_weight); });
 #pragma omp for schedule(static)
     for (std::size_t s = 0; s < n; ++s) {
-      const Halfedge h = slot_halfedge[s];
-      const Face f = mesh.face(h);
-      const Vec3 a = mesh.position(mesh.from_vertex(h)), b = mesh.position(mesh.to_vertex(h));
-      const Halfedge o = mesh.opposite(h);
-      const Face g = mesh.face(o);  // invalid across the border
-      const Index start = own_faces ? f.idx() : tree->nearest(centroid[f]).vertex.idx();
-      side_vector[s] = sampler.sample(a, b, centroid[f], start,
-                                      own_faces && g.is_valid() ? g.idx() : kInvalidIndex);
-      if (!g.is_valid()) continue;
-      const Vec3 mid = 0.5 * (a + b);
-      geodesic[s] = (centroid[f] - mid).norm() + (centroid[g] - mid).norm();
-      const Vertex apex_f = mesh.to_vertex(mesh.next(h)), apex_g = mesh.to_vertex(mesh.next(o));
-      const Vec3 along = (b - a).normalized();
-      double lambda = 0;
-      for (const Vertex v : {apex_f, apex_g}) {
-        lambda += 0.5 * distortion[v].along(vertex_normal[v].cross(along));
-      }
-      const bool concave = (mesh.position(apex_g) - mid).dot(normal[f]) +
-                               (mesh.position(apex_f) - mid).dot(normal[g]) >
-                           0;
-      curvature[s] = (concave ? 1.0 : options.convex_weight) * sigmoid(1 - lambda);
+      errors.run([&] {
+        const Halfedge h = slot_halfedge[s];
+        const Face f = mesh.face(h);
+        const Vec3 a = mesh.position(mesh.from_vertex(h)), b = mesh.position(mesh.to_vertex(h));
+        const Halfedge o = mesh.opposite(h);
+        const Face g = mesh.face(o);  // invalid across the border
+        const Index start = own_faces ? f.idx() : tree->nearest(centroid[f]).vertex.idx();
+        side_vector[s] = sampler->sample(a, b, centroid[f], start,
+                                         own_faces && g.is_valid() ? g.idx() : kInvalidIndex);
+        if (!g.is_valid()) return;
+        const Vec3 mid = 0.5 * (a + b);
+        geodesic[s] = (centroid[f] - mid).norm() + (centroid[g] - mid).norm();
+        const Vertex apex_f = mesh.to_vertex(mesh.next(h)), apex_g = mesh.to_vertex(mesh.next(o));
+        const Vec3 along = (b - a).normalized();
+        double lambda = 0;
+        for (const Vertex v : {apex_f, apex_g}) {
+          lambda += 0.5 * distortion[v].along(vertex_normal[v].cross(along));
+        }
+        const bool concave = (mesh.position(apex_g) - mid).dot(normal[f]) +
+                                 (mesh.position(apex_f) - mid).dot(normal[g]) >
+                             0;
+        curvature[s] = (concave ? 1.0 : options.convex_weight) * sigmoid(1 - lambda);
+      });
     }
   }
+  errors.rethrow();
 
   TriangleDistances result;
   result.graph.neighbours.assign(n, kInvalidIndex);

@@ -6,6 +6,7 @@
 #include <array>
 #include <limits>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/kd_tree.h"
@@ -111,13 +112,17 @@ VertexData<double> signed_contour_distance(const SurfaceMesh& mesh,
       bounded[components.face_component[s.point.face]] = 1;
   }
   VertexData<double> distance(mesh.n_vertices(), 0.0);
+  detail::ParallelErrors errors;
 #pragma omp parallel for schedule(static)
   for (std::int64_t vi = 0; vi < std::int64_t(mesh.n_vertices()); ++vi) {
-    const Vertex v(static_cast<Index>(vi));
-    const double d =
-        signed_distance(field.contour_segments, field.tree, contours, mesh.position(v));
-    distance[v] = bounded[components.vertex_component[v]] ? d : -std::max(std::abs(d), 1e-12);
+    errors.run([&] {
+      const Vertex v(static_cast<Index>(vi));
+      const double d =
+          signed_distance(field.contour_segments, field.tree, contours, mesh.position(v));
+      distance[v] = bounded[components.vertex_component[v]] ? d : -std::max(std::abs(d), 1e-12);
+    });
   }
+  errors.rethrow();
   return distance;
 }
 
@@ -126,11 +131,15 @@ std::vector<double> signed_contour_distance(const SurfaceMesh& mesh,
                                             std::span<const Vertex> at) {
   const ContourField field(mesh, contours);
   std::vector<double> distance(at.size());
+  detail::ParallelErrors errors;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < std::int64_t(at.size()); ++i) {
-    distance[std::size_t(i)] = signed_distance(field.contour_segments, field.tree, contours,
-                                               mesh.position(at[std::size_t(i)]));
+    errors.run([&] {
+      distance[std::size_t(i)] = signed_distance(field.contour_segments, field.tree, contours,
+                                                 mesh.position(at[std::size_t(i)]));
+    });
   }
+  errors.rethrow();
   return distance;
 }
 

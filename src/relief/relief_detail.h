@@ -4,11 +4,13 @@
 #include <cmath>
 #include <initializer_list>
 #include <numeric>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
 
+#include "detail/parallel.h"
 #include "detail/statistics.h"
 #include "detail/timing.h"
 #include "reliefseg/core/dijkstra.h"
@@ -54,16 +56,21 @@ class ContourBalls {
   ContourBalls(const SurfaceMesh& mesh, std::span<const Contour> contours,
                std::span<const Vertex> centres, double h)
       : balls_(centres.size()), slot_(mesh.n_vertices(), kInvalidIndex), h_(h) {
+    ParallelErrors errors;
 #pragma omp parallel
     {
-      BoundedDijkstra dijkstra(mesh);
+      std::optional<BoundedDijkstra> dijkstra;
+      errors.run([&] { dijkstra.emplace(mesh); });
 #pragma omp for schedule(dynamic, 16)
       for (std::size_t i = 0; i < centres.size(); ++i) {
-        for (const Reached& r : dijkstra.run(std::array{centres[i]}, kBackgroundBall * h)) {
-          balls_[i].push_back(r.vertex);
-        }
+        errors.run([&] {
+          for (const Reached& r : dijkstra->run(std::array{centres[i]}, kBackgroundBall * h)) {
+            balls_[i].push_back(r.vertex);
+          }
+        });
       }
     }
+    errors.rethrow();
     std::vector<Vertex> held;
     for (const std::vector<Vertex>& ball : balls_) {
       for (Vertex v : ball) {

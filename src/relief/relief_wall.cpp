@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 
+#include "detail/parallel.h"
 #include "relief_detail.h"
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
@@ -87,19 +88,23 @@ class WallMover {
     for (const At& a : at_snaxel_) centres.push_back(nearest_vertex(at_.mesh, snaxel(a).point));
     const detail::ContourBalls balls(at_.mesh, contours_, centres, h_);
     walks_.resize(at_snaxel_.size());
+    detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 16)
     for (std::size_t j = 0; j < at_snaxel_.size(); ++j) {
-      const SnaxelFrame& frame = frames[at_snaxel_[j].contour][at_snaxel_[j].snaxel];
-      if (frame.inward.isZero()) continue;
-      const std::vector<Vertex> background = balls.background(j);
-      if (background.empty()) continue;
-      const detail::Plane plane = detail::mean_normal_plane(at_.mesh, background, at_.normals);
-      Walk walk{.points = walk_across(at_.mesh, at_.surface, snaxel(at_snaxel_[j]), frame.inward,
-                                      step, samples)};
-      for (const ClosestPoint& q : walk.points)
-        walk.heights.push_back(plane.offset(q.position) / h_);
-      walks_[j] = std::move(walk);
+      errors.run([&] {
+        const SnaxelFrame& frame = frames[at_snaxel_[j].contour][at_snaxel_[j].snaxel];
+        if (frame.inward.isZero()) return;
+        const std::vector<Vertex> background = balls.background(j);
+        if (background.empty()) return;
+        const detail::Plane plane = detail::mean_normal_plane(at_.mesh, background, at_.normals);
+        Walk walk{.points = walk_across(at_.mesh, at_.surface, snaxel(at_snaxel_[j]), frame.inward,
+                                        step, samples)};
+        for (const ClosestPoint& q : walk.points)
+          walk.heights.push_back(plane.offset(q.position) / h_);
+        walks_[j] = std::move(walk);
+      });
     }
+    errors.rethrow();
     double sum = 0;  // its sign is the relief's: an engraving's walks go down
     for (const std::optional<Walk>& walk : walks_) {
       if (walk)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 
 namespace reliefseg {
@@ -100,11 +101,15 @@ void AttractionEnergy::begin_pass(const SnakeCurve& curve, std::span<const Snaxe
   // The samples' closest-point queries are most of the contour optimisation's time; every
   // snaxel's are independent.
   pulls_.assign(curve.size(), Pull{});
+  detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 16)
   for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(curve.size()); ++i) {
-    const Vec3& inward = frames[std::size_t(i)].inward;
-    if (inward.squaredNorm() > 0) pulls_[std::size_t(i)] = pull(curve, std::size_t(i), inward);
+    errors.run([&] {
+      const Vec3& inward = frames[std::size_t(i)].inward;
+      if (inward.squaredNorm() > 0) pulls_[std::size_t(i)] = pull(curve, std::size_t(i), inward);
+    });
   }
+  errors.rethrow();
 }
 
 void AttractionEnergy::begin_snaxel(const SnaxelContext& at) {

@@ -9,6 +9,7 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/errors.h"
 
@@ -230,15 +231,19 @@ class GreedyEvolution {
     frames_.resize(n);
     sliding_.assign(n, 0);
     candidates_.resize(n * width());
+    detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 16)
     for (std::ptrdiff_t s = 0; s < std::ptrdiff_t(n); ++s) {
-      const std::size_t i = std::size_t(s);
-      frames_[i] = frame_at(curve_, i, mesh_, normals_, sign);
-      // An open snake's end on the mesh boundary slides along it.
-      sliding_[i] = !curve_.closed && (i == 0 || i + 1 == n) &&
-                    border_.contains(curve_.position(i), 1e-3 * options_.segment_length);
-      if (frames_[i].inward.squaredNorm() > 0) place_candidates(i);
+      errors.run([&] {
+        const std::size_t i = std::size_t(s);
+        frames_[i] = frame_at(curve_, i, mesh_, normals_, sign);
+        // An open snake's end on the mesh boundary slides along it.
+        sliding_[i] = !curve_.closed && (i == 0 || i + 1 == n) &&
+                      border_.contains(curve_.position(i), 1e-3 * options_.segment_length);
+        if (frames_[i].inward.squaredNorm() > 0) place_candidates(i);
+      });
     }
+    errors.rethrow();
     for (EnergyTerm* term : terms_) term->begin_pass(curve_, frames_);
     build_grid(2 * options_.candidates * step_);
     std::size_t moves = 0;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/geometry.h"
 
 namespace reliefseg {
@@ -100,14 +101,18 @@ LocalProperties local_properties(const SurfaceMesh& mesh,
                         .mean_curvature = VertexData<double>(mesh, 0.0),
                         .normal_difference = VertexData<double>(mesh, 0.0)};
   const std::int64_t n = std::int64_t(mesh.n_vertices());
+  detail::ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic, 1024)
   for (std::int64_t i = 0; i < n; ++i) {
-    const Vertex v{Index(i)};
-    const std::vector<Vertex> ring = mesh.one_ring(v);
-    if (which[0]) props.planarity[v] = planarity(mesh, props.normals, v, ring);
-    if (which[1]) props.mean_curvature[v] = mean_curvature(mesh, props.normals, v, ring);
-    if (which[2]) props.normal_difference[v] = normal_difference(props.normals, v, ring);
+    errors.run([&] {
+      const Vertex v{Index(i)};
+      const std::vector<Vertex> ring = mesh.one_ring(v);
+      if (which[0]) props.planarity[v] = planarity(mesh, props.normals, v, ring);
+      if (which[1]) props.mean_curvature[v] = mean_curvature(mesh, props.normals, v, ring);
+      if (which[2]) props.normal_difference[v] = normal_difference(props.normals, v, ring);
+    });
   }
+  errors.rethrow();
   return props;
 }
 

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/texture/ball_statistics.h"
@@ -116,35 +117,44 @@ class FeatureComputer {
     const double traversal = radius_ * (largest == 2 ? 1.0 : largest == 1 ? 0.5 : 0.25);
     const std::vector<std::vector<std::size_t>> batches = nearby_batches(mesh_, result.vertices);
     const std::int64_t n = std::int64_t(batches.size());
+    detail::ParallelErrors errors;
 #pragma omp parallel
     {
-      BallCollector collector(mesh_, options_.neighbourhood, traversal);
-      std::vector<BallHistograms> histograms(kLocalPropertyCount, BallHistograms(options_.bins));
+      std::optional<BallCollector> collector;
+      std::vector<BallHistograms> histograms;
+      errors.run([&] {
+        collector.emplace(mesh_, options_.neighbourhood, traversal);
+        histograms.assign(kLocalPropertyCount, BallHistograms(options_.bins));
+      });
       BatchMoments moments{};
       Values values{};
       std::vector<Vertex> centres;
 #pragma omp for schedule(dynamic, 16)
       for (std::int64_t b = 0; b < n; ++b) {
-        const std::vector<std::size_t>& batch = batches[std::size_t(b)];
-        centres.clear();
-        for (std::size_t row : batch) centres.push_back(result.vertices[row]);
-        collector.collect(centres);
-        const std::span<const Balls> balls = lists_ ? collector.balls() : std::span<const Balls>();
-        for (int p = 0; p < kLocalPropertyCount; ++p)
-          if (any_ball(needs_[p]) & kMoments)
-            collector.moments(props_[LocalProperty(p)],
-                              (any_ball(needs_[p]) & bit(Measure::Variance)) != 0, moments[p]);
-        for (std::size_t i = 0; i < batch.size(); ++i) {
-          evaluate(centres[i], lists_ ? &balls[i] : nullptr, moments, i, 2 - largest, histograms,
-                   values);
-          for (std::size_t c = 0; c < result.features.size(); ++c) {
-            const FeatureId& f = result.features[c];
-            result.values(Eigen::Index(batch[i]), Eigen::Index(c)) =
-                values[int(f.property)][f.ball][int(f.measure)];
+        errors.run([&] {
+          const std::vector<std::size_t>& batch = batches[std::size_t(b)];
+          centres.clear();
+          for (std::size_t row : batch) centres.push_back(result.vertices[row]);
+          collector->collect(centres);
+          const std::span<const Balls> balls =
+              lists_ ? collector->balls() : std::span<const Balls>();
+          for (int p = 0; p < kLocalPropertyCount; ++p)
+            if (any_ball(needs_[p]) & kMoments)
+              collector->moments(props_[LocalProperty(p)],
+                                 (any_ball(needs_[p]) & bit(Measure::Variance)) != 0, moments[p]);
+          for (std::size_t i = 0; i < batch.size(); ++i) {
+            evaluate(centres[i], lists_ ? &balls[i] : nullptr, moments, i, 2 - largest, histograms,
+                     values);
+            for (std::size_t c = 0; c < result.features.size(); ++c) {
+              const FeatureId& f = result.features[c];
+              result.values(Eigen::Index(batch[i]), Eigen::Index(c)) =
+                  values[int(f.property)][f.ball][int(f.measure)];
+            }
           }
-        }
+        });
       }
     }
+    errors.rethrow();
     return result;
   }
 
