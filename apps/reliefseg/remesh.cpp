@@ -70,6 +70,7 @@ void run(const RemeshCommand& c) {
   const double read_seconds = seconds_since(start);
   spdlog::info("{}: {} vertices, {} faces", c.mesh, input.n_vertices(), input.n_faces());
 
+  check_hierarchy_faces(input.n_faces(), c.remeshing.target_faces, c.hierarchy.levels);
   const FsRemeshing coarsest = fs_remesh(input, c.remeshing);
   start = std::chrono::steady_clock::now();
   const FsHierarchy hierarchy = fs_hierarchy(input, coarsest, c.hierarchy);

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 
+#include "detail/parallel.h"
 #include "detail/timing.h"
 #include "input_surface.h"
 #include "reliefseg/core/closest_point.h"
@@ -34,19 +36,23 @@ FsMesh subdivide(const InputSurface& surface, const FsMesh& coarse) {
     fine.on_input[v] = coarse.on_input[v];
     fine.points[v] = coarse.points[v];
   }
+  detail::ParallelErrors errors;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < c.n_edges(); ++i) {
-    const Edge e(i);
-    const Halfedge h = c.halfedge(e, 0);
-    const Vertex a = c.from_vertex(h);
-    const Vec3 middle = 0.5 * (c.position(a) + c.position(c.to_vertex(h)));
-    const SurfacePoint p = c.is_boundary(e) ? surface.project_to_boundary(middle)
-                                            : surface.project(middle, coarse.on_input[a].face);
-    const Vertex v(Index(nv + i));
-    fine.on_input[v] = p;
-    fine.points[v] = surface.point(p);
-    positions[v.idx()] = surface.position(p);
+    errors.run([&] {
+      const Edge e(i);
+      const Halfedge h = c.halfedge(e, 0);
+      const Vertex a = c.from_vertex(h);
+      const Vec3 middle = 0.5 * (c.position(a) + c.position(c.to_vertex(h)));
+      const SurfacePoint p = c.is_boundary(e) ? surface.project_to_boundary(middle)
+                                              : surface.project(middle, coarse.on_input[a].face);
+      const Vertex v(Index(nv + i));
+      fine.on_input[v] = p;
+      fine.points[v] = surface.point(p);
+      positions[v.idx()] = surface.position(p);
+    });
   }
+  errors.rethrow();
   std::vector<std::array<Index, 3>> triangles;
   triangles.reserve(4 * c.n_faces());
   for (Face f : c.faces()) {
@@ -72,8 +78,12 @@ class SpringRelaxation {
   void sweep(Index first) {
     const SurfaceMesh& m = mesh_.mesh;
     std::vector<SurfacePoint> moved(m.n_vertices() - first);
+    detail::ParallelErrors errors;
 #pragma omp parallel for schedule(static)
-    for (Index i = first; i < m.n_vertices(); ++i) moved[i - first] = step(Vertex(i));
+    for (Index i = first; i < m.n_vertices(); ++i) {
+      errors.run([&] { moved[i - first] = step(Vertex(i)); });
+    }
+    errors.rethrow();
     for (Index i = first; i < m.n_vertices(); ++i) {
       const Vertex v(i);
       mesh_.on_input[v] = moved[i - first];
@@ -124,6 +134,20 @@ class SpringRelaxation {
 
 }  // namespace
 
+void check_hierarchy_faces(std::size_t input_faces, std::size_t coarsest_faces, int levels) {
+  const double finest = double(coarsest_faces) * std::pow(4.0, levels);
+  if (finest > double(max_remeshed_faces(input_faces))) {
+    const std::string asked =
+        levels == 0 ? fmt::format("a level of {} faces", coarsest_faces)
+                    : fmt::format("{} levels above {} faces ({:.0f} faces)", levels,
+                                  coarsest_faces, finest);
+    throw InvalidInput(fmt::format(
+        "remeshing: {} is more than {} for an input of {} faces (64 times the input, at least "
+        "1M): finer triangles than the input's add no detail",
+        asked, max_remeshed_faces(input_faces), input_faces));
+  }
+}
+
 FsHierarchy fs_hierarchy(const SurfaceMesh& input, const FsRemeshing& coarsest,
                          const FsHierarchyOptions& options) {
   if (options.levels < 0) {
@@ -133,6 +157,7 @@ FsHierarchy fs_hierarchy(const SurfaceMesh& input, const FsRemeshing& coarsest,
     throw InvalidInput(
         fmt::format("hierarchy: {} relaxation sweeps (at least 0)", options.relaxation_sweeps));
   }
+  check_hierarchy_faces(input.n_faces(), coarsest.mesh.mesh.n_faces(), options.levels);
   const InputSurface surface(input, coarsest.embedding);
   FsHierarchy out;
   out.levels.push_back({.mesh = coarsest.mesh, .seconds = coarsest.seconds});

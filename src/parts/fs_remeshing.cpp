@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "detail/parallel.h"
 #include "detail/timing.h"
 #include "input_surface.h"
 #include "reliefseg/core/editable_mesh.h"
@@ -252,8 +253,12 @@ class Remesher {
       }
     }
     std::vector<SurfacePoint> moved(movable.size());
+    detail::ParallelErrors errors;
 #pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < movable.size(); ++k) moved[k] = relaxed(Vertex(movable[k]));
+    for (std::size_t k = 0; k < movable.size(); ++k) {
+      errors.run([&] { moved[k] = relaxed(Vertex(movable[k])); });
+    }
+    errors.rethrow();
     for (std::size_t k = 0; k < movable.size(); ++k) place(Vertex(movable[k]), moved[k]);
   }
 
@@ -271,6 +276,12 @@ FsRemeshing fs_remesh(const SurfaceMesh& input, const FsRemeshingOptions& option
   if (options.target_faces < kMinTargetFaces) {
     throw InvalidInput(fmt::format("remeshing: target of {} faces is under {}",
                                    options.target_faces, kMinTargetFaces));
+  }
+  if (options.target_faces > max_remeshed_faces(input.n_faces())) {
+    throw InvalidInput(fmt::format(
+        "remeshing: target of {} faces is more than {} for an input of {} faces (64 times the "
+        "input, at least 1M): finer triangles than the input's add no detail",
+        options.target_faces, max_remeshed_faces(input.n_faces()), input.n_faces()));
   }
   if (options.iterations < 1) {
     throw InvalidInput(fmt::format("remeshing: {} iterations (at least 1)", options.iterations));

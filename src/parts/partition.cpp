@@ -61,6 +61,7 @@ class Partitioner {
     FsRemeshingOptions remesh;
     remesh.target_faces = options_.coarse_faces;
     remesh.embedding = options_.embedding;
+    check_hierarchy_faces(input_.n_faces(), remesh.target_faces, options_.levels - 1);
     FsRemeshing coarsest = fs_remesh(input_, remesh);
     embedding_ = coarsest.embedding;
     hierarchy_ = fs_hierarchy(input_, coarsest, {.levels = options_.levels - 1});

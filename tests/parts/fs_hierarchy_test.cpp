@@ -163,6 +163,10 @@ TEST(FsHierarchy, RefusesBadOptions) {
   EXPECT_THROW(fs_hierarchy(sphere, coarse, {.levels = -1}), InvalidInput);
   EXPECT_THROW(fs_hierarchy(sphere, coarse, {.relaxation_sweeps = -1}), InvalidInput);
   EXPECT_EQ(fs_hierarchy(sphere, coarse, {.levels = 0}).levels.size(), 1u);
+  // 100 faces x 4^10 = 105M faces, far beyond 1M for a sphere of a few hundred faces.
+  EXPECT_THROW(fs_hierarchy(sphere, coarse, {.levels = 10}), InvalidInput);
+  EXPECT_NO_THROW(check_hierarchy_faces(sphere.n_faces(), 62'500, 2));
+  EXPECT_THROW(check_hierarchy_faces(sphere.n_faces(), 62'501, 2), InvalidInput);
 }
 
 }  // namespace

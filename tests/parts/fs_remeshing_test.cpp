@@ -204,6 +204,10 @@ TEST(FsRemeshing, RefusesBadOptions) {
   EXPECT_THROW(fs_remesh(sphere, {.target_faces = kMinTargetFaces - 1}), InvalidInput);
   EXPECT_THROW(fs_remesh(sphere, {.iterations = 0}), InvalidInput);
   EXPECT_THROW(fs_remesh(SurfaceMesh()), InvalidInput);
+  // More faces than 64 x the input's (at least 1M) add no detail; 50M grew past 10 GB.
+  EXPECT_EQ(max_remeshed_faces(sphere.n_faces()), 1'000'000u);
+  EXPECT_EQ(max_remeshed_faces(100'000), 6'400'000u);
+  EXPECT_THROW(fs_remesh(sphere, {.target_faces = 1'000'001}), InvalidInput);
   // Collinear points: faces, but no area to tile.
   const SurfaceMesh line = make_mesh({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}},
                                      std::vector<std::array<Index, 3>>{{0, 1, 2}, {2, 1, 3}});

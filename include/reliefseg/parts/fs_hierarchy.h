@@ -43,8 +43,13 @@ struct FsHierarchy {
 /// sum |x_s - y_s|^2 over their edges in R^6, each vertex moving on the input surface by
 /// Newton steps towards its neighbours' centroid with Armijo step control. Every level gets
 /// the face maps to and from the input.
-/// \throw InvalidInput if levels < 0 or relaxation_sweeps < 0.
+/// \throw InvalidInput if levels < 0, relaxation_sweeps < 0, or the finest level would have
+///        more faces than max_remeshed_faces (parts/fs_remeshing.h).
 FsHierarchy fs_hierarchy(const SurfaceMesh& input, const FsRemeshing& coarsest,
                          const FsHierarchyOptions& options = {});
+
+/// Checks before any remeshing that `levels` finer levels above `coarsest_faces` triangles stay
+/// within max_remeshed_faces(input_faces). \throw InvalidInput naming the counts.
+void check_hierarchy_faces(std::size_t input_faces, std::size_t coarsest_faces, int levels);
 
 }  // namespace reliefseg

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -18,6 +20,14 @@ struct FsMesh {
 
 /// Fewer triangles cannot follow a surface: relaxation draws them together.
 inline constexpr std::size_t kMinTargetFaces = 100;
+
+/// The most triangles a remeshed level (the coarsest or a finer one) may have for an input of
+/// `input_faces`: 64 times the input, or 1M for a coarser input. Its vertices lie on the input
+/// surface, so finer triangles add no detail, only memory (about 1 KB a face: 50M faces asked
+/// of a 13k-face input grew past 10 GB).
+constexpr std::size_t max_remeshed_faces(std::size_t input_faces) {
+  return std::max<std::size_t>(1'000'000, 64 * input_faces);
+}
 
 struct FsRemeshingOptions {
   std::size_t target_faces = 10000;  ///< triangles wanted (met within a few percent)
@@ -44,7 +54,7 @@ struct FsRemeshing {
 /// target count, corrected after every round but the last two to meet the count. Boundary
 /// vertices stay on the input's boundary; topology (genus, boundary loops) is kept.
 /// \throw InvalidInput if the mesh has no faces or zero area, target_faces < kMinTargetFaces or
-///        iterations < 1, or as fs_embedding.
+///        above max_remeshed_faces, iterations < 1, or as fs_embedding.
 FsRemeshing fs_remesh(const SurfaceMesh& input, const FsRemeshingOptions& options = {});
 
 }  // namespace reliefseg
