@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <map>
@@ -139,6 +140,58 @@ TEST(ReadMesh, TextWithoutFacesIsNoMesh) {
       EXPECT_NE(std::string(e.what()).find("m: no faces"), std::string::npos) << e.what();
     }
   }
+}
+
+std::string memory_error(const std::string& bytes, MeshFormat format) {
+  try {
+    read_mesh_from_memory(bytes, format, "m");
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ReadMesh, RefusesOffOfOtherDimensionsAndStlWithoutItsEnd) {
+  const std::string triangle = " 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  EXPECT_NE(memory_error("4OFF" + triangle, MeshFormat::Off).find("4 or n dimensions"),
+            std::string::npos);
+  EXPECT_NE(memory_error("nOFF" + triangle, MeshFormat::Off).find("4 or n dimensions"),
+            std::string::npos);
+  EXPECT_NE(memory_error("XOFF" + triangle, MeshFormat::Off).find("expected 'OFF' header"),
+            std::string::npos);
+  for (const char* keyword : {"OFF", "COFF", "NOFF", "CNOFF", "STOFF"}) {
+    EXPECT_EQ(memory_error(keyword + triangle, MeshFormat::Off), "") << keyword;
+  }
+  const std::string facet =
+      "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+      "endloop\nendfacet\n";
+  EXPECT_EQ(memory_error(facet + "endsolid a\n", MeshFormat::Stl), "");
+  EXPECT_NE(memory_error(facet, MeshFormat::Stl).find("without 'endsolid'"), std::string::npos);
+}
+
+TEST(ReadMesh, PlyAsciiRecordsMayRunOverSeveralLines) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const BuiltMesh one_line =
+      read_mesh_from_memory(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshFormat::Ply, "m");
+  const BuiltMesh wrapped =
+      read_mesh_from_memory(header + "0 0\n0\n1\n0 0\n0 1 0\n3\n0 1\n2\n", MeshFormat::Ply, "m");
+  ASSERT_EQ(wrapped.mesh.n_faces(), 1u);
+  for (Vertex v : one_line.mesh.vertices()) {
+    EXPECT_EQ(wrapped.mesh.position(v), one_line.mesh.position(v));
+  }
+  EXPECT_NE(memory_error(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n", MeshFormat::Ply).find("expected"),
+            std::string::npos);
+}
+
+TEST(ReadMesh, AFifoIsRefusedAtOnce) {
+  // Opening a FIFO blocks until something writes to it: the program hung.
+  const TempDir dir;
+  const fs::path fifo = dir.path() / "mesh.off";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(error_of(fifo).find("not a regular file"), std::string::npos);
+  EXPECT_THROW(read_file(fifo), InvalidInput);
 }
 
 TEST(ReadMesh, MissingFilesAndUnknownFormatsAreBadInput) {

@@ -55,14 +55,23 @@ BuiltMesh read_mesh_from_memory(std::string_view bytes, MeshFormat format, std::
 
 namespace {
 
+/// Refuses a directory, and a FIFO, socket or device, whose opening or reading can block for
+/// ever; a path that does not exist is left to the opening, which names the error.
+void check_regular_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status) || std::filesystem::is_regular_file(status)) return;
+  throw InvalidInput(fmt::format("{}: {}", path.string(),
+                                 std::filesystem::is_directory(status)
+                                     ? "is a directory"
+                                     : "is not a regular file (a FIFO, socket or device)"));
+}
+
 /// A read-only, private memory map of a whole file, faulted in at once.
 class MappedFile {
  public:
   explicit MappedFile(const std::filesystem::path& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-      throw InvalidInput(fmt::format("{}: is a directory", path.string()));
-    }
+    check_regular_file(path);
     fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd_ < 0) {
       throw InvalidInput(fmt::format("{}: cannot open ({})", path.string(), std::strerror(errno)));
@@ -107,10 +116,7 @@ BuiltMesh read_mesh(const std::filesystem::path& path, const ReadOptions& option
 }
 
 std::string read_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InvalidInput(fmt::format("{}: is a directory", path.string()));
-  }
+  check_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InvalidInput(fmt::format("{}: cannot open ({})", path.string(), std::strerror(errno)));

@@ -25,8 +25,16 @@ PolygonSoup parse_off(std::string_view data, std::string_view name) {
   Tokens header(line);
   std::string_view keyword;
   header.next(keyword);
-  // OFF, and the COFF/NOFF/CNOFF variants whose extra vertex values are ignored.
-  if (keyword.size() < 3 || keyword.substr(keyword.size() - 3) != "OFF") {
+  // OFF, and the [ST][C][N]OFF variants whose extra vertex values are ignored; 4OFF and nOFF
+  // have vertices of other dimensions.
+  const bool off = keyword.size() >= 3 && keyword.substr(keyword.size() - 3) == "OFF";
+  const std::string_view prefix = off ? keyword.substr(0, keyword.size() - 3) : keyword;
+  if (off &&
+      (prefix.find('4') != std::string_view::npos || prefix.find('n') != std::string_view::npos)) {
+    reader.fail(fmt::format("'{}': OFF files of 4 or n dimensions are not supported", keyword));
+  }
+  if (!off || !(prefix.empty() || prefix == "C" || prefix == "N" || prefix == "CN" ||
+                prefix == "ST" || prefix == "STC" || prefix == "STN" || prefix == "STCN")) {
     reader.fail(fmt::format("expected 'OFF' header, found '{}'", keyword));
   }
   std::int64_t counts[3] = {0, 0, 0};

@@ -347,11 +347,20 @@ void read_ascii(const Header& header, const Layout& layout, TextReader& reader, 
         reader.fail(
             fmt::format("file ends after {} of {} '{}' records", r, element.count, element.name));
       }
-      Tokens tokens(line);
+      // A record starts on a new line and may go on over the next ones (the format allows
+      // any whitespace between values).
+      Tokens line_tokens(line);
       std::string_view token;
+      const auto next_token = [&](std::string_view& t) {
+        while (!line_tokens.next(t)) {
+          if (!reader.next_line(line)) return false;
+          line_tokens = Tokens(line);
+        }
+        return true;
+      };
       auto next_number = [&]() {
         double value = 0;
-        if (!tokens.next(token) || !parse_number(token, value)) {
+        if (!next_token(token) || !parse_number(token, value)) {
           reader.fail(fmt::format("'{}' record {}: expected a number", element.name, r));
         }
         return value;
@@ -376,7 +385,7 @@ void read_ascii(const Header& header, const Layout& layout, TextReader& reader, 
             continue;
           }
           std::int64_t v = 0;
-          if (!tokens.next(token) || !parse_number(token, v)) {
+          if (!next_token(token) || !parse_number(token, v)) {
             reader.fail(fmt::format("'{}' record {}: expected a vertex index", element.name, r));
           }
           add_index(soup, v, n_vertices, fail);

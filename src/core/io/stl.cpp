@@ -76,7 +76,7 @@ PolygonSoup parse_ascii(std::string_view data, std::string_view name) {
   PolygonSoup soup;
   Welder welder(soup);
   std::vector<Index> face;
-  bool in_loop = false;
+  bool in_loop = false, ended = false;  // ended: by 'endsolid', as a complete file is
   std::string_view line;
   while (reader.next_line(line)) {
     Tokens tokens(line);
@@ -101,12 +101,14 @@ PolygonSoup parse_ascii(std::string_view data, std::string_view name) {
       if (!in_loop) reader.fail("'endloop' without 'outer loop'");
       in_loop = false;
       soup.add_face(face);
-    } else if (keyword != "solid" && keyword != "facet" && keyword != "endfacet" &&
-               keyword != "endsolid") {
+    } else if (keyword == "solid" || keyword == "endsolid") {
+      ended = keyword == "endsolid";
+    } else if (keyword != "facet" && keyword != "endfacet") {
       reader.fail(fmt::format("unexpected '{}' in ascii STL", keyword));
     }
   }
   if (in_loop) reader.fail("file ends inside a facet");
+  if (!ended) reader.fail("file ends without 'endsolid' (truncated?)");
   welder.finish();
   return soup;
 }
