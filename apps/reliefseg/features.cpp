@@ -83,7 +83,15 @@ void register_features(CLI::App& app, const GlobalOptions& global) {
       ->add_option("-o,--out", options->out, "output .npy; the sidecar is the same name with .json")
       ->required();
   add_texture_options(*command, options->texture);
-  command->add_option("--features", options->features, "'all' or ids/names, e.g. F_69,F_99,52");
+  command->add_option("--features", options->features, "'all' or ids/names, e.g. F_69,F_99,52")
+      ->check([](const std::string& list) {  // a bad list is a usage error (exit 2)
+        try {
+          parse_features(list);
+          return std::string();
+        } catch (const InvalidInput& e) {
+          return std::string(e.what());
+        }
+      });
   command->add_option("--vertices", options->spots,
                       "only the vertices of these training spots (spots.json)");
   command->callback([options, &global] { run(*options, global); });

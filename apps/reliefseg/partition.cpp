@@ -83,7 +83,8 @@ nlohmann::json hierarchy_json(const PartitionResult& r) {
 /// report.json: the input, every parameter, the parts, the distance terms, the smoothing's
 /// counts, seconds per stage and the peak memory.
 nlohmann::json report_json(const PartitionCommand& c, const BuiltMesh& built,
-                           const PartitionResult& r, std::size_t parts, const nlohmann::json& terms,
+                           const PartitionResult& r, std::size_t parts,
+                           const nlohmann::json& problems, const nlohmann::json& terms,
                            std::chrono::steady_clock::time_point start) {
   const SurfaceMesh& input = built.mesh;
   const TriangleDistanceOptions& d = c.options.distance;
@@ -112,6 +113,7 @@ nlohmann::json report_json(const PartitionCommand& c, const BuiltMesh& built,
             {"band_rings", r.band_rings},
             {"bending_weight", c.options.smoothing.bending_weight}}},
           {"parts", parts},
+          {"problems", problems},
           {"mean_distance_terms", terms},
           {"smoothing",
            {{"segments", r.smoothing.segments},
@@ -171,12 +173,20 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
   // triangles can cover none.
   std::size_t parts = 0;
   for (const PartRegion& region : r.regions) parts += region.label >= 0 && region.input_faces > 0;
+  nlohmann::json problems = nlohmann::json::array();
+  if (c.options.levels == 1 && c.options.k > 0 && parts < std::size_t(c.options.k)) {
+    problems.push_back(fmt::format(
+        "{} parts hold input faces, of the {} asked for: the others were too small to keep "
+        "any through the mapping to the input and the boundary smoothing",
+        parts, c.options.k));
+  }
+  for (const auto& problem : problems) spdlog::warn("{}", problem.get<std::string>());
   nlohmann::json terms = nlohmann::json::array();
   for (const TriangleDistanceTerms& t : r.mean_terms) {
     terms.push_back({{"geodesic", t.geodesic}, {"curvature", t.curvature}, {"texture", t.texture}});
   }
   write_file_atomically(dir / "report.json",
-                        report_json(c, built, r, parts, terms, start).dump(1) + "\n");
+                        report_json(c, built, r, parts, problems, terms, start).dump(1) + "\n");
   spdlog::info("wrote {} parts to {}", parts, c.out);
 }
 
@@ -247,6 +257,7 @@ void register_partition(CLI::App& app, const GlobalOptions& global) {
       ->delimiter(',')
       ->expected(2);
   command->add_option("--seed", c->options.kmeans.seed, "picks the first seed face")
+      ->check(CLI::NonNegativeNumber)
       ->default_val(c->options.kmeans.seed);
   command->add_option("--faces", c->options.coarse_faces, "triangles of the coarsest FS mesh")
       ->default_val(c->options.coarse_faces)

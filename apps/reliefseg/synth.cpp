@@ -186,7 +186,9 @@ void register_synth(CLI::App& app, const GlobalOptions& global) {
       command->add_option("--vertices", options->vertices,
                           "approximate vertex count (random: drawn, 10k-120k, unless given)");
   vertices->default_val(60000)->check(CLI::Range(std::size_t(1000), std::size_t(50000000)));
-  command->add_option("--seed", options->seed, "random seed")->default_val(1);
+  command->add_option("--seed", options->seed, "random seed")
+      ->check(CLI::NonNegativeNumber)
+      ->default_val(1);
   command
       ->add_option("--count", options->count,
                    "random: how many scenes (seeds S, S + 1, ...), each in DIR/random-SEED")

@@ -42,10 +42,13 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  CliRun run(const std::string& args) const {
+  CliRun run(const std::string& args) const { return run_limited(0, args); }
+  /// Runs the CLI with its address space limited to `mb` megabytes (0: no limit).
+  CliRun run_limited(int mb, const std::string& args) const {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command = std::string("'") + RELIEFSEG_CLI + "' " + args + " >" +
-                                quoted(out) + " 2>" + quoted(err) + " </dev/null";
+    const std::string limit = mb > 0 ? fmt::format("ulimit -v {}; ", mb * 1000) : "";
+    const std::string command = limit + "'" + RELIEFSEG_CLI + "' " + args + " >" + quoted(out) +
+                                " 2>" + quoted(err) + " </dev/null";
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   }
@@ -78,7 +81,11 @@ TEST_F(Cli, HelpForEverySubcommand) {
 }
 
 TEST_F(Cli, UsageErrorsExitTwoWithOneLine) {
-  for (const char* args : {"", "info", "frobnicate", "info --bogus x.off", "convert a.off"}) {
+  // A negative seed wrapped round to 2^64 - 1; an unknown feature was bad input (exit 3).
+  for (const char* args :
+       {"", "info", "frobnicate", "info --bogus x.off", "convert a.off",
+        "synth random --seed -1 -o s", "classify m.ply --spots s.json --seed -1 -o o",
+        "partition m.off -k 2 --seed -1 -o o", "features m.ply --features F_10 -o f.npy"}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.code, 2) << args;
     EXPECT_EQ(lines(r.err), 1u) << args << ": " << r.err;
@@ -251,6 +258,29 @@ TEST_F(Cli, FeaturesOfAMeshWithoutExtentSayWhy) {
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_NE(r.err.find("no measurable length"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "f.npy"));
+}
+
+TEST_F(Cli, FeaturesRunOutOfMemoryWithOneErrorLine) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limits below";
+#else
+  // Under address-space limits from 60 to 85 MB the 60k-vertex bird runs out of memory at
+  // different points, several of them inside the features' parallel loops, from which a
+  // std::bad_alloc ended the program in std::terminate (exit 134).
+  const fs::path scene = dir_ / "bird";
+  ASSERT_EQ(run("synth bird-dimples -o " + quoted(scene)).code, 0);
+  int out_of_memory = 0;
+  for (int mb = 60; mb <= 85; mb += 5) {
+    const CliRun r =
+        run_limited(mb, "features " + quoted(scene / "mesh.ply") + " -o " + quoted(dir_ / "f.npy"));
+    if (r.code == 0) continue;
+    EXPECT_EQ(r.code, 1) << mb << " MB: " << r.err;
+    EXPECT_EQ(errors(r.err), 1u) << mb << " MB: " << r.err;
+    EXPECT_NE(r.err.find("reliefseg: error: out of memory"), std::string::npos) << r.err;
+    ++out_of_memory;
+  }
+  EXPECT_GT(out_of_memory, 0);
+#endif
 }
 
 TEST_F(Cli, FeaturesWriteANumpyMatrixAndItsColumns) {
@@ -694,6 +724,14 @@ TEST_F(Cli, RemeshRefusesBadInputWithoutWritingAnything) {
     EXPECT_EQ(r.code, 3) << command << ": " << r.err;
     EXPECT_NE(r.err.find("whose squares overflow"), std::string::npos) << r.err;
   }
+  // Face counts within the options' ranges that would need tens of GB: refused at once.
+  for (const char* options : {"remesh --faces 50000000", "remesh --faces 100000 --levels 4",
+                              "partition -k 3 --faces 10000000"}) {
+    r = run(std::string(options) + " " + fandisk + " -o " + quoted(out));
+    EXPECT_EQ(r.code, 3) << options << ": " << r.err;
+    EXPECT_EQ(errors(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find("add no detail"), std::string::npos) << r.err;
+  }
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -738,9 +776,16 @@ TEST_F(Cli, PartitionCountsThePartsThatHoldInputFaces) {
   // One input triangle, two leaves on its (finer) FS mesh: only one can hold the face.
   const fs::path mesh = dir_ / "triangle.off", out = dir_ / "parts";
   std::ofstream(mesh) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
-  ASSERT_EQ(run("-q partition " + quoted(mesh) + " -k 2 -o " + quoted(out)).code, 0);
+  const CliRun r = run("-q partition " + quoted(mesh) + " -k 2 -o " + quoted(out));
+  ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(lines(slurp(out / "faces.seg")), 1u);
-  EXPECT_EQ(nlohmann::json::parse(slurp(out / "report.json"))["parts"], 1);
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(report["parts"], 1);
+  // Fewer parts than -k asked for is said (it was written silently), even with -q.
+  ASSERT_EQ(report["problems"].size(), 1u);
+  EXPECT_NE(report["problems"][0].get<std::string>().find("1 parts hold input faces, of the 2"),
+            std::string::npos);
+  EXPECT_NE(r.err.find("of the 2 asked for"), std::string::npos) << r.err;
   const nlohmann::json tree = nlohmann::json::parse(slurp(out / "hierarchy.json"));
   ASSERT_EQ(tree["regions"][0]["children"].size(), 2u);
   std::size_t faces = 0;
