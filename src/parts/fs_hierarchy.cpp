@@ -137,10 +137,9 @@ class SpringRelaxation {
 void check_hierarchy_faces(std::size_t input_faces, std::size_t coarsest_faces, int levels) {
   const double finest = double(coarsest_faces) * std::pow(4.0, levels);
   if (finest > double(max_remeshed_faces(input_faces))) {
-    const std::string asked =
-        levels == 0 ? fmt::format("a level of {} faces", coarsest_faces)
-                    : fmt::format("{} levels above {} faces ({:.0f} faces)", levels,
-                                  coarsest_faces, finest);
+    const std::string asked = levels == 0 ? fmt::format("a level of {} faces", coarsest_faces)
+                                          : fmt::format("{} levels above {} faces ({:.0f} faces)",
+                                                        levels, coarsest_faces, finest);
     throw InvalidInput(fmt::format(
         "remeshing: {} is more than {} for an input of {} faces (64 times the input, at least "
         "1M): finer triangles than the input's add no detail",

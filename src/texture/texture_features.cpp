@@ -10,6 +10,7 @@
 #include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
+#include "reliefseg/core/topology.h"
 #include "reliefseg/texture/ball_statistics.h"
 
 namespace reliefseg {
@@ -29,34 +30,70 @@ constexpr std::array<const char*, kLocalPropertyCount> kPropertyNames = {
     "planarity", "mean curvature", "normal difference"};
 constexpr std::array<const char*, 3> kBallNames = {"r/4", "r/2", "r"};
 
-/// Bins of each vertex's value: linear between the 1st and 99th percentiles over the mesh.
-std::vector<std::uint8_t> bin_values(const VertexData<double>& values, int bins) {
-  std::vector<double> sorted = values.raw();
-  std::vector<std::uint8_t> result(sorted.size(), 0);
-  if (sorted.empty()) return result;
-  const std::size_t lo_rank = sorted.size() / 100,
-                    hi_rank = sorted.size() - 1 - sorted.size() / 100;
-  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(lo_rank), sorted.end());
-  const double lo = sorted[lo_rank];
-  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(hi_rank), sorted.end());
-  const double hi = sorted[hi_rank];
-  if (!(hi > lo)) return result;
-  for (std::size_t i = 0; i < result.size(); ++i) {
-    const double t = (values.raw()[i] - lo) / (hi - lo) * bins;
-    result[i] = std::uint8_t(std::clamp(int(std::floor(t)), 0, bins - 1));
+/// Each connected component's vertices: the bins and the co-occurrence direction are set per
+/// component, so that a vertex's features do not depend on parts of the mesh it is not
+/// connected to (a second scan 150 mm away changed the bird's).
+std::vector<std::vector<Vertex>> component_vertices(const SurfaceMesh& mesh) {
+  const Components components = connected_components(mesh);
+  std::vector<std::vector<Vertex>> members(components.count);
+  for (Vertex v : mesh.vertices()) members[components.vertex_component[v]].push_back(v);
+  return members;
+}
+
+/// Bins of each vertex's value: linear between the 1st and 99th percentiles over its component.
+std::vector<std::uint8_t> bin_values(const VertexData<double>& values, int bins,
+                                     std::span<const std::vector<Vertex>> components) {
+  std::vector<std::uint8_t> result(values.size(), 0);
+  std::vector<double> sorted;
+  for (const std::vector<Vertex>& component : components) {
+    sorted.clear();
+    for (Vertex v : component) sorted.push_back(values[v]);
+    if (sorted.empty()) continue;
+    const std::size_t lo_rank = sorted.size() / 100,
+                      hi_rank = sorted.size() - 1 - sorted.size() / 100;
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(lo_rank), sorted.end());
+    const double lo = sorted[lo_rank];
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(hi_rank), sorted.end());
+    const double hi = sorted[hi_rank];
+    if (!(hi > lo)) continue;
+    for (Vertex v : component) {
+      const double t = (values[v] - lo) / (hi - lo) * bins;
+      result[v.idx()] = std::uint8_t(std::clamp(int(std::floor(t)), 0, bins - 1));
+    }
   }
   return result;
 }
 
-/// Each vertex's co-occurrence partner: the 1-ring neighbour w minimising |(w - v) - d|.
-std::vector<Index> partners(const SurfaceMesh& mesh, const Vec3& d) {
+/// Each vertex's co-occurrence partner: the 1-ring neighbour w minimising |(w - v) - d|, with
+/// d along its component's bounding-box diagonal (paper 000 §4.1.2), as long as the
+/// component's mean edge.
+std::vector<Index> partners(const SurfaceMesh& mesh,
+                            std::span<const std::vector<Vertex>> components) {
+  std::vector<Index> component_of(mesh.n_vertices(), 0);
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    for (Vertex v : components[c]) component_of[v.idx()] = Index(c);
+  }
+  std::vector<double> length(components.size(), 0);
+  std::vector<std::size_t> edges(components.size(), 0);
+  const EdgeData<double> lengths = edge_lengths(mesh);
+  for (Edge e : mesh.edges()) {
+    const Index c = component_of[mesh.from_vertex(mesh.halfedge(e, 0)).idx()];
+    length[c] += lengths[e];
+    ++edges[c];
+  }
   std::vector<Index> result(mesh.n_vertices(), kInvalidIndex);
-  for (Vertex v : mesh.vertices()) {
-    double best = std::numeric_limits<double>::infinity();
-    for (Halfedge h : mesh.outgoing_halfedges(v)) {
-      const Vertex w = mesh.to_vertex(h);
-      const double miss = (mesh.position(w) - mesh.position(v) - d).squaredNorm();
-      if (miss < best) best = miss, result[v.idx()] = w.idx();
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    if (edges[c] == 0) continue;
+    Eigen::AlignedBox3d box;
+    for (Vertex v : components[c]) box.extend(mesh.position(v));
+    const Vec3 d = box.diagonal().normalized() * (length[c] / double(edges[c]));
+    for (Vertex v : components[c]) {
+      double best = std::numeric_limits<double>::infinity();
+      for (Halfedge h : mesh.outgoing_halfedges(v)) {
+        const Vertex w = mesh.to_vertex(h);
+        const double miss = (mesh.position(w) - mesh.position(v) - d).squaredNorm();
+        if (miss < best) best = miss, result[v.idx()] = w.idx();
+      }
     }
   }
   return result;
@@ -97,13 +134,14 @@ class FeatureComputer {
       pairs |= (all >> int(Measure::CoEnergy)) != 0;  // the second-order measures come last
     }
     props_ = local_properties(mesh, used);
-    for (int p = 0; p < kLocalPropertyCount; ++p)
-      if (any_ball(needs_[p]) & kHistograms)
-        bins_[p] = bin_values(props_[LocalProperty(p)], options.bins);
-    if (pairs) {
-      const Eigen::AlignedBox3d box = bounding_box(mesh);
-      partner_ = partners(mesh, box.diagonal().normalized() * mean_edge_length(mesh));
+    std::vector<std::vector<Vertex>> components;
+    for (int p = 0; p < kLocalPropertyCount; ++p) {
+      if (any_ball(needs_[p]) & kHistograms) {
+        if (components.empty()) components = component_vertices(mesh);
+        bins_[p] = bin_values(props_[LocalProperty(p)], options.bins, components);
+      }
     }
+    if (pairs) partner_ = partners(mesh, components);
   }
 
   FeatureMatrix run(std::vector<FeatureId> features, std::vector<Vertex> vertices) const {

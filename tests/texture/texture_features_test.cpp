@@ -10,6 +10,7 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/kd_tree.h"
+#include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/synth/primitives.h"
 #include "reliefseg/synth/relief_scene.h"
 #include "reliefseg/texture/neighbourhoods.h"
@@ -111,6 +112,34 @@ TEST(TextureFeatures, InvariantToMotionAndToScaleWithTheRadius) {
       }
       ASSERT_NEAR(bigger.values(v.idx(), c), unit * x, 1e-7 * (1 + std::abs(unit * x)))
           << f.description();
+    }
+  }
+}
+
+TEST(TextureFeatures, APartNotConnectedToAVertexDoesNotChangeItsFeatures) {
+  // The bins and the co-occurrence direction came from the whole mesh: a copy of the bird
+  // 150 mm away turned the diagonal and changed 36 of the 81 features of the original.
+  const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 3000});
+  const double r = 8 * scene.mean_edge_length;
+  std::vector<Vec3> points;
+  std::vector<std::array<Index, 3>> triangles;
+  const Index n = Index(scene.mesh.n_vertices());
+  for (const Vec3& offset : {Vec3(0, 0, 0), Vec3(150, 0, 0)}) {
+    for (Vertex v : scene.mesh.vertices()) points.push_back(scene.mesh.position(v) + offset);
+  }
+  for (const Index shift : {Index(0), n}) {
+    for (Face f : scene.mesh.faces()) {
+      const auto corners = scene.mesh.face_vertices(f);
+      triangles.push_back(
+          {corners[0].idx() + shift, corners[1].idx() + shift, corners[2].idx() + shift});
+    }
+  }
+  const SurfaceMesh two = make_mesh(points, triangles);
+  const FeatureMatrix alone = texture_features(scene.mesh, {.radius = r});
+  const FeatureMatrix together = texture_features(two, {.radius = r});
+  for (int c = 0; c < kFeatureCount; ++c) {
+    for (Index v = 0; v < n; ++v) {
+      ASSERT_EQ(together.values(v, c), alone.values(v, c)) << FeatureId::from_index(c).name();
     }
   }
 }
