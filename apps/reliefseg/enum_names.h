@@ -46,7 +46,8 @@ NLOHMANN_JSON_SERIALIZE_ENUM(FailureReason,
                               {FailureReason::TooManyParts, "too many parts"},
                               {FailureReason::MissingParts, "missing parts"},
                               {FailureReason::ReliefLeftOut, "relief left out"},
-                              {FailureReason::StepMissing, "step missing"}})
+                              {FailureReason::StepMissing, "step missing"},
+                              {FailureReason::SpotsContradict, "spots contradict"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(FsNormals,
                              {{FsNormals::OneRing, "one-ring"}, {FsNormals::QuadricFit, "quadric"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(TextureSampling,

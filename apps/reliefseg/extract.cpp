@@ -50,6 +50,13 @@ nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const Re
     problems.push_back(fmt::format("the relief region has {} connected parts, {} expected",
                                    x.relief_components, x.expected_components));
   }
+  // Nothing checks which side of a lone open contour the relief lies on but the spots: across
+  // a band, the other side holds the band and the background beyond its far edge.
+  if (!x.failure && c.spots.empty() && b.final.size() == 1 && !b.final[0].curve.closed) {
+    problems.push_back(
+        "one open contour and no training spots: the relief is taken to run from it to the "
+        "mesh's border; a band needs a contour along each edge, and spots would check the side");
+  }
   for (std::size_t i = 0; i < b.optimisation_reports.size(); ++i) {
     if (!b.coarse_reports[i].converged || !b.optimisation_reports[i].converged) {
       problems.push_back(fmt::format("contour {} did not converge", i));

@@ -207,6 +207,40 @@ std::optional<Failure> check_left_out(const SurfaceContext& at, const ReliefExtr
                              left_out, kLeftOutDepth)};
 }
 
+/// The training spots a region contradicts: a connected group of relief spot vertices mostly
+/// outside it, or of background spot vertices mostly inside. The spots are the user's word on
+/// which side is which (a single open contour across a band took the background beyond the
+/// band's far edge as relief, kappa 0.33); a spot that straddles the boundary passes.
+std::optional<Failure> check_spots(const SurfaceMesh& mesh, const SpotVertices& spots,
+                                   std::span<const int> region) {
+  for (const auto& [vertices, relief] : {std::pair{&spots.relief, 1}, {&spots.background, 0}}) {
+    std::vector<int> marked(mesh.n_vertices(), 0);
+    for (Vertex v : *vertices) marked[v.idx()] = 1;
+    const Regions groups = label_regions(mesh, marked);
+    std::vector<std::size_t> size(groups.count, 0), across(groups.count, 0);
+    for (Vertex v : mesh.vertices()) {
+      if (!marked[v.idx()]) continue;
+      ++size[groups.vertex_region[v]];
+      across[groups.vertex_region[v]] += region[v.idx()] != relief;
+    }
+    std::size_t spots_across = 0, all = 0;
+    for (Index g = 0; g < groups.count; ++g) {
+      if (size[g] == 0) continue;  // a region of unmarked vertices
+      ++all;
+      spots_across += 2 * across[g] > size[g];
+    }
+    if (spots_across > 0) {
+      return Failure{
+          FailureReason::SpotsContradict,
+          fmt::format("{} of the {} {} spots lie mostly {} the relief region: the contours do "
+                      "not bound the relief the spots mark",
+                      spots_across, all, relief ? "relief" : "background",
+                      relief ? "outside" : "inside")};
+    }
+  }
+  return std::nullopt;
+}
+
 /// The cut along the final contours, and what the region they bound counts.
 void cut_out(const SurfaceMesh& mesh, Region region, ReliefExtraction& result) {
   result.speck_vertices = region.specks;
@@ -249,14 +283,17 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
       // and run over the relief or pinched into strands (docs/smoothing.md). Counted on the
       // optimised contours: the move out to the foot can join a strand to the rest.
       // Fewer parts: a contour lost its relief.
-      const std::size_t parts = region_of(mesh, result.boundary.optimised).parts;
+      const Region optimised = region_of(mesh, result.boundary.optimised);
       const std::size_t expected = expected_parts(result.boundary.optimised);
-      if (parts != expected) {
+      if (optimised.parts != expected) {
         result.fallback = Failure{
-            parts > expected ? FailureReason::TooManyParts : FailureReason::MissingParts,
-            fmt::format("the relief region has {} connected parts, {} expected", parts, expected)};
-        classify_and_trace(at, *spots, contours, options, result);
+            optimised.parts > expected ? FailureReason::TooManyParts : FailureReason::MissingParts,
+            fmt::format("the relief region has {} connected parts, {} expected", optimised.parts,
+                        expected)};
+      } else {
+        result.fallback = check_spots(mesh, *spots, optimised.labels);
       }
+      if (result.fallback) classify_and_trace(at, *spots, contours, options, result);
     }
   }
   progress(options, "cutting the relief out");
@@ -274,11 +311,13 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
                         : "")};
     return result;
   }
-  if (result.method == ExtractionMethod::Classify) {
-    result.failure = check_left_out(at, result, region);
-    if (!result.failure) result.failure = check_classified(at, result, region.labels, options);
-    if (result.failure) return result;
+  const bool classified = result.method == ExtractionMethod::Classify;
+  if (classified) result.failure = check_left_out(at, result, region);
+  if (!result.failure && spots) result.failure = check_spots(mesh, *spots, region.labels);
+  if (!result.failure && classified) {
+    result.failure = check_classified(at, result, region.labels, options);
   }
+  if (result.failure) return result;
   cut_out(input, std::move(region), result);
   result.region_seconds = detail::seconds_since(start);
   return result;

@@ -303,8 +303,8 @@ TEST_F(Cli, FeaturesWriteANumpyMatrixAndItsColumns) {
   EXPECT_EQ(bytes.size(), 10 + header + 4 * rows * 3);
   EXPECT_EQ(sidecar["columns"][0]["name"], "F_69");
   EXPECT_EQ(sidecar["columns"][2]["name"], "F_99");
-  EXPECT_EQ(
-      run("features " + quoted(scene / "mesh.ply") + " --features F_00 -o " + quoted(npy)).code, 3);
+  EXPECT_EQ(  // an unknown feature is a usage error
+      run("features " + quoted(scene / "mesh.ply") + " --features F_00 -o " + quoted(npy)).code, 2);
   EXPECT_EQ(run("features " + quoted(scene / "mesh.ply") + " -o " + quoted(dir_ / "f.csv")).code,
             3);
 }

@@ -69,5 +69,30 @@ TEST(ReliefExtraction, AReliefMarkedBySpotsButLeftOutIsAFailure) {
   EXPECT_EQ(x.failure->reason, FailureReason::ReliefLeftOut) << x.failure->message;
 }
 
+TEST(ReliefExtraction, ResultsThatContradictTheSpotsAreFailures) {
+  // One of band-grooves' two open contours: the region on its relief side holds the band and
+  // the background beyond its far edge (kappa 0.33 with exit 0); two of the four background
+  // spots lie there.
+  ReliefScene scene = make_scene(find_scene("band-grooves"), {.vertices = 20000});
+  ASSERT_EQ(scene.contours.size(), 2u);
+  const SpotVertices spots = resolve_spots(scene.mesh, scene.spots);
+  for (std::size_t kept = 0; kept < 2; ++kept) {
+    const std::vector<Curve> one{scene.contours[kept]};
+    for (const ExtractionMethod method :
+         {ExtractionMethod::Smooth, ExtractionMethod::Auto, ExtractionMethod::Classify}) {
+      const ReliefExtraction x = extract_relief(scene.mesh, spots, one, {.method = method});
+      ASSERT_TRUE(x.failure) << "contour " << kept << ", method " << int(method);
+      EXPECT_TRUE(x.failure->reason == FailureReason::SpotsContradict ||
+                  x.failure->reason == FailureReason::ReliefLeftOut)
+          << x.failure->message;
+      EXPECT_TRUE(x.labels.empty());
+    }
+  }
+  // Both contours: no contradiction.
+  const ReliefExtraction both =
+      extract_relief(scene.mesh, spots, scene.contours, {.method = ExtractionMethod::Smooth});
+  EXPECT_FALSE(both.failure) << both.failure->message;
+}
+
 }  // namespace
 }  // namespace reliefseg

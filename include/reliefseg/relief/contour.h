@@ -47,6 +47,7 @@ enum class FailureReason {
   MissingParts,      ///< fewer parts than contours round the relief: a contour lost its relief
   ReliefLeftOut,     ///< relief the classification found lies well outside the final contours
   StepMissing,       ///< along part of the contours no relief step lies across them
+  SpotsContradict,   ///< most of a training spot lies on the other class's side of the contours
 };
 
 struct Failure {
