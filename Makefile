@@ -32,11 +32,13 @@ test-sanitize: setup
 	@ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir build/sanitize --output-on-failure -j $(JOBS)
 
-# libFuzzer targets (clang): replay the committed corpus, then fuzz each reader FUZZ_SECONDS.
+# libFuzzer targets (clang): replay the committed corpus, then fuzz each reader (meshes,
+# spots, contours, labels) FUZZ_SECONDS.
 fuzz: setup
 	@cmake -S . -B build/fuzz $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_COMPILER=clang++ -DRELIEFSEG_FUZZ=ON -DRELIEFSEG_TESTS=OFF >/dev/null
-	@cmake --build build/fuzz -j $(JOBS) --target fuzz_off fuzz_obj fuzz_ply fuzz_stl
+	@cmake --build build/fuzz -j $(JOBS) --target fuzz_off fuzz_obj fuzz_ply fuzz_stl \
+	  fuzz_spots fuzz_curves fuzz_labels
 	@scripts/fuzz build/fuzz $(FUZZ_SECONDS)
 
 # Benchmarks, then CGAL's isotropic remeshing beside ours, the Princeton benchmark's scores of

@@ -1,5 +1,6 @@
-# One libFuzzer binary per reader, on the readers alone (RELIEFSEG_READER_SOURCES), instrumented
-# from the top-level options.
+# One libFuzzer binary per reader, instrumented from the top-level options: the mesh readers on
+# their sources alone (RELIEFSEG_READER_SOURCES), the annotation readers (spots.json,
+# contour.json, labels) on the core library.
 list(TRANSFORM RELIEFSEG_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE readers)
 add_library(reliefseg_readers STATIC ${readers})
 target_include_directories(reliefseg_readers PUBLIC ${PROJECT_SOURCE_DIR}/include
@@ -13,4 +14,11 @@ foreach(format Off Obj Ply Stl)
   target_link_libraries(fuzz_${name} PRIVATE reliefseg_readers)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+endforeach()
+foreach(reader spots curves labels)
+  add_executable(fuzz_${reader} fuzz_read_annotations.cpp)
+  target_compile_definitions(fuzz_${reader} PRIVATE RELIEFSEG_FUZZ_READER=parse_${reader})
+  target_link_libraries(fuzz_${reader} PRIVATE reliefseg_core)
+  target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
 endforeach()

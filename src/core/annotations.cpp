@@ -17,61 +17,59 @@ namespace {
 
 using nlohmann::json;
 
-json parse_json(const std::filesystem::path& path) {
+json parse_json(std::string_view text, std::string_view name) {
   try {
-    return json::parse(read_file(path));
+    return json::parse(text);
   } catch (const json::parse_error& e) {
-    throw InvalidInput(fmt::format("{}: invalid JSON at byte {}", path.string(), e.byte));
+    throw InvalidInput(fmt::format("{}: invalid JSON at byte {}", name, e.byte));
   } catch (const json::exception& e) {  // a number out of range (1e999)
     const std::string what = e.what();
-    throw InvalidInput(
-        fmt::format("{}: invalid JSON: {}", path.string(), what.substr(what.find("] ") + 2)));
+    throw InvalidInput(fmt::format("{}: invalid JSON: {}", name, what.substr(what.find("] ") + 2)));
   }
 }
 
-[[noreturn]] void fail(const std::filesystem::path& path, const std::string& item,
-                       const std::string& message) {
-  throw InvalidInput(fmt::format("{}: {}: {}", path.string(), item, message));
+[[noreturn]] void fail(std::string_view name, const std::string& item, const std::string& message) {
+  throw InvalidInput(fmt::format("{}: {}: {}", name, item, message));
 }
 
-Vec3 point_of(const json& j, const std::filesystem::path& path, const std::string& item) {
-  if (!j.is_array() || j.size() != 3) fail(path, item, "expected [x, y, z]");
+Vec3 point_of(const json& j, std::string_view name, const std::string& item) {
+  if (!j.is_array() || j.size() != 3) fail(name, item, "expected [x, y, z]");
   Vec3 p;
   for (int k = 0; k < 3; ++k) {
-    if (!j[k].is_number()) fail(path, item, "coordinates must be numbers");
+    if (!j[k].is_number()) fail(name, item, "coordinates must be numbers");
     p[k] = j[k].get<double>();
   }
-  if (!p.allFinite()) fail(path, item, "coordinates must be finite");
+  if (!p.allFinite()) fail(name, item, "coordinates must be finite");
   return p;
 }
 
-std::vector<Spot> spots_of(const json& root, const char* kind, const std::filesystem::path& path) {
+std::vector<Spot> spots_of(const json& root, const char* kind, std::string_view name) {
   std::vector<Spot> spots;
   if (!root.contains(kind)) return spots;
   const json& list = root[kind];
-  if (!list.is_array()) fail(path, kind, "expected a list of spots");
+  if (!list.is_array()) fail(name, kind, "expected a list of spots");
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string item = fmt::format("{}[{}]", kind, i);
     const json& j = list[i];
-    if (!j.is_object()) fail(path, item, "expected an object");
+    if (!j.is_object()) fail(name, item, "expected an object");
     Spot spot;
     if (j.contains("vertex") && j.contains("center")) {
-      fail(path, item, "has both 'vertex' and 'center': give one");
+      fail(name, item, "has both 'vertex' and 'center': give one");
     }
     if (j.contains("vertex")) {
-      if (!j["vertex"].is_number_unsigned()) fail(path, item, "'vertex' must be a vertex id");
+      if (!j["vertex"].is_number_unsigned()) fail(name, item, "'vertex' must be a vertex id");
       const auto id = j["vertex"].get<std::uint64_t>();
       if (id >= std::uint64_t(kInvalidIndex)) {
-        fail(path, item, fmt::format("vertex id {} is out of range", id));
+        fail(name, item, fmt::format("vertex id {} is out of range", id));
       }
       spot.vertex = Index(id);
     } else if (j.contains("center")) {
-      spot.center = point_of(j["center"], path, item + ".center");
+      spot.center = point_of(j["center"], name, item + ".center");
     } else {
-      fail(path, item, "needs 'center' or 'vertex'");
+      fail(name, item, "needs 'center' or 'vertex'");
     }
     if (!j.contains("radius") || !j["radius"].is_number() || !(j["radius"].get<double>() > 0)) {
-      fail(path, item, "'radius' must be a positive number");
+      fail(name, item, "'radius' must be a positive number");
     }
     spot.radius = j["radius"].get<double>();
     spots.push_back(spot);
@@ -104,17 +102,17 @@ ClosestPoint snap(const ClosestPointQuery& query, const Vec3& p, double unit,
 
 }  // namespace
 
-TrainingSpots read_spots(const std::filesystem::path& path) {
-  const json root = parse_json(path);
+TrainingSpots parse_spots(std::string_view text, std::string_view name) {
+  const json root = parse_json(text, name);
   if (!root.is_object())
-    fail(path, "top level", "expected {\"relief\": [...], \"background\": [...]}");
-  return {spots_of(root, "relief", path), spots_of(root, "background", path)};
+    fail(name, "top level", "expected {\"relief\": [...], \"background\": [...]}");
+  return {spots_of(root, "relief", name), spots_of(root, "background", name)};
 }
 
-std::vector<Curve> read_curves(const std::filesystem::path& path) {
-  const json root = parse_json(path);
+std::vector<Curve> parse_curves(std::string_view text, std::string_view name) {
+  const json root = parse_json(text, name);
   if (!root.is_object() || !root.contains("contours") || !root["contours"].is_array()) {
-    fail(path, "top level", "expected {\"contours\": [...]}");
+    fail(name, "top level", "expected {\"contours\": [...]}");
   }
   std::vector<Curve> curves;
   const json& list = root["contours"];
@@ -122,19 +120,27 @@ std::vector<Curve> read_curves(const std::filesystem::path& path) {
     const std::string item = fmt::format("contours[{}]", i);
     const json& j = list[i];
     if (!j.is_object() || !j.contains("points") || !j["points"].is_array()) {
-      fail(path, item, "expected {\"closed\": bool, \"points\": [[x, y, z], ...]}");
+      fail(name, item, "expected {\"closed\": bool, \"points\": [[x, y, z], ...]}");
     }
     Curve curve;
     if (j.contains("closed")) {
-      if (!j["closed"].is_boolean()) fail(path, item, "'closed' must be true or false");
+      if (!j["closed"].is_boolean()) fail(name, item, "'closed' must be true or false");
       curve.closed = j["closed"].get<bool>();
     }
     for (std::size_t k = 0; k < j["points"].size(); ++k) {
-      curve.points.push_back(point_of(j["points"][k], path, fmt::format("{}.points[{}]", item, k)));
+      curve.points.push_back(point_of(j["points"][k], name, fmt::format("{}.points[{}]", item, k)));
     }
     curves.push_back(std::move(curve));
   }
   return curves;
+}
+
+TrainingSpots read_spots(const std::filesystem::path& path) {
+  return parse_spots(read_file(path), path.string());
+}
+
+std::vector<Curve> read_curves(const std::filesystem::path& path) {
+  return parse_curves(read_file(path), path.string());
 }
 
 void write_spots(const std::filesystem::path& path, const TrainingSpots& spots) {

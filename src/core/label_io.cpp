@@ -8,8 +8,11 @@
 namespace reliefseg {
 
 std::vector<int> read_labels(const std::filesystem::path& path) {
-  const std::string bytes = read_file(path);
-  io_detail::TextReader reader(bytes, path.string());
+  return parse_labels(read_file(path), path.string());
+}
+
+std::vector<int> parse_labels(std::string_view text, std::string_view name) {
+  io_detail::TextReader reader(text, name);
   std::vector<int> labels;
   std::string_view line;
   while (reader.next_line(line)) {

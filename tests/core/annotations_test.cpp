@@ -91,6 +91,19 @@ TEST_F(Annotations, MalformedFilesNameTheItem) {
   EXPECT_NE(overflow.find("h.json: invalid JSON: number overflow"), std::string::npos) << overflow;
 }
 
+TEST_F(Annotations, TextParsesAsItsFileReadsAndNamesTheGivenSource) {
+  // The fuzz targets (fuzz/fuzz_read_annotations.cpp) read from memory.
+  const std::string spots = R"({"relief": [{"vertex": 2, "radius": 1}], "background": []})";
+  EXPECT_EQ(parse_spots(spots, "s").relief[0].vertex,
+            read_spots(file("s.json", spots)).relief[0].vertex);
+  const std::string curves =
+      R"({"contours": [{"closed": false, "points": [[0, 0, 0], [1, 2, 3]]}]})";
+  EXPECT_EQ(parse_curves(curves, "c")[0].points[1],
+            read_curves(file("c.json", curves))[0].points[1]);
+  EXPECT_EQ(error_of([] { parse_curves("{\"contours\": 3}", "memory"); }),
+            "memory: top level: expected {\"contours\": [...]}");
+}
+
 TEST_F(Annotations, SpotsCoverTheirGeodesicDisc) {
   const TrainingSpots spots{.relief = {{.center = Vec3(0.5, 0.5, 0.01), .radius = 0.2}},
                             .background = {{.vertex = 0, .radius = 0.1}}};

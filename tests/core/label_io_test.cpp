@@ -26,6 +26,8 @@ TEST(LabelIo, RoundTripsAndNamesTheBadLine) {
               (dir / "bad.txt").string() + ":4: expected one integer label, found '1 2'");
   }
   std::filesystem::remove_all(dir);
+  EXPECT_EQ(parse_labels("1\n\n0\n", "memory"), (std::vector<int>{1, 0}));
+  EXPECT_THROW(parse_labels("1\nx\n", "memory"), InvalidInput);
 }
 
 }  // namespace

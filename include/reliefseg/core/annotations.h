@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "reliefseg/core/closest_point.h"
@@ -33,6 +34,9 @@ struct Curve {
 ///        non-numeric fields, a non-positive radius).
 TrainingSpots read_spots(const std::filesystem::path& path);
 std::vector<Curve> read_curves(const std::filesystem::path& path);
+/// The same from a file's text, `name` standing for the file in messages.
+TrainingSpots parse_spots(std::string_view text, std::string_view name);
+std::vector<Curve> parse_curves(std::string_view text, std::string_view name);
 /// Written atomically. \throw IoError.
 void write_spots(const std::filesystem::path& path, const TrainingSpots& spots);
 void write_curves(const std::filesystem::path& path, const std::vector<Curve>& curves);
