@@ -82,6 +82,7 @@ std::string with_option_names(std::string message) {
       {"give the relief height h", "--relief-height"},
       {"the split policy for non-manifold input", "--non-manifold split"},
       {"at least 1000 vertices", "--vertices"},
+      {"weld its coincident vertices", "reliefseg convert --weld"},
   };
   for (const auto& [words, option] : kOptions) {
     const std::size_t at = message.find(words);

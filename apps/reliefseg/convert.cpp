@@ -10,6 +10,7 @@ struct ConvertOptions {
   std::string input;
   std::string output;
   NonManifoldPolicy non_manifold = NonManifoldPolicy::Split;
+  bool weld = false;
 };
 
 }  // namespace
@@ -24,12 +25,16 @@ void register_convert(CLI::App& app, const GlobalOptions& global) {
   command->add_option("OUT", options->output, "output mesh; the extension picks the format")
       ->required();
   add_non_manifold_option(*command, options->non_manifold);
+  command->add_flag("--weld", options->weld,
+                    "merge vertices at exactly the same position (a triangle soup's corners)");
   command->callback([options, &global] {
     format_from_path(options->output);  // refuse an unknown output format before reading
     ProgressBar progress(global, 2);
     progress.stage("reading " + options->input);
-    const BuiltMesh built = read_mesh(options->input, {.non_manifold = options->non_manifold});
+    const BuiltMesh built =
+        read_mesh(options->input, {.non_manifold = options->non_manifold, .weld = options->weld});
     const MeshReport& report = built.report;
+    if (options->weld) spdlog::info("welded {} corners", report.welded_corners);
     if (report.added_vertices > 0) {
       spdlog::warn("split {} non-manifold vertices: {} vertices added after the input's",
                    report.non_manifold_vertices, report.added_vertices);

@@ -286,6 +286,20 @@ FsRemeshing fs_remesh(const SurfaceMesh& input, const FsRemeshingOptions& option
   if (options.iterations < 1) {
     throw InvalidInput(fmt::format("remeshing: {} iterations (at least 1)", options.iterations));
   }
+  // A triangle soup (each face with its own corners) has no edges to split, collapse or flip
+  // between faces: it came back as its own face count, and partitioned into one-face parts.
+  std::size_t alone = 0;
+  for (Face f : input.faces()) {
+    const auto neighbours = input.face_neighbours(f);
+    alone +=
+        std::none_of(neighbours.begin(), neighbours.end(), [](Face g) { return g.is_valid(); });
+  }
+  if (2 * alone > input.n_faces()) {
+    throw InvalidInput(fmt::format(
+        "remeshing: {} of the {} faces share no edge with another: a triangle soup, whose faces "
+        "the remeshing cannot join; weld its coincident vertices first",
+        alone, input.n_faces()));
+  }
   const auto start = std::chrono::steady_clock::now();
   FsRemeshing out;
   out.embedding = fs_embedding(input, options.embedding);

@@ -724,6 +724,32 @@ TEST_F(Cli, RemeshRefusesBadInputWithoutWritingAnything) {
     EXPECT_EQ(r.code, 3) << command << ": " << r.err;
     EXPECT_NE(r.err.find("whose squares overflow"), std::string::npos) << r.err;
   }
+  // A triangle soup remeshed to its own face count and partitioned into one-face parts; it is
+  // refused with the command that welds it, after which it remeshes.
+  const fs::path soup = dir_ / "soup.off";
+  {
+    std::ofstream off(soup);
+    off << "OFF\n" << 3 * 162 << " 162 0\n";
+    for (int y = 0; y < 9; ++y) {
+      for (int x = 0; x < 9; ++x) {
+        for (const auto& [a, b] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}}) {
+          off << x + a << " " << y + b << " " << 0.1 * ((x + a) * (y + b) % 3) << "\n";
+        }
+      }
+    }
+    for (int f = 0; f < 162; ++f)
+      off << "3 " << 3 * f << " " << 3 * f + 1 << " " << 3 * f + 2 << "\n";
+  }
+  r = run("remesh " + quoted(soup) + " --faces 200 -o " + quoted(out));
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("triangle soup"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("reliefseg convert --weld"), std::string::npos) << r.err;
+  EXPECT_EQ(run("partition " + quoted(soup) + " -k 2 -o " + quoted(out)).code, 3);
+  EXPECT_FALSE(fs::exists(out));
+  const fs::path welded = dir_ / "welded.ply";
+  ASSERT_EQ(run("convert --weld " + quoted(soup) + " " + quoted(welded)).code, 0);
+  r = run("remesh " + quoted(welded) + " --faces 200 -o " + quoted(dir_ / "welded"));
+  EXPECT_EQ(r.code, 0) << r.err;
   // Face counts within the options' ranges that would need tens of GB: refused at once.
   for (const char* options : {"remesh --faces 50000000", "remesh --faces 100000 --levels 4",
                               "partition -k 3 --faces 10000000"}) {

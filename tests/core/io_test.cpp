@@ -185,6 +185,29 @@ TEST(ReadMesh, PlyAsciiRecordsMayRunOverSeveralLines) {
             std::string::npos);
 }
 
+TEST(ReadMesh, WeldingJoinsATriangleSoup) {
+  // Two triangles of a square, each with its own three corners, as exporters write soups.
+  const std::string soup =
+      "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 3 4 5\n";
+  const BuiltMesh apart = read_mesh_from_memory(soup, MeshFormat::Off, "m");
+  EXPECT_EQ(apart.mesh.n_vertices(), 6u);
+  const BuiltMesh welded = read_mesh_from_memory(soup, MeshFormat::Off, "m", {.weld = true});
+  EXPECT_EQ(welded.mesh.n_vertices(), 4u);
+  EXPECT_EQ(welded.report.welded_corners, 2u);
+  EXPECT_EQ(welded.mesh.n_edges(), 5u);
+  EXPECT_EQ(welded.mesh.n_faces(), 2u);
+  // An index out of range is named as without welding (each reader checks them).
+  try {
+    read_mesh_from_memory("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", MeshFormat::Off, "m",
+                          {.weld = true});
+    ADD_FAILURE() << "accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("face 0: vertex index 7 out of range [0, 3)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ReadMesh, AFifoIsRefusedAtOnce) {
   // Opening a FIFO blocks until something writes to it: the program hung.
   const TempDir dir;

@@ -204,6 +204,15 @@ TEST(FsRemeshing, RefusesBadOptions) {
   EXPECT_THROW(fs_remesh(sphere, {.target_faces = kMinTargetFaces - 1}), InvalidInput);
   EXPECT_THROW(fs_remesh(sphere, {.iterations = 0}), InvalidInput);
   EXPECT_THROW(fs_remesh(SurfaceMesh()), InvalidInput);
+  // A triangle soup: each face of the sphere with its own corners.
+  std::vector<Vec3> corners;
+  std::vector<std::array<Index, 3>> triangles;
+  for (Face f : sphere.faces()) {
+    const Index first = Index(corners.size());
+    for (Vertex v : sphere.face_vertices(f)) corners.push_back(sphere.position(v));
+    triangles.push_back({first, first + 1, first + 2});
+  }
+  EXPECT_THROW(fs_remesh(make_mesh(corners, triangles)), InvalidInput);
   // More faces than 64 x the input's (at least 1M) add no detail; 50M grew past 10 GB.
   EXPECT_EQ(max_remeshed_faces(sphere.n_faces()), 1'000'000u);
   EXPECT_EQ(max_remeshed_faces(100'000), 6'400'000u);

@@ -17,6 +17,9 @@ MeshFormat format_from_path(const std::filesystem::path& path);
 
 struct ReadOptions {
   NonManifoldPolicy non_manifold = NonManifoldPolicy::Split;
+  /// Merge vertices at exactly the same position before building: a triangle soup (every face
+  /// with its own corners) becomes a connected mesh. STL is always welded.
+  bool weld = false;
 };
 
 /// Parses a mesh file into a polygon soup (no validation beyond the file's own syntax).

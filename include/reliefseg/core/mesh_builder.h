@@ -15,7 +15,7 @@ struct PolygonSoup {
   /// Face i is `indices[face_offsets[i] .. face_offsets[i + 1])`; starts as {0}.
   std::vector<std::size_t> face_offsets{0};
   std::vector<Index> indices;
-  std::size_t welded_corners = 0;  ///< STL: corners merged into shared vertices by position
+  std::size_t welded_corners = 0;  ///< corners merged into shared vertices by position (STL, weld)
 
   std::size_t n_faces() const { return face_offsets.size() - 1; }
   std::span<const Index> face(std::size_t i) const {
@@ -48,7 +48,7 @@ struct MeshReport {
   std::size_t input_vertices = 0;
   std::size_t input_faces = 0;            ///< polygons as given
   std::size_t triangulated_polygons = 0;  ///< faces with more than 3 vertices, fan-triangulated
-  std::size_t welded_corners = 0;         ///< STL only: corners merged into shared vertices
+  std::size_t welded_corners = 0;         ///< STL or ReadOptions::weld: corners merged
   std::size_t degenerate_faces = 0;       ///< near-zero area (height < 1e-10 longest edge); kept
   std::size_t non_manifold_edges = 0;     ///< edges with more than two faces
   std::size_t inconsistent_edges = 0;     ///< edges whose two faces have the same orientation

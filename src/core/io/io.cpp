@@ -13,6 +13,7 @@
 
 #include "readers.h"
 #include "reliefseg/core/errors.h"
+#include "welder.h"
 
 namespace reliefseg {
 
@@ -49,6 +50,7 @@ BuiltMesh read_mesh_from_memory(std::string_view bytes, MeshFormat format, std::
   if (soup.n_faces() == 0) {
     throw InvalidInput(fmt::format("{}: no faces: an empty mesh, or not a mesh at all", name));
   }
+  if (options.weld) io_detail::weld_positions(soup);  // every reader checks its indices
   return build_mesh(std::move(soup),
                     {.non_manifold = options.non_manifold, .source = std::string(name)});
 }

@@ -1,46 +1,14 @@
 #include <array>
 #include <cstring>
-#include <unordered_map>
 #include <vector>
 
 #include "readers.h"
 #include "text_reader.h"
+#include "welder.h"
 
 namespace reliefseg::io_detail {
 
 namespace {
-
-/// Merges corners at exactly the same position into one vertex, in order of first appearance.
-class Welder {
- public:
-  explicit Welder(PolygonSoup& soup) : soup_(soup) {}
-
-  Index vertex(const Vec3& p) {
-    ++corners_;
-    std::array<std::uint64_t, 3> key;
-    for (int k = 0; k < 3; ++k) {
-      const double c = p[k] == 0 ? 0.0 : p[k];  // -0 and +0 are one position
-      std::memcpy(&key[k], &c, sizeof(double));
-    }
-    const auto [it, inserted] = ids_.try_emplace(key, Index(soup_.points.size()));
-    if (inserted) soup_.points.push_back(p);
-    return it->second;
-  }
-  void finish() { soup_.welded_corners = corners_ - soup_.points.size(); }
-
- private:
-  struct KeyHash {
-    std::size_t operator()(const std::array<std::uint64_t, 3>& k) const {
-      std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ULL;
-      h = (h ^ (h >> 29) ^ k[1]) * 0xBF58476D1CE4E5B9ULL;
-      h = (h ^ (h >> 31) ^ k[2]) * 0x94D049BB133111EBULL;
-      return std::size_t(h ^ (h >> 32));
-    }
-  };
-  PolygonSoup& soup_;
-  std::unordered_map<std::array<std::uint64_t, 3>, Index, KeyHash> ids_;
-  std::size_t corners_ = 0;
-};
 
 PolygonSoup parse_binary(std::string_view data, std::string_view name) {
   if (data.size() < 84) {
