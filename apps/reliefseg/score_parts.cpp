@@ -48,15 +48,23 @@ void register_score_parts(CLI::App& app, const GlobalOptions&) {
   command->add_flag("--json", options->json, "print JSON");
   command->callback([options] {
     const BuiltMesh built = read_mesh(options->mesh);
-    if (built.mesh.n_faces() != built.report.input_faces) {
-      throw InvalidInput(
-          fmt::format("{}: has polygons; per-face labels need a triangle mesh", options->mesh));
-    }
-    const std::vector<int> predicted = read_labels(options->labels);
+    // One label per face of the file, as partition writes them: a polygon's label goes to each
+    // of its triangles (the metrics weigh faces by area, so this scores the polygon).
+    const auto per_triangle = [&](const std::string& path) {
+      const std::vector<int> labels = read_labels(path);
+      if (labels.size() != built.report.input_faces) {
+        throw InvalidInput(fmt::format("{}: {} labels for the {} faces of {}", path, labels.size(),
+                                       built.report.input_faces, options->mesh));
+      }
+      std::vector<int> out(built.mesh.n_faces());
+      for (std::size_t t = 0; t < out.size(); ++t) out[t] = labels[built.input_face[t]];
+      return out;
+    };
+    const std::vector<int> predicted = per_triangle(options->labels);
     std::vector<PartScores> scores;
     nlohmann::json per_truth = nlohmann::json::array();
     for (const std::string& truth : options->truths) {
-      scores.push_back(compare_segmentations(built.mesh, predicted, read_labels(truth)));
+      scores.push_back(compare_segmentations(built.mesh, predicted, per_triangle(truth)));
       per_truth.push_back(to_json(scores.back()));
       per_truth.back()["truth"] = truth;
     }

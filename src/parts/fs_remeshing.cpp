@@ -294,7 +294,7 @@ FsRemeshing fs_remesh(const SurfaceMesh& input, const FsRemeshingOptions& option
     alone +=
         std::none_of(neighbours.begin(), neighbours.end(), [](Face g) { return g.is_valid(); });
   }
-  if (2 * alone > input.n_faces()) {
+  if (input.n_faces() > 1 && 2 * alone > input.n_faces()) {  // one triangle is no soup
     throw InvalidInput(fmt::format(
         "remeshing: {} of the {} faces share no edge with another: a triangle soup, whose faces "
         "the remeshing cannot join; weld its coincident vertices first",

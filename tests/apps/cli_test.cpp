@@ -889,6 +889,31 @@ TEST_F(Cli, ScorePartsOnTheBenchmark) {
   const CliRun wrong =
       run("score-parts " + quoted(psb / "off" / "1.off") + " --labels " + seg + " --truth " + seg);
   EXPECT_EQ(wrong.code, 3);  // model 21's labels do not fit model 1
+  // A quad mesh, as partition takes it: one label per quad (score-parts refused polygons).
+  const fs::path quads = dir_ / "quads.off", halves = dir_ / "halves.seg", rows = dir_ / "rows.seg";
+  {
+    std::ofstream off(quads), by_half(halves), by_row(rows);
+    off << "OFF\n16 9 0\n";
+    for (int y = 0; y < 4; ++y) {
+      for (int x = 0; x < 4; ++x) off << x << " " << y << " 0\n";
+    }
+    for (int y = 0; y < 3; ++y) {
+      for (int x = 0; x < 3; ++x) {
+        const int v = 4 * y + x;
+        off << "4 " << v << " " << v + 1 << " " << v + 5 << " " << v + 4 << "\n";
+        by_half << (x < 2) << "\n";
+        by_row << (y < 2) << "\n";
+      }
+    }
+  }
+  const CliRun same = run("score-parts --json " + quoted(quads) + " --labels " + quoted(halves) +
+                          " --truth " + quoted(halves));
+  ASSERT_EQ(same.code, 0) << same.err;
+  EXPECT_EQ(nlohmann::json::parse(same.out)["average"]["rand_index"].get<double>(), 0.0);
+  const CliRun other = run("score-parts --json " + quoted(quads) + " --labels " + quoted(halves) +
+                           " --truth " + quoted(rows));
+  ASSERT_EQ(other.code, 0) << other.err;
+  EXPECT_GT(nlohmann::json::parse(other.out)["average"]["rand_index"].get<double>(), 0.2);
 }
 
 }  // namespace
