@@ -51,6 +51,11 @@ void add_training_options(CLI::App& command, ClassificationOptions& options) {
                   "training vertices (a stratified sample) on which features are assessed")
       ->check(CLI::Range(std::size_t(20), std::size_t(1) << 30))
       ->capture_default_str();
+  command
+      .add_option("--training-samples", options.max_training_samples,
+                  "spot vertices (a stratified sample) the final SVM is trained on")
+      ->check(CLI::Range(std::size_t(20), std::size_t(1) << 30))
+      ->capture_default_str();
 }
 
 void add_classifier_options(CLI::App& command, ClassificationOptions& options) {

@@ -7,7 +7,7 @@ namespace reliefseg {
 
 FeatureKappaTable feature_kappa_table(const SurfaceMesh& mesh, const SpotVertices& spots,
                                       const ClassificationOptions& options) {
-  const detail::TrainingSamples samples = detail::training_samples(spots);
+  const detail::TrainingSamples samples = detail::training_samples(spots, options);
   TextureFeatureOptions texture = options.texture;
   texture.features = {};
   const FeatureMatrix f = texture_features(mesh, texture, samples.vertices);

@@ -21,7 +21,11 @@ class ReliefClassifier {
  public:
   ReliefClassifier(const SurfaceMesh& mesh, const SpotVertices& spots,
                    const ClassificationOptions& options)
-      : mesh_(mesh), spots_(spots), options_(options), samples_(detail::training_samples(spots)) {
+      : mesh_(mesh),
+        spots_(spots),
+        options_(options),
+        samples_(detail::training_samples(spots, options)) {
+    result_.spot_vertices = samples_.spot_vertices;
     result_.relief_samples = samples_.relief;
     result_.background_samples = samples_.background;
   }

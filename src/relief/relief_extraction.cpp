@@ -173,6 +173,14 @@ std::optional<Failure> check_classified(const SurfaceContext& at, const ReliefEx
     const double r = result.classification->radius, h = result.boundary.relief_height;
     const double window = h > 0 ? std::min(2 * r, kStepWindow * h) : 2 * r;
     const ReliefStep step = estimate_relief_step(at, result.boundary.final, region, window);
+    if (h > 0 && std::abs(step.height) < 0.5 * h) {
+      // Neither raised nor sunk by half the relief's height: the surface's other side would
+      // not show a step either (a second whole run at 1M vertices found none).
+      return Failure{FailureReason::NoStep,
+                     fmt::format("the region lies {:.3g} {} the background beside it, against a "
+                                 "relief height of {:.3g}: the final contours bound no relief",
+                                 std::abs(step.height), step.height < 0 ? "below" : "above", h)};
+    }
     if (!(step.height > 0)) {
       return Failure{FailureReason::NotRaised,
                      fmt::format("the region lies {:.3g} below the background beside it, on the "

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/learn/cross_validation.h"
@@ -19,7 +20,7 @@ std::vector<Vertex> sorted_unique(std::vector<Vertex> vertices) {
 
 }  // namespace
 
-TrainingSamples training_samples(const SpotVertices& spots) {
+TrainingSamples training_samples(const SpotVertices& spots, const ClassificationOptions& options) {
   const std::vector<Vertex> relief = sorted_unique(spots.relief);
   const std::vector<Vertex> background = sorted_unique(spots.background);
   std::vector<Vertex> both;
@@ -38,11 +39,38 @@ TrainingSamples training_samples(const SpotVertices& spots) {
           members->size(), kMinClassVertices));
     }
   }
-  TrainingSamples samples{relief, std::vector<int>(relief.size(), 1), relief.size(),
-                          background.size()};
-  samples.vertices.insert(samples.vertices.end(), background.begin(), background.end());
-  samples.labels.resize(samples.vertices.size(), 0);
-  return samples;
+  TrainingSamples all{relief, std::vector<int>(relief.size(), 1), relief.size(), background.size(),
+                      relief.size() + background.size()};
+  all.vertices.insert(all.vertices.end(), background.begin(), background.end());
+  all.labels.resize(all.vertices.size(), 0);
+  if (options.max_training_samples < 2 * kMinClassVertices) {
+    throw InvalidInput(fmt::format("max_training_samples {} is under {} (two classes of {})",
+                                   options.max_training_samples, 2 * kMinClassVertices,
+                                   kMinClassVertices));
+  }
+  if (all.vertices.size() <= options.max_training_samples) return all;
+  // Each class in its share of the cap, but at least a tenth of it (or all it has): a small
+  // class keeps enough samples for the folds (the sum may pass the cap by that tenth).
+  const std::size_t cap = options.max_training_samples;
+  const auto quota = [&](std::size_t members) {
+    return std::clamp<std::size_t>(
+        std::size_t(std::lround(double(cap) * double(members) / double(all.vertices.size()))),
+        std::min(members, cap / 10), members);
+  };
+  const std::size_t relief_quota = quota(all.relief), background_quota = quota(all.background);
+  TrainingSamples sample{.spot_vertices = all.spot_vertices};
+  const auto draw = [&](std::span<const Vertex> members, std::size_t quota, int label) {
+    const std::vector<int> same(members.size(), label);
+    for (Eigen::Index i : stratified_subset(same, quota, options.seed)) {
+      sample.vertices.push_back(members[std::size_t(i)]);
+      sample.labels.push_back(label);
+    }
+  };
+  draw(relief, relief_quota, 1);
+  draw(background, background_quota, 0);
+  sample.relief = relief_quota;
+  sample.background = background_quota;
+  return sample;
 }
 
 void check_not_constant(const Eigen::MatrixXd& x, std::span<const FeatureId> features) {

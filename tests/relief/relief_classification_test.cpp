@@ -53,6 +53,33 @@ TEST(ReliefClassification, SffsClassifiesASceneAndReportsItsTrainingErrors) {
   EXPECT_EQ(again.features, r.features);
 }
 
+TEST(ReliefClassification, TrainsOnAStratifiedSampleOfLargeSpots) {
+  const SmallScene& s = small_scene();
+  const ReliefClassification whole =
+      classify_relief(s.scene.mesh, s.spots, {.regions = RegionFilter::None});
+  EXPECT_EQ(whole.spot_vertices, whole.relief_samples + whole.background_samples);
+  const std::size_t cap = whole.spot_vertices / 3;
+  const ReliefClassification sampled = classify_relief(
+      s.scene.mesh, s.spots, {.regions = RegionFilter::None, .max_training_samples = cap});
+  EXPECT_EQ(sampled.spot_vertices, whole.spot_vertices);
+  const std::size_t used = sampled.relief_samples + sampled.background_samples;
+  EXPECT_LE(used, cap + 1);
+  EXPECT_GE(used, cap - 1);
+  // Each class in its share (at least a tenth of the cap).
+  const double share = double(whole.relief_samples) / double(whole.spot_vertices);
+  EXPECT_NEAR(double(sampled.relief_samples) / double(used), std::max(share, 0.1), 0.01);
+  EXPECT_EQ(sampled.training_confusion.total(), used);
+  EXPECT_GT(score_labels(s.truth, sampled.labels).kappa,
+            score_labels(s.truth, whole.labels).kappa - 0.05);
+  // A class far smaller than its share of the cap keeps at least a tenth of it.
+  SpotVertices few = s.spots;
+  few.relief.resize(40);
+  const ReliefClassification small_class = classify_relief(
+      s.scene.mesh, few, {.regions = RegionFilter::None, .max_training_samples = 100});
+  EXPECT_GE(small_class.relief_samples, 10u);
+  EXPECT_THROW(classify_relief(s.scene.mesh, s.spots, {.max_training_samples = 5}), InvalidInput);
+}
+
 TEST(ReliefClassification, EachStrategyUsesItsFeatures) {
   const SmallScene& s = small_scene();
   const ReliefClassification all =

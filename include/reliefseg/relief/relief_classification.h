@@ -50,6 +50,11 @@ struct ClassificationOptions {
   /// assessed: SFFS, the single-feature kappas and the grid search. LIBSVM's training time
   /// grows with the square of the samples; 1500 keeps an SFFS step near a second.
   std::size_t search_samples = 1500;
+  /// The stratified sample of the spots' vertices (at most this many) the final SVM is trained
+  /// on and the features are computed at: the spots of a scan at 1M vertices cover 90k
+  /// vertices, whose SVM training alone, quadratic in the samples, took minutes. 10,000 leaves
+  /// every spot set at 60k vertices whole.
+  std::size_t max_training_samples = 10000;
   double kappa_threshold = 0.75;  ///< FeatureStrategy::Kappa: 'excellent' (paper 000 §5)
   std::uint64_t seed = 1;         ///< the sample and the folds
   std::function<void(std::string_view stage)> progress;  ///< called as each stage starts
@@ -74,7 +79,8 @@ struct ReliefClassification {
   std::vector<double> feature_kappas;
   SvmParameters svm;  ///< gamma resolved
   int support_vectors = 0;
-  double radius = 0;  ///< the r of the features
+  double radius = 0;              ///< the r of the features
+  std::size_t spot_vertices = 0;  ///< the spots' vertices, of which these train:
   std::size_t relief_samples = 0, background_samples = 0, search_samples = 0;
   ConfusionMatrix training_confusion;  ///< the final SVM on its own training vertices
   double training_kappa = 0;           ///< optimistic: what paper 000 reports
@@ -87,8 +93,9 @@ struct ReliefClassification {
 };
 
 /// Classifies every vertex as relief or background (paper 000 §4.2): texture features at the
-/// spots' vertices, feature selection, an RBF SVM trained on all training vertices, and only
-/// the selected features computed on the whole mesh, then the region filter.
+/// spots' vertices (a stratified sample of at most max_training_samples), feature selection,
+/// an RBF SVM trained on them, and only the selected features computed on the whole mesh,
+/// then the region filter.
 /// \throw InvalidInput if a class covers fewer than kMinClassVertices vertices, a vertex lies
 ///        in spots of both classes, or a feature is constant over the training vertices (each
 ///        message says which), or a negative or non-finite region gap; as texture_features
