@@ -1,7 +1,6 @@
 #pragma once
 
 #include <algorithm>
-
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -23,8 +22,8 @@ inline constexpr std::size_t kMinTargetFaces = 100;
 
 /// The most triangles a remeshed level (the coarsest or a finer one) may have for an input of
 /// `input_faces`: 64 times the input, or 1M for a coarser input. Its vertices lie on the input
-/// surface, so finer triangles add no detail, only memory (about 1 KB a face: 50M faces asked
-/// of a 13k-face input grew past 10 GB).
+/// surface, so finer triangles add no detail, only memory (50M faces asked of a 13k-face input
+/// grew past 10 GB).
 constexpr std::size_t max_remeshed_faces(std::size_t input_faces) {
   return std::max<std::size_t>(1'000'000, 64 * input_faces);
 }

@@ -80,7 +80,7 @@ struct ReliefClassification {
   SvmParameters svm;  ///< gamma resolved
   int support_vectors = 0;
   double radius = 0;              ///< the r of the features
-  std::size_t spot_vertices = 0;  ///< the spots' vertices, of which these train:
+  std::size_t spot_vertices = 0;  ///< the spots' vertices; relief + background samples train
   std::size_t relief_samples = 0, background_samples = 0, search_samples = 0;
   ConfusionMatrix training_confusion;  ///< the final SVM on its own training vertices
   double training_kappa = 0;           ///< optimistic: what paper 000 reports
