@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <numeric>
+#include <tuple>
 
 #include "detail/huge_pages.h"
 #include "reliefseg/core/errors.h"
@@ -137,14 +138,14 @@ Index prev_corner(Index c) {
 }
 
 /// Corner halfedges grouped by origin vertex (compressed rows): corner 3t+i is also the
-/// halfedge of triangle t from its vertex i to vertex i+1. Each row is held twice: in corner
-/// order (`of`), and sorted by the halfedge's target vertex (`from_to`), so that finding the
-/// corners of one edge is a binary search, not a scan of the vertex's fan (which made a
-/// vertex of degree d cost d^2).
+/// halfedge of triangle t from its vertex i to vertex i+1. A row is in corner order, or, for a
+/// vertex of more than kScanned corners, sorted by the halfedge's target vertex (then corner),
+/// so that the corners of one edge are a binary search away, not a scan of the fan (which made
+/// a vertex of degree d cost d^2: a 131k-triangle fan took 17 s).
 struct CornersByVertex {
+  static constexpr Index kScanned = 16;
   std::vector<Index> offsets;
   std::vector<Index> corners;
-  std::vector<Index> by_target;
 
   CornersByVertex(std::size_t n_vertices, const std::vector<Index>& corner_vertex) {
     detail::assign_huge(offsets, n_vertices + 1, Index(0));
@@ -153,12 +154,10 @@ struct CornersByVertex {
     std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
     std::vector<Index> fill(offsets.begin(), offsets.end() - 1);
     for (Index c = 0; c < corner_vertex.size(); ++c) corners[fill[corner_vertex[c]]++] = c;
-    by_target = corners;
-    const std::int64_t n = std::int64_t(n_vertices);
-#pragma omp parallel for schedule(dynamic, 4096)
-    for (std::int64_t v = 0; v < n; ++v) {
-      std::sort(by_target.begin() + offsets[std::size_t(v)],
-                by_target.begin() + offsets[std::size_t(v) + 1], [&](Index c, Index d) {
+    for (Index v = 0; v < Index(n_vertices); ++v) {
+      if (offsets[v + 1] - offsets[v] <= kScanned) continue;
+      std::sort(corners.begin() + offsets[v], corners.begin() + offsets[v + 1],
+                [&](Index c, Index d) {
                   const Index a = corner_vertex[next_corner(c)], b = corner_vertex[next_corner(d)];
                   return a != b ? a < b : c < d;
                 });
@@ -167,15 +166,22 @@ struct CornersByVertex {
   std::span<const Index> of(Index v) const {
     return {corners.data() + offsets[v], corners.data() + offsets[v + 1]};
   }
-  /// The corners running from `a` to `b`, lowest first.
-  std::span<const Index> from_to(Index a, Index b, const std::vector<Index>& corner_vertex) const {
-    const Index* row = by_target.data();
+  /// How many corners run from `a` to `b`, and the lowest of them (kInvalidIndex if none).
+  std::pair<Index, Index> from_to(Index a, Index b, const std::vector<Index>& corner_vertex) const {
     const auto target = [&](Index c) { return corner_vertex[next_corner(c)]; };
-    const Index* first = std::partition_point(row + offsets[a], row + offsets[a + 1],
-                                              [&](Index c) { return target(c) < b; });
-    const Index* last =
-        std::partition_point(first, row + offsets[a + 1], [&](Index c) { return target(c) == b; });
-    return {first, std::size_t(last - first)};
+    const std::span<const Index> row = of(a);
+    if (row.size() <= kScanned) {
+      Index count = 0, first = kInvalidIndex;
+      for (Index c : row) {
+        if (target(c) == b && count++ == 0) first = c;
+      }
+      return {count, first};
+    }
+    const auto begin =
+        std::partition_point(row.begin(), row.end(), [&](Index c) { return target(c) < b; });
+    const auto end =
+        std::partition_point(begin, row.end(), [&](Index c) { return target(c) == b; });
+    return {Index(end - begin), begin == end ? kInvalidIndex : *begin};
   }
 };
 
@@ -185,12 +191,8 @@ struct EdgeUse {
 
   EdgeUse(Index c, const std::vector<Index>& corner_vertex, const CornersByVertex& out) {
     const Index a = corner_vertex[c], b = corner_vertex[next_corner(c)];
-    const auto forward = out.from_to(a, b, corner_vertex);
-    const auto backward = out.from_to(b, a, corner_vertex);
-    same = Index(forward.size());
-    reverse = Index(backward.size());
-    if (same > 0) first_same = forward.front();
-    if (reverse > 0) first_reverse = backward.front();
+    std::tie(same, first_same) = out.from_to(a, b, corner_vertex);
+    std::tie(reverse, first_reverse) = out.from_to(b, a, corner_vertex);
   }
   bool is_manifold() const { return same <= 1 && reverse <= 1; }
 };

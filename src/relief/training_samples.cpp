@@ -59,9 +59,9 @@ TrainingSamples training_samples(const SpotVertices& spots, const Classification
   };
   const std::size_t relief_quota = quota(all.relief), background_quota = quota(all.background);
   TrainingSamples sample{.spot_vertices = all.spot_vertices};
-  const auto draw = [&](std::span<const Vertex> members, std::size_t quota, int label) {
+  const auto draw = [&](std::span<const Vertex> members, std::size_t count, int label) {
     const std::vector<int> same(members.size(), label);
-    for (Eigen::Index i : stratified_subset(same, quota, options.seed)) {
+    for (Eigen::Index i : stratified_subset(same, count, options.seed)) {
       sample.vertices.push_back(members[std::size_t(i)]);
       sample.labels.push_back(label);
     }
