@@ -6,6 +6,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <optional>
 
 #include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
@@ -30,22 +31,25 @@ constexpr std::array<const char*, kLocalPropertyCount> kPropertyNames = {
     "planarity", "mean curvature", "normal difference"};
 constexpr std::array<const char*, 3> kBallNames = {"r/4", "r/2", "r"};
 
-/// Each connected component's vertices: the bins and the co-occurrence direction are set per
-/// component, so that a vertex's features do not depend on parts of the mesh it is not
-/// connected to (a second scan 150 mm away changed the bird's).
-std::vector<std::vector<Vertex>> component_vertices(const SurfaceMesh& mesh) {
-  const Components components = connected_components(mesh);
-  std::vector<std::vector<Vertex>> members(components.count);
-  for (Vertex v : mesh.vertices()) members[components.vertex_component[v]].push_back(v);
-  return members;
-}
+/// The connected components and each one's vertices: the bins and the co-occurrence
+/// direction are set per component, so that a vertex's features do not depend on parts of the
+/// mesh it is not connected to (a second scan 150 mm away changed the bird's).
+struct ComponentVertices {
+  Components components;
+  std::vector<std::vector<Vertex>> members;
+
+  explicit ComponentVertices(const SurfaceMesh& mesh)
+      : components(connected_components(mesh)), members(components.count) {
+    for (Vertex v : mesh.vertices()) members[components.vertex_component[v]].push_back(v);
+  }
+};
 
 /// Bins of each vertex's value: linear between the 1st and 99th percentiles over its component.
 std::vector<std::uint8_t> bin_values(const VertexData<double>& values, int bins,
-                                     std::span<const std::vector<Vertex>> components) {
+                                     const ComponentVertices& components) {
   std::vector<std::uint8_t> result(values.size(), 0);
   std::vector<double> sorted;
-  for (const std::vector<Vertex>& component : components) {
+  for (const std::vector<Vertex>& component : components.members) {
     sorted.clear();
     for (Vertex v : component) sorted.push_back(values[v]);
     if (sorted.empty()) continue;
@@ -67,27 +71,23 @@ std::vector<std::uint8_t> bin_values(const VertexData<double>& values, int bins,
 /// Each vertex's co-occurrence partner: the 1-ring neighbour w minimising |(w - v) - d|, with
 /// d along its component's bounding-box diagonal (paper 000 §4.1.2), as long as the
 /// component's mean edge.
-std::vector<Index> partners(const SurfaceMesh& mesh,
-                            std::span<const std::vector<Vertex>> components) {
-  std::vector<Index> component_of(mesh.n_vertices(), 0);
-  for (std::size_t c = 0; c < components.size(); ++c) {
-    for (Vertex v : components[c]) component_of[v.idx()] = Index(c);
-  }
-  std::vector<double> length(components.size(), 0);
-  std::vector<std::size_t> edges(components.size(), 0);
+std::vector<Index> partners(const SurfaceMesh& mesh, const ComponentVertices& components) {
+  const std::size_t count = components.members.size();
+  std::vector<double> length(count, 0);
+  std::vector<std::size_t> edges(count, 0);
   const EdgeData<double> lengths = edge_lengths(mesh);
   for (Edge e : mesh.edges()) {
-    const Index c = component_of[mesh.from_vertex(mesh.halfedge(e, 0)).idx()];
+    const Index c = components.components.vertex_component[mesh.from_vertex(mesh.halfedge(e, 0))];
     length[c] += lengths[e];
     ++edges[c];
   }
   std::vector<Index> result(mesh.n_vertices(), kInvalidIndex);
-  for (std::size_t c = 0; c < components.size(); ++c) {
+  for (std::size_t c = 0; c < count; ++c) {
     if (edges[c] == 0) continue;
     Eigen::AlignedBox3d box;
-    for (Vertex v : components[c]) box.extend(mesh.position(v));
+    for (Vertex v : components.members[c]) box.extend(mesh.position(v));
     const Vec3 d = box.diagonal().normalized() * (length[c] / double(edges[c]));
-    for (Vertex v : components[c]) {
+    for (Vertex v : components.members[c]) {
       double best = std::numeric_limits<double>::infinity();
       for (Halfedge h : mesh.outgoing_halfedges(v)) {
         const Vertex w = mesh.to_vertex(h);
@@ -134,14 +134,14 @@ class FeatureComputer {
       pairs |= (all >> int(Measure::CoEnergy)) != 0;  // the second-order measures come last
     }
     props_ = local_properties(mesh, used);
-    std::vector<std::vector<Vertex>> components;
+    std::optional<ComponentVertices> components;
     for (int p = 0; p < kLocalPropertyCount; ++p) {
       if (any_ball(needs_[p]) & kHistograms) {
-        if (components.empty()) components = component_vertices(mesh);
-        bins_[p] = bin_values(props_[LocalProperty(p)], options.bins, components);
+        if (!components) components.emplace(mesh);
+        bins_[p] = bin_values(props_[LocalProperty(p)], options.bins, *components);
       }
     }
-    if (pairs) partner_ = partners(mesh, components);
+    if (pairs) partner_ = partners(mesh, *components);  // second-order measures are histograms
   }
 
   FeatureMatrix run(std::vector<FeatureId> features, std::vector<Vertex> vertices) const {

@@ -52,8 +52,9 @@ struct ClassificationOptions {
   std::size_t search_samples = 1500;
   /// The stratified sample of the spots' vertices (at most this many) the final SVM is trained
   /// on and the features are computed at: the spots of a scan at 1M vertices cover 90k
-  /// vertices, whose SVM training alone, quadratic in the samples, took minutes. 10,000 leaves
-  /// every spot set at 60k vertices whole.
+  /// vertices, whose SVM training alone, quadratic in the samples, took minutes. 10,000 is
+  /// above every spot set of the catalogue at 60k vertices and of held-out random seeds
+  /// 10001-10040 at 57k (at most 9,381).
   std::size_t max_training_samples = 10000;
   double kappa_threshold = 0.75;  ///< FeatureStrategy::Kappa: 'excellent' (paper 000 §5)
   std::uint64_t seed = 1;         ///< the sample and the folds
