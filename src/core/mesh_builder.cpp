@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 #include <tuple>
 
 #include "detail/huge_pages.h"
@@ -369,13 +370,33 @@ BuiltMesh build_mesh(PolygonSoup soup, const BuildOptions& options) {
   return result;
 }
 
-SurfaceMesh make_mesh(std::vector<Vec3> points, std::span<const std::array<Index, 3>> triangles) {
+SurfaceMesh make_mesh(std::vector<Vec3> points, std::span<const std::array<Index, 3>> triangles,
+                      std::string_view maker) {
   PolygonSoup soup;
   soup.points = std::move(points);
   soup.indices.reserve(3 * triangles.size());
   soup.face_offsets.reserve(triangles.size() + 1);
   for (const auto& t : triangles) soup.add_face(t);
-  return build_mesh(std::move(soup), {.non_manifold = NonManifoldPolicy::Refuse}).mesh;
+  // The maker's own mistake, not the user's: no message may point at the input or its options.
+  const auto bug = [&](const std::string& fault) {
+    return std::logic_error(fmt::format(
+        "internal error: {} made an invalid mesh: {} (a reliefseg bug; please report it with the "
+        "command and its input)",
+        maker, fault));
+  };
+  BuiltMesh built;
+  try {
+    built = build_mesh(std::move(soup));
+  } catch (const InvalidInput& e) {
+    throw bug(e.what());
+  }
+  const MeshReport& r = built.report;
+  if (!r.is_manifold()) {
+    throw bug(fmt::format(
+        "{} non-manifold edges, {} inconsistently oriented edges, {} non-manifold vertices",
+        r.non_manifold_edges, r.inconsistent_edges, r.non_manifold_vertices));
+  }
+  return std::move(built.mesh);
 }
 
 SurfaceMesh reverse_orientation(const SurfaceMesh& mesh) {
@@ -385,7 +406,7 @@ SurfaceMesh reverse_orientation(const SurfaceMesh& mesh) {
     const auto [a, b, c] = mesh.face_vertices(f);
     triangles.push_back({c.idx(), b.idx(), a.idx()});
   }
-  return make_mesh(mesh.positions().raw(), triangles);
+  return make_mesh(mesh.positions().raw(), triangles, "reversing the orientation");
 }
 
 }  // namespace reliefseg

@@ -66,7 +66,7 @@ FsMesh subdivide(const InputSurface& surface, const FsMesh& coarse) {
     triangles.push_back({da, bd, d});
     triangles.push_back({ab, bd, da});
   }
-  fine.mesh = make_mesh(std::move(positions), triangles);
+  fine.mesh = make_mesh(std::move(positions), triangles, "the hierarchy's subdivision");
   return fine;
 }
 

@@ -76,7 +76,7 @@ class Remesher {
       out.on_input[Vertex(n)] = on_input_[v];
       out.points[Vertex(n)] = point_[v];
     }
-    out.mesh = make_mesh(std::move(points), c.triangles);
+    out.mesh = make_mesh(std::move(points), c.triangles, "the remeshing");
     return out;
   }
 

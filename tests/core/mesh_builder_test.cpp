@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
@@ -197,9 +198,23 @@ TEST(BuildMesh, GluesAVertexOfHighDegreeAndFindsItsNonManifoldEdge) {
   EXPECT_EQ(connected_components(built.mesh).count, 2u);
 }
 
-TEST(BuildMesh, MakeMeshRefusesNonManifoldInput) {
+// make_mesh builds what the library made itself: a non-manifold result is the maker's bug, and
+// its message must not send the user to the input's options.
+TEST(BuildMesh, MakeMeshCallsANonManifoldResultTheMakersBug) {
   const std::vector<std::array<Index, 3>> triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
-  EXPECT_THROW(make_mesh(book().points, triangles), InvalidInput);
+  try {
+    make_mesh(book().points, triangles, "the remeshing");
+    FAIL() << "a non-manifold mesh was accepted";
+  } catch (const std::logic_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("internal error: the remeshing made an invalid mesh: 1 non-manifold edges"),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(what.find("non-manifold input"), std::string::npos) << what;
+  }
+  std::vector<Vec3> points = book().points;
+  points[4].x() = std::nan("");
+  EXPECT_THROW(make_mesh(points, triangles, "a test"), std::logic_error);
 }
 
 }  // namespace

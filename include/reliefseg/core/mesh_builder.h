@@ -3,6 +3,7 @@
 #include <array>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "reliefseg/core/surface_mesh.h"
@@ -83,8 +84,11 @@ struct BuiltMesh {
 ///        repeated indices, or (with NonManifoldPolicy::Refuse) a non-manifold configuration.
 BuiltMesh build_mesh(PolygonSoup soup, const BuildOptions& options = {});
 
-/// Convenience for generators and tests: a manifold triangle mesh, or InvalidInput.
-SurfaceMesh make_mesh(std::vector<Vec3> points, std::span<const std::array<Index, 3>> triangles);
+/// A manifold triangle mesh the library (or a test) makes itself: the remesher's levels, the
+/// scene generator's primitives. Anything else is the maker's bug, not the user's input.
+/// \throw std::logic_error naming `maker` and the fault, on a non-manifold or invalid result.
+SurfaceMesh make_mesh(std::vector<Vec3> points, std::span<const std::array<Index, 3>> triangles,
+                      std::string_view maker = "a mesh generator");
 
 /// The same vertices and faces (same ids), every face's corners in reverse order: the surface
 /// seen from its other side, every normal flipped.
