@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/core/surface_mesh.h"
 
 namespace reliefseg::test {
@@ -35,6 +36,22 @@ inline std::string scene_test_name(const ::testing::TestParamInfo<std::string>& 
   std::string name = info.param;
   std::replace(name.begin(), name.end(), '-', '_');
   return name;
+}
+
+/// `mesh` (same vertex and face ids) and after it `part` moved by `offset`: a second,
+/// unconnected part of the scan.
+inline SurfaceMesh with_distant_part(const SurfaceMesh& mesh, const SurfaceMesh& part,
+                                     const Vec3& offset) {
+  std::vector<Vec3> points = mesh.positions().raw();
+  for (Vertex v : part.vertices()) points.push_back(part.position(v) + offset);
+  std::vector<std::array<Index, 3>> triangles;
+  for (const auto& [m, shift] : {std::pair{&mesh, Index(0)}, {&part, Index(mesh.n_vertices())}}) {
+    for (Face f : m->faces()) {
+      const auto [a, b, c] = m->face_vertices(f);
+      triangles.push_back({a.idx() + shift, b.idx() + shift, c.idx() + shift});
+    }
+  }
+  return make_mesh(std::move(points), triangles, "with_distant_part");
 }
 
 /// Asserts the halfedge invariants every mesh must satisfy.

@@ -30,8 +30,10 @@ void add_non_manifold_option(CLI::App& command, NonManifoldPolicy& policy) {
 
 void add_texture_options(CLI::App& command, TextureFeatureOptions& options) {
   command
-      .add_option("-r,--radius", options.radius,
-                  "largest ball radius r (default 8 x mean edge length)")
+      .add_option(
+          "-r,--radius", options.radius,
+          "largest ball radius r (default 8 x the mean edge length of the parts of the mesh "
+          "the contours or spots lie on)")
       ->check(finite_number(false));
   command.add_option("--balls", options.neighbourhood, "geodesic or euclidean balls")
       ->transform(one_of<Neighbourhood>())

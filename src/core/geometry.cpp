@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/topology.h"
 
 namespace reliefseg {
 
@@ -102,6 +103,22 @@ double mean_edge_length(const SurfaceMesh& mesh) {
   double sum = 0;
   for (double l : lengths.raw()) sum += l;
   return sum / double(mesh.n_edges());
+}
+
+double mean_edge_length(const SurfaceMesh& mesh, std::span<const Vertex> near) {
+  if (near.empty()) return mean_edge_length(mesh);
+  const Components parts = connected_components(mesh);
+  std::vector<char> kept(parts.count, 0);
+  for (Vertex v : near) kept[parts.vertex_component[v]] = 1;
+  const EdgeData<double> lengths = edge_lengths(mesh);
+  double sum = 0;
+  std::size_t count = 0;
+  for (Edge e : mesh.edges()) {  // in edge order, as above: the same sum when all are kept
+    if (!kept[parts.vertex_component[mesh.from_vertex(mesh.halfedge(e, 0))]]) continue;
+    sum += lengths[e];
+    ++count;
+  }
+  return count > 0 ? sum / double(count) : 0;
 }
 
 Eigen::AlignedBox3d bounding_box(const SurfaceMesh& mesh) {

@@ -28,7 +28,7 @@ class ClassifiedTracer {
       : at_(at),
         labels_(labels),
         radius_(options.texture_radius > 0 ? options.texture_radius
-                                           : default_texture_radius(at.mesh)),
+                                           : kDefaultRadiusEdges * at.edge),
         options_(options),
         coarse_(coarse),
         classification_(classification_energy(at.mesh, labels)) {}

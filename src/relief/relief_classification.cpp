@@ -178,7 +178,13 @@ ReliefClassification classify_relief(const SurfaceMesh& mesh, const SpotVertices
     throw InvalidInput(
         fmt::format("the region gap ({} r) must be finite and non-negative", options.region_gap));
   }
-  return ReliefClassifier(mesh, spots, options).run();
+  ClassificationOptions resolved = options;
+  if (resolved.texture.radius == 0) {  // one r for the training and the prediction alike
+    std::vector<Vertex> marked = spots.relief;
+    marked.insert(marked.end(), spots.background.begin(), spots.background.end());
+    resolved.texture.radius = default_texture_radius(mesh, marked);
+  }
+  return ReliefClassifier(mesh, spots, resolved).run();
 }
 
 }  // namespace reliefseg

@@ -264,7 +264,7 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
                             const std::optional<SpotVertices>& spots,
                             std::span<const Curve> contours, const ExtractionOptions& options) {
   ReliefExtraction result;
-  const SurfaceContext at(mesh);
+  const SurfaceContext at(mesh, contours);
   check_boundary_inputs(at, contours, options.boundary);
   if (options.method == ExtractionMethod::Classify) {
     if (!spots) throw InvalidInput("the classification approach needs training spots");

@@ -11,6 +11,7 @@
 #include "relief_detail.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
+#include "reliefseg/core/topology.h"
 #include "reliefseg/relief/contour_region.h"
 #include "reliefseg/texture/local_properties.h"
 #include "reliefseg/texture/texture_features.h"
@@ -32,7 +33,7 @@ SnakeCurve carried_to(const SurfaceMesh& mesh, SnakeCurve snake) {
 struct SmoothedSurface {
   SurfaceMesh mesh;
   SurfaceContext at{mesh};
-  VertexData<double> planarity;  ///< 1-ring planarity over its 99th percentile of |P|
+  VertexData<double> planarity;  ///< 1-ring planarity over its component's 99th percentile of |P|
   VertexData<double> step;       ///< -sign(P) P^2
 
   explicit SmoothedSurface(SurfaceMesh smoothed)
@@ -46,8 +47,18 @@ struct SmoothedSurface {
         continue;
       planarity[v] = reliefseg::planarity(mesh, at.normals, v, ring);
     }
-    detail::normalise_by_p99(planarity.raw());
-    for (Vertex v : mesh.vertices()) step[v] = detail::step_energy(planarity[v]);
+    // Each connected component over its own percentile: a distant part of the scan does not
+    // rescale the field under the contours.
+    const Components parts = connected_components(mesh);
+    std::vector<std::vector<double>> values(parts.count);
+    for (Vertex v : mesh.vertices()) values[parts.vertex_component[v]].push_back(planarity[v]);
+    for (std::vector<double>& part : values) detail::normalise_by_p99(part);
+    std::vector<std::size_t> taken(parts.count, 0);
+    for (Vertex v : mesh.vertices()) {
+      const Index c = parts.vertex_component[v];
+      planarity[v] = values[c][taken[c]++];
+      step[v] = detail::step_energy(planarity[v]);
+    }
   }
 };
 
@@ -71,7 +82,7 @@ class SmoothedTracer {
         options_(options),
         coarse_(coarse),
         radius_(options.texture_radius > 0 ? options.texture_radius
-                                           : default_texture_radius(at.mesh)) {}
+                                           : kDefaultRadiusEdges * at.edge) {}
 
   SmoothedBoundary run(std::span<const Curve> curves) {
     auto start = detail::Clock::now();

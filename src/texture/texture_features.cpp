@@ -317,8 +317,8 @@ std::vector<FeatureId> parse_features(std::string_view list) {
   return result;
 }
 
-double default_texture_radius(const SurfaceMesh& mesh) {
-  return 8 * mean_edge_length(mesh);
+double default_texture_radius(const SurfaceMesh& mesh, std::span<const Vertex> near) {
+  return kDefaultRadiusEdges * mean_edge_length(mesh, near);
 }
 
 FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOptions& options) {
@@ -336,7 +336,14 @@ FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOpti
   if (options.radius < 0 || !std::isfinite(options.radius)) {
     throw InvalidInput(fmt::format("radius must be positive, got {}", options.radius));
   }
-  const double radius = options.radius > 0 ? options.radius : default_texture_radius(mesh);
+  for (Vertex v : at) {
+    if (!v.is_valid() || v.idx() >= mesh.n_vertices()) {
+      throw InvalidInput(
+          fmt::format("vertex {} out of range (the mesh has {})", v.idx(), mesh.n_vertices()));
+    }
+  }
+  // The default from the edges of the parts holding the vertices asked for.
+  const double radius = options.radius > 0 ? options.radius : default_texture_radius(mesh, at);
   // The smallest ball's radius is r/4, and the balls compare squared distances.
   if (!(0.0625 * radius * radius > 0) || !std::isfinite(radius * radius)) {
     throw InvalidInput(
@@ -349,12 +356,6 @@ FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOpti
                           radius));
   }
   std::vector<Vertex> vertices(at.begin(), at.end());
-  for (Vertex v : vertices) {
-    if (!v.is_valid() || v.idx() >= mesh.n_vertices()) {
-      throw InvalidInput(
-          fmt::format("vertex {} out of range (the mesh has {})", v.idx(), mesh.n_vertices()));
-    }
-  }
   std::vector<FeatureId> features = options.features.empty() ? all_features() : options.features;
   const FeatureComputer computer(mesh, options, radius, features);
   return computer.run(std::move(features), std::move(vertices));

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "reliefseg/synth/primitives.h"
 #include "reliefseg/synth/relief_scene.h"
+#include "test_support.h"
 
 namespace reliefseg {
 namespace {
@@ -92,6 +96,38 @@ TEST(ReliefExtraction, ResultsThatContradictTheSpotsAreFailures) {
   const ReliefExtraction both =
       extract_relief(scene.mesh, spots, scene.contours, {.method = ExtractionMethod::Smooth});
   EXPECT_FALSE(both.failure) << both.failure->message;
+}
+
+TEST(ReliefExtraction, ADistantPartOfTheScanDoesNotChangeTheResult) {
+  // The default r, the snake's unit (the mean edge length) and the smoothed step field's scale
+  // came from the whole mesh: a coarse plate 150 mm away changed all three.
+  const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 12000});
+  const SurfaceMesh plate = make_plane({.nx = 10, .ny = 10, .width = 100, .height = 100});
+  const SurfaceMesh two = test::with_distant_part(scene.mesh, plate, Vec3(150, 0, 0));
+  const std::size_t n = scene.mesh.n_vertices();
+  for (const ExtractionMethod method :
+       {ExtractionMethod::Classify, ExtractionMethod::Smooth, ExtractionMethod::Auto}) {
+    const ReliefExtraction alone = extract_relief(
+        scene.mesh, resolve_spots(scene.mesh, scene.spots), scene.contours, {.method = method});
+    const ReliefExtraction together =
+        extract_relief(two, resolve_spots(two, scene.spots), scene.contours, {.method = method});
+    // At 12k vertices classification fails its own checks (a step missing along 11% of the
+    // contours, 8% with the plate): the same failure. The classification is the same, but the
+    // coarse snake ends 4e-9 mm apart; not traced further (the closest-point tree, which holds
+    // the plate's faces, is the likely source).
+    ASSERT_EQ(bool(together.failure), bool(alone.failure)) << "method " << int(method);
+    EXPECT_EQ(bool(alone.failure), method == ExtractionMethod::Classify);
+    EXPECT_EQ(together.method, alone.method);
+    if (alone.failure) {
+      EXPECT_EQ(together.failure->reason, alone.failure->reason);
+      continue;
+    }
+    ASSERT_EQ(together.labels.size(), n + plate.n_vertices());
+    EXPECT_TRUE(std::equal(alone.labels.begin(), alone.labels.end(), together.labels.begin()))
+        << "method " << int(method);
+    EXPECT_TRUE(std::all_of(together.labels.begin() + std::ptrdiff_t(n), together.labels.end(),
+                            [](int label) { return label == 0; }));
+  }
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "reliefseg/synth/primitives.h"
 #include "reliefseg/synth/relief_scene.h"
 #include "reliefseg/texture/neighbourhoods.h"
+#include "test_support.h"
 
 namespace reliefseg {
 namespace {
@@ -117,29 +118,23 @@ TEST(TextureFeatures, InvariantToMotionAndToScaleWithTheRadius) {
 }
 
 TEST(TextureFeatures, APartNotConnectedToAVertexDoesNotChangeItsFeatures) {
-  // The bins and the co-occurrence direction came from the whole mesh: a copy of the bird
-  // 150 mm away turned the diagonal and changed 36 of the 81 features of the original.
+  // The bins, the co-occurrence direction and the default r came from the whole mesh: a copy
+  // of the bird 150 mm away turned the diagonal and changed 36 of the 81 features of the
+  // original; a coarse plate beside it changes the mean edge length, and with it r.
   const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 3000});
-  const double r = 8 * scene.mean_edge_length;
-  std::vector<Vec3> points;
-  std::vector<std::array<Index, 3>> triangles;
-  const Index n = Index(scene.mesh.n_vertices());
-  for (const Vec3& offset : {Vec3(0, 0, 0), Vec3(150, 0, 0)}) {
-    for (Vertex v : scene.mesh.vertices()) points.push_back(scene.mesh.position(v) + offset);
-  }
-  for (const Index shift : {Index(0), n}) {
-    for (Face f : scene.mesh.faces()) {
-      const auto corners = scene.mesh.face_vertices(f);
-      triangles.push_back(
-          {corners[0].idx() + shift, corners[1].idx() + shift, corners[2].idx() + shift});
-    }
-  }
-  const SurfaceMesh two = make_mesh(points, triangles);
-  const FeatureMatrix alone = texture_features(scene.mesh, {.radius = r});
-  const FeatureMatrix together = texture_features(two, {.radius = r});
-  for (int c = 0; c < kFeatureCount; ++c) {
-    for (Index v = 0; v < n; ++v) {
-      ASSERT_EQ(together.values(v, c), alone.values(v, c)) << FeatureId::from_index(c).name();
+  const SurfaceMesh plate = make_plane({.nx = 10, .ny = 10, .width = 100, .height = 100});
+  std::vector<Vertex> original;
+  for (Vertex v : scene.mesh.vertices()) original.push_back(v);
+  const FeatureMatrix alone = texture_features(scene.mesh, {}, original);
+  for (const SurfaceMesh* part : {&scene.mesh, &plate}) {
+    const SurfaceMesh two = test::with_distant_part(scene.mesh, *part, Vec3(150, 0, 0));
+    const FeatureMatrix together = texture_features(two, {}, original);
+    EXPECT_EQ(together.radius, alone.radius);
+    for (int c = 0; c < kFeatureCount; ++c) {
+      for (std::size_t v = 0; v < original.size(); ++v) {
+        ASSERT_EQ(together.values(Eigen::Index(v), c), alone.values(Eigen::Index(v), c))
+            << FeatureId::from_index(c).name();
+      }
     }
   }
 }

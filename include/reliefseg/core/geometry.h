@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <span>
 #include <string_view>
 
 #include "reliefseg/core/surface_mesh.h"
@@ -34,6 +35,9 @@ void check_edge_lengths(const SurfaceMesh& mesh, const EdgeData<double>& lengths
                         std::string_view who);
 /// Mean Euclidean edge length; 0 for a mesh without edges.
 double mean_edge_length(const SurfaceMesh& mesh);
+/// The same over the connected components holding a vertex of `near` (every edge when `near`
+/// is empty): the scale of the part a job works on, whatever else the scan holds.
+double mean_edge_length(const SurfaceMesh& mesh, std::span<const Vertex> near);
 /// Axis-aligned bounding box of the vertices (empty for a mesh without vertices).
 Eigen::AlignedBox3d bounding_box(const SurfaceMesh& mesh);
 

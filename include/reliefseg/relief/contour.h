@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "reliefseg/core/annotations.h"
 #include "reliefseg/core/closest_point.h"
 #include "reliefseg/snake/snake_evolution.h"
 
@@ -22,14 +23,17 @@ std::vector<SnakeCurve> curves_of(std::span<const Contour> contours);
 
 /// The surface the contour phases work on, with what every phase queries of it: the mesh, its
 /// closest-point query, its angle-weighted vertex normals, its mean edge length and extent.
+/// The edge length, the unit of every phase's steps and default radii, is that of the
+/// connected components the `contours` lie on (of the whole mesh without contours), so that a
+/// distant part of the scan does not change the result.
 /// Holds a reference to the mesh. \throw InvalidInput if the mesh has no faces.
 struct SurfaceContext {
-  explicit SurfaceContext(const SurfaceMesh& mesh);
+  explicit SurfaceContext(const SurfaceMesh& mesh, std::span<const Curve> contours = {});
 
   const SurfaceMesh& mesh;
   ClosestPointQuery surface;
   VertexData<Vec3> normals;
-  double edge;    ///< mean edge length
+  double edge;    ///< mean edge length of the contours' components
   double extent;  ///< the diagonal of the mesh's bounding box
 };
 

@@ -36,7 +36,8 @@ enum class RegionFilter {
 inline constexpr std::size_t kMinClassVertices = 10;
 
 struct ClassificationOptions {
-  /// Radius, bins and balls of the features; the classifier chooses features and vertices.
+  /// Radius, bins and balls of the features (radius 0: kDefaultRadiusEdges mean edge lengths
+  /// of the parts of the mesh the spots lie on); the classifier chooses features and vertices.
   TextureFeatureOptions texture;
   FeatureStrategy strategy = FeatureStrategy::Sffs;
   SvmTuning tuning = SvmTuning::Defaults;

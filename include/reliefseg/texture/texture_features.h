@@ -54,8 +54,11 @@ struct TextureFeatureOptions {
   std::vector<FeatureId> features;  ///< empty = all 81
 };
 
-/// The texture radius r where none is given: 8 mean edge lengths.
-double default_texture_radius(const SurfaceMesh& mesh);
+/// The texture radius r where none is given, in mean edge lengths.
+inline constexpr double kDefaultRadiusEdges = 8;
+/// kDefaultRadiusEdges mean edge lengths of the connected components holding `near` (of the
+/// whole mesh when `near` is empty: core/geometry.h mean_edge_length).
+double default_texture_radius(const SurfaceMesh& mesh, std::span<const Vertex> near = {});
 
 /// Values of the requested features at the requested vertices.
 struct FeatureMatrix {
@@ -70,8 +73,10 @@ struct FeatureMatrix {
 /// second-order statistics of the co-occurrence of each ball vertex's bin with its partner's
 /// (the 1-ring neighbour nearest to a displacement d along the bounding-box diagonal, |d| =
 /// mean edge length), as probabilities. Property values are binned linearly between their 1st
-/// and 99th percentiles over the mesh (values outside fall in the end bins). One ball traversal
-/// per vertex serves all three radii; vertices run in parallel (OpenMP).
+/// and 99th percentiles (values outside fall in the end bins). The bins, d and the default
+/// radius are those of each vertex's connected component (the paper's model is one), so that a
+/// distant part of the scan changes no vertex's features. One ball traversal per vertex serves
+/// all three radii; vertices run in parallel (OpenMP).
 /// \throw InvalidInput for a mesh without faces, a non-positive radius or bin count, or a vertex
 ///        out of range.
 FeatureMatrix texture_features(const SurfaceMesh& mesh, const TextureFeatureOptions& options,
