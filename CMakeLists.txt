@@ -120,6 +120,7 @@ reliefseg_module(relief USES reliefseg_texture reliefseg_learn reliefseg_snake S
   src/relief/relief_classification.cpp
   src/relief/feature_kappa_table.cpp
   src/relief/marked_regions.cpp
+  src/relief/texture_period.cpp
   src/relief/contour.cpp
   src/relief/contour_region.cpp
   src/relief/relief_height.cpp

@@ -72,6 +72,7 @@ void register_classify(CLI::App& app, const GlobalOptions& global) {
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     write_outputs(*c, built, r, report(*c, r, built.mesh.n_vertices(), total));
+    for (const std::string& problem : classification_problems(r)) spdlog::warn("{}", problem);
     std::string names;
     for (const FeatureId& id : r.features) names += (names.empty() ? "" : ",") + id.name();
     spdlog::info(

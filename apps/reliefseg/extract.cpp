@@ -57,6 +57,9 @@ nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const Re
         "one open contour and no training spots: the relief is taken to run from it to the "
         "mesh's border; a band needs a contour along each edge, and spots would check the side");
   }
+  if (x.classification) {
+    for (const std::string& p : classification_problems(*x.classification)) problems.push_back(p);
+  }
   for (std::size_t i = 0; i < b.optimisation_reports.size(); ++i) {
     if (!b.coarse_reports[i].converged || !b.optimisation_reports[i].converged) {
       problems.push_back(fmt::format("contour {} did not converge", i));

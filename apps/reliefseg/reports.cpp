@@ -1,5 +1,7 @@
 #include "reports.h"
 
+#include <fmt/format.h>
+
 #include "enum_names.h"
 
 namespace reliefseg {
@@ -24,6 +26,15 @@ void to_json(nlohmann::json& j, const EvolutionReport& r) {
 
 namespace cli {
 
+std::vector<std::string> classification_problems(const ReliefClassification& r) {
+  const double period = r.texture_period.period;
+  if (!(period > 0) || r.radius >= 0.5 * period) return {};
+  return {fmt::format(
+      "r = {:.3g} is under half the texture period estimated on the background spots ({:.3g}): "
+      "the features see only part of the texture's pattern (-r sets r)",
+      r.radius, period)};
+}
+
 nlohmann::json classification_json(const ReliefClassification& r,
                                    const ClassificationOptions& options) {
   nlohmann::json trace = nlohmann::json::array();
@@ -37,6 +48,13 @@ nlohmann::json classification_json(const ReliefClassification& r,
   nlohmann::json json = {
       {"relief_vertices", std::count(r.labels.begin(), r.labels.end(), 1)},
       {"radius", r.radius},
+      {"texture_period",
+       {{"period", r.texture_period.period},
+        {"lag", r.texture_period.lag},
+        {"peaked", r.texture_period.peaked},
+        {"spots", r.texture_period.spots},
+        {"pairs", r.texture_period.pairs}}},
+      {"problems", classification_problems(r)},
       {"balls", options.texture.neighbourhood},
       {"selection", options.strategy},
       {"features", r.features},

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "reliefseg/core/io.h"
@@ -23,6 +24,12 @@ namespace cli {
 /// training vertices and the seconds per stage.
 nlohmann::json classification_json(const ReliefClassification& r,
                                    const ClassificationOptions& options);
+
+/// What a classification's own figures say against it: an r under half the texture period
+/// estimated on the background spots (the balls see part of the texture's pattern; the
+/// default r of 8 edges is 0.42 of the scenes' 4 mm period at 230k vertices, where
+/// classification fails). In classification.json's `problems` and extract's.
+std::vector<std::string> classification_problems(const ReliefClassification& r);
 
 /// Per-vertex colours of 0/1 relief labels: orange relief, grey background.
 std::vector<Rgb> relief_colours(std::span<const int> labels);

@@ -11,6 +11,7 @@
 #include "reliefseg/learn/cross_validation.h"
 #include "reliefseg/learn/svm_grid_search.h"
 #include "reliefseg/relief/marked_regions.h"
+#include "reliefseg/relief/texture_period.h"
 #include "training_samples.h"
 
 namespace reliefseg {
@@ -179,12 +180,15 @@ ReliefClassification classify_relief(const SurfaceMesh& mesh, const SpotVertices
         fmt::format("the region gap ({} r) must be finite and non-negative", options.region_gap));
   }
   ClassificationOptions resolved = options;
+  const TexturePeriod period = estimate_texture_period(mesh, spots.background);
   if (resolved.texture.radius == 0) {  // one r for the training and the prediction alike
     std::vector<Vertex> marked = spots.relief;
     marked.insert(marked.end(), spots.background.begin(), spots.background.end());
     resolved.texture.radius = default_texture_radius(mesh, marked);
   }
-  return ReliefClassifier(mesh, spots, resolved).run();
+  ReliefClassification result = ReliefClassifier(mesh, spots, resolved).run();
+  result.texture_period = period;
+  return result;
 }
 
 }  // namespace reliefseg

@@ -323,6 +323,7 @@ TEST_F(Cli, ClassifyWritesLabelsColoursAndAReport) {
   EXPECT_GT(report["kappa"]["training"].get<double>(), 0.9);
   EXPECT_GT(report["kappa"]["cross_validation"].get<double>(), 0.9);
   EXPECT_DOUBLE_EQ(report["svm"]["c"].get<double>(), 1.0);
+  EXPECT_TRUE(report["problems"].empty()) << report["problems"];
   for (const char* stage :
        {"training_features", "selection", "training", "mesh_features", "prediction", "total"}) {
     EXPECT_TRUE(report["seconds"].contains(stage)) << stage;
@@ -336,6 +337,22 @@ TEST_F(Cli, ClassifyWritesLabelsColoursAndAReport) {
   ASSERT_EQ(score.code, 0) << score.err;
   EXPECT_EQ(run("info " + quoted(out / "classification.ply")).code, 0);
   EXPECT_TRUE(fs::exists(out / "decision_values.npy"));
+}
+
+TEST_F(Cli, ClassifyReportsARadiusUnderHalfTheTexturePeriod) {
+  const fs::path scene = dir_ / "bird";
+  ASSERT_EQ(run("-q synth bird-dimples -o " + quoted(scene)).code, 0);  // 60k, period 4 mm
+  const fs::path out = dir_ / "out";
+  const CliRun r = run("classify " + quoted(scene / "mesh.ply") + " --spots " +
+                       quoted(scene / "spots.json") + " -r 1.75 -o " + quoted(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto report = nlohmann::json::parse(slurp(out / "classification.json"));
+  EXPECT_NEAR(report["texture_period"]["period"].get<double>(), 4.0, 0.6);
+  EXPECT_TRUE(report["texture_period"]["peaked"].get<bool>());
+  ASSERT_EQ(report["problems"].size(), 1u);
+  EXPECT_NE(report["problems"][0].get<std::string>().find("under half the texture period"),
+            std::string::npos);
+  EXPECT_NE(r.err.find("under half the texture period"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, ClassifyRefusesUnusableSpotsWithoutWritingAnything) {

@@ -10,6 +10,7 @@
 #include "reliefseg/learn/confusion_matrix.h"
 #include "reliefseg/learn/feature_selection.h"
 #include "reliefseg/learn/svm_classifier.h"
+#include "reliefseg/relief/texture_period.h"
 #include "reliefseg/texture/texture_features.h"
 
 namespace reliefseg {
@@ -81,7 +82,11 @@ struct ReliefClassification {
   std::vector<double> feature_kappas;
   SvmParameters svm;  ///< gamma resolved
   int support_vectors = 0;
-  double radius = 0;              ///< the r of the features
+  double radius = 0;  ///< the r of the features
+  /// Estimated on the background spots: the default r does not follow it yet (8 edges are
+  /// 0.85 of the scenes' 4 mm period at 60k vertices, 0.42 at 230k), but a report can say
+  /// when r is far below it.
+  TexturePeriod texture_period;
   std::size_t spot_vertices = 0;  ///< the spots' vertices; relief + background samples train
   std::size_t relief_samples = 0, background_samples = 0, search_samples = 0;
   ConfusionMatrix training_confusion;  ///< the final SVM on its own training vertices

@@ -1,0 +1,176 @@
+#include "reliefseg/relief/texture_period.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+
+namespace reliefseg {
+
+namespace {
+
+constexpr std::size_t kMinSpotVertices = 30;
+constexpr int kBins = 128;              ///< over the largest pair distance
+constexpr double kUsable = 0.8;         ///< of it: beyond, few pairs and only across the spot
+constexpr std::size_t kMinPairs = 20;   ///< in a bin that counts
+constexpr int kSmooth = 2;              ///< bins each side in the moving average
+constexpr int kPeakHalfWidth = 4;       ///< bins each side a maximum must top
+constexpr double kDip = 0.85;           ///< a maximum is real if S falls below this after it
+constexpr double kPlateau = 0.9;        ///< of the largest S: the stochastic texture's lag
+constexpr double kLagPerPeriod = 0.61;  ///< first minimum of J0(2 pi d / P): d = 3.83 / 2 pi P
+/// The shortest lag, in mean edge lengths: a period needs about 4 edges to be sampled, and
+/// below it the scanner noise and the sampling make S wiggle.
+constexpr double kMinLagEdges = 2;
+
+/// The connected groups of `marked` vertices (through mesh edges between them).
+std::vector<std::vector<Vertex>> groups_of(const SurfaceMesh& mesh,
+                                           std::span<const Vertex> marked) {
+  std::vector<char> state(mesh.n_vertices(), 0);  // 1 marked, 2 grouped
+  for (Vertex v : marked) {
+    if (!v.is_valid() || v.idx() >= mesh.n_vertices()) {
+      throw InvalidInput(fmt::format("background spot vertex {} out of range (the mesh has {})",
+                                     v.idx(), mesh.n_vertices()));
+    }
+    state[v.idx()] = 1;
+  }
+  std::vector<std::vector<Vertex>> groups;
+  for (Vertex seed : marked) {
+    if (state[seed.idx()] != 1) continue;
+    std::vector<Vertex>& group = groups.emplace_back();
+    state[seed.idx()] = 2;
+    group.push_back(seed);
+    for (std::size_t i = 0; i < group.size(); ++i) {
+      for (Halfedge h : mesh.outgoing_halfedges(group[i])) {
+        const Vertex w = mesh.to_vertex(h);
+        if (state[w.idx()] != 1) continue;
+        state[w.idx()] = 2;
+        group.push_back(w);
+      }
+    }
+  }
+  return groups;
+}
+
+/// A sample of a spot's vertices: in-plane coordinates and heights over its quadric.
+struct SpotSample {
+  std::vector<Eigen::Vector2d> xy;
+  std::vector<double> z;
+};
+
+SpotSample sample_spot(const SurfaceMesh& mesh, const std::vector<Vertex>& spot,
+                       std::size_t samples, std::mt19937_64& random) {
+  const auto n = Eigen::Index(spot.size());
+  Eigen::MatrixX3d p(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) p.row(i) = mesh.position(spot[std::size_t(i)]).transpose();
+  const Eigen::RowVector3d centre = p.colwise().mean();
+  p.rowwise() -= centre;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(p.transpose() * p);
+  const Eigen::MatrixX3d local = p * pca.eigenvectors();  // columns: normal, then in-plane
+  Eigen::MatrixXd a(n, 6);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double x = local(i, 1), y = local(i, 2);
+    a.row(i) << 1, x, y, x * x, x * y, y * y;
+  }
+  const Eigen::VectorXd w = local.col(0);
+  const Eigen::VectorXd residual = w - a * a.colPivHouseholderQr().solve(w);
+  std::vector<Eigen::Index> order(spot.size());
+  std::iota(order.begin(), order.end(), Eigen::Index(0));
+  std::shuffle(order.begin(), order.end(), random);
+  order.resize(std::min(order.size(), samples));
+  SpotSample s;
+  for (Eigen::Index i : order) {
+    s.xy.emplace_back(local(i, 1), local(i, 2));
+    s.z.push_back(residual(i));
+  }
+  return s;
+}
+
+}  // namespace
+
+TexturePeriod estimate_texture_period(const SurfaceMesh& mesh, std::span<const Vertex> background,
+                                      const TexturePeriodOptions& options) {
+  if (options.samples_per_spot < 2) {
+    throw InvalidInput("the texture period needs at least 2 samples per spot");
+  }
+  TexturePeriod result;
+  std::mt19937_64 random(options.seed);
+  std::vector<SpotSample> spots;
+  for (const std::vector<Vertex>& group : groups_of(mesh, background)) {
+    if (group.size() < kMinSpotVertices) continue;
+    spots.push_back(sample_spot(mesh, group, options.samples_per_spot, random));
+  }
+  result.spots = spots.size();
+  for (const SpotSample& s : spots) {
+    for (std::size_t i = 0; i < s.xy.size(); ++i) {
+      for (std::size_t j = i + 1; j < s.xy.size(); ++j) {
+        result.spot_diameter = std::max(result.spot_diameter, (s.xy[i] - s.xy[j]).norm());
+      }
+    }
+  }
+  if (!(result.spot_diameter > 0)) return result;
+  // S(d) in kBins bins of the largest distance, none narrower than a quarter edge.
+  const double edge = mean_edge_length(mesh, background);
+  const double width = std::max(result.spot_diameter / kBins, edge / 4);
+  std::vector<double> sum(kBins, 0);
+  std::vector<std::size_t> count(kBins, 0);
+  for (const SpotSample& s : spots) {
+    for (std::size_t i = 0; i < s.xy.size(); ++i) {
+      for (std::size_t j = i + 1; j < s.xy.size(); ++j) {
+        const int bin = std::min(kBins - 1, int((s.xy[i] - s.xy[j]).norm() / width));
+        const double dz = s.z[i] - s.z[j];
+        sum[std::size_t(bin)] += dz * dz;
+        ++count[std::size_t(bin)];
+        ++result.pairs;
+      }
+    }
+  }
+  const int usable = std::min(kBins, int(kUsable * result.spot_diameter / width));
+  const int first = int(kMinLagEdges * edge / width);
+  if (usable < first + 2) return result;                // spots too small to show a lag of 2 edges
+  std::vector<double> smooth(std::size_t(usable), -1);  // -1: too few pairs
+  for (int b = 0; b < usable; ++b) {
+    double total = 0;
+    std::size_t pairs = 0;
+    for (int k = std::max(0, b - kSmooth); k <= std::min(usable - 1, b + kSmooth); ++k) {
+      total += sum[std::size_t(k)];
+      pairs += count[std::size_t(k)];
+    }
+    if (pairs >= kMinPairs) smooth[std::size_t(b)] = total / double(pairs);
+  }
+  const auto at = [&](int b) { return smooth[std::size_t(b)]; };
+  // The first maximum that tops its neighbourhood and that S dips below kDip of after.
+  for (int b = first; b < usable - 1 && !result.peaked; ++b) {
+    if (at(b) <= 0) continue;
+    bool top = true;
+    for (int k = std::max(0, b - kPeakHalfWidth); k <= std::min(usable - 1, b + kPeakHalfWidth);
+         ++k) {
+      top = top && at(k) <= at(b);
+    }
+    if (!top) continue;
+    for (int k = b + 1; k < usable && at(k) <= at(b); ++k) {
+      if (at(k) >= 0 && at(k) < kDip * at(b)) {
+        result.peaked = true;
+        result.lag = (b + 0.5) * width;
+        break;
+      }
+    }
+  }
+  if (!result.peaked) {
+    const double largest = *std::max_element(smooth.begin(), smooth.end());
+    if (!(largest > 0)) return result;
+    int b = first;
+    while (b < usable - 1 && at(b) < kPlateau * largest) ++b;
+    result.lag = (b + 0.5) * width;
+  }
+  result.period = result.lag / kLagPerPeriod;
+  return result;
+}
+
+}  // namespace reliefseg
