@@ -33,8 +33,7 @@ void add_texture_options(CLI::App& command, TextureFeatureOptions& options) {
       .add_option(
           "-r,--radius", options.radius,
           "largest ball radius r (default 8 x the mean edge length of the parts of the mesh "
-          "the contours or spots lie on; the classifier's at least the texture period "
-          "estimated on the background spots)")
+          "the vertices, spots or contours lie on)")
       ->check(finite_number(false));
   command.add_option("--balls", options.neighbourhood, "geodesic or euclidean balls")
       ->transform(one_of<Neighbourhood>())
