@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "reliefseg/core/errors.h"
@@ -107,29 +108,28 @@ TexturePeriod estimate_texture_period(const SurfaceMesh& mesh, std::span<const V
     spots.push_back(sample_spot(mesh, group, options.samples_per_spot, random));
   }
   result.spots = spots.size();
+  // Every pair's in-plane distance and squared height difference, then S(d) in kBins bins of
+  // the largest distance, none narrower than a quarter edge.
+  std::vector<std::pair<double, double>> pairs;
   for (const SpotSample& s : spots) {
     for (std::size_t i = 0; i < s.xy.size(); ++i) {
       for (std::size_t j = i + 1; j < s.xy.size(); ++j) {
-        result.spot_diameter = std::max(result.spot_diameter, (s.xy[i] - s.xy[j]).norm());
+        const double d = (s.xy[i] - s.xy[j]).norm(), dz = s.z[i] - s.z[j];
+        pairs.emplace_back(d, dz * dz);
+        result.spot_diameter = std::max(result.spot_diameter, d);
       }
     }
   }
+  result.pairs = pairs.size();
   if (!(result.spot_diameter > 0)) return result;
-  // S(d) in kBins bins of the largest distance, none narrower than a quarter edge.
   const double edge = mean_edge_length(mesh, background);
   const double width = std::max(result.spot_diameter / kBins, edge / 4);
   std::vector<double> sum(kBins, 0);
   std::vector<std::size_t> count(kBins, 0);
-  for (const SpotSample& s : spots) {
-    for (std::size_t i = 0; i < s.xy.size(); ++i) {
-      for (std::size_t j = i + 1; j < s.xy.size(); ++j) {
-        const int bin = std::min(kBins - 1, int((s.xy[i] - s.xy[j]).norm() / width));
-        const double dz = s.z[i] - s.z[j];
-        sum[std::size_t(bin)] += dz * dz;
-        ++count[std::size_t(bin)];
-        ++result.pairs;
-      }
-    }
+  for (const auto& [d, square] : pairs) {
+    const auto bin = std::size_t(std::min(kBins - 1, int(d / width)));
+    sum[bin] += square;
+    ++count[bin];
   }
   const int usable = std::min(kBins, int(kUsable * result.spot_diameter / width));
   const int first = int(kMinLagEdges * edge / width);

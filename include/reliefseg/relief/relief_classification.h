@@ -83,9 +83,8 @@ struct ReliefClassification {
   SvmParameters svm;  ///< gamma resolved
   int support_vectors = 0;
   double radius = 0;  ///< the r of the features
-  /// Estimated on the background spots: the default r does not follow it yet (8 edges are
-  /// 0.85 of the scenes' 4 mm period at 60k vertices, 0.42 at 230k), but a report can say
-  /// when r is far below it.
+  /// Estimated on the background spots, for the reports to say when r is far below it; the
+  /// default r does not follow it (docs/classification.md says why).
   TexturePeriod texture_period;
   std::size_t spot_vertices = 0;  ///< the spots' vertices; relief + background samples train
   std::size_t relief_samples = 0, background_samples = 0, search_samples = 0;

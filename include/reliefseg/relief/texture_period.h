@@ -31,7 +31,9 @@ struct TexturePeriod {
 /// isotropic average of a periodic correlation, J0(2 pi d / P), has its first minimum); a
 /// stochastic one rises to a plateau at about its correlation length, taken where S first
 /// reaches 90% of its largest value, over the same 0.61. The measure needs spots wider than
-/// that lag; it does not depend on the mesh's resolution above about 4 vertices a period.
+/// that lag and about 4 vertices a period; each spot's pairs come from a random sample of
+/// its vertices, and another sample moved one random scene's estimate from 6.1 to 7.8 mm
+/// (docs/classification.md has its accuracy on held-out scenes).
 /// Spots of fewer than 30 vertices are skipped; no spot left gives period 0.
 TexturePeriod estimate_texture_period(const SurfaceMesh& mesh, std::span<const Vertex> background,
                                       const TexturePeriodOptions& options = {});
