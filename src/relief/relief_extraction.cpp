@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "relief_detail.h"
+#include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/topology.h"
 #include "reliefseg/relief/contour_region.h"
@@ -199,13 +200,26 @@ constexpr double kLeftOutDepth = 1.5;
 
 /// Relief the (marked) classification found that the final region leaves out: at least
 /// disc_vertices classified relief more than kLeftOutDepth r outside the final contours, most
-/// often a lobe the snake did not follow past a narrow neck.
+/// often a lobe the snake did not follow past a narrow neck. Vertices within r of the mesh's
+/// border do not count: their balls are cut by the border, so their features describe half a
+/// neighbourhood, unlike any training spot's (on band-grooves at 60k vertices, 960 of the 981
+/// vertices classified relief outside the band lay there).
 std::optional<Failure> check_left_out(const SurfaceContext& at, const ReliefExtraction& result,
                                       const Region& region) {
   const ReliefClassification& c = *result.classification;
+  std::vector<Vertex> border;
+  for (Vertex v : at.mesh.vertices()) {
+    if (at.mesh.is_boundary(v)) border.push_back(v);
+  }
+  std::vector<char> cut_ball(at.mesh.n_vertices(), 0);
+  BoundedDijkstra from_border(at.mesh);
+  for (const Reached& near : from_border.run(border, c.radius)) {
+    cut_ball[near.vertex.idx()] = 1;
+  }
   std::size_t left_out = 0;
   for (Vertex v : at.mesh.vertices()) {
-    left_out += c.labels[v.idx()] && region.distance[v] < -kLeftOutDepth * c.radius;
+    left_out +=
+        c.labels[v.idx()] && !cut_ball[v.idx()] && region.distance[v] < -kLeftOutDepth * c.radius;
   }
   if (left_out < disc_vertices(at, c.radius)) return std::nullopt;
   return Failure{FailureReason::ReliefLeftOut,

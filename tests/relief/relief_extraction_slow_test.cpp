@@ -10,6 +10,7 @@
 #include "reliefseg/eval/label_scores.h"
 #include "reliefseg/relief/relief_extraction.h"
 #include "reliefseg/synth/random_scene.h"
+#include "reliefseg/synth/relief_scene.h"
 
 namespace reliefseg {
 namespace {
@@ -53,6 +54,19 @@ TEST_P(RandomScenes, EachMethodReachesItsFloorOrFails) {
                 int(e.method), kappa);
     EXPECT_GE(kappa, *e.kappa);
   }
+}
+
+TEST(ReliefExtraction, ClassifiedReliefAtTheMeshBorderIsNotLeftOut) {
+  // band-grooves at 60k vertices: the classifier takes background within r of the plaque's
+  // left and right borders for relief (balls cut by the border); 960 of the 981 vertices that
+  // made the left-out check refuse the result lay there.
+  const ReliefScene scene = make_scene(find_scene("band-grooves"), {.vertices = 60000});
+  const ReliefExtraction x = extract_relief(scene.mesh, resolve_spots(scene.mesh, scene.spots),
+                                            scene.contours, {.method = ExtractionMethod::Classify});
+  ASSERT_FALSE(x.failure) << x.failure->message;
+  const double kappa =
+      score_labels(std::vector<int>(scene.labels.begin(), scene.labels.end()), x.labels).kappa;
+  EXPECT_GE(kappa, 0.97);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, RandomScenes, ::testing::Values(1, 2, 4, 13),
