@@ -13,8 +13,14 @@ option(RELIEFSEG_TESTS "Build the tests" ON)
 option(RELIEFSEG_SLOW_TESTS "Build the end-to-end tests labelled slow (with RELIEFSEG_TESTS)" ON)
 option(RELIEFSEG_BENCH "Build the benchmarks" OFF)
 option(RELIEFSEG_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(RELIEFSEG_PYTHON "Build the Python module (pybind11, numpy)" ON)
 option(RELIEFSEG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 set(RELIEFSEG_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Shared test meshes")
+
+if(RELIEFSEG_PYTHON)
+  # The module links the static libraries, so they are position-independent.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
@@ -170,10 +176,14 @@ add_library(reliefseg INTERFACE)
 target_link_libraries(reliefseg INTERFACE reliefseg_core reliefseg_texture reliefseg_learn
   reliefseg_snake reliefseg_relief reliefseg_parts reliefseg_eval reliefseg_synth)
 
+# The JSON reports of the library's results, the CLI's and the Python module's.
+add_library(reliefseg_reports STATIC apps/reliefseg/reports.cpp)
+target_link_libraries(reliefseg_reports PUBLIC reliefseg nlohmann_json::nlohmann_json)
+target_compile_options(reliefseg_reports PRIVATE ${RELIEFSEG_WARNINGS})
+
 add_executable(reliefseg_cli
   apps/reliefseg/main.cpp
   apps/reliefseg/cli.cpp
-  apps/reliefseg/reports.cpp
   apps/reliefseg/info.cpp
   apps/reliefseg/convert.cpp
   apps/reliefseg/synth.cpp
@@ -187,7 +197,7 @@ add_executable(reliefseg_cli
   apps/reliefseg/score_parts.cpp
 )
 set_target_properties(reliefseg_cli PROPERTIES OUTPUT_NAME reliefseg)
-target_link_libraries(reliefseg_cli PRIVATE reliefseg spdlog::spdlog nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(reliefseg_cli PRIVATE reliefseg reliefseg_reports spdlog::spdlog nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(reliefseg_cli PRIVATE ${RELIEFSEG_WARNINGS})
 # Every subcommand's source compiled CLI11's inline definitions (header-only, used in each) at
 # -O3 again: the CLI is one unity translation unit per 7 sources.
@@ -201,6 +211,9 @@ endif()
 if(RELIEFSEG_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(RELIEFSEG_PYTHON)
+  add_subdirectory(python)
 endif()
 if(RELIEFSEG_BENCH)
   add_subdirectory(bench)

@@ -2,6 +2,9 @@
 JOBS ?= $(shell nproc)
 DATA ?= $(abspath ../shared/data)
 FUZZ_SECONDS ?= 30
+# Debian's Python, which the setup's python3-* packages serve (a python3 earlier on PATH, such as
+# pyenv's, has no numpy).
+PYTHON ?= /usr/bin/python3
 CMAKE_FLAGS = -G Ninja -DRELIEFSEG_DATA_DIR=$(DATA)
 
 .PHONY: setup build demo test test-sanitize fuzz bench accuracy format format-check clean
@@ -12,7 +15,8 @@ setup:
 # The Release build compiles the benchmarks too, so that no change leaves them behind (CI
 # builds this; `make bench` runs them).
 build: setup
-	@cmake -S . -B build/release $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON >/dev/null
+	@cmake -S . -B build/release $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON \
+	  -DPython_EXECUTABLE=$(PYTHON) >/dev/null
 	@cmake --build build/release -j $(JOBS)
 
 demo: build
@@ -27,7 +31,7 @@ test: build
 # target is built in unity translation units, as in Release (CMakeLists.txt).
 test-sanitize: setup
 	@cmake -S . -B build/sanitize $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-	  -DRELIEFSEG_SANITIZE=ON -DRELIEFSEG_SLOW_TESTS=OFF >/dev/null
+	  -DRELIEFSEG_SANITIZE=ON -DRELIEFSEG_SLOW_TESTS=OFF -DRELIEFSEG_PYTHON=OFF >/dev/null
 	@cmake --build build/sanitize -j $(JOBS)
 	@ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir build/sanitize --output-on-failure -j $(JOBS)
@@ -36,7 +40,7 @@ test-sanitize: setup
 # spots, contours, labels) FUZZ_SECONDS.
 fuzz: setup
 	@cmake -S . -B build/fuzz $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCMAKE_CXX_COMPILER=clang++ -DRELIEFSEG_FUZZ=ON -DRELIEFSEG_TESTS=OFF >/dev/null
+	  -DCMAKE_CXX_COMPILER=clang++ -DRELIEFSEG_FUZZ=ON -DRELIEFSEG_TESTS=OFF -DRELIEFSEG_PYTHON=OFF >/dev/null
 	@cmake --build build/fuzz -j $(JOBS) --target fuzz_off fuzz_obj fuzz_ply fuzz_stl \
 	  fuzz_spots fuzz_curves fuzz_labels
 	@scripts/fuzz build/fuzz $(FUZZ_SECONDS)
@@ -45,7 +49,8 @@ fuzz: setup
 # partition (with CGAL's shape-diameter segmentation beside them), then the CLI's timings.
 bench:
 	@scripts/setup --bench
-	@cmake -S . -B build/bench $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON -DRELIEFSEG_TESTS=OFF >/dev/null
+	@cmake -S . -B build/bench $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON -DRELIEFSEG_TESTS=OFF \
+	  -DPython_EXECUTABLE=$(PYTHON) >/dev/null
 	@cmake --build build/bench -j $(JOBS)
 	@build/bench/bench/reliefseg_bench
 	@build/bench/bench/reliefseg_remesh_vs_cgal $(DATA)

@@ -31,94 +31,6 @@ nlohmann::json curves_json(std::span<const Contour> contours) {
   return curves;
 }
 
-nlohmann::json smoothing_json(const ExtractCommand& c, const SmoothedBoundary& s) {
-  return {{"scheme", name_of(c.options.smoothed.scheme)},
-          {"iterations", s.smoothing_iterations},
-          {"step_support", s.step_support},
-          {"step_height", s.step.height},
-          {"texture_height", s.step.texture},
-          {"smoothed_phase", nlohmann::json(s.boundary.coarse_reports)},
-          {"failure", s.failure ? s.failure->message : ""},
-          {"seconds", {{"smoothing", s.smoothing_seconds}}}};
-}
-
-nlohmann::json report(const ExtractCommand& c, const SurfaceMesh& mesh, const ReliefExtraction& x,
-                      double total) {
-  const ReliefBoundary& b = x.boundary;
-  nlohmann::json problems = nlohmann::json::array();
-  if (!x.failure && x.relief_components != x.expected_components) {
-    problems.push_back(fmt::format("the relief region has {} connected parts, {} expected",
-                                   x.relief_components, x.expected_components));
-  }
-  // Nothing checks which side of a lone open contour the relief lies on but the spots: across
-  // a band, the other side holds the band and the background beyond its far edge.
-  if (!x.failure && c.spots.empty() && b.final.size() == 1 && !b.final[0].curve.closed) {
-    problems.push_back(
-        "one open contour and no training spots: the relief is taken to run from it to the "
-        "mesh's border; a band needs a contour along each edge, and spots would check the side");
-  }
-  if (x.classification) {
-    for (const std::string& p : classification_problems(*x.classification)) problems.push_back(p);
-  }
-  for (std::size_t i = 0; i < b.optimisation_reports.size(); ++i) {
-    if (!b.coarse_reports[i].converged || !b.optimisation_reports[i].converged) {
-      problems.push_back(fmt::format("contour {} did not converge", i));
-    }
-    if (b.wall.changed[i] && !b.wall.reports[i].converged) {
-      problems.push_back(fmt::format("contour {} did not settle on the relief's wall", i));
-    }
-  }
-  nlohmann::json json = {{"mesh", c.mesh},
-                         {"spots", c.spots},
-                         {"contour", c.contour},
-                         {"method_requested", name_of(c.options.method)},
-                         {"method", !x.failure ? name_of(x.method) : "none"},
-                         {"vertices", mesh.n_vertices()},
-                         {"relief_height", b.relief_height},
-                         {"relief_height_estimated", b.height_estimated},
-                         {"relief_side", x.against_normals ? "against normals" : "normals"},
-                         {"coarse", nlohmann::json(b.coarse_reports)},
-                         {"optimisation", nlohmann::json(b.optimisation_reports)},
-                         {"foot",
-                          {{"max_shift", c.options.boundary.foot.max_shift},
-                           {"shift", b.foot.shift},
-                           {"onset", b.foot.onset},
-                           {"profile_bins", b.foot.profile_bins}}},
-                         {"wall",
-                          {{"reach", c.options.boundary.optimisation.wall.reach},
-                           {"snaxels", b.wall.snaxels},
-                           {"off_wall", b.wall.off_wall},
-                           {"moved", b.wall.moved}}},
-                         {"problems", problems},
-                         {"seconds",
-                          {{"coarse", b.coarse_seconds},
-                           {"optimisation", b.optimisation_seconds},
-                           {"region_and_cut", x.region_seconds},
-                           {"total", total}}}};
-  if (x.failure) {
-    json["failure"] = x.failure->message;
-    json["failure_reason"] = x.failure->reason;
-  }
-  if (x.fallback) {
-    json["fallback"] = x.fallback->message;
-    json["fallback_reason"] = x.fallback->reason;
-  }
-  if (!x.failure) {
-    json["relief_vertices"] = std::count(x.labels.begin(), x.labels.end(), 1);
-    json["relief_components"] = x.relief_components;
-    json["speck_vertices"] = x.speck_vertices;
-    json["relief_faces"] = x.cut.relief.mesh.n_faces();
-    json["background_faces"] = x.cut.background.mesh.n_faces();
-  }
-  if (x.classification) {
-    ClassificationOptions used = c.options.classification;
-    used.texture.radius = c.options.boundary.texture_radius;
-    json["classification"] = classification_json(*x.classification, used);
-  }
-  if (x.smoothing) json["smoothing"] = smoothing_json(c, *x.smoothing);
-  return json;
-}
-
 void write_snakes(const std::filesystem::path& dir, const ReliefExtraction& x) {
   nlohmann::json snakes = {{"coarse", curves_json(x.boundary.coarse)},
                            {"on_wall", curves_json(x.boundary.wall.contours)},
@@ -185,7 +97,11 @@ void run(const ExtractCommand& c, const GlobalOptions& global) {
   progress.stage("writing " + c.out);
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const nlohmann::json json = report(c, built.mesh, x, total);
+  nlohmann::json json = extraction_json(x, c.options, built.mesh.n_vertices(), !c.spots.empty());
+  json["mesh"] = c.mesh;
+  json["spots"] = c.spots;
+  json["contour"] = c.contour;
+  json["seconds"]["total"] = total;
   write_outputs(c, built, x, json);
   if (x.failure) {
     throw NoResult(fmt::format("{}: no relief written (report in {})", x.failure->message, c.out));

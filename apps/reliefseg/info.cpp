@@ -4,8 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
-#include "reliefseg/core/geometry.h"
-#include "reliefseg/core/topology.h"
+#include "reports.h"
 
 namespace reliefseg::cli {
 
@@ -16,47 +15,6 @@ struct InfoOptions {
   bool json = false;
   NonManifoldPolicy non_manifold = NonManifoldPolicy::Split;
 };
-
-nlohmann::json describe(const InfoOptions& options, const BuiltMesh& built) {
-  const SurfaceMesh& mesh = built.mesh;
-  const MeshReport& r = built.report;
-  const Components components = connected_components(mesh);
-  std::vector<std::size_t> loop_sizes;
-  for (const auto& loop : boundary_loops(mesh)) loop_sizes.push_back(loop.size());
-  const Eigen::AlignedBox3d box = bounding_box(mesh);
-  auto point = [](const Vec3& p) { return std::vector<double>{p[0], p[1], p[2]}; };
-  nlohmann::json j;
-  j["file"] = options.mesh;
-  j["vertices"] = mesh.n_vertices();
-  j["faces"] = mesh.n_faces();
-  j["edges"] = mesh.n_edges();
-  j["components"] = components.count;
-  j["boundary_loops"] = loop_sizes.size();
-  j["boundary_loop_sizes"] = loop_sizes;
-  const long chi = long(mesh.n_vertices()) - long(mesh.n_edges()) + long(mesh.n_faces());
-  j["euler_characteristic"] = chi;
-  // chi = 2C - B - 2g, summed over the components (isolated vertices count as spheres' points).
-  const long isolated = long(r.isolated_vertices);
-  j["genus"] =
-      (2 * (long(components.count) - isolated) - long(loop_sizes.size()) - (chi - isolated)) / 2;
-  j["mean_edge_length"] = mean_edge_length(mesh);
-  if (!box.isEmpty()) {
-    j["bounding_box"] = {
-        {"min", point(box.min())}, {"max", point(box.max())}, {"diagonal", box.diagonal().norm()}};
-  }
-  j["input"] = {{"vertices", r.input_vertices},
-                {"faces", r.input_faces},
-                {"triangulated_polygons", r.triangulated_polygons},
-                {"welded_corners", r.welded_corners}};
-  j["manifold"] = r.is_manifold();
-  j["non_manifold_edges"] = r.non_manifold_edges;
-  j["inconsistent_edges"] = r.inconsistent_edges;
-  j["non_manifold_vertices"] = r.non_manifold_vertices;
-  j["added_vertices"] = r.added_vertices;
-  j["degenerate_faces"] = r.degenerate_faces;
-  j["isolated_vertices"] = r.isolated_vertices;
-  return j;
-}
 
 void print_text(const nlohmann::json& j) {
   auto row = [](const char* name, const std::string& value) {
@@ -118,7 +76,8 @@ void register_info(CLI::App& app, const GlobalOptions& global) {
     progress.stage("reading " + options->mesh);
     const BuiltMesh built = read_mesh(options->mesh, {.non_manifold = options->non_manifold});
     progress.stage("analysing");
-    const nlohmann::json j = describe(*options, built);
+    nlohmann::json j = mesh_json(built);
+    j["file"] = options->mesh;
     if (options->json) {
       fmt::print("{}\n", j.dump(2));
     } else {

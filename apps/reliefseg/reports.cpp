@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "enum_names.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/core/topology.h"
 
 namespace reliefseg {
 
@@ -24,7 +28,32 @@ void to_json(nlohmann::json& j, const EvolutionReport& r) {
        {"seconds", r.seconds}};
 }
 
+void to_json(nlohmann::json& j, const PartScores& s) {
+  j = {{"cut_discrepancy",
+        std::isnan(s.cut_discrepancy) ? nlohmann::json() : nlohmann::json(s.cut_discrepancy)},
+       {"hamming", s.hamming},
+       {"hamming_rm", s.hamming_rm},
+       {"hamming_rf", s.hamming_rf},
+       {"rand_index", s.rand_index},
+       {"gce", s.gce},
+       {"lce", s.lce}};
+}
+
 namespace cli {
+
+nlohmann::json label_scores_json(const LabelScores& s) {
+  return {{"kappa", s.kappa}, {"iou", s.iou}, {"accuracy", s.accuracy}, {"confusion", s.confusion}};
+}
+
+nlohmann::json boundary_distance_json(const BoundaryDistance& d, double unit) {
+  const auto directed = [](const DirectedDistance& x) {
+    return nlohmann::json{{"mean", x.mean}, {"p95", x.p95}};
+  };
+  return {{"unit", "mean edge length"},
+          {"mean_edge_length", unit},
+          {"predicted_to_truth", directed(d.predicted_to_truth)},
+          {"truth_to_predicted", directed(d.truth_to_predicted)}};
+}
 
 std::vector<std::string> classification_problems(const ReliefClassification& r) {
   const double period = r.texture_period.period;
@@ -85,6 +114,134 @@ nlohmann::json classification_json(const ReliefClassification& r,
   if (!trace.empty()) json["sffs_trace"] = trace;
   if (!r.feature_kappas.empty()) json["feature_kappas"] = r.feature_kappas;
   return json;
+}
+
+namespace {
+
+nlohmann::json smoothing_json(const SmoothedCoarseOptions& options, const SmoothedBoundary& s) {
+  return {{"scheme", name_of(options.scheme)},
+          {"iterations", s.smoothing_iterations},
+          {"step_support", s.step_support},
+          {"step_height", s.step.height},
+          {"texture_height", s.step.texture},
+          {"smoothed_phase", nlohmann::json(s.boundary.coarse_reports)},
+          {"failure", s.failure ? s.failure->message : ""},
+          {"seconds", {{"smoothing", s.smoothing_seconds}}}};
+}
+
+}  // namespace
+
+nlohmann::json extraction_json(const ReliefExtraction& x, const ExtractionOptions& options,
+                               std::size_t vertices, bool spots_given) {
+  const ReliefBoundary& b = x.boundary;
+  nlohmann::json problems = nlohmann::json::array();
+  if (!x.failure && x.relief_components != x.expected_components) {
+    problems.push_back(fmt::format("the relief region has {} connected parts, {} expected",
+                                   x.relief_components, x.expected_components));
+  }
+  // Nothing checks which side of a lone open contour the relief lies on but the spots: across
+  // a band, the other side holds the band and the background beyond its far edge.
+  if (!x.failure && !spots_given && b.final.size() == 1 && !b.final[0].curve.closed) {
+    problems.push_back(
+        "one open contour and no training spots: the relief is taken to run from it to the "
+        "mesh's border; a band needs a contour along each edge, and spots would check the side");
+  }
+  if (x.classification) {
+    for (const std::string& p : classification_problems(*x.classification)) problems.push_back(p);
+  }
+  for (std::size_t i = 0; i < b.optimisation_reports.size(); ++i) {
+    if (!b.coarse_reports[i].converged || !b.optimisation_reports[i].converged) {
+      problems.push_back(fmt::format("contour {} did not converge", i));
+    }
+    if (b.wall.changed[i] && !b.wall.reports[i].converged) {
+      problems.push_back(fmt::format("contour {} did not settle on the relief's wall", i));
+    }
+  }
+  nlohmann::json json = {{"method_requested", name_of(options.method)},
+                         {"method", !x.failure ? name_of(x.method) : "none"},
+                         {"vertices", vertices},
+                         {"relief_height", b.relief_height},
+                         {"relief_height_estimated", b.height_estimated},
+                         {"relief_side", x.against_normals ? "against normals" : "normals"},
+                         {"coarse", nlohmann::json(b.coarse_reports)},
+                         {"optimisation", nlohmann::json(b.optimisation_reports)},
+                         {"foot",
+                          {{"max_shift", options.boundary.foot.max_shift},
+                           {"shift", b.foot.shift},
+                           {"onset", b.foot.onset},
+                           {"profile_bins", b.foot.profile_bins}}},
+                         {"wall",
+                          {{"reach", options.boundary.optimisation.wall.reach},
+                           {"snaxels", b.wall.snaxels},
+                           {"off_wall", b.wall.off_wall},
+                           {"moved", b.wall.moved}}},
+                         {"problems", problems},
+                         {"seconds",
+                          {{"coarse", b.coarse_seconds},
+                           {"optimisation", b.optimisation_seconds},
+                           {"region_and_cut", x.region_seconds}}}};
+  if (x.failure) {
+    json["failure"] = x.failure->message;
+    json["failure_reason"] = x.failure->reason;
+  }
+  if (x.fallback) {
+    json["fallback"] = x.fallback->message;
+    json["fallback_reason"] = x.fallback->reason;
+  }
+  if (!x.failure) {
+    json["relief_vertices"] = std::count(x.labels.begin(), x.labels.end(), 1);
+    json["relief_components"] = x.relief_components;
+    json["speck_vertices"] = x.speck_vertices;
+    json["relief_faces"] = x.cut.relief.mesh.n_faces();
+    json["background_faces"] = x.cut.background.mesh.n_faces();
+  }
+  if (x.classification) {
+    ClassificationOptions used = options.classification;
+    used.texture.radius = options.boundary.texture_radius;
+    json["classification"] = classification_json(*x.classification, used);
+  }
+  if (x.smoothing) json["smoothing"] = smoothing_json(options.smoothed, *x.smoothing);
+  return json;
+}
+
+nlohmann::json mesh_json(const BuiltMesh& built) {
+  const SurfaceMesh& mesh = built.mesh;
+  const MeshReport& r = built.report;
+  const Components components = connected_components(mesh);
+  std::vector<std::size_t> loop_sizes;
+  for (const auto& loop : boundary_loops(mesh)) loop_sizes.push_back(loop.size());
+  const Eigen::AlignedBox3d box = bounding_box(mesh);
+  auto point = [](const Vec3& p) { return std::vector<double>{p[0], p[1], p[2]}; };
+  nlohmann::json j;
+  j["vertices"] = mesh.n_vertices();
+  j["faces"] = mesh.n_faces();
+  j["edges"] = mesh.n_edges();
+  j["components"] = components.count;
+  j["boundary_loops"] = loop_sizes.size();
+  j["boundary_loop_sizes"] = loop_sizes;
+  const long chi = long(mesh.n_vertices()) - long(mesh.n_edges()) + long(mesh.n_faces());
+  j["euler_characteristic"] = chi;
+  // chi = 2C - B - 2g, summed over the components (isolated vertices count as spheres' points).
+  const long isolated = long(r.isolated_vertices);
+  j["genus"] =
+      (2 * (long(components.count) - isolated) - long(loop_sizes.size()) - (chi - isolated)) / 2;
+  j["mean_edge_length"] = mean_edge_length(mesh);
+  if (!box.isEmpty()) {
+    j["bounding_box"] = {
+        {"min", point(box.min())}, {"max", point(box.max())}, {"diagonal", box.diagonal().norm()}};
+  }
+  j["input"] = {{"vertices", r.input_vertices},
+                {"faces", r.input_faces},
+                {"triangulated_polygons", r.triangulated_polygons},
+                {"welded_corners", r.welded_corners}};
+  j["manifold"] = r.is_manifold();
+  j["non_manifold_edges"] = r.non_manifold_edges;
+  j["inconsistent_edges"] = r.inconsistent_edges;
+  j["non_manifold_vertices"] = r.non_manifold_vertices;
+  j["added_vertices"] = r.added_vertices;
+  j["degenerate_faces"] = r.degenerate_faces;
+  j["isolated_vertices"] = r.isolated_vertices;
+  return j;
 }
 
 std::vector<Rgb> relief_colours(std::span<const int> labels) {

@@ -8,7 +8,11 @@
 #include <vector>
 
 #include "reliefseg/core/io.h"
-#include "reliefseg/relief/relief_classification.h"
+#include "reliefseg/core/mesh_builder.h"
+#include "reliefseg/eval/boundary_distance.h"
+#include "reliefseg/eval/label_scores.h"
+#include "reliefseg/eval/part_scores.h"
+#include "reliefseg/relief/relief_extraction.h"
 #include "reliefseg/snake/snake_evolution.h"
 
 namespace reliefseg {
@@ -16,6 +20,8 @@ namespace reliefseg {
 void to_json(nlohmann::json& j, const ConfusionMatrix& c);
 void to_json(nlohmann::json& j, const FeatureId& id);
 void to_json(nlohmann::json& j, const EvolutionReport& r);
+/// The Princeton benchmark's measures; a cut discrepancy that is NaN (no cut) as null.
+void to_json(nlohmann::json& j, const PartScores& s);
 
 namespace cli {
 
@@ -30,6 +36,25 @@ nlohmann::json classification_json(const ReliefClassification& r,
 /// default r of 8 edges is 0.42 of the scenes' 4 mm period at 230k vertices, where
 /// classification fails). In classification.json's `problems` and extract's.
 std::vector<std::string> classification_problems(const ReliefClassification& r);
+
+/// A mesh as `info --json` describes it (docs/formats.md), less the file name: counts,
+/// components, boundary loops, genus, mean edge length, bounding box, the reader's report.
+nlohmann::json mesh_json(const BuiltMesh& built);
+
+/// An extraction as `extract` writes it in report.json (docs/formats.md), less what names the
+/// inputs and the total seconds: the method, the snakes' reports, the foot and wall moves, the
+/// problems (warnings of a result), the failure or fallback, the classification and smoothing.
+/// `spots_given`: whether training spots were given (a lone open contour without them is a
+/// problem).
+nlohmann::json extraction_json(const ReliefExtraction& x, const ExtractionOptions& options,
+                               std::size_t vertices, bool spots_given);
+
+/// Relief labels scored against the truth as `score --json` prints them: kappa, iou, accuracy,
+/// confusion.
+nlohmann::json label_scores_json(const LabelScores& s);
+
+/// Boundary distances as `score --json` prints them, in mean edge lengths `unit`.
+nlohmann::json boundary_distance_json(const BoundaryDistance& d, double unit);
 
 /// Per-vertex colours of 0/1 relief labels: orange relief, grey background.
 std::vector<Rgb> relief_colours(std::span<const int> labels);

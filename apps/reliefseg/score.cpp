@@ -10,6 +10,7 @@
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/eval/boundary_distance.h"
 #include "reliefseg/eval/label_scores.h"
+#include "reports.h"
 
 namespace reliefseg::cli {
 
@@ -19,10 +20,6 @@ struct ScoreOptions {
   std::string truth, labels, mesh, truth_boundary, boundary;
   bool json = false;
 };
-
-nlohmann::json directed_json(const DirectedDistance& d) {
-  return {{"mean", d.mean}, {"p95", d.p95}};
-}
 
 /// Refuses a boundary point farther than kMaxSnapDistance mean edge lengths from the mesh.
 void check_on_surface(const ClosestPointQuery& surface, const std::vector<Curve>& curves,
@@ -60,21 +57,12 @@ void run(const ScoreOptions& options) {
       check_on_surface(surface, predicted, options.boundary, unit);
       check_on_surface(surface, truth_curves, options.truth_boundary, unit);
       const BoundaryDistance d = boundary_distance(predicted, truth_curves, 0.1 * unit, unit);
-      j["boundary_distance"] = {{"unit", "mean edge length"},
-                                {"mean_edge_length", unit},
-                                {"predicted_to_truth", directed_json(d.predicted_to_truth)},
-                                {"truth_to_predicted", directed_json(d.truth_to_predicted)}};
+      j["boundary_distance"] = boundary_distance_json(d, unit);
     }
   }
   const LabelScores s = score_labels(truth, labels);
   const ConfusionMatrix& c = s.confusion;
-  j["kappa"] = s.kappa;
-  j["iou"] = s.iou;
-  j["accuracy"] = s.accuracy;
-  j["confusion"] = {{"true_relief", c.true_relief},
-                    {"false_relief", c.false_relief},
-                    {"false_background", c.false_background},
-                    {"true_background", c.true_background}};
+  j.update(label_scores_json(s));
   if (options.json) return fmt::print("{}\n", j.dump(2));
   fmt::print("kappa     {:.4f}\nIoU       {:.4f}\naccuracy  {:.4f}\n", s.kappa, s.iou, s.accuracy);
   fmt::print("                   truth relief  truth background\n");

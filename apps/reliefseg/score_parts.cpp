@@ -1,12 +1,12 @@
 #include <fmt/format.h>
 
-#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/eval/part_scores.h"
+#include "reports.h"
 
 namespace reliefseg::cli {
 
@@ -17,17 +17,6 @@ struct ScorePartsOptions {
   std::vector<std::string> truths;
   bool json = false;
 };
-
-nlohmann::json to_json(const PartScores& s) {
-  return {{"cut_discrepancy",
-           std::isnan(s.cut_discrepancy) ? nlohmann::json() : nlohmann::json(s.cut_discrepancy)},
-          {"hamming", s.hamming},
-          {"hamming_rm", s.hamming_rm},
-          {"hamming_rf", s.hamming_rf},
-          {"rand_index", s.rand_index},
-          {"gce", s.gce},
-          {"lce", s.lce}};
-}
 
 }  // namespace
 
@@ -65,13 +54,13 @@ void register_score_parts(CLI::App& app, const GlobalOptions&) {
     nlohmann::json per_truth = nlohmann::json::array();
     for (const std::string& truth : options->truths) {
       scores.push_back(compare_segmentations(built.mesh, predicted, per_triangle(truth)));
-      per_truth.push_back(to_json(scores.back()));
+      per_truth.push_back(scores.back());
       per_truth.back()["truth"] = truth;
     }
     const PartScores mean = average(scores);
     if (options->json) {
-      return fmt::print(
-          "{}\n", nlohmann::json{{"average", to_json(mean)}, {"per_truth", per_truth}}.dump(2));
+      return fmt::print("{}\n",
+                        nlohmann::json{{"average", mean}, {"per_truth", per_truth}}.dump(2));
     }
     fmt::print("averaged over {} true segmentations:\n", scores.size());
     fmt::print(

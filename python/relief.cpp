@@ -1,0 +1,242 @@
+// The texture features, the classification and the relief extraction in Python.
+
+#include <pybind11/stl.h>
+
+#include <optional>
+
+#include "python_support.h"
+#include "reliefseg/relief/relief_extraction.h"
+#include "reliefseg/texture/texture_features.h"
+#include "reports.h"
+
+namespace reliefseg::python {
+
+namespace {
+
+const SurfaceMesh& mesh_of(const Mesh& m) {
+  return m.built.mesh;
+}
+
+/// The features named "all", a comma list ("F_69,F_71") or a list of names.
+std::vector<FeatureId> features_from_python(const py::object& features) {
+  if (features.is_none()) return {};
+  if (py::isinstance<py::str>(features)) {
+    const std::string list = features.cast<std::string>();
+    return list == "all" ? std::vector<FeatureId>{} : parse_features(list);
+  }
+  std::string list;
+  for (const py::handle name : features)
+    list += (list.empty() ? "" : ",") + py::str(name).cast<std::string>();
+  return parse_features(list);
+}
+
+std::vector<Vertex> vertices_from_python(const Mesh& mesh, const py::object& vertices) {
+  std::vector<Vertex> out;
+  for (const py::handle v : vertices) {
+    const long long i = v.cast<long long>();
+    if (i < 0 || std::size_t(i) >= mesh.built.mesh.n_vertices()) {
+      throw InvalidInput(
+          fmt::format("vertices: vertex {} outside 0..{}", i, mesh.built.mesh.n_vertices() - 1));
+    }
+    out.push_back(Vertex(Index(i)));
+  }
+  return out;
+}
+
+py::dict features(const Mesh& mesh, double radius, const py::object& names,
+                  const py::object& vertices, const std::string& balls) {
+  const TextureFeatureOptions options{.radius = radius,
+                                      .neighbourhood = enum_from<Neighbourhood>(balls, "balls"),
+                                      .features = features_from_python(names)};
+  std::optional<std::vector<Vertex>> at;
+  if (!vertices.is_none()) at = vertices_from_python(mesh, vertices);
+  FeatureMatrix f = without_gil([&] {
+    return at ? texture_features(mesh_of(mesh), options, *at)
+              : texture_features(mesh_of(mesh), options);
+  });
+  py::list columns;
+  for (const FeatureId& id : f.features) columns.append(id.name());
+  std::vector<Index> rows;
+  for (Vertex v : f.vertices) rows.push_back(v.idx());
+  const py::ssize_t n = f.values.rows(), k = f.values.cols();
+  // Eigen's matrices are column-major: the values in C order, features along a row.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> values = f.values;
+  py::dict d;
+  d["values"] = to_numpy(std::move(values), {n, k});
+  d["features"] = columns;
+  d["vertices"] = to_numpy(std::move(rows));
+  d["radius"] = f.radius;
+  return d;
+}
+
+ClassificationOptions classification_options(const py::kwargs& kw) {
+  ClassificationOptions o;
+  for (const auto& [key, value] : kw) {
+    const std::string k = py::str(key);
+    if (k == "select") {
+      o.strategy = enum_from<FeatureStrategy>(value.cast<std::string>(), "select");
+    } else if (k == "svm_search") {
+      o.tuning = value.cast<bool>() ? SvmTuning::GridSearch : SvmTuning::Defaults;
+    } else if (k == "regions") {
+      o.regions = enum_from<RegionFilter>(value.cast<std::string>(), "regions");
+    } else if (k == "region_gap") {
+      o.region_gap = value.cast<double>();
+    } else if (k == "radius") {
+      o.texture.radius = value.cast<double>();
+    } else if (k == "balls") {
+      o.texture.neighbourhood = enum_from<Neighbourhood>(value.cast<std::string>(), "balls");
+    } else if (k == "seed") {
+      o.seed = value.cast<std::uint64_t>();
+    } else if (k == "folds") {
+      o.folds = value.cast<int>();
+    } else if (k == "search_samples") {
+      o.search_samples = value.cast<std::size_t>();
+    } else if (k == "training_samples") {
+      o.max_training_samples = value.cast<std::size_t>();
+    } else if (k != "progress") {
+      throw py::type_error("unexpected keyword argument '" + k + "'");
+    }
+  }
+  if (kw.contains("progress")) o.progress = progress_from_python(kw["progress"]);
+  return o;
+}
+
+py::dict classification_to_python(ReliefClassification r, const ClassificationOptions& options) {
+  py::dict d;
+  d["report"] = to_python(cli::classification_json(r, options));
+  py::list problems;
+  for (const std::string& p : cli::classification_problems(r)) problems.append(p);
+  d["problems"] = problems;
+  py::list names;
+  for (const FeatureId& id : r.features) names.append(id.name());
+  d["features"] = names;
+  d["radius"] = r.radius;
+  d["texture_period"] = r.texture_period.period;
+  d["training_kappa"] = r.training_kappa;
+  d["cv_kappa"] = r.cv_kappa;
+  std::vector<Index> outliers;
+  for (Vertex v : r.outliers) outliers.push_back(v.idx());
+  d["outliers"] = to_numpy(std::move(outliers));
+  d["labels"] = to_numpy(std::move(r.labels));
+  d["decision_values"] = to_numpy(std::move(r.decision_values));
+  return d;
+}
+
+py::dict classify(const Mesh& mesh, const py::object& spots, const py::kwargs& kw) {
+  const ClassificationOptions options = classification_options(kw);
+  const TrainingSpots given = spots_from_python(spots);
+  ReliefClassification r = without_gil(
+      [&] { return classify_relief(mesh_of(mesh), resolve_spots(mesh_of(mesh), given), options); });
+  return classification_to_python(std::move(r), options);
+}
+
+ExtractionOptions extraction_options(const std::string& method, const py::kwargs& kw) {
+  ExtractionOptions o;
+  o.method = enum_from<ExtractionMethod>(method, "method");
+  py::kwargs classifier;
+  for (const auto& [key, value] : kw) {
+    const std::string k = py::str(key);
+    if (k == "relief_height") {
+      o.boundary.relief_height = value.cast<double>();
+    } else if (k == "max_foot_shift") {
+      o.boundary.foot.max_shift = value.cast<double>();
+    } else if (k == "wall_reach") {
+      o.boundary.optimisation.wall.reach = value.cast<double>();
+    } else if (k == "smooth_iterations") {
+      o.smoothed.smoothing_iterations = value.cast<int>();
+    } else if (k == "smoothing") {
+      o.smoothed.scheme = enum_from<SmoothingScheme>(value.cast<std::string>(), "smoothing");
+    } else if (k != "progress") {
+      classifier[key] = value;
+    }
+  }
+  o.classification = classification_options(classifier);
+  o.boundary.texture_radius = o.classification.texture.radius;
+  if (kw.contains("progress")) o.progress = progress_from_python(kw["progress"]);
+  return o;
+}
+
+py::dict extract(const Mesh& mesh, const py::object& contours, const py::object& spots,
+                 const std::string& method, const py::kwargs& kw) {
+  const ExtractionOptions options = extraction_options(method, kw);
+  const std::vector<Curve> curves = curves_from_python(contours);
+  std::optional<TrainingSpots> given;
+  if (!spots.is_none()) given = spots_from_python(spots);
+  if (!given && options.method == ExtractionMethod::Classify) {
+    throw InvalidInput("the classification approach needs training spots (spots=...)");
+  }
+  ReliefExtraction x = without_gil([&] {
+    std::optional<SpotVertices> resolved;
+    if (given) resolved = resolve_spots(mesh_of(mesh), *given);
+    check_curves(ClosestPointQuery(mesh_of(mesh)), curves);
+    return extract_relief(mesh_of(mesh), resolved, curves, options);
+  });
+  py::dict d;
+  const nlohmann::json report =
+      cli::extraction_json(x, options, mesh_of(mesh).n_vertices(), given.has_value());
+  d["report"] = to_python(report);
+  d["problems"] = to_python(report["problems"]);
+  d["method"] = x.failure ? py::object(py::none()) : py::object(py::str(cli::name_of(x.method)));
+  d["failure"] = x.failure ? py::object(py::str(x.failure->message)) : py::object(py::none());
+  d["failure_reason"] =
+      x.failure ? to_python(nlohmann::json(x.failure->reason)) : py::object(py::none());
+  d["relief_height"] = x.boundary.relief_height;
+  d["against_normals"] = x.against_normals;
+  if (x.failure) {
+    d["labels"] = py::none();
+    d["boundary"] = py::list();
+    d["relief"] = py::none();
+    d["background"] = py::none();
+    return d;
+  }
+  std::vector<Curve> boundary;
+  for (const Contour& c : x.boundary.final) boundary.push_back(to_curve(c.curve));
+  d["boundary"] = curves_to_python(boundary);
+  d["relief"] = as_mesh(std::move(x.cut.relief.mesh));
+  d["background"] = as_mesh(std::move(x.cut.background.mesh));
+  d["labels"] = to_numpy(std::move(x.labels));
+  return d;
+}
+
+}  // namespace
+
+void bind_relief(py::module_& m) {
+  m.def("texture_features", &features, py::arg("mesh"), py::kw_only(), py::arg("radius") = 0.0,
+        py::arg("features") = py::none(), py::arg("vertices") = py::none(),
+        py::arg("balls") = "geodesic", R"(The multi-scale texture features of paper 000 §4.1.
+
+As `reliefseg features`. radius: the largest ball's r (0: 8 mean edge lengths of the parts
+the vertices lie on); features: "all" (default), "F_69,F_13" or a list of names; vertices:
+the rows wanted (default: every vertex); balls: "geodesic" or "euclidean".
+
+Returns a dict: values (#rows by #features float64), features (their names), vertices (the
+rows' vertex ids), radius (the r used).)");
+  m.def("classify", &classify, py::arg("mesh"), py::arg("spots"),
+        R"(Relief or background for every vertex, from training spots (paper 000 §4.2).
+
+As `reliefseg classify`. spots: a spots.json path, or a dict in its layout
+({"relief": [{"center": [x, y, z], "radius": r}, ...], "background": [...]}).
+Keywords: select ("sffs", "all", "kappa"), svm_search (bool), regions ("marked", "all"),
+region_gap, radius, balls, seed, folds, search_samples, training_samples, progress (a
+callable given each stage's name).
+
+Returns a dict: labels (int per vertex, 1 = relief), decision_values, features (the selected
+ones' names), radius, texture_period, training_kappa, cv_kappa, outliers (vertex ids),
+problems (warnings), report (as classification.json).)");
+  m.def("extract", &extract, py::arg("mesh"), py::arg("contours"), py::kw_only(),
+        py::arg("spots") = py::none(), py::arg("method") = "auto",
+        R"(The relief cut out of the scan along a snake moved from rough contours (paper 000).
+
+As `reliefseg extract`. contours: a contour.json path, a dict in its layout, or a list of
+(n, 3) point arrays (closed curves) and {"closed": bool, "points": ...} dicts; spots: as for
+classify (needed by method "classify", optional for "auto"); method: "auto", "smooth" or
+"classify". Keywords: relief_height, max_foot_shift, wall_reach, smooth_iterations,
+smoothing ("laplacian", "taubin"), progress, and classify's keywords.
+
+Returns a dict: labels (int per vertex, 1 = relief), boundary (the final curves), relief and
+background (Mesh), method, relief_height, against_normals, problems (warnings), report (as
+report.json). A result that fails its own checks (the CLI's exit 4) has failure and
+failure_reason set and labels, relief and background None; bad input raises ValueError.)");
+}
+
+}  // namespace reliefseg::python

@@ -1,0 +1,101 @@
+"""Typed stubs of reliefseg's Python module (docs/python.md)."""
+
+import os
+from typing import Any, Callable, Literal, Sequence, TypedDict
+
+import numpy as np
+import numpy.typing as npt
+
+PathLike = str | os.PathLike[str]
+Progress = Callable[[str], None] | None
+
+class Curve(TypedDict):
+    closed: bool
+    points: npt.NDArray[np.float64]  # (n, 3)
+
+Spots = PathLike | dict[str, Any]
+Curves = PathLike | dict[str, Any] | Sequence[npt.ArrayLike | dict[str, Any]]
+
+class Mesh:
+    @staticmethod
+    def from_arrays(
+        vertices: npt.ArrayLike,
+        faces: npt.ArrayLike,
+        non_manifold: Literal["split", "refuse"] = "split",
+    ) -> Mesh: ...
+    @property
+    def vertices(self) -> npt.NDArray[np.float64]: ...  # (n, 3), read-only view
+    @property
+    def faces(self) -> npt.NDArray[np.int32]: ...  # (m, 3), read-only view
+    @property
+    def n_vertices(self) -> int: ...
+    @property
+    def n_faces(self) -> int: ...
+    def info(self) -> dict[str, Any]: ...
+    def write(self, path: PathLike) -> None: ...
+
+def read_mesh(
+    path: PathLike, non_manifold: Literal["split", "refuse"] = "split", weld: bool = False
+) -> Mesh: ...
+def synth(name: str, vertices: int = 0, seed: int = 1, noise: float = 0.02) -> dict[str, Any]: ...
+def score(
+    truth: npt.ArrayLike,
+    labels: npt.ArrayLike,
+    *,
+    mesh: Mesh | None = None,
+    truth_boundary: Curves | None = None,
+    boundary: Curves | None = None,
+) -> dict[str, Any]: ...
+def texture_features(
+    mesh: Mesh,
+    *,
+    radius: float = 0.0,
+    features: str | Sequence[str] | None = None,
+    vertices: Sequence[int] | npt.ArrayLike | None = None,
+    balls: Literal["geodesic", "euclidean"] = "geodesic",
+) -> dict[str, Any]: ...
+def classify(
+    mesh: Mesh,
+    spots: Spots,
+    *,
+    select: Literal["sffs", "all", "kappa"] = "sffs",
+    svm_search: bool = False,
+    regions: Literal["marked", "all"] = "marked",
+    region_gap: float = 0.5,
+    radius: float = 0.0,
+    balls: Literal["geodesic", "euclidean"] = "geodesic",
+    seed: int = 1,
+    folds: int = 3,
+    search_samples: int = 1500,
+    training_samples: int = 10000,
+    progress: Progress = None,
+) -> dict[str, Any]: ...
+def extract(
+    mesh: Mesh,
+    contours: Curves,
+    *,
+    spots: Spots | None = None,
+    method: Literal["auto", "smooth", "classify"] = "auto",
+    relief_height: float = 0.0,
+    max_foot_shift: float = 1.0,
+    wall_reach: float = 4.0,
+    smooth_iterations: int = 0,
+    smoothing: Literal["laplacian", "taubin"] = "laplacian",
+    progress: Progress = None,
+    **classify_options: Any,
+) -> dict[str, Any]: ...
+def remesh(
+    mesh: Mesh, *, faces: int = 10000, levels: int = 0, sensitivity: float = 0.05
+) -> list[dict[str, Any]]: ...
+def partition(
+    mesh: Mesh,
+    *,
+    k: int = 0,
+    levels: int = 1,
+    weights: tuple[float, float] | None = None,
+    seed: int = 1,
+    progress: Progress = None,
+) -> dict[str, Any]: ...
+def score_parts(
+    mesh: Mesh, labels: npt.ArrayLike, truths: Sequence[npt.ArrayLike]
+) -> dict[str, Any]: ...

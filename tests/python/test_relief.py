@@ -1,0 +1,112 @@
+"""The texture features, the classification and the extraction through Python give what the
+CLI gives on the same files; bad input is a ValueError with the library's words; the C++ runs
+without the GIL."""
+
+import threading
+
+import numpy as np
+import pytest
+import reliefseg
+
+from conftest import cli, read_labels
+
+
+@pytest.fixture(scope="module")
+def mesh(scene):
+    return reliefseg.read_mesh(scene / "mesh.ply")
+
+
+@pytest.mark.parametrize("method", ["smooth", "classify", "auto"])
+def test_extract_gives_the_clis_labels(scene, mesh, tmp_path, method):
+    out = tmp_path / method
+    run = cli("extract", scene / "mesh.ply", "--contour", scene / "contour.json", "--spots",
+              scene / "spots.json", "--method", method, "-o", out, check=False)
+    x = reliefseg.extract(mesh, scene / "contour.json", spots=scene / "spots.json", method=method)
+    if run.returncode == 4:
+        assert x["failure"] is not None and x["labels"] is None
+        assert x["failure"] in run.stderr
+        return
+    assert run.returncode == 0, run.stderr
+    assert x["failure"] is None
+    np.testing.assert_array_equal(x["labels"], read_labels(out / "labels.txt"))
+    relief = reliefseg.read_mesh(out / "relief.ply")
+    assert x["relief"].n_faces == relief.n_faces
+    assert x["report"]["method"] == x["method"]
+
+
+def test_spots_and_contours_as_python_values(scene, mesh):
+    s = reliefseg.synth("bird-dimples", vertices=20000)
+    from_files = reliefseg.extract(mesh, scene / "contour.json", method="smooth")
+    as_arrays = reliefseg.extract(mesh, [c["points"] for c in s["contours"]], method="smooth")
+    np.testing.assert_array_equal(from_files["labels"], as_arrays["labels"])
+    c = reliefseg.classify(mesh, s["spots"])
+    expected = reliefseg.classify(mesh, scene / "spots.json")
+    np.testing.assert_array_equal(c["labels"], expected["labels"])
+
+
+def test_classify_gives_the_clis_labels_and_decision_values(scene, mesh, tmp_path):
+    cli("classify", scene / "mesh.ply", "--spots", scene / "spots.json", "-o", tmp_path)
+    c = reliefseg.classify(mesh, scene / "spots.json")
+    np.testing.assert_array_equal(c["labels"], read_labels(tmp_path / "classification.txt"))
+    decision = np.load(tmp_path / "decision_values.npy")
+    np.testing.assert_allclose(c["decision_values"], decision.ravel(), rtol=1e-6)  # float32
+    assert c["features"] == [f["name"] for f in c["report"]["features"]]
+    assert c["labels"].flags.owndata is False  # the library's vector, not a copy
+
+
+def test_texture_features_give_the_clis_matrix(scene, mesh, tmp_path):
+    cli("features", scene / "mesh.ply", "--features", "F_69,F_13", "-o", tmp_path / "f.npy")
+    f = reliefseg.texture_features(mesh, features=["F_69", "F_13"])
+    np.testing.assert_allclose(f["values"], np.load(tmp_path / "f.npy"), rtol=1e-6)  # float32
+    assert f["features"] == ["F_69", "F_13"] and f["values"].flags.c_contiguous
+    at = reliefseg.texture_features(mesh, features="all", vertices=[5, 7])
+    assert at["values"].shape == (2, 81)
+    column = at["features"].index("F_69")
+    np.testing.assert_allclose(at["values"][:, column], f["values"][[5, 7], 0], rtol=1e-12)
+
+
+def test_bad_input_is_a_value_error_with_the_librarys_message(scene, mesh, tmp_path):
+    contour = tmp_path / "short.json"
+    contour.write_text('{"contours": [{"closed": true, "points": [[0,0,0],[1,0,0]]}]}')
+    expected = cli("extract", scene / "mesh.ply", "--contour", contour, "-o", tmp_path / "x",
+                   check=False)
+    assert expected.returncode == 3
+    with pytest.raises(ValueError) as error:
+        reliefseg.extract(mesh, contour)
+    assert str(error.value) in expected.stderr
+    with pytest.raises(ValueError, match="method 'fast' is not one of auto, classify, smooth"):
+        reliefseg.extract(mesh, contour, method="fast")
+    with pytest.raises(ValueError, match="needs training spots"):
+        reliefseg.extract(mesh, scene / "contour.json", method="classify")
+    with pytest.raises(ValueError, match="relief spot"):
+        reliefseg.classify(mesh, {"relief": [{"center": [1e6, 0, 0], "radius": 2}],
+                                  "background": [{"vertex": 0, "radius": 2}]})
+    with pytest.raises(TypeError, match="unexpected keyword argument 'radious'"):
+        reliefseg.classify(mesh, scene / "spots.json", radious=2)
+
+
+def test_progress_reaches_a_python_callable(scene, mesh):
+    stages = []
+    reliefseg.extract(mesh, scene / "contour.json", method="smooth", progress=stages.append)
+    assert stages[0] == "smoothing and moving the snakes" and "cutting the relief out" in stages
+
+
+def test_the_gil_is_released_while_the_library_runs(scene, mesh):
+    # Python code in this thread keeps running while another thread extracts: with the GIL
+    # held through the C++ (about a second), the loop would not advance until it returned.
+    done = threading.Event()
+    started = threading.Event()
+
+    def work():
+        started.set()
+        reliefseg.extract(mesh, scene / "contour.json", method="smooth")
+        done.set()
+
+    thread = threading.Thread(target=work)
+    thread.start()
+    started.wait()
+    spins = 0
+    while not done.is_set():
+        spins += 1
+    thread.join()
+    assert spins > 100000
