@@ -40,18 +40,24 @@ def loop(cli: str, count: int, vertices: int, work: Path) -> None:
                         "--seed", str(seed), "-o", scene], check=True)
         scenes.append(scene)
     seconds = {"cli": 0.0, "python": 0.0}
+    per_scene = []
     for k, scene in enumerate(scenes):
         runs = [("cli", lambda: subprocess.run(
                     [cli, "-q", "extract", scene / "mesh.ply", "--contour", scene / "contour.json",
                      "--spots", scene / "spots.json", "-o", scene / "cli"], capture_output=True)),
                 ("python", lambda: python_extract(scene, scene / "python"))]
+        took = {}
         for name, run in runs if k % 2 == 0 else reversed(runs):
             start = time.perf_counter()
             run()
-            seconds[name] += time.perf_counter() - start
+            took[name] = time.perf_counter() - start
+            seconds[name] += took[name]
+        per_scene.append(took)
     for scene in scenes:  # the same results both ways
         a, b = scene / "cli" / "labels.txt", scene / "python" / "labels.txt"
         assert a.exists() == b.exists() and (not a.exists() or a.read_text() == b.read_text())
+    for k, took in enumerate(per_scene):
+        print(f"  seed {k + 1}: CLI {took['cli']:.2f} s, Python {took['python']:.2f} s")
     print(f"{count} scenes of {vertices} vertices: CLI {seconds['cli']:.2f} s, Python "
           f"{seconds['python']:.2f} s ({100 * (seconds['python'] / seconds['cli'] - 1):+.1f}%)")
 
