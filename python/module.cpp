@@ -2,6 +2,8 @@
 
 #include <pybind11/pybind11.h>
 
+#include <memory>
+
 #include "python_support.h"
 #include "reliefseg/core/errors.h"
 
@@ -13,9 +15,15 @@ py::object to_python(const nlohmann::json& json) {
 
 std::function<void(std::string_view)> progress_from_python(const py::object& callback) {
   if (callback.is_none()) return {};
-  return [callback](std::string_view stage) {
+  // The library copies its options (and so this function) without the GIL: the callable is
+  // held through a shared_ptr, whose copies do not touch Python's reference counts.
+  const std::shared_ptr<py::object> held(new py::object(callback), [](py::object* o) {
     py::gil_scoped_acquire gil;
-    callback(std::string(stage));
+    delete o;
+  });
+  return [held](std::string_view stage) {
+    py::gil_scoped_acquire gil;
+    (*held)(std::string(stage));
   };
 }
 

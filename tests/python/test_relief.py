@@ -91,6 +91,16 @@ def test_progress_reaches_a_python_callable(scene, mesh):
     assert stages[0] == "smoothing and moving the snakes" and "cutting the relief out" in stages
 
 
+def test_an_exception_in_the_progress_callable_stops_the_run(scene, mesh):
+    def stop(stage):
+        raise KeyboardInterrupt(stage)
+
+    with pytest.raises(KeyboardInterrupt, match="smoothing and moving the snakes"):
+        reliefseg.extract(mesh, scene / "contour.json", method="smooth", progress=stop)
+    x = reliefseg.extract(mesh, scene / "contour.json", method="smooth")  # the module goes on
+    assert x["failure"] is None
+
+
 def test_the_gil_is_released_while_the_library_runs(scene, mesh):
     # Python code in this thread keeps running while another thread extracts: with the GIL
     # held through the C++ (about a second), the loop would not advance until it returned.
