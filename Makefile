@@ -2,9 +2,6 @@
 JOBS ?= $(shell nproc)
 DATA ?= $(abspath ../shared/data)
 FUZZ_SECONDS ?= 30
-# Debian's Python, which the setup's python3-* packages serve (a python3 earlier on PATH, such as
-# pyenv's, has no numpy).
-PYTHON ?= /usr/bin/python3
 CMAKE_FLAGS = -G Ninja -DRELIEFSEG_DATA_DIR=$(DATA)
 
 .PHONY: setup build demo test test-sanitize fuzz bench accuracy format format-check clean
@@ -15,8 +12,7 @@ setup:
 # The Release build compiles the benchmarks too, so that no change leaves them behind (CI
 # builds this; `make bench` runs them).
 build: setup
-	@cmake -S . -B build/release $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON \
-	  -DPython_EXECUTABLE=$(PYTHON) >/dev/null
+	@cmake -S . -B build/release $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON >/dev/null
 	@cmake --build build/release -j $(JOBS)
 
 demo: build
@@ -49,8 +45,7 @@ fuzz: setup
 # partition (with CGAL's shape-diameter segmentation beside them), then the CLI's timings.
 bench:
 	@scripts/setup --bench
-	@cmake -S . -B build/bench $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON -DRELIEFSEG_TESTS=OFF \
-	  -DPython_EXECUTABLE=$(PYTHON) >/dev/null
+	@cmake -S . -B build/bench $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON -DRELIEFSEG_TESTS=OFF >/dev/null
 	@cmake --build build/bench -j $(JOBS)
 	@build/bench/bench/reliefseg_bench
 	@build/bench/bench/reliefseg_remesh_vs_cgal $(DATA)

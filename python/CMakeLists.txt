@@ -1,6 +1,11 @@
 # The Python module `reliefseg` (pybind11 and numpy from Debian): the compiled `_reliefseg`
 # and the package's Python files, laid out in ${CMAKE_BINARY_DIR}/python so that the build tree
 # imports as is (PYTHONPATH=build/release/python), and installed by `cmake --install`.
+# Debian's Python, which the setup's python3-* packages serve, unless -DPython_EXECUTABLE names
+# another (a python3 earlier on PATH, such as pyenv's, has no numpy).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 find_package(Python COMPONENTS Interpreter Development.Module NumPy REQUIRED)
