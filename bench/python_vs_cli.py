@@ -25,11 +25,11 @@ def python_extract(scene: Path, out: Path) -> None:
     mesh = reliefseg.read_mesh(scene / "mesh.ply")
     x = reliefseg.extract(mesh, scene / "contour.json", spots=scene / "spots.json")
     out.mkdir(parents=True, exist_ok=True)
-    if x["failure"] is None:
-        x["relief"].write(out / "relief.ply")
-        x["background"].write(out / "background.ply")
-        np.savetxt(out / "labels.txt", x["labels"], fmt="%d")
-    (out / "report.json").write_text(json.dumps(x["report"], indent=1) + "\n")
+    if x.failure is None:
+        x.relief.write(out / "relief.ply")
+        x.background.write(out / "background.ply")
+        np.savetxt(out / "labels.txt", x.labels, fmt="%d")
+    (out / "report.json").write_text(json.dumps(x.report, indent=1) + "\n")
 
 
 def loop(cli: str, count: int, vertices: int, work: Path) -> None:
@@ -77,7 +77,7 @@ def large(cli: str, vertices: int, work: Path) -> None:
     x = reliefseg.extract(again, scene / "contour.json", method="smooth")
     total = time.perf_counter() - start
     start = time.perf_counter()
-    _ = again.vertices, again.faces, x["labels"], x["relief"], x["background"]
+    _ = again.vertices, again.faces, x.labels, x.relief, x.background
     arrays_out = time.perf_counter() - start
     print(f"{mesh.n_vertices} vertices: read_mesh {read:.2f} s, from_arrays {arrays_in:.2f} s, "
           f"extract {total:.2f} s ({x['failure'] or 'relief'}), arrays out {arrays_out:.4f} s")

@@ -248,7 +248,8 @@ void bind_mesh(py::module_& m) {
   m.def("synth", &synth, py::arg("name"), py::arg("vertices") = 0, py::arg("seed") = 1,
         py::arg("noise") = 0.02,
         "A synthetic relief scene with its truth, as `reliefseg synth` makes it: a catalogue "
-        "name or 'random' (the random family, drawn by seed). A dict: mesh, labels, boundary, "
+        "name or 'random' (the random family, drawn by seed). A reliefseg.Scene: mesh, labels, "
+        "boundary, "
         "contours, spots, relief_height, texture_period, mean_edge_length.");
   m.def("score", &score, py::arg("truth"), py::arg("labels"), py::kw_only(),
         py::arg("mesh") = py::none(), py::arg("truth_boundary") = py::none(),

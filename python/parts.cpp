@@ -78,7 +78,7 @@ void bind_parts(py::module_& m) {
         R"(Feature-sensitive isotropic remeshing (paper 001 §3-4).
 
 As `reliefseg remesh`: about `faces` triangles, then `levels` finer levels by subdivision;
-sensitivity is w. Returns a list of levels, coarsest first, each a dict: mesh, to_input (per
+sensitivity is w. Returns a list of levels (reliefseg.Level), coarsest first: mesh, to_input (per
 face, the input face it lies on), input_to_level (per input face, its face on the level),
 parents (per face, its face on the level before; empty on the coarsest).)");
   m.def("partition", &partition_mesh, py::arg("mesh"), py::kw_only(), py::arg("k") = 0,
@@ -87,7 +87,7 @@ parents (per face, its face on the level before; empty on the coarsest).)");
         R"(Hierarchical k-means segmentation into parts (paper 001 §5).
 
 As `reliefseg partition`: k parts (0: chosen automatically), `levels` levels, weights (c1, c2)
-of the geodesic and curvature terms. Returns a dict: labels (part per face), parts,
+of the geodesic and curvature terms. Returns a reliefseg.Partition: labels (part per face), parts,
 fs_level_faces, seconds.)");
   m.def(
       "score_parts",

@@ -209,8 +209,8 @@ As `reliefseg features`. radius: the largest ball's r (0: 8 mean edge lengths of
 the vertices lie on); features: "all" (default), "F_69,F_13" or a list of names; vertices:
 the rows wanted (default: every vertex); balls: "geodesic" or "euclidean".
 
-Returns a dict: values (#rows by #features float64), features (their names), vertices (the
-rows' vertex ids), radius (the r used).)");
+Returns a reliefseg.Features: values (#rows by #features float64), features (their names),
+vertices (the rows' vertex ids), radius (the r used).)");
   m.def("classify", &classify, py::arg("mesh"), py::arg("spots"),
         R"(Relief or background for every vertex, from training spots (paper 000 §4.2).
 
@@ -220,9 +220,9 @@ Keywords: select ("sffs", "all", "kappa"), svm_search (bool), regions ("marked",
 region_gap, radius, balls, seed, folds, search_samples, training_samples, progress (a
 callable given each stage's name).
 
-Returns a dict: labels (int per vertex, 1 = relief), decision_values, features (the selected
-ones' names), radius, texture_period, training_kappa, cv_kappa, outliers (vertex ids),
-problems (warnings), report (as classification.json).)");
+Returns a reliefseg.Classification: labels (int per vertex, 1 = relief), decision_values,
+features (the selected ones' names), radius, texture_period, training_kappa, cv_kappa,
+outliers (vertex ids), problems (warnings), report (as classification.json).)");
   m.def("extract", &extract, py::arg("mesh"), py::arg("contours"), py::kw_only(),
         py::arg("spots") = py::none(), py::arg("method") = "auto",
         R"(The relief cut out of the scan along a snake moved from rough contours (paper 000).
@@ -233,10 +233,11 @@ classify (needed by method "classify", optional for "auto"); method: "auto", "sm
 "classify". Keywords: relief_height, max_foot_shift, wall_reach, smooth_iterations,
 smoothing ("laplacian", "taubin"), progress, and classify's keywords.
 
-Returns a dict: labels (int per vertex, 1 = relief), boundary (the final curves), relief and
-background (Mesh), method, relief_height, against_normals, problems (warnings), report (as
-report.json). A result that fails its own checks (the CLI's exit 4) has failure and
-failure_reason set and labels, relief and background None; bad input raises ValueError.)");
+Returns a reliefseg.Extraction: labels (int per vertex, 1 = relief), boundary (the final
+curves), relief and background (Mesh), method, relief_height, against_normals, problems
+(warnings), report (as report.json). A result that fails its own checks (the CLI's exit 4)
+has failure and failure_reason set and labels, relief and background None; bad input raises
+ValueError.)");
 }
 
 }  // namespace reliefseg::python

@@ -16,6 +16,60 @@ class Curve(TypedDict):
 Spots = PathLike | dict[str, Any]
 Curves = PathLike | dict[str, Any] | Sequence[npt.ArrayLike | dict[str, Any]]
 
+class Scene:
+    name: str
+    mesh: Mesh
+    labels: npt.NDArray[np.uint8]
+    boundary: list[Curve]
+    contours: list[Curve]
+    spots: dict[str, Any]
+    relief_height: float
+    texture_period: float
+    mean_edge_length: float
+
+class Features:
+    values: npt.NDArray[np.float64]
+    features: list[str]
+    vertices: npt.NDArray[np.uint32]
+    radius: float
+
+class Classification:
+    labels: npt.NDArray[np.int32]
+    decision_values: npt.NDArray[np.float64]
+    features: list[str]
+    radius: float
+    texture_period: float
+    training_kappa: float
+    cv_kappa: float
+    outliers: npt.NDArray[np.uint32]
+    problems: list[str]
+    report: dict[str, Any]
+
+class Extraction:
+    labels: npt.NDArray[np.int32] | None
+    boundary: list[Curve]
+    relief: Mesh | None
+    background: Mesh | None
+    method: str | None
+    failure: str | None
+    failure_reason: str | None
+    problems: list[str]
+    relief_height: float
+    against_normals: bool
+    report: dict[str, Any]
+
+class Level:
+    mesh: Mesh
+    to_input: npt.NDArray[np.uint32]
+    input_to_level: npt.NDArray[np.uint32]
+    parents: npt.NDArray[np.uint32]
+
+class Partition:
+    labels: npt.NDArray[np.int32]
+    parts: int
+    fs_level_faces: list[int]
+    seconds: float
+
 class Mesh:
     @staticmethod
     def from_arrays(
@@ -37,7 +91,7 @@ class Mesh:
 def read_mesh(
     path: PathLike, non_manifold: Literal["split", "refuse"] = "split", weld: bool = False
 ) -> Mesh: ...
-def synth(name: str, vertices: int = 0, seed: int = 1, noise: float = 0.02) -> dict[str, Any]: ...
+def synth(name: str, vertices: int = 0, seed: int = 1, noise: float = 0.02) -> Scene: ...
 def score(
     truth: npt.ArrayLike,
     labels: npt.ArrayLike,
@@ -53,7 +107,7 @@ def texture_features(
     features: str | Sequence[str] | None = None,
     vertices: Sequence[int] | npt.ArrayLike | None = None,
     balls: Literal["geodesic", "euclidean"] = "geodesic",
-) -> dict[str, Any]: ...
+) -> Features: ...
 def classify(
     mesh: Mesh,
     spots: Spots,
@@ -69,7 +123,7 @@ def classify(
     search_samples: int = 1500,
     training_samples: int = 10000,
     progress: Progress = None,
-) -> dict[str, Any]: ...
+) -> Classification: ...
 def extract(
     mesh: Mesh,
     contours: Curves,
@@ -83,10 +137,10 @@ def extract(
     smoothing: Literal["laplacian", "taubin"] = "laplacian",
     progress: Progress = None,
     **classify_options: Any,
-) -> dict[str, Any]: ...
+) -> Extraction: ...
 def remesh(
     mesh: Mesh, *, faces: int = 10000, levels: int = 0, sensitivity: float = 0.05
-) -> list[dict[str, Any]]: ...
+) -> list[Level]: ...
 def partition(
     mesh: Mesh,
     *,
@@ -95,7 +149,7 @@ def partition(
     weights: tuple[float, float] | None = None,
     seed: int = 1,
     progress: Progress = None,
-) -> dict[str, Any]: ...
+) -> Partition: ...
 def score_parts(
     mesh: Mesh, labels: npt.ArrayLike, truths: Sequence[npt.ArrayLike]
 ) -> dict[str, Any]: ...

@@ -34,10 +34,6 @@ SUMMARY_FIELDS = ["name", "job", "status", "reason", "seconds", "relief_vertices
                   "kappa", "error"]
 
 
-class NoResult(Exception):
-    """The method ran, but its result failed its own checks (the CLI's exit 4)."""
-
-
 def _write_atomically(path: Path, text: str) -> None:
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.tmp-")
     with os.fdopen(fd, "w") as f:
@@ -80,32 +76,32 @@ def run_row(row: dict[str, str], base: str, out: str) -> dict[str, Any]:
             spots = path("spots")
             result = reliefseg.extract(mesh, path("contour"), spots=spots,
                                        method=row.get("method") or "auto")
-            report = result["report"]
-            if result["failure"] is not None:
-                summary.update(status="no result", reason=result["failure_reason"],
-                               error=result["failure"])
+            report = result.report
+            if result.failure is not None:
+                summary.update(status="no result", reason=result.failure_reason,
+                               error=result.failure)
             else:
-                result["relief"].write(folder / "relief.ply")
-                result["background"].write(folder / "background.ply")
-                _write_atomically(folder / "labels.txt", _labels_text(result["labels"]))
-                summary["relief_vertices"] = int(result["labels"].sum())
+                result.relief.write(folder / "relief.ply")
+                result.background.write(folder / "background.ply")
+                _write_atomically(folder / "labels.txt", _labels_text(result.labels))
+                summary["relief_vertices"] = int(result.labels.sum())
         elif job == "classify":
             if path("spots") is None:
                 raise ValueError("classify needs spots")
             result = reliefseg.classify(mesh, path("spots"))
-            report = result["report"]
-            _write_atomically(folder / "classification.txt", _labels_text(result["labels"]))
-            summary["relief_vertices"] = int(result["labels"].sum())
+            report = result.report
+            _write_atomically(folder / "classification.txt", _labels_text(result.labels))
+            summary["relief_vertices"] = int(result.labels.sum())
         elif job == "partition":
             result = reliefseg.partition(mesh, k=int(row.get("k") or 0))
-            report = {"parts": result["parts"], "fs_level_faces": result["fs_level_faces"]}
-            _write_atomically(folder / "faces.seg", _labels_text(result["labels"]))
-            summary["parts"] = result["parts"]
+            report = {"parts": result.parts, "fs_level_faces": result.fs_level_faces}
+            _write_atomically(folder / "faces.seg", _labels_text(result.labels))
+            summary["parts"] = result.parts
         else:
             raise ValueError(f"job '{job}' is not one of extract, classify, partition")
         truth = path("truth")
-        if truth is not None and job != "partition" and result.get("labels") is not None:
-            summary["kappa"] = reliefseg.score(_read_labels(truth), result["labels"])["kappa"]
+        if truth is not None and job != "partition" and result.labels is not None:
+            summary["kappa"] = reliefseg.score(_read_labels(truth), result.labels)["kappa"]
     except (ValueError, OSError) as e:  # the user's input: retrying cannot help
         summary.update(status="error", reason="bad input", error=str(e))
         report = {"error": str(e)}

@@ -90,13 +90,13 @@ def test_reader_errors_keep_the_librarys_message(tmp_path):
 def test_synth_gives_the_clis_scene(scene, scene_json):
     s = reliefseg.synth("bird-dimples", vertices=20000)
     written = reliefseg.read_mesh(scene / "mesh.ply")
-    assert s["mesh"].n_vertices == written.n_vertices == scene_json["vertices"]
-    np.testing.assert_allclose(s["mesh"].vertices, written.vertices, atol=1e-6)
-    np.testing.assert_array_equal(s["labels"], read_labels(scene / "gt_labels.txt"))
-    assert s["relief_height"] == pytest.approx(scene_json["relief_height"])
-    assert len(s["contours"]) == len(json.loads((scene / "contour.json").read_text())["contours"])
+    assert s.mesh.n_vertices == written.n_vertices == scene_json["vertices"]
+    np.testing.assert_allclose(s.mesh.vertices, written.vertices, atol=1e-6)
+    np.testing.assert_array_equal(s.labels, read_labels(scene / "gt_labels.txt"))
+    assert s.relief_height == pytest.approx(scene_json["relief_height"])
+    assert len(s.contours) == len(json.loads((scene / "contour.json").read_text())["contours"])
     random = reliefseg.synth("random", seed=3, vertices=5000)
-    assert random["name"] == "random-3" and random["mesh"].n_vertices > 4000
+    assert random.name == "random-3" and random.mesh.n_vertices > 4000
     with pytest.raises(ValueError):
         reliefseg.synth("no-such-scene")
 

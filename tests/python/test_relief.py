@@ -23,46 +23,46 @@ def test_extract_gives_the_clis_labels(scene, mesh, tmp_path, method):
               scene / "spots.json", "--method", method, "-o", out, check=False)
     x = reliefseg.extract(mesh, scene / "contour.json", spots=scene / "spots.json", method=method)
     if run.returncode == 4:
-        assert x["failure"] is not None and x["labels"] is None
-        assert x["failure"] in run.stderr
+        assert x.failure is not None and x.labels is None
+        assert x.failure in run.stderr
         return
     assert run.returncode == 0, run.stderr
-    assert x["failure"] is None
-    np.testing.assert_array_equal(x["labels"], read_labels(out / "labels.txt"))
+    assert x.failure is None
+    np.testing.assert_array_equal(x.labels, read_labels(out / "labels.txt"))
     relief = reliefseg.read_mesh(out / "relief.ply")
-    assert x["relief"].n_faces == relief.n_faces
-    assert x["report"]["method"] == x["method"]
+    assert x.relief.n_faces == relief.n_faces
+    assert x.report["method"] == x.method
 
 
 def test_spots_and_contours_as_python_values(scene, mesh):
     s = reliefseg.synth("bird-dimples", vertices=20000)
     from_files = reliefseg.extract(mesh, scene / "contour.json", method="smooth")
-    as_arrays = reliefseg.extract(mesh, [c["points"] for c in s["contours"]], method="smooth")
-    np.testing.assert_array_equal(from_files["labels"], as_arrays["labels"])
-    c = reliefseg.classify(mesh, s["spots"])
+    as_arrays = reliefseg.extract(mesh, [c["points"] for c in s.contours], method="smooth")
+    np.testing.assert_array_equal(from_files.labels, as_arrays.labels)
+    c = reliefseg.classify(mesh, s.spots)
     expected = reliefseg.classify(mesh, scene / "spots.json")
-    np.testing.assert_array_equal(c["labels"], expected["labels"])
+    np.testing.assert_array_equal(c.labels, expected.labels)
 
 
 def test_classify_gives_the_clis_labels_and_decision_values(scene, mesh, tmp_path):
     cli("classify", scene / "mesh.ply", "--spots", scene / "spots.json", "-o", tmp_path)
     c = reliefseg.classify(mesh, scene / "spots.json")
-    np.testing.assert_array_equal(c["labels"], read_labels(tmp_path / "classification.txt"))
+    np.testing.assert_array_equal(c.labels, read_labels(tmp_path / "classification.txt"))
     decision = np.load(tmp_path / "decision_values.npy")
-    np.testing.assert_allclose(c["decision_values"], decision.ravel(), rtol=1e-6)  # float32
-    assert c["features"] == [f["name"] for f in c["report"]["features"]]
-    assert c["labels"].flags.owndata is False  # the library's vector, not a copy
+    np.testing.assert_allclose(c.decision_values, decision.ravel(), rtol=1e-6)  # float32
+    assert c.features == [f["name"] for f in c.report["features"]]
+    assert c.labels.flags.owndata is False  # the library's vector, not a copy
 
 
 def test_texture_features_give_the_clis_matrix(scene, mesh, tmp_path):
     cli("features", scene / "mesh.ply", "--features", "F_69,F_13", "-o", tmp_path / "f.npy")
     f = reliefseg.texture_features(mesh, features=["F_69", "F_13"])
-    np.testing.assert_allclose(f["values"], np.load(tmp_path / "f.npy"), rtol=1e-6)  # float32
-    assert f["features"] == ["F_69", "F_13"] and f["values"].flags.c_contiguous
+    np.testing.assert_allclose(f.values, np.load(tmp_path / "f.npy"), rtol=1e-6)  # float32
+    assert f.features == ["F_69", "F_13"] and f.values.flags.c_contiguous
     at = reliefseg.texture_features(mesh, features="all", vertices=[5, 7])
-    assert at["values"].shape == (2, 81)
-    column = at["features"].index("F_69")
-    np.testing.assert_allclose(at["values"][:, column], f["values"][[5, 7], 0], rtol=1e-12)
+    assert at.values.shape == (2, 81)
+    column = at.features.index("F_69")
+    np.testing.assert_allclose(at.values[:, column], f.values[[5, 7], 0], rtol=1e-12)
 
 
 def test_bad_input_is_a_value_error_with_the_librarys_message(scene, mesh, tmp_path):
@@ -98,7 +98,7 @@ def test_an_exception_in_the_progress_callable_stops_the_run(scene, mesh):
     with pytest.raises(KeyboardInterrupt, match="smoothing and moving the snakes"):
         reliefseg.extract(mesh, scene / "contour.json", method="smooth", progress=stop)
     x = reliefseg.extract(mesh, scene / "contour.json", method="smooth")  # the module goes on
-    assert x["failure"] is None
+    assert x.failure is None
 
 
 def test_the_gil_is_released_while_the_library_runs(scene, mesh):
