@@ -237,10 +237,27 @@ void bind_mesh(py::module_& m) {
             });
           },
           py::arg("path"), "Writes the mesh atomically (.off, .obj or .ply by the extension).")
-      .def("__repr__", [](const Mesh& m) {
-        return fmt::format("<reliefseg.Mesh: {} vertices, {} faces>", m.built.mesh.n_vertices(),
-                           m.built.mesh.n_faces());
-      });
+      .def("__repr__",
+           [](const Mesh& m) {
+             return fmt::format("<reliefseg.Mesh: {} vertices, {} faces>",
+                                m.built.mesh.n_vertices(), m.built.mesh.n_faces());
+           })
+      // Pickled as its two arrays (for Dask and multiprocessing), rebuilt as from_arrays
+      // builds: the same vertices and faces in the same order; the reader's report (info()'s
+      // repair counts of the original file) is not carried.
+      .def(py::pickle(
+          [](py::object self) {
+            return py::make_tuple(py::array(self.attr("vertices")).attr("copy")(),
+                                  py::array(self.attr("faces")).attr("copy")());
+          },
+          [](const py::tuple& state) {
+            if (state.size() != 2) throw InvalidInput("Mesh: a pickled state of two arrays");
+            return from_arrays(
+                state[0].cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(),
+                state[1]
+                    .cast<py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>>(),
+                "refuse");
+          }));
   m.def("read_mesh", &read, py::arg("path"), py::arg("non_manifold") = "split",
         py::arg("weld") = false,
         "Reads an OFF, OBJ, PLY or STL file (polygons fan-triangulated, non-manifold parts "

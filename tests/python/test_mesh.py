@@ -40,6 +40,17 @@ def test_a_view_keeps_its_mesh_alive():
     np.testing.assert_array_equal(vertices, v)
 
 
+def test_a_mesh_and_a_result_holding_meshes_pickle():
+    import pickle
+
+    scene = reliefseg.synth("bird-dimples", vertices=5000)
+    copy = pickle.loads(pickle.dumps(scene.mesh))
+    np.testing.assert_array_equal(copy.vertices, scene.mesh.vertices)
+    np.testing.assert_array_equal(copy.faces, scene.mesh.faces)
+    again = pickle.loads(pickle.dumps(scene))  # a dataclass holding a Mesh, as Dask sends it
+    assert again.mesh.n_faces == scene.mesh.n_faces and again.name == scene.name
+
+
 def test_arrays_of_other_types_and_orders_are_converted():
     v, f = square()
     mesh = reliefseg.Mesh.from_arrays(np.asfortranarray(v.astype(np.float32)), f.astype(np.uint8))
