@@ -62,3 +62,37 @@ def test_a_manifest_without_a_mesh_column_is_refused(tmp_path):
     run = subprocess.run([sys.executable, "-m", "reliefseg.batch", tmp_path / "m.csv", "-o",
                           tmp_path / "out"], capture_output=True, text=True)
     assert run.returncode == 3 and "column 'mesh'" in run.stderr
+
+
+def test_a_task_that_raises_is_retried_and_a_bad_scan_is_not(manifest, tmp_path, monkeypatch):
+    # A worker's transient failure (here the reader raising RuntimeError once) is retried; bad
+    # input (ValueError) is the row's error at once. Threads, so that the patch reaches the
+    # worker.
+    import reliefseg
+    from dask.distributed import Client, LocalCluster
+    from reliefseg import batch
+
+    calls = {"n": 0}
+    read = reliefseg.read_mesh
+
+    def flaky(path, *args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == 1:
+            raise RuntimeError("worker lost")
+        return read(path, *args, **kwargs)
+
+    monkeypatch.setattr(reliefseg, "read_mesh", flaky)
+    with open(manifest, newline="") as f:
+        rows = [row for row in csv.DictReader(f) if row["name"] in ("smooth-1", "broken")]
+    small = tmp_path / "m.csv"
+    with open(small, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    for name in ("s1", "broken.off"):  # the rows' paths are relative to the manifest's folder
+        (tmp_path / name).symlink_to(manifest.parent / name)
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        summary = batch.run_batch(small, tmp_path / "out", client, retries=1, progress=None)
+    assert [s["status"] for s in summary] == ["ok", "error"]
+    assert calls["n"] == 3  # smooth-1 twice, broken once
