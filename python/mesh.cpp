@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cerrno>
 #include <filesystem>
 
 #include "python_support.h"
@@ -115,9 +116,9 @@ Mesh from_arrays(const py::array_t<double, py::array::c_style | py::array::force
 
 Mesh read(const std::filesystem::path& path, const std::string& non_manifold, bool weld) {
   if (!std::filesystem::exists(path)) {
-    throw py::error_already_set(
-        (PyErr_SetFromErrnoWithFilename(PyExc_FileNotFoundError, path.c_str()),
-         py::error_already_set()));
+    PyErr_SetObject(PyExc_FileNotFoundError,
+                    py::make_tuple(ENOENT, "No such file or directory", path.string()).ptr());
+    throw py::error_already_set();
   }
   const ReadOptions options{
       .non_manifold = enum_from<NonManifoldPolicy>(non_manifold, "non_manifold"), .weld = weld};
@@ -265,9 +266,9 @@ void bind_mesh(py::module_& m) {
   m.def("synth", &synth, py::arg("name"), py::arg("vertices") = 0, py::arg("seed") = 1,
         py::arg("noise") = 0.02,
         "A synthetic relief scene with its truth, as `reliefseg synth` makes it: a catalogue "
-        "name or 'random' (the random family, drawn by seed). A reliefseg.Scene: mesh, labels, "
-        "boundary, "
-        "contours, spots, relief_height, texture_period, mean_edge_length.");
+        "name or 'random' (the random family, drawn by seed; it draws its own noise). A "
+        "reliefseg.Scene: mesh, labels, boundary, contours, spots, relief_height, "
+        "texture_period, mean_edge_length.");
   m.def("score", &score, py::arg("truth"), py::arg("labels"), py::kw_only(),
         py::arg("mesh") = py::none(), py::arg("truth_boundary") = py::none(),
         py::arg("boundary") = py::none(),
