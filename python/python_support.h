@@ -5,6 +5,7 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <Eigen/Core>
 
 #include <fmt/format.h>
 #include <array>
@@ -46,6 +47,15 @@ py::array to_numpy(Container&& values, std::vector<py::ssize_t> shape = {}) {
   py::capsule owner(owned, [](void* p) { delete static_cast<std::remove_cvref_t<Container>*>(p); });
   if (shape.empty()) shape = {py::ssize_t(owned->size())};
   return py::array_t<T>(shape, owned->data(), owner);
+}
+
+/// A numpy array that takes over an Eigen matrix (no copy): Fortran order, as Eigen stores it.
+inline py::array to_numpy(Eigen::MatrixXd&& values) {
+  auto* owned = new Eigen::MatrixXd(std::move(values));
+  py::capsule owner(owned, [](void* p) { delete static_cast<Eigen::MatrixXd*>(p); });
+  const auto item = py::ssize_t(sizeof(double));
+  return py::array_t<double>({py::ssize_t(owned->rows()), py::ssize_t(owned->cols())},
+                             {item, item * py::ssize_t(owned->rows())}, owned->data(), owner);
 }
 
 /// A library JSON value as the Python value json.loads gives.

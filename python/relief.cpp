@@ -58,11 +58,8 @@ py::dict features(const Mesh& mesh, double radius, const py::object& names,
   for (const FeatureId& id : f.features) columns.append(id.name());
   std::vector<Index> rows;
   for (Vertex v : f.vertices) rows.push_back(v.idx());
-  const py::ssize_t n = f.values.rows(), k = f.values.cols();
-  // Eigen's matrices are column-major: the values in C order, features along a row.
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> values = f.values;
   py::dict d;
-  d["values"] = to_numpy(std::move(values), {n, k});
+  d["values"] = to_numpy(std::move(f.values));
   d["features"] = columns;
   d["vertices"] = to_numpy(std::move(rows));
   d["radius"] = f.radius;
@@ -209,8 +206,9 @@ As `reliefseg features`. radius: the largest ball's r (0: 8 mean edge lengths of
 the vertices lie on); features: "all" (default), "F_69,F_13" or a list of names; vertices:
 the rows wanted (default: every vertex); balls: "geodesic" or "euclidean".
 
-Returns a reliefseg.Features: values (#rows by #features float64), features (their names),
-vertices (the rows' vertex ids), radius (the r used).)");
+Returns a reliefseg.Features: values (#rows by #features float64, Fortran order: the library's
+matrix, not a copy), features (their names), vertices (the rows' vertex ids), radius (the r
+used).)");
   m.def("classify", &classify, py::arg("mesh"), py::arg("spots"),
         R"(Relief or background for every vertex, from training spots (paper 000 §4.2).
 

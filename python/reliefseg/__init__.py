@@ -58,7 +58,7 @@ class Scene:
 class Features:
     """Texture features (`reliefseg features`)."""
 
-    values: np.ndarray  # float64, rows by features
+    values: np.ndarray  # float64, rows by features, Fortran order (the library's matrix)
     features: list[str]  # the columns' names, F_ij
     vertices: np.ndarray  # the rows' vertex ids
     radius: float  # the r used

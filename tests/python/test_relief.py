@@ -58,7 +58,8 @@ def test_texture_features_give_the_clis_matrix(scene, mesh, tmp_path):
     cli("features", scene / "mesh.ply", "--features", "F_69,F_13", "-o", tmp_path / "f.npy")
     f = reliefseg.texture_features(mesh, features=["F_69", "F_13"])
     np.testing.assert_allclose(f.values, np.load(tmp_path / "f.npy"), rtol=1e-6)  # float32
-    assert f.features == ["F_69", "F_13"] and f.values.flags.c_contiguous
+    assert f.features == ["F_69", "F_13"] and f.values.shape == (mesh.n_vertices, 2)
+    assert f.values.flags.f_contiguous and not f.values.flags.owndata  # the library's matrix
     at = reliefseg.texture_features(mesh, features="all", vertices=[5, 7])
     assert at.values.shape == (2, 81)
     column = at.features.index("F_69")
