@@ -7,7 +7,7 @@ arrays in and out at a large scan (docs/performance.md).
 The loop: `synth bird-dimples --seed S` (S = 1..count), then per scene, alternately, the CLI's
 `extract` (a process: read, extract by auto with the spots, write) and the same in Python
 (read_mesh, extract, write relief.ply, background.ply, labels.txt, report.json); the sums of
-wall seconds. --large: a mesh from arrays and its result back against the extraction itself.
+wall seconds. --large: a mesh from arrays against reading its file, and the extraction.
 """
 
 import argparse
