@@ -76,11 +76,8 @@ def large(cli: str, vertices: int, work: Path) -> None:
     start = time.perf_counter()
     x = reliefseg.extract(again, scene / "contour.json", method="smooth")
     total = time.perf_counter() - start
-    start = time.perf_counter()
-    _ = again.vertices, again.faces, x.labels, x.relief, x.background
-    arrays_out = time.perf_counter() - start
     print(f"{mesh.n_vertices} vertices: read_mesh {read:.2f} s, from_arrays {arrays_in:.2f} s, "
-          f"extract {total:.2f} s ({x['failure'] or 'relief'}), arrays out {arrays_out:.4f} s")
+          f"extract {total:.2f} s ({x.failure or 'relief'})")
 
 
 def main() -> None:
