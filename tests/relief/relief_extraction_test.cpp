@@ -112,9 +112,12 @@ TEST(ReliefExtraction, ADistantPartOfTheScanDoesNotChangeTheResult) {
     const ReliefExtraction together =
         extract_relief(two, resolve_spots(two, scene.spots), scene.contours, {.method = method});
     // At 12k vertices classification fails its own checks (a step missing along 11% of the
-    // contours, 8% with the plate): the same failure. The classification is the same, but the
-    // coarse snake ends 4e-9 mm apart; not traced further (the closest-point tree, which holds
-    // the plate's faces, is the likely source).
+    // contours, 8% with the plate): the same failure. The classification is the same; the
+    // snake ends apart because the closest-point tree gives a point nearest a vertex (as near
+    // every face round it) to the first such face it visits, and the plate's faces change the
+    // tree. A rule that does not depend on the tree (the lowest-numbered face, or the face
+    // facing the point) moves the remesher's projections too, and the texture-band partition's
+    // slow test then fails (band purity 0.76-0.89 against its 0.9).
     ASSERT_EQ(bool(together.failure), bool(alone.failure)) << "method " << int(method);
     EXPECT_EQ(bool(alone.failure), method == ExtractionMethod::Classify);
     EXPECT_EQ(together.method, alone.method);
