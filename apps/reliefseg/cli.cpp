@@ -43,7 +43,7 @@ void add_texture_options(CLI::App& command, TextureFeatureOptions& options) {
 void add_training_options(CLI::App& command, ClassificationOptions& options) {
   add_texture_options(command, options.texture);
   command.add_option("--seed", options.seed, "seed of the training sample and the folds")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_number(true))
       ->capture_default_str();
   command.add_option("--folds", options.folds, "k of the k-fold cross-validations")
       ->check(CLI::Range(2, 20))

@@ -257,7 +257,7 @@ void register_partition(CLI::App& app, const GlobalOptions& global) {
       ->delimiter(',')
       ->expected(2);
   command->add_option("--seed", c->options.kmeans.seed, "picks the first seed face")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_number(true))
       ->default_val(c->options.kmeans.seed);
   command->add_option("--faces", c->options.coarse_faces, "triangles of the coarsest FS mesh")
       ->default_val(c->options.coarse_faces)

@@ -187,7 +187,7 @@ void register_synth(CLI::App& app, const GlobalOptions& global) {
                           "approximate vertex count (random: drawn, 10k-120k, unless given)");
   vertices->default_val(60000)->check(CLI::Range(std::size_t(1000), std::size_t(50000000)));
   command->add_option("--seed", options->seed, "random seed")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_number(true))
       ->default_val(1);
   command
       ->add_option("--count", options->count,

@@ -105,7 +105,8 @@ TEST_F(Cli, NumberOptionsRefuseNonFiniteValues) {
         std::pair{"classify m.ply --spots s.json --region-gap -1 -o o",
                   "--region-gap: '-1' is not a non-negative number"},
         std::pair{"partition m.ply --texture-floor 2x -o o",
-                  "--texture-floor: '2x' is not a non-negative number"}}) {
+                  "--texture-floor: '2x' is not a non-negative number"},
+        std::pair{"synth random --seed -1 -o s", "--seed: '-1' is not a non-negative number"}}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.code, 2) << args;
     EXPECT_EQ(lines(r.err), 1u) << r.err;

@@ -1,5 +1,6 @@
 #include "reliefseg/core/io.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -287,6 +288,33 @@ TEST(WriteMesh, FailuresLeaveNothingBehind) {
   std::size_t entries = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
   EXPECT_EQ(entries, 1u);  // no temporary file left over
+}
+
+TEST(WriteFileAtomically, GivesTheModeTheUmaskAllows) {
+  const TempDir dir;
+  for (const mode_t mask : {mode_t(022), mode_t(077), mode_t(002)}) {
+    const mode_t before = ::umask(mask);
+    const fs::path file = dir.path() / fmt::format("m{:o}.txt", mask);
+    write_file_atomically(file, "x");
+    ::umask(before);
+    struct stat st {};
+    ASSERT_EQ(::stat(file.c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask) << fmt::format("umask {:o}", mask);
+  }
+}
+
+TEST(WriteFileAtomically, WritesNamesUpToTheSystemsLimit) {
+  // The temporary's name is the file's plus 12 bytes; it must not make a legal name too long.
+  const TempDir dir;
+  for (const std::size_t length : {200, 244, 250, 255}) {
+    const fs::path file = dir.path() / std::string(length, 'a' + char(length % 26));
+    write_file_atomically(file, "x");
+    EXPECT_EQ(read_file(file), "x") << length;
+  }
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++entries;
+  EXPECT_EQ(entries, 4u);  // no temporary file left over
+  EXPECT_THROW(write_file_atomically(dir.path() / std::string(256, 'b'), "x"), IoError);
 }
 
 }  // namespace

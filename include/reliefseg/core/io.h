@@ -59,7 +59,9 @@ void write_mesh(const std::filesystem::path& path, const SurfaceMesh& mesh,
                 const WriteOptions& options = {});
 
 /// Writes `content` to `path` through a temporary file in the same folder and a rename, so
-/// readers see either the old file or the whole new one.
+/// readers see either the old file or the whole new one. The file gets mode 0666 less the
+/// umask, as any new file; the temporary's name (`.NAME.tmp-XXXXXX`, NAME cut to fit) is
+/// never too long where `path`'s is not.
 /// \throw IoError naming the path and the system's reason.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 

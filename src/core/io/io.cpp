@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <random>
 
 #include "readers.h"
 #include "reliefseg/core/errors.h"
@@ -134,10 +135,33 @@ std::string read_file(const std::filesystem::path& path) {
   return bytes;
 }
 
+namespace {
+
+/// Creates and opens a new file `.NAME.tmp-XXXXXX` beside `path` (NAME cut so that the whole
+/// stays within the system's 255 bytes), mode 0666 less the umask as for any new file.
+/// \return the descriptor, or -1 with errno set.
+int create_temporary(const std::filesystem::path& dir, const std::filesystem::path& path,
+                     std::string& temp) {
+  constexpr std::size_t kNameMax = 255, kSuffix = 12;  // "." + ".tmp-XXXXXX"
+  static constexpr char kChars[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  thread_local std::mt19937_64 random{std::random_device{}()};
+  const std::string name = path.filename().string().substr(0, kNameMax - kSuffix);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string suffix(6, ' ');
+    for (char& c : suffix) c = kChars[random() % (sizeof kChars - 1)];
+    temp = fmt::format("{}/.{}.tmp-{}", dir.string(), name, suffix);
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0 || errno != EEXIST) return fd;
+  }
+  return -1;  // errno is EEXIST
+}
+
+}  // namespace
+
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::string temp = fmt::format("{}/.{}.tmp-XXXXXX", dir.string(), path.filename().string());
-  const int fd = ::mkstemp(temp.data());
+  std::string temp;
+  const int fd = create_temporary(dir, path, temp);
   auto fail = [&](const char* what) {
     const int error = errno;
     if (fd >= 0) ::close(fd);
@@ -155,7 +179,6 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     if (n <= 0) fail("write");
     written += std::size_t(n);
   }
-  if (::fchmod(fd, 0644) != 0) fail("chmod");
   if (::fsync(fd) != 0) fail("fsync");
   if (::close(fd) != 0) {
     ::unlink(temp.c_str());
