@@ -60,6 +60,7 @@ void register_classify(CLI::App& app, const GlobalOptions& global) {
   command->add_option("-o,--out", c->out, "output folder")->required();
   add_classifier_options(*command, c->options);
   command->callback([c, &global] {
+    check_output_folder(c->out);
     const auto start = std::chrono::steady_clock::now();
     ProgressBar progress(global, 6);
     progress.stage("reading " + c->mesh);

@@ -6,7 +6,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <string_view>
 #include <utility>
@@ -96,6 +98,32 @@ std::string with_option_names(std::string message) {
     if (at != std::string::npos) message.insert(at + words.size(), fmt::format(" ({})", option));
   }
   return message;
+}
+
+void check_output_folder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::path existing = dir.empty() ? "." : dir;
+  while (!std::filesystem::exists(existing, ec) && existing.has_parent_path() &&
+         existing.parent_path() != existing) {
+    existing = existing.parent_path();
+  }
+  if (!std::filesystem::exists(existing, ec)) existing = ".";
+  if (!std::filesystem::is_directory(existing, ec)) {
+    throw IoError(fmt::format("{}: cannot write the output there ({} is not a folder)",
+                              dir.string(), existing.string()));
+  }
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+    throw IoError(fmt::format("{}: cannot write the output there ({}: {})", dir.string(),
+                              existing.string(), std::strerror(errno)));
+  }
+}
+
+void check_output_file(const std::filesystem::path& file) {
+  check_output_folder(file.has_parent_path() ? file.parent_path() : ".");
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw IoError(fmt::format("{}: cannot write the output there (it is a folder)", file.string()));
+  }
 }
 
 void create_output_folder(const std::filesystem::path& dir) {

@@ -105,6 +105,14 @@ std::span<const T> of_input_vertices(std::span<const T> values, const BuiltMesh&
   return values.first(std::min(values.size(), built.report.input_vertices));
 }
 
+/// Checks, before any work, that the output folder `dir` can be written: it is a writable
+/// folder, or the nearest of its ancestors that exists is one (the folder can be created).
+/// Creates nothing. \throw IoError naming the folder and the reason.
+void check_output_folder(const std::filesystem::path& dir);
+
+/// The same for an output file: its folder can be written and the path is not a folder.
+void check_output_file(const std::filesystem::path& file);
+
 /// Creates `dir` (and its parents) if needed. \throw IoError if it cannot.
 void create_output_folder(const std::filesystem::path& dir);
 

@@ -29,6 +29,7 @@ void register_convert(CLI::App& app, const GlobalOptions& global) {
                     "merge vertices at exactly the same position (a triangle soup's corners)");
   command->callback([options, &global] {
     format_from_path(options->output);  // refuse an unknown output format before reading
+    check_output_file(options->output);
     ProgressBar progress(global, 2);
     progress.stage("reading " + options->input);
     const BuiltMesh built =

@@ -79,6 +79,7 @@ void add_smoothing_options(CLI::App& command, SmoothedCoarseOptions& options) {
 
 /// Reads the inputs, extracts the relief, writes the outputs and says what came of it.
 void run(const ExtractCommand& c, const GlobalOptions& global) {
+  check_output_folder(c.out);
   const auto start = std::chrono::steady_clock::now();
   ProgressBar progress(global, 9);
   progress.stage("reading " + c.mesh);

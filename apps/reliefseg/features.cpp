@@ -25,6 +25,7 @@ void run(const FeaturesOptions& options, const GlobalOptions& global) {
   if (std::filesystem::path(options.out).extension() != ".npy") {
     throw InvalidInput(fmt::format("{}: the output must be a .npy file", options.out));
   }
+  check_output_file(options.out);
   TextureFeatureOptions texture = options.texture;
   texture.features = parse_features(options.features);
   ProgressBar progress(global, 3);

@@ -143,6 +143,7 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
     c.options.distance.curvature_weight = c.weights[1];
   }
   c.options.k = c.k;
+  check_output_folder(c.out);
   const auto start = std::chrono::steady_clock::now();
   const BuiltMesh built = read_mesh(c.mesh, {.non_manifold = c.non_manifold});
   const SurfaceMesh& input = built.mesh;

@@ -64,6 +64,7 @@ void write_ids(const std::filesystem::path& path, const std::vector<Index>& ids,
 }
 
 void run(const RemeshCommand& c) {
+  check_output_folder(c.out);
   auto start = std::chrono::steady_clock::now();
   const BuiltMesh built = read_mesh(c.mesh, {.non_manifold = c.non_manifold});
   const SurfaceMesh& input = built.mesh;

@@ -211,6 +211,7 @@ void register_synth(CLI::App& app, const GlobalOptions& global) {
     if (options->scene.empty() || options->out.empty()) {
       throw CLI::ValidationError("synth", "needs SCENE and -o DIR (or --list)");
     }
+    check_output_folder(options->out);
     if (options->scene == kRandom) {
       if (options->step_height || options->wall_slope || options->top_detail ||
           noise->count() > 0) {

@@ -126,6 +126,30 @@ TEST_F(Cli, BadInputExitsThreeWithOneLineNamingTheFile) {
   EXPECT_EQ(run("info /nonexistent.off").code, 3);
 }
 
+TEST_F(Cli, AnUnwritableOutputIsRefusedBeforeAnyWork) {
+  // The output under a regular file: refused before the mesh (which does not exist) is read,
+  // not after the whole computation.
+  const fs::path file = dir_ / "a-file";
+  std::ofstream(file) << "x";
+  const std::string out = quoted(file / "out");
+  for (const std::string& args :
+       {"extract missing.ply --contour c.json -o " + out,
+        "classify missing.ply --spots s.json -o " + out, "features missing.ply -o " + out + ".npy",
+        "convert missing.ply " + out + ".off", "partition missing.ply -k 2 -o " + out,
+        "remesh missing.ply --faces 100 -o " + out, "synth bird-dimples -o " + out}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.code, 1) << args;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find("cannot write the output there (" + file.string() + " is not a folder)"),
+              std::string::npos)
+        << r.err;
+  }
+  fs::create_directories(dir_ / "f.npy");
+  const CliRun folder = run("features missing.ply -o " + quoted(dir_ / "f.npy"));
+  EXPECT_EQ(folder.code, 1);
+  EXPECT_NE(folder.err.find("(it is a folder)"), std::string::npos) << folder.err;
+}
+
 TEST_F(Cli, InfoJsonDescribesTheSharedMeshes) {
   // psb-train's 129 benchmark models are the library's to load (SharedData): through the CLI
   // they would take no other path than psb-dev's.
