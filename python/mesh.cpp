@@ -232,10 +232,7 @@ void bind_mesh(py::module_& m) {
       .def(
           "write",
           [](const Mesh& m, const std::filesystem::path& path) {
-            without_gil([&] {
-              write_mesh(path, m.built.mesh);
-              return 0;
-            });
+            without_gil([&] { write_mesh(path, m.built.mesh); });
           },
           py::arg("path"), "Writes the mesh atomically (.off, .obj or .ply by the extension).")
       .def("__repr__",

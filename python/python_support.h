@@ -80,12 +80,9 @@ std::function<void(std::string_view)> progress_from_python(const py::object& cal
 /// case. \throw InvalidInput naming the option and the choices.
 template <class Enum>
 Enum enum_from(const std::string& name, std::string_view option) {
-  const std::map<std::string, Enum> names = cli::names_of<Enum>();
-  std::string key = name, list;
-  for (char& c : key) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (const auto it = names.find(key); it != names.end()) return it->second;
-  for (const auto& entry : names) list += (list.empty() ? "" : ", ") + entry.first;
-  throw InvalidInput(fmt::format("{} '{}' is not one of {}", option, name, list));
+  if (const std::optional<Enum> value = cli::from_name<Enum>(name)) return *value;
+  throw InvalidInput(
+      fmt::format("{} '{}' is not one of {}", option, name, cli::names_joined<Enum>(", ")));
 }
 
 /// Runs `work` with the GIL released.

@@ -48,17 +48,12 @@ void setup_logging(const GlobalOptions& options);
 /// message listing the names, as is the option's help.
 template <typename Enum>
 CLI::Validator one_of() {
-  std::map<std::string, Enum> names = names_of<Enum>();
-  std::string list;
-  for (const auto& [name, value] : names) list += (list.empty() ? "" : ",") + name;
-  list = "{" + list + "}";
+  const std::string list = "{" + names_joined<Enum>(",") + "}";
   return CLI::Validator(
-      [names = std::move(names), list](std::string& input) -> std::string {
-        std::string key = input;
-        std::ranges::transform(key, key.begin(), [](unsigned char c) { return std::tolower(c); });
-        const auto it = names.find(key);
-        if (it == names.end()) return "'" + input + "' is not one of " + list;
-        input = std::to_string(static_cast<std::underlying_type_t<Enum>>(it->second));
+      [list](std::string& input) -> std::string {
+        const std::optional<Enum> value = from_name<Enum>(input);
+        if (!value) return "'" + input + "' is not one of " + list;
+        input = std::to_string(static_cast<std::underlying_type_t<Enum>>(*value));
         return {};
       },
       list);

@@ -3,9 +3,13 @@
 // The name of every enum value the CLI reads or reports, one table per enum: they drive both
 // the options' choices (one_of in cli.h) and the JSON reports (nlohmann's to_json).
 
+#include <algorithm>
+#include <cctype>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 
 #include "reliefseg/core/mesh_builder.h"
@@ -72,6 +76,27 @@ std::map<std::string, Enum> names_of() {
     if (nlohmann::json(name).template get<Enum>() == value) names.emplace(name, value);
   }
   return names;
+}
+
+/// The value named `name` (in any case) in Enum's table; none if no value has that name.
+template <typename Enum>
+std::optional<Enum> from_name(std::string name) {
+  std::ranges::transform(name, name.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::map<std::string, Enum> names = names_of<Enum>();
+  const auto it = names.find(name);
+  if (it == names.end()) return std::nullopt;
+  return it->second;
+}
+
+/// Enum's names in alphabetical order, joined by `separator`.
+template <typename Enum>
+std::string names_joined(std::string_view separator) {
+  std::string list;
+  for (const auto& entry : names_of<Enum>()) {
+    if (!list.empty()) list += separator;
+    list += entry.first;
+  }
+  return list;
 }
 
 }  // namespace cli
