@@ -39,7 +39,7 @@ double map_agreement(const SurfaceMesh& input, const FsLevel& level) {
   return direct.empty() ? 1.0 : double(same) / double(direct.size());
 }
 
-nlohmann::json level_json(const SurfaceMesh& input, const FsLevel& level) {
+nlohmann::json level_json(const ClosestPointQuery& input, const FsLevel& level) {
   const FsMeshQuality q = fs_mesh_quality(input, level.mesh);
   return {{"vertices", level.mesh.mesh.n_vertices()},
           {"faces", level.mesh.mesh.n_faces()},
@@ -50,7 +50,7 @@ nlohmann::json level_json(const SurfaceMesh& input, const FsLevel& level) {
           {"hausdorff", q.hausdorff},
           {"hausdorff_in_edges", q.hausdorff / q.mean_edge_length},
           {"hausdorff_input_to_mesh", q.hausdorff_input_to_mesh},
-          {"map_agreement", map_agreement(input, level)},
+          {"map_agreement", map_agreement(input.mesh(), level)},
           {"seconds", level.seconds}};
 }
 
@@ -72,9 +72,12 @@ void run(const RemeshCommand& c) {
   spdlog::info("{}: {} vertices, {} faces", c.mesh, input.n_vertices(), input.n_faces());
 
   check_hierarchy_faces(input.n_faces(), c.remeshing.target_faces, c.hierarchy.levels);
-  const FsRemeshing coarsest = fs_remesh(input, c.remeshing);
   start = std::chrono::steady_clock::now();
-  const FsHierarchy hierarchy = fs_hierarchy(input, coarsest, c.hierarchy);
+  const ClosestPointQuery tree(input);  // shared by the remeshing, hierarchy and quality
+  const double tree_seconds = seconds_since(start);
+  const FsRemeshing coarsest = fs_remesh(tree, c.remeshing);
+  start = std::chrono::steady_clock::now();
+  const FsHierarchy hierarchy = fs_hierarchy(tree, coarsest, c.hierarchy);
   const double hierarchy_seconds = seconds_since(start);
   spdlog::info("remeshed to {} faces in {:.2f} s; {} finer levels in {:.2f} s",
                coarsest.mesh.mesh.n_faces(), coarsest.seconds, c.hierarchy.levels,
@@ -82,7 +85,7 @@ void run(const RemeshCommand& c) {
 
   start = std::chrono::steady_clock::now();
   nlohmann::json levels = nlohmann::json::array();
-  for (const FsLevel& level : hierarchy.levels) levels.push_back(level_json(input, level));
+  for (const FsLevel& level : hierarchy.levels) levels.push_back(level_json(tree, level));
   const double quality_seconds = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
@@ -118,6 +121,7 @@ void run(const RemeshCommand& c) {
       {"levels", levels},
       {"seconds",
        {{"read", read_seconds},
+        {"closest_point_tree", tree_seconds},
         {"remesh", coarsest.seconds},
         {"hierarchy", hierarchy_seconds},
         {"quality", quality_seconds},

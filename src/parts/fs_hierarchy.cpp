@@ -147,8 +147,11 @@ void check_hierarchy_faces(std::size_t input_faces, std::size_t coarsest_faces, 
   }
 }
 
-FsHierarchy fs_hierarchy(const SurfaceMesh& input, const FsRemeshing& coarsest,
-                         const FsHierarchyOptions& options) {
+namespace {
+
+/// The checks fs_hierarchy documents, before any work.
+void check_hierarchy_input(const SurfaceMesh& input, const FsRemeshing& coarsest,
+                           const FsHierarchyOptions& options) {
   if (options.levels < 0) {
     throw InvalidInput(fmt::format("hierarchy: {} levels (at least 0)", options.levels));
   }
@@ -157,7 +160,21 @@ FsHierarchy fs_hierarchy(const SurfaceMesh& input, const FsRemeshing& coarsest,
         fmt::format("hierarchy: {} relaxation sweeps (at least 0)", options.relaxation_sweeps));
   }
   check_hierarchy_faces(input.n_faces(), coarsest.mesh.mesh.n_faces(), options.levels);
-  const InputSurface surface(input, coarsest.embedding);
+}
+
+}  // namespace
+
+FsHierarchy fs_hierarchy(const SurfaceMesh& input, const FsRemeshing& coarsest,
+                         const FsHierarchyOptions& options) {
+  check_hierarchy_input(input, coarsest, options);
+  return fs_hierarchy(ClosestPointQuery(input), coarsest, options);
+}
+
+FsHierarchy fs_hierarchy(const ClosestPointQuery& query, const FsRemeshing& coarsest,
+                         const FsHierarchyOptions& options) {
+  const SurfaceMesh& input = query.mesh();
+  check_hierarchy_input(input, coarsest, options);
+  const InputSurface surface(query, coarsest.embedding);
   FsHierarchy out;
   out.levels.push_back({.mesh = coarsest.mesh, .seconds = coarsest.seconds});
   for (int l = 1; l <= options.levels; ++l) {

@@ -55,6 +55,11 @@ double largest_distance(const std::vector<Vec3>& points, const ClosestPointQuery
 }  // namespace
 
 FsMeshQuality fs_mesh_quality(const SurfaceMesh& input, const FsMesh& fs) {
+  return fs_mesh_quality(ClosestPointQuery(input), fs);
+}
+
+FsMeshQuality fs_mesh_quality(const ClosestPointQuery& query, const FsMesh& fs) {
+  const SurfaceMesh& input = query.mesh();
   const SurfaceMesh& mesh = fs.mesh;
   std::vector<double> q6, q3, lengths;
   q6.reserve(mesh.n_faces());
@@ -75,7 +80,7 @@ FsMeshQuality fs_mesh_quality(const SurfaceMesh& input, const FsMesh& fs) {
   out.quality_r3 = distribution(std::move(q3));
   out.edge_length_r6 = distribution(std::move(lengths));
   out.mean_edge_length = mean_edge_length(mesh);
-  out.hausdorff = largest_distance(surface_samples(mesh), ClosestPointQuery(input));
+  out.hausdorff = largest_distance(surface_samples(mesh), query);
   out.hausdorff_input_to_mesh = largest_distance(input.positions().raw(), ClosestPointQuery(mesh));
   return out;
 }

@@ -270,9 +270,8 @@ class Remesher {
   double target_ = 0, low_ = 0, high_ = 0;
 };
 
-}  // namespace
-
-FsRemeshing fs_remesh(const SurfaceMesh& input, const FsRemeshingOptions& options) {
+/// The checks fs_remesh documents, before any work.
+void check_remeshing_input(const SurfaceMesh& input, const FsRemeshingOptions& options) {
   if (options.target_faces < kMinTargetFaces) {
     throw InvalidInput(fmt::format("remeshing: target of {} faces is under {}",
                                    options.target_faces, kMinTargetFaces));
@@ -300,16 +299,32 @@ FsRemeshing fs_remesh(const SurfaceMesh& input, const FsRemeshingOptions& option
         "the remeshing cannot join; weld its coincident vertices first",
         alone, input.n_faces()));
   }
+}
+
+FsRemeshing remesh(const ClosestPointQuery& query, const FsRemeshingOptions& options) {
+  const SurfaceMesh& input = query.mesh();
   const auto start = std::chrono::steady_clock::now();
   FsRemeshing out;
   out.embedding = fs_embedding(input, options.embedding);
-  const InputSurface surface(input, out.embedding);
+  const InputSurface surface(query, out.embedding);
   Remesher remesher(surface, options);
   remesher.run();
   out.mesh = remesher.result();
   out.target_length = remesher.target_length();
   out.seconds = detail::seconds_since(start);
   return out;
+}
+
+}  // namespace
+
+FsRemeshing fs_remesh(const SurfaceMesh& input, const FsRemeshingOptions& options) {
+  check_remeshing_input(input, options);
+  return remesh(ClosestPointQuery(input), options);
+}
+
+FsRemeshing fs_remesh(const ClosestPointQuery& input, const FsRemeshingOptions& options) {
+  check_remeshing_input(input.mesh(), options);
+  return remesh(input, options);
 }
 
 }  // namespace reliefseg

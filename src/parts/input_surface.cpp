@@ -38,12 +38,12 @@ SurfacePoint on_boundary_halfedge(const SurfaceMesh& mesh, Halfedge h, double t)
 
 }  // namespace
 
-InputSurface::InputSurface(const SurfaceMesh& mesh, const FsEmbedding& embedding)
-    : mesh_(mesh),
+InputSurface::InputSurface(const ClosestPointQuery& input, const FsEmbedding& embedding)
+    : mesh_(input.mesh()),
       embedding_(embedding),
-      query_(mesh),
-      boundary_(boundary_halfedges(mesh)),
-      boundary_tree_(from_positions(mesh, boundary_)) {}
+      query_(input),
+      boundary_(boundary_halfedges(mesh_)),
+      boundary_tree_(from_positions(mesh_, boundary_)) {}
 
 SurfacePoint InputSurface::project_to_boundary(const Vec3& p) const {
   SurfacePoint best;

@@ -11,10 +11,12 @@ namespace reliefseg::detail {
 
 /// The input surface a feature-sensitive mesh lives on: projection of points onto it (and onto
 /// its boundary, for vertices of boundary edges) and the R^6 point of any surface point. Holds
-/// references to the mesh and embedding, which must outlive it; queries are thread-safe.
+/// references to the closest-point query (and its mesh) and the embedding, which must outlive
+/// it; queries are thread-safe.
 class InputSurface {
  public:
-  InputSurface(const SurfaceMesh& mesh, const FsEmbedding& embedding);
+  /// On the mesh `input` searches (its tree shared, not built again).
+  InputSurface(const ClosestPointQuery& input, const FsEmbedding& embedding);
 
   const SurfaceMesh& mesh() const { return mesh_; }
   const FsEmbedding& embedding() const { return embedding_; }
@@ -40,7 +42,7 @@ class InputSurface {
  private:
   const SurfaceMesh& mesh_;
   const FsEmbedding& embedding_;
-  ClosestPointQuery query_;
+  const ClosestPointQuery& query_;
   std::vector<Halfedge> boundary_;  ///< the outgoing boundary halfedge of each boundary vertex
   VertexKdTree boundary_tree_;      ///< over the from-vertices of boundary_
 };

@@ -62,9 +62,10 @@ class Partitioner {
     remesh.target_faces = options_.coarse_faces;
     remesh.embedding = options_.embedding;
     check_hierarchy_faces(input_.n_faces(), remesh.target_faces, options_.levels - 1);
-    FsRemeshing coarsest = fs_remesh(input_, remesh);
+    const ClosestPointQuery tree(input_);  // shared by the remeshing and the hierarchy
+    FsRemeshing coarsest = fs_remesh(tree, remesh);
     embedding_ = coarsest.embedding;
-    hierarchy_ = fs_hierarchy(input_, coarsest, {.levels = options_.levels - 1});
+    hierarchy_ = fs_hierarchy(tree, coarsest, {.levels = options_.levels - 1});
     distances_.resize(hierarchy_.levels.size());
     result_.seconds.remeshing = seconds_since(start);
   }

@@ -12,6 +12,7 @@
 #include "reliefseg/core/io.h"
 #include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/core/topology.h"
+#include "reliefseg/parts/fs_hierarchy.h"
 #include "reliefseg/parts/fs_quality.h"
 #include "reliefseg/synth/primitives.h"
 #include "test_support.h"
@@ -157,6 +158,22 @@ TEST(FsRemeshing, SphereGetsNearUniformTriangles) {
   // Chords of a unit sphere sag by about l^2 / 8.
   EXPECT_LT(q.hausdorff, 0.25 * mean);
   for (Vertex v : m.vertices()) ASSERT_NEAR(m.position(v).norm(), 1.0, 0.01);
+}
+
+TEST(FsRemeshing, ASharedTreeChangesNothing) {
+  // The CLI builds the input's closest-point tree once for the remeshing, the hierarchy and
+  // the quality measures; each overload on the mesh builds its own.
+  const SurfaceMesh input = make_cylinder({.radius = 1, .length = 3, .around = 48, .along = 24});
+  const ClosestPointQuery tree(input);
+  const FsRemeshing own = fs_remesh(input, {.target_faces = 600});
+  const FsRemeshing shared = fs_remesh(tree, {.target_faces = 600});
+  ASSERT_EQ(shared.mesh.mesh.n_faces(), own.mesh.mesh.n_faces());
+  EXPECT_EQ(shared.mesh.mesh.positions().raw(), own.mesh.mesh.positions().raw());
+  const FsHierarchy a = fs_hierarchy(input, own, {.levels = 1});
+  const FsHierarchy b = fs_hierarchy(tree, shared, {.levels = 1});
+  EXPECT_EQ(b.levels.back().face_of_input, a.levels.back().face_of_input);
+  EXPECT_EQ(fs_mesh_quality(tree, shared.mesh).hausdorff,
+            fs_mesh_quality(input, own.mesh).hausdorff);
 }
 
 TEST(FsRemeshing, KeepsBoundariesAndTopology) {

@@ -47,6 +47,9 @@ struct FsHierarchy {
 ///        more faces than max_remeshed_faces (parts/fs_remeshing.h).
 FsHierarchy fs_hierarchy(const SurfaceMesh& input, const FsRemeshing& coarsest,
                          const FsHierarchyOptions& options = {});
+/// The same on the mesh `input` searches, sharing its tree.
+FsHierarchy fs_hierarchy(const ClosestPointQuery& input, const FsRemeshing& coarsest,
+                         const FsHierarchyOptions& options = {});
 
 /// Checks before any remeshing that `levels` finer levels above `coarsest_faces` triangles stay
 /// within max_remeshed_faces(input_faces). \throw InvalidInput naming the counts.

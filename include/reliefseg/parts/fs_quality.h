@@ -26,5 +26,7 @@ struct FsMeshQuality {
 
 /// \throw InvalidInput if either mesh has no faces.
 FsMeshQuality fs_mesh_quality(const SurfaceMesh& input, const FsMesh& mesh);
+/// The same on the mesh `input` searches, sharing its tree.
+FsMeshQuality fs_mesh_quality(const ClosestPointQuery& input, const FsMesh& mesh);
 
 }  // namespace reliefseg

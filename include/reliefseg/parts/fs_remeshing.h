@@ -5,6 +5,7 @@
 #include <functional>
 #include <vector>
 
+#include "reliefseg/core/closest_point.h"
 #include "reliefseg/parts/fs_embedding.h"
 
 namespace reliefseg {
@@ -56,5 +57,8 @@ struct FsRemeshing {
 ///        share no edge: weld it, ReadOptions::weld), target_faces < kMinTargetFaces or above
 ///        max_remeshed_faces, iterations < 1, or as fs_embedding.
 FsRemeshing fs_remesh(const SurfaceMesh& input, const FsRemeshingOptions& options = {});
+/// The same on the mesh `input` searches, whose tree the call shares (at 1M vertices a tree
+/// takes 0.9 s to build; the hierarchy and the quality measures can share it too).
+FsRemeshing fs_remesh(const ClosestPointQuery& input, const FsRemeshingOptions& options = {});
 
 }  // namespace reliefseg
