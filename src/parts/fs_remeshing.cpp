@@ -188,9 +188,11 @@ class Remesher {
     }
   }
 
+  /// (valence + change - target)^2 with valence_[v] for v's valence (kept by
+  /// equalize_valences), the target 4 on the boundary and 6 inside.
   int valence_deviation(Vertex v, int change) const {
     const int target = mesh_.is_boundary(v) ? 4 : 6;
-    const int d = int(mesh_.valence(v)) + change - target;
+    const int d = valence_[v.idx()] + change - target;
     return d * d;
   }
 
@@ -212,11 +214,23 @@ class Remesher {
   }
 
   void equalize_valences() {
+    // Valences kept in step with the flips rather than counted round each vertex at every
+    // test (a flip takes one from the edge's ends and gives one to the opposite corners).
+    valence_.assign(mesh_.n_vertices(), 0);
+    for (Index i = 0; i < mesh_.n_vertices(); ++i) {
+      const Vertex v(i);
+      if (!mesh_.is_deleted(v) && mesh_.halfedge(v).is_valid()) valence_[i] = int(mesh_.valence(v));
+    }
     for (int pass = 0; pass < kMaxPasses; ++pass) {
       bool changed = false;
       for (Index i = 0; i < mesh_.n_edges(); ++i) {
         const Edge e(i);
         if (mesh_.is_deleted(e) || mesh_.is_boundary(e) || !flip_improves(e)) continue;
+        const Halfedge h0 = mesh_.halfedge(e, 0), h1 = mesh_.halfedge(e, 1);
+        --valence_[mesh_.from_vertex(h0).idx()];
+        --valence_[mesh_.to_vertex(h0).idx()];
+        ++valence_[mesh_.to_vertex(mesh_.next(h0)).idx()];
+        ++valence_[mesh_.to_vertex(mesh_.next(h1)).idx()];
         mesh_.flip(e);
         changed = true;
       }
@@ -267,6 +281,7 @@ class Remesher {
   EditableMesh mesh_;
   std::vector<Vec6> point_;
   std::vector<SurfacePoint> on_input_;
+  std::vector<int> valence_;  ///< per vertex, during equalize_valences
   double target_ = 0, low_ = 0, high_ = 0;
 };
 
