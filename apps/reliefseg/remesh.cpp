@@ -31,15 +31,16 @@ nlohmann::json to_json(const Distribution& d) {
 }
 
 /// Fraction of input faces whose face on `level` (through the finest level) is also the one
-/// their centroid projects onto directly.
-double map_agreement(const SurfaceMesh& input, const FsLevel& level) {
+/// their centroid projects onto directly: 1 on the finest level, whose map is that projection.
+double map_agreement(const SurfaceMesh& input, const FsLevel& level, bool finest) {
+  if (finest) return 1.0;
   const std::vector<Index> direct = closest_faces(input, level.mesh.mesh);
   std::size_t same = 0;
   for (std::size_t f = 0; f < direct.size(); ++f) same += direct[f] == level.face_of_input[f];
   return direct.empty() ? 1.0 : double(same) / double(direct.size());
 }
 
-nlohmann::json level_json(const ClosestPointQuery& input, const FsLevel& level) {
+nlohmann::json level_json(const ClosestPointQuery& input, const FsLevel& level, bool finest) {
   const FsMeshQuality q = fs_mesh_quality(input, level.mesh);
   return {{"vertices", level.mesh.mesh.n_vertices()},
           {"faces", level.mesh.mesh.n_faces()},
@@ -50,7 +51,7 @@ nlohmann::json level_json(const ClosestPointQuery& input, const FsLevel& level) 
           {"hausdorff", q.hausdorff},
           {"hausdorff_in_edges", q.hausdorff / q.mean_edge_length},
           {"hausdorff_input_to_mesh", q.hausdorff_input_to_mesh},
-          {"map_agreement", map_agreement(input.mesh(), level)},
+          {"map_agreement", map_agreement(input.mesh(), level, finest)},
           {"seconds", level.seconds}};
 }
 
@@ -85,7 +86,9 @@ void run(const RemeshCommand& c) {
 
   start = std::chrono::steady_clock::now();
   nlohmann::json levels = nlohmann::json::array();
-  for (const FsLevel& level : hierarchy.levels) levels.push_back(level_json(tree, level));
+  for (const FsLevel& level : hierarchy.levels) {
+    levels.push_back(level_json(tree, level, &level == &hierarchy.levels.back()));
+  }
   const double quality_seconds = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
