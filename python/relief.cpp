@@ -165,7 +165,6 @@ py::dict extract(const Mesh& mesh, const py::object& contours, const py::object&
   ReliefExtraction x = without_gil([&] {
     std::optional<SpotVertices> resolved;
     if (given) resolved = resolve_spots(mesh_of(mesh), *given);
-    check_curves(ClosestPointQuery(mesh_of(mesh)), curves);
     return extract_relief(mesh_of(mesh), resolved, curves, options);
   });
   py::dict d;

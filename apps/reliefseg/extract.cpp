@@ -90,7 +90,6 @@ void run(const ExtractCommand& c, const GlobalOptions& global) {
   std::optional<SpotVertices> spots;
   if (!c.spots.empty()) spots = resolve_spots(built.mesh, read_spots(c.spots));
   const std::vector<Curve> contours = read_curves(c.contour);
-  check_curves(ClosestPointQuery(built.mesh), contours);
   ExtractionOptions options = c.options;
   options.boundary.texture_radius = options.classification.texture.radius;
   options.progress = [&](std::string_view s) { progress.stage(std::string(s)); };

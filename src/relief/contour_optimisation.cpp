@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "relief_detail.h"
+#include "reliefseg/core/annotations.h"
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/texture/texture_features.h"
@@ -130,6 +131,7 @@ OptimisedContours optimise_contours(const SurfaceContext& at, std::span<const Co
 void check_boundary_inputs(const SurfaceContext& at, std::span<const Curve> contours,
                            const BoundaryOptions& options) {
   if (contours.empty()) throw InvalidInput("no initial contour");
+  check_curves(at.surface, std::vector<Curve>(contours.begin(), contours.end()));
   if (!(options.texture_radius >= 0) || !(options.relief_height >= 0)) {
     throw InvalidInput("the texture radius and the relief height must not be negative");
   }

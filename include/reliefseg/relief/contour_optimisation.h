@@ -54,8 +54,9 @@ struct BoundaryOptions {
 };
 
 /// Checks what both approaches take before either runs. \throw InvalidInput if there is no
-/// contour, h or r is negative, or h or r exceeds the mesh's extent (its bounding box's
-/// diagonal; such a value is a unit mistake, and would make every ball the whole mesh).
+/// contour, a contour fails check_curves (core/annotations.h), h or r is negative, or h or r
+/// exceeds the mesh's extent (its bounding box's diagonal; such a value is a unit mistake, and
+/// would make every ball the whole mesh).
 void check_boundary_inputs(const SurfaceContext& at, std::span<const Curve> contours,
                            const BoundaryOptions& options);
 
