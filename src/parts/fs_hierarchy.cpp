@@ -162,18 +162,10 @@ void check_hierarchy_input(const SurfaceMesh& input, const FsRemeshing& coarsest
   check_hierarchy_faces(input.n_faces(), coarsest.mesh.mesh.n_faces(), options.levels);
 }
 
-}  // namespace
-
-FsHierarchy fs_hierarchy(const SurfaceMesh& input, const FsRemeshing& coarsest,
-                         const FsHierarchyOptions& options) {
-  check_hierarchy_input(input, coarsest, options);
-  return fs_hierarchy(ClosestPointQuery(input), coarsest, options);
-}
-
-FsHierarchy fs_hierarchy(const ClosestPointQuery& query, const FsRemeshing& coarsest,
+/// The levels above `coarsest`, on the input `query` searches (inputs checked).
+FsHierarchy build_levels(const ClosestPointQuery& query, const FsRemeshing& coarsest,
                          const FsHierarchyOptions& options) {
   const SurfaceMesh& input = query.mesh();
-  check_hierarchy_input(input, coarsest, options);
   const InputSurface surface(query, coarsest.embedding);
   FsHierarchy out;
   out.levels.push_back({.mesh = coarsest.mesh, .seconds = coarsest.seconds});
@@ -202,6 +194,20 @@ FsHierarchy fs_hierarchy(const ClosestPointQuery& query, const FsRemeshing& coar
     out.levels[l].face_of_input = face;
   }
   return out;
+}
+
+}  // namespace
+
+FsHierarchy fs_hierarchy(const SurfaceMesh& input, const FsRemeshing& coarsest,
+                         const FsHierarchyOptions& options) {
+  check_hierarchy_input(input, coarsest, options);
+  return build_levels(ClosestPointQuery(input), coarsest, options);
+}
+
+FsHierarchy fs_hierarchy(const ClosestPointQuery& query, const FsRemeshing& coarsest,
+                         const FsHierarchyOptions& options) {
+  check_hierarchy_input(query.mesh(), coarsest, options);
+  return build_levels(query, coarsest, options);
 }
 
 }  // namespace reliefseg
