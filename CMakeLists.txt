@@ -64,7 +64,7 @@ set(RELIEFSEG_READER_SOURCES
   src/core/io/stl.cpp
 )
 # One static library per module, each linking the modules it builds on, in the layering order
-# of CONVENTIONS.md (core, texture, learn, snake, relief, parts, eval, synth): a call into a
+# of CONVENTIONS.md (core, texture, learn, snake, relief, parts, scan, eval, synth): a call into a
 # module above fails to link, and reliefseg_layering (cmake/check_layering.cmake) fails the
 # build on an include of one. src/ is the modules' private include directory (detail/: core's
 # internal helpers, shared by the modules). Each compiles as unity translation units of 8
@@ -151,6 +151,9 @@ reliefseg_module(parts USES reliefseg_texture SOURCES
   src/parts/boundary_smoothing.cpp
   src/parts/partition.cpp
 )
+reliefseg_module(scan USES reliefseg_relief reliefseg_parts SOURCES
+  src/scan/proxy_extraction.cpp
+)
 reliefseg_module(eval USES reliefseg_learn SOURCES
   src/eval/label_scores.cpp
   src/eval/boundary_distance.cpp
@@ -174,7 +177,7 @@ set_source_files_properties(src/core/heat_geodesics.cpp src/parts/boundary_smoot
 # The whole library.
 add_library(reliefseg INTERFACE)
 target_link_libraries(reliefseg INTERFACE reliefseg_core reliefseg_texture reliefseg_learn
-  reliefseg_snake reliefseg_relief reliefseg_parts reliefseg_eval reliefseg_synth)
+  reliefseg_snake reliefseg_relief reliefseg_parts reliefseg_scan reliefseg_eval reliefseg_synth)
 
 # The JSON reports of the library's results, the CLI's and the Python module's.
 add_library(reliefseg_reports STATIC apps/reliefseg/reports.cpp)

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "python_support.h"
-#include "reliefseg/relief/relief_extraction.h"
+#include "reliefseg/scan/proxy_extraction.h"
 #include "reliefseg/texture/texture_features.h"
 #include "reports.h"
 
@@ -90,7 +90,7 @@ ClassificationOptions classification_options(const py::kwargs& kw) {
       o.search_samples = value.cast<std::size_t>();
     } else if (k == "training_samples") {
       o.max_training_samples = value.cast<std::size_t>();
-    } else if (k != "progress") {
+    } else if (k != "progress" && k != "proxy") {
       throw py::type_error("unexpected keyword argument '" + k + "'");
     }
   }
@@ -143,7 +143,7 @@ ExtractionOptions extraction_options(const std::string& method, const py::kwargs
       o.smoothed.smoothing_iterations = value.cast<int>();
     } else if (k == "smoothing") {
       o.smoothed.scheme = enum_from<SmoothingScheme>(value.cast<std::string>(), "smoothing");
-    } else if (k != "progress") {
+    } else if (k != "progress" && k != "proxy") {
       classifier[key] = value;
     }
   }
@@ -162,14 +162,15 @@ py::dict extract(const Mesh& mesh, const py::object& contours, const py::object&
   if (!given && options.method == ExtractionMethod::Classify) {
     throw InvalidInput("the classification approach needs training spots (spots=...)");
   }
-  ReliefExtraction x = without_gil([&] {
-    std::optional<SpotVertices> resolved;
-    if (given) resolved = resolve_spots(mesh_of(mesh), *given);
-    return extract_relief(mesh_of(mesh), resolved, curves, options);
-  });
+  ProxyOptions proxy;
+  if (kw.contains("proxy")) proxy.enabled = kw["proxy"].cast<bool>();
+  ScanExtraction scan = without_gil(
+      [&] { return extract_relief_from_scan(mesh_of(mesh), given, curves, options, proxy); });
+  ReliefExtraction& x = scan.relief;
   py::dict d;
-  const nlohmann::json report =
+  nlohmann::json report =
       cli::extraction_json(x, options, mesh_of(mesh).n_vertices(), given.has_value());
+  report["proxy"] = cli::proxy_json(scan.proxy);
   d["report"] = to_python(report);
   d["problems"] = to_python(report["problems"]);
   d["method"] = x.failure ? py::object(py::none()) : py::object(py::str(cli::name_of(x.method)));
@@ -228,7 +229,8 @@ As `reliefseg extract`. contours: a contour.json path, a dict in its layout, or 
 (n, 3) point arrays (closed curves) and {"closed": bool, "points": ...} dicts; spots: as for
 classify (needed by method "classify", optional for "auto"); method: "auto", "smooth" or
 "classify". Keywords: relief_height, max_foot_shift, wall_reach, smooth_iterations,
-smoothing ("laplacian", "taubin"), progress, and classify's keywords.
+smoothing ("laplacian", "taubin"), progress, proxy (False: as --no-proxy), and classify's
+keywords.
 
 Returns a reliefseg.Extraction: labels (int per vertex, 1 = relief), boundary (the final
 curves), relief and background (Mesh), method, relief_height, against_normals, problems

@@ -7,7 +7,7 @@
 
 #include "cli.h"
 #include "reliefseg/core/label_io.h"
-#include "reliefseg/relief/relief_extraction.h"
+#include "reliefseg/scan/proxy_extraction.h"
 #include "reports.h"
 
 namespace reliefseg::cli {
@@ -17,6 +17,7 @@ namespace {
 struct ExtractCommand {
   std::string mesh, spots, contour, out;
   ExtractionOptions options;
+  ProxyOptions proxy;
 };
 
 nlohmann::json curves_json(std::span<const Contour> contours) {
@@ -81,23 +82,26 @@ void add_smoothing_options(CLI::App& command, SmoothedCoarseOptions& options) {
 void run(const ExtractCommand& c, const GlobalOptions& global) {
   check_output_folder(c.out);
   const auto start = std::chrono::steady_clock::now();
-  ProgressBar progress(global, 9);
+  ProgressBar progress(global, 10);
   progress.stage("reading " + c.mesh);
   const BuiltMesh built = read_mesh(c.mesh);
   if (c.spots.empty() && c.options.method == ExtractionMethod::Classify) {
     throw InvalidInput("extract --method classify needs --spots (or try --method smooth)");
   }
-  std::optional<SpotVertices> spots;
-  if (!c.spots.empty()) spots = resolve_spots(built.mesh, read_spots(c.spots));
+  std::optional<TrainingSpots> spots;
+  if (!c.spots.empty()) spots = read_spots(c.spots);
   const std::vector<Curve> contours = read_curves(c.contour);
   ExtractionOptions options = c.options;
   options.boundary.texture_radius = options.classification.texture.radius;
   options.progress = [&](std::string_view s) { progress.stage(std::string(s)); };
-  const ReliefExtraction x = extract_relief(built.mesh, spots, contours, options);
+  const ScanExtraction scan =
+      extract_relief_from_scan(built.mesh, spots, contours, options, c.proxy);
+  const ReliefExtraction& x = scan.relief;
   progress.stage("writing " + c.out);
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json json = extraction_json(x, c.options, built.mesh.n_vertices(), !c.spots.empty());
+  json["proxy"] = proxy_json(scan.proxy);
   json["mesh"] = c.mesh;
   json["spots"] = c.spots;
   json["contour"] = c.contour;
@@ -164,6 +168,11 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
                    "foot looks for the relief's wall to move onto; 0 = no such move")
       ->check(finite_number(true))
       ->capture_default_str();
+  command->add_flag(
+      "!--no-proxy", c->proxy.enabled,
+      "extract on the mesh itself even where it is much finer than the texture needs (by "
+      "default such a scan is remeshed to a twelfth of the texture period measured on the "
+      "background spots, the relief found there and the mesh cut along it)");
   add_smoothing_options(*command, c->options.smoothed);
   add_classifier_options(*command, c->options.classification);
   command->callback([c, &global] { run(*c, global); });

@@ -204,6 +204,21 @@ nlohmann::json extraction_json(const ReliefExtraction& x, const ExtractionOption
   return json;
 }
 
+nlohmann::json proxy_json(const ProxyUse& proxy) {
+  nlohmann::json j = {{"used", proxy.mesh.has_value()},
+                      {"texture_period", proxy.period.period},
+                      {"input_edge", proxy.input_edge},
+                      {"seconds", {{"remeshing", proxy.remeshing_seconds}}}};
+  if (proxy.mesh) {
+    j["edge"] = proxy.edge;
+    j["vertices"] = proxy.mesh->n_vertices();
+    j["faces"] = proxy.mesh->n_faces();
+  } else {
+    j["reason"] = proxy.reason;
+  }
+  return j;
+}
+
 nlohmann::json mesh_json(const BuiltMesh& built) {
   const SurfaceMesh& mesh = built.mesh;
   const MeshReport& r = built.report;

@@ -13,6 +13,7 @@
 #include "reliefseg/eval/label_scores.h"
 #include "reliefseg/eval/part_scores.h"
 #include "reliefseg/relief/relief_extraction.h"
+#include "reliefseg/scan/proxy_extraction.h"
 #include "reliefseg/snake/snake_evolution.h"
 
 namespace reliefseg {
@@ -48,6 +49,11 @@ nlohmann::json mesh_json(const BuiltMesh& built);
 /// problem).
 nlohmann::json extraction_json(const ReliefExtraction& x, const ExtractionOptions& options,
                                std::size_t vertices, bool spots_given);
+
+/// Whether an extraction ran on a proxy of the scan (scan/proxy_extraction.h), as report.json's
+/// `proxy`: the texture period measured, the edge lengths, the proxy's size or why none was
+/// made, the remeshing's seconds.
+nlohmann::json proxy_json(const ProxyUse& proxy);
 
 /// Relief labels scored against the truth as `score --json` prints them: kappa, iou, accuracy,
 /// confusion.

@@ -136,6 +136,7 @@ def extract(
     smooth_iterations: int = 0,
     smoothing: Literal["laplacian", "taubin"] = "laplacian",
     progress: Progress = None,
+    proxy: bool = True,
     **classify_options: Any,
 ) -> Extraction: ...
 def remesh(

@@ -158,6 +158,19 @@ Region final_region(const SurfaceMesh& mesh, const ReliefExtraction& result) {
   return region;
 }
 
+/// A contour that lost its relief: the region has fewer parts than contours round reliefs.
+std::optional<Failure> missing_parts(const Region& region, const ReliefExtraction& result) {
+  const std::size_t expected = expected_parts(result.boundary.final);
+  if (region.parts >= expected) return std::nullopt;
+  return Failure{FailureReason::MissingParts,
+                 fmt::format("the relief region has {} connected parts, fewer than the {} "
+                             "contours round reliefs: a contour lost its relief{}",
+                             region.parts, expected,
+                             result.method == ExtractionMethod::Classify
+                                 ? " (a relief spot on each relief may help)"
+                                 : "")};
+}
+
 /// How far across the classification approach's final contours, in h, the relief's step is
 /// looked for: a wall of 30 degrees is 1.7 h wide, and the foot may lie an h off.
 constexpr double kStepWindow = 3;
@@ -174,19 +187,21 @@ std::optional<Failure> check_classified(const SurfaceContext& at, const ReliefEx
     const double r = result.classification->radius, h = result.boundary.relief_height;
     const double window = h > 0 ? std::min(2 * r, kStepWindow * h) : 2 * r;
     const ReliefStep step = estimate_relief_step(at, result.boundary.final, region, window);
-    if (h > 0 && std::abs(step.height) < 0.5 * h) {
-      // Neither raised nor sunk by half the relief's height: the surface's other side would
-      // not show a step either (a second whole run at 1M vertices found none).
+    // A region below the background, by however little, is tried on the surface's other
+    // side (extract_relief), whose own checks decide: on the proxy of the 300k-vertex bird
+    // scene with its faces reversed the region lay 1.05 below against an h of 2.18, and the
+    // other side gave the relief (slow test ProxyExtraction).
+    if (h > 0 && step.height >= 0 && step.height < 0.5 * h) {
       return Failure{FailureReason::NoStep,
-                     fmt::format("the region lies {:.3g} {} the background beside it, against a "
-                                 "relief height of {:.3g}: the final contours bound no relief",
-                                 std::abs(step.height), step.height < 0 ? "below" : "above", h)};
+                     fmt::format("the region lies {:.3g} above the background beside it, against "
+                                 "a relief height of {:.3g}: the final contours bound no relief",
+                                 step.height, h)};
     }
     if (!(step.height > 0)) {
       return Failure{FailureReason::NotRaised,
-                     fmt::format("the region lies {:.3g} below the background beside it, on the "
-                                 "side the faces' normals point to",
-                                 -step.height)};
+                     fmt::format("the region lies {:.3g} below the background beside it (relief "
+                                 "height {:.3g}), on the side the faces' normals point to",
+                                 -step.height, h)};
     }
     return check_step_along(step, options.boundary.max_stepless);
   } catch (const InvalidInput&) {  // no snaxel sees both sides
@@ -321,18 +336,8 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
   progress(options, "cutting the relief out");
   const auto start = detail::Clock::now();
   Region region = final_region(mesh, result);
-  const std::size_t expected = expected_parts(result.boundary.final);
-  if (region.parts < expected) {
-    result.failure = Failure{
-        FailureReason::MissingParts,
-        fmt::format("the relief region has {} connected parts, fewer than the {} contours round "
-                    "reliefs: a contour lost its relief{}",
-                    region.parts, expected,
-                    result.method == ExtractionMethod::Classify
-                        ? " (a relief spot on each relief may help)"
-                        : "")};
-    return result;
-  }
+  result.failure = missing_parts(region, result);
+  if (result.failure) return result;
   const bool classified = result.method == ExtractionMethod::Classify;
   if (classified) result.failure = check_left_out(at, result, region);
   if (!result.failure && spots) result.failure = check_spots(mesh, *spots, region.labels);
@@ -346,6 +351,20 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
 }
 
 }  // namespace
+
+void cut_relief_out(const SurfaceMesh& mesh, ReliefExtraction& result) {
+  const auto start = detail::Clock::now();
+  result.labels.clear();
+  result.cut = {};
+  // Found on the reversed surface, the contours' sides are those of its normals.
+  const std::optional<SurfaceMesh> reversed =
+      result.against_normals ? std::optional(reverse_orientation(mesh)) : std::nullopt;
+  Region region = final_region(reversed ? *reversed : mesh, result);
+  result.failure = missing_parts(region, result);
+  if (result.failure) return;
+  cut_out(mesh, std::move(region), result);
+  result.region_seconds = detail::seconds_since(start);
+}
 
 ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<SpotVertices>& spots,
                                 std::span<const Curve> contours, const ExtractionOptions& options) {

@@ -454,12 +454,11 @@ TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
           quoted(dir_ / "refused"));
   EXPECT_EQ(refused.code, 4) << refused.err;
   EXPECT_FALSE(fs::exists(dir_ / "refused" / "relief.ply"));
-  // Its region lies less than h / 2 above or below the background beside it, so no relief
-  // on either side of the surface (it was tried again reversed, then said "not raised"), or
-  // along much of it no step stands beside it.
+  // Its region lies less than h / 2 above the background beside it, or below it and no relief
+  // on the reversed surface either ("not raised"), or along much of it no step stands beside it.
   const std::string reason =
       nlohmann::json::parse(slurp(dir_ / "refused" / "report.json"))["failure_reason"];
-  EXPECT_TRUE(reason == "no step" || reason == "step missing") << reason;
+  EXPECT_TRUE(reason == "no step" || reason == "step missing" || reason == "not raised") << reason;
   const fs::path scene = dir_ / "figure";
   ASSERT_EQ(run("-q synth figure-pits --vertices 25000 -o " + quoted(scene)).code, 0);
   const fs::path out = dir_ / "out";

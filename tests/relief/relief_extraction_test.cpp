@@ -133,5 +133,32 @@ TEST(ReliefExtraction, ADistantPartOfTheScanDoesNotChangeTheResult) {
   }
 }
 
+// cut_relief_out on the mesh an extraction ran on gives what the extraction gave, also when
+// it found the relief on the input's reversed surface (against_normals).
+TEST(ReliefExtraction, CutReliefOutRepeatsTheExtractionsCut) {
+  const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 20000});
+  const ReliefExtraction x =
+      extract_relief(scene.mesh, resolve_spots(scene.mesh, scene.spots), scene.contours);
+  ASSERT_FALSE(x.failure) << x.failure->message;
+  ReliefExtraction again = x;
+  cut_relief_out(scene.mesh, again);
+  EXPECT_FALSE(again.failure);
+  EXPECT_EQ(again.labels, x.labels);
+  EXPECT_EQ(again.cut.relief.mesh.n_faces(), x.cut.relief.mesh.n_faces());
+  EXPECT_EQ(again.relief_components, x.relief_components);
+
+  const SurfaceMesh reversed = reverse_orientation(scene.mesh);
+  const ReliefExtraction other =
+      extract_relief(reversed, resolve_spots(reversed, scene.spots), scene.contours);
+  ASSERT_FALSE(other.failure) << other.failure->message;
+  ASSERT_TRUE(other.against_normals);
+  ReliefExtraction carried = other;
+  carried.labels.clear();
+  cut_relief_out(reversed, carried);
+  EXPECT_FALSE(carried.failure);
+  EXPECT_EQ(carried.labels, other.labels);
+  EXPECT_EQ(carried.cut.relief.mesh.n_faces(), other.cut.relief.mesh.n_faces());
+}
+
 }  // namespace
 }  // namespace reliefseg

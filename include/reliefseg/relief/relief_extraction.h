@@ -77,4 +77,13 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<Spo
                                 std::span<const Curve> contours,
                                 const ExtractionOptions& options = {});
 
+/// The end of extract_relief for contours found on another mesh of the same surface and
+/// carried onto `mesh` (scan/proxy_extraction.h): cuts `mesh` along `result.boundary.final`,
+/// whose snaxels lie on it (their sides those of the reversed surface when
+/// `result.against_normals`), setting labels, cut, relief_components, expected_components,
+/// speck_vertices and region_seconds; or, when the region has fewer connected parts than
+/// contours round reliefs, a MissingParts failure and no cut.
+/// \throw InvalidInput if the region is empty or the whole mesh.
+void cut_relief_out(const SurfaceMesh& mesh, ReliefExtraction& result);
+
 }  // namespace reliefseg

@@ -1,0 +1,47 @@
+#include "reliefseg/scan/proxy_extraction.h"
+
+#include <gtest/gtest.h>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/eval/label_scores.h"
+#include "reliefseg/synth/relief_scene.h"
+
+namespace reliefseg {
+namespace {
+
+double kappa_of(const ReliefScene& scene, const std::vector<int>& labels) {
+  return score_labels(std::vector<int>(scene.labels.begin(), scene.labels.end()), labels).kappa;
+}
+
+// The bird scene's 4 mm dimples at 20k vertices are 5 mean edges a period, coarser than the
+// 12 a proxy would have: the extraction runs on the input.
+TEST(ProxyExtraction, RunsOnTheInputWhenItIsNoFinerThanTheTextureNeeds) {
+  const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 20000});
+  const ScanExtraction x = extract_relief_from_scan(scene.mesh, scene.spots, scene.contours);
+  EXPECT_FALSE(x.proxy.mesh);
+  EXPECT_NE(x.proxy.reason.find("no finer than the texture needs"), std::string::npos)
+      << x.proxy.reason;
+  EXPECT_NEAR(x.proxy.period.period, 4, 1);
+  ASSERT_FALSE(x.relief.failure) << x.relief.failure->message;
+  EXPECT_GT(kappa_of(scene, x.relief.labels), 0.95);
+}
+
+TEST(ProxyExtraction, WithoutBackgroundSpotsRunsOnTheInput) {
+  const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 20000});
+  const ScanExtraction x = extract_relief_from_scan(scene.mesh, std::nullopt, scene.contours,
+                                                    {.method = ExtractionMethod::Smooth});
+  EXPECT_FALSE(x.proxy.mesh);
+  EXPECT_EQ(x.proxy.reason, "no background spots to measure the texture period on");
+}
+
+TEST(ProxyExtraction, RefusesNonsenseOptions) {
+  const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 2000});
+  for (const ProxyOptions& bad : {ProxyOptions{.edges_per_period = 0},
+                                  ProxyOptions{.finer_than = -1}, ProxyOptions{.iterations = 0}}) {
+    EXPECT_THROW(extract_relief_from_scan(scene.mesh, scene.spots, scene.contours, {}, bad),
+                 InvalidInput);
+  }
+}
+
+}  // namespace
+}  // namespace reliefseg
