@@ -9,6 +9,8 @@
 
 #include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/core/surface_mesh.h"
+#include "reliefseg/eval/label_scores.h"
+#include "reliefseg/synth/relief_scene.h"
 
 namespace reliefseg::test {
 
@@ -40,6 +42,11 @@ inline std::string scene_test_name(const ::testing::TestParamInfo<std::string>& 
 
 /// `mesh` (same vertex and face ids) and after it `part` moved by `offset`: a second,
 /// unconnected part of the scan.
+/// Cohen's kappa of per-vertex relief labels against a scene's truth.
+inline double scene_kappa(const ReliefScene& scene, std::span<const int> labels) {
+  return score_labels(std::vector<int>(scene.labels.begin(), scene.labels.end()), labels).kappa;
+}
+
 inline SurfaceMesh with_distant_part(const SurfaceMesh& mesh, const SurfaceMesh& part,
                                      const Vec3& offset) {
   std::vector<Vec3> points = mesh.positions().raw();

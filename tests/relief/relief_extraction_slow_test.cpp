@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <optional>
 
-#include "reliefseg/eval/label_scores.h"
 #include "reliefseg/relief/relief_extraction.h"
 #include "reliefseg/synth/random_scene.h"
 #include "reliefseg/synth/relief_scene.h"
+#include "test_support.h"
 
 namespace reliefseg {
 namespace {
@@ -48,8 +48,7 @@ TEST_P(RandomScenes, EachMethodReachesItsFloorOrFails) {
       continue;
     }
     ASSERT_FALSE(x.failure) << x.failure->message;
-    const double kappa =
-        score_labels(std::vector<int>(scene.labels.begin(), scene.labels.end()), x.labels).kappa;
+    const double kappa = test::scene_kappa(scene, x.labels);
     std::printf("random-%llu method %d: kappa %.3f\n", static_cast<unsigned long long>(e.seed),
                 int(e.method), kappa);
     EXPECT_GE(kappa, *e.kappa);
@@ -64,8 +63,7 @@ TEST(ReliefExtraction, ClassifiedReliefAtTheMeshBorderIsNotLeftOut) {
   const ReliefExtraction x = extract_relief(scene.mesh, resolve_spots(scene.mesh, scene.spots),
                                             scene.contours, {.method = ExtractionMethod::Classify});
   ASSERT_FALSE(x.failure) << x.failure->message;
-  const double kappa =
-      score_labels(std::vector<int>(scene.labels.begin(), scene.labels.end()), x.labels).kappa;
+  const double kappa = test::scene_kappa(scene, x.labels);
   EXPECT_GE(kappa, 0.97);
 }
 

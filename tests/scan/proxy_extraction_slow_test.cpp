@@ -2,9 +2,9 @@
 
 #include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/core/surface_point.h"
-#include "reliefseg/eval/label_scores.h"
 #include "reliefseg/scan/proxy_extraction.h"
 #include "reliefseg/synth/relief_scene.h"
+#include "test_support.h"
 
 namespace reliefseg {
 namespace {

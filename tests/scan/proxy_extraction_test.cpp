@@ -3,15 +3,11 @@
 #include <gtest/gtest.h>
 
 #include "reliefseg/core/errors.h"
-#include "reliefseg/eval/label_scores.h"
 #include "reliefseg/synth/relief_scene.h"
+#include "test_support.h"
 
 namespace reliefseg {
 namespace {
-
-double kappa_of(const ReliefScene& scene, const std::vector<int>& labels) {
-  return score_labels(std::vector<int>(scene.labels.begin(), scene.labels.end()), labels).kappa;
-}
 
 // The bird scene's 4 mm dimples at 20k vertices are 5 mean edges a period, coarser than the
 // 12 a proxy would have: the extraction runs on the input.
@@ -23,7 +19,7 @@ TEST(ProxyExtraction, RunsOnTheInputWhenItIsNoFinerThanTheTextureNeeds) {
       << x.proxy.reason;
   EXPECT_NEAR(x.proxy.period.period, 4, 1);
   ASSERT_FALSE(x.relief.failure) << x.relief.failure->message;
-  EXPECT_GT(kappa_of(scene, x.relief.labels), 0.95);
+  EXPECT_GT(test::scene_kappa(scene, x.relief.labels), 0.95);
 }
 
 TEST(ProxyExtraction, WithoutBackgroundSpotsRunsOnTheInput) {
