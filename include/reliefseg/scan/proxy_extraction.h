@@ -49,9 +49,11 @@ struct ScanExtraction {
 /// that proxy, extract_relief runs there, and its final contours are carried back onto the
 /// input (each snaxel to its closest input point) and the input is cut along them
 /// (cut_relief_out). The boundary is then as exact as the proxy's edge, P / edges_per_period.
-/// Without background spots, a measured period or a proxy coarser than the input, or with
+/// Without background spots or a measured period, for an input no finer than that, a proxy
+/// under kMinTargetFaces faces, a spot that covers no vertex of the proxy, or with
 /// `proxy.enabled` false, this is extract_relief on the input (`proxy.reason` says why).
-/// \throw InvalidInput as resolve_spots and check_curves on the input, or as extract_relief.
+/// \throw InvalidInput for edges_per_period or finer_than not positive or iterations < 1, as
+///        resolve_spots and check_curves on the input, or as extract_relief.
 ScanExtraction extract_relief_from_scan(const SurfaceMesh& mesh,
                                         const std::optional<TrainingSpots>& spots,
                                         std::span<const Curve> contours,
