@@ -152,7 +152,9 @@ reliefseg_module(parts USES reliefseg_texture SOURCES
   src/parts/partition.cpp
 )
 reliefseg_module(scan USES reliefseg_relief reliefseg_parts SOURCES
+  src/scan/scan_proxy.cpp
   src/scan/proxy_extraction.cpp
+  src/scan/proxy_classification.cpp
 )
 reliefseg_module(eval USES reliefseg_learn SOURCES
   src/eval/label_scores.cpp

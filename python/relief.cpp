@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "python_support.h"
+#include "reliefseg/scan/proxy_classification.h"
 #include "reliefseg/scan/proxy_extraction.h"
 #include "reliefseg/texture/texture_features.h"
 #include "reports.h"
@@ -119,12 +120,21 @@ py::dict classification_to_python(ReliefClassification r, const ClassificationOp
   return d;
 }
 
+ProxyOptions proxy_options(const py::kwargs& kw) {
+  ProxyOptions proxy;
+  if (kw.contains("proxy")) proxy.enabled = kw["proxy"].cast<bool>();
+  return proxy;
+}
+
 py::dict classify(const Mesh& mesh, const py::object& spots, const py::kwargs& kw) {
   const ClassificationOptions options = classification_options(kw);
+  const ProxyOptions proxy = proxy_options(kw);
   const TrainingSpots given = spots_from_python(spots);
-  ReliefClassification r = without_gil(
-      [&] { return classify_relief(mesh_of(mesh), resolve_spots(mesh_of(mesh), given), options); });
-  return classification_to_python(std::move(r), options);
+  ScanClassification scan =
+      without_gil([&] { return classify_scan(mesh_of(mesh), given, options, proxy); });
+  py::dict d = classification_to_python(std::move(scan.classification), options);
+  d["report"]["proxy"] = to_python(cli::proxy_json(scan.proxy));
+  return d;
 }
 
 ExtractionOptions extraction_options(const std::string& method, const py::kwargs& kw) {
@@ -162,8 +172,7 @@ py::dict extract(const Mesh& mesh, const py::object& contours, const py::object&
   if (!given && options.method == ExtractionMethod::Classify) {
     throw InvalidInput("the classification approach needs training spots (spots=...)");
   }
-  ProxyOptions proxy;
-  if (kw.contains("proxy")) proxy.enabled = kw["proxy"].cast<bool>();
+  const ProxyOptions proxy = proxy_options(kw);
   ScanExtraction scan = without_gil(
       [&] { return extract_relief_from_scan(mesh_of(mesh), given, curves, options, proxy); });
   ReliefExtraction& x = scan.relief;
@@ -216,7 +225,7 @@ As `reliefseg classify`. spots: a spots.json path, or a dict in its layout
 ({"relief": [{"center": [x, y, z], "radius": r}, ...], "background": [...]}).
 Keywords: select ("sffs", "all", "kappa"), svm_search (bool), regions ("marked", "all"),
 region_gap, radius, balls, seed, folds, search_samples, training_samples, progress (a
-callable given each stage's name).
+callable given each stage's name), proxy (False: as --no-proxy).
 
 Returns a reliefseg.Classification: labels (int per vertex, 1 = relief), decision_values,
 features (the selected ones' names), radius, texture_period, training_kappa, cv_kappa,

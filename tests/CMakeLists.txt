@@ -44,7 +44,9 @@ add_executable(reliefseg_tests
   relief/relief_extraction_test.cpp
   relief/cut_mesh_test.cpp
   relief/relief_classification_test.cpp
+  scan/scan_proxy_test.cpp
   scan/proxy_extraction_test.cpp
+  scan/proxy_classification_test.cpp
   parts/fs_embedding_test.cpp
   parts/fs_remeshing_test.cpp
   parts/fs_hierarchy_test.cpp
@@ -94,7 +96,7 @@ endif()
 add_executable(reliefseg_slow_tests relief/relief_classification_slow_test.cpp
   relief/contour_start_slow_test.cpp relief/relief_extraction_slow_test.cpp
   relief/smoothed_boundary_slow_test.cpp parts/partition_slow_test.cpp
-  scan/proxy_extraction_slow_test.cpp)
+  scan/proxy_extraction_slow_test.cpp scan/proxy_classification_slow_test.cpp)
 target_include_directories(reliefseg_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reliefseg_slow_tests PRIVATE reliefseg GTest::gtest GTest::gtest_main)
 target_compile_options(reliefseg_slow_tests PRIVATE ${RELIEFSEG_WARNINGS} -O1)

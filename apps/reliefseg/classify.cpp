@@ -7,6 +7,7 @@
 #include "cli.h"
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/core/npy.h"
+#include "reliefseg/scan/proxy_classification.h"
 #include "reports.h"
 
 namespace reliefseg::cli {
@@ -16,11 +17,13 @@ namespace {
 struct ClassifyCommand {
   std::string mesh, spots, out;
   ClassificationOptions options;
+  ProxyOptions proxy;
 };
 
-nlohmann::json report(const ClassifyCommand& command, const ReliefClassification& r,
+nlohmann::json report(const ClassifyCommand& command, const ScanClassification& scan,
                       std::size_t vertices, double total) {
-  nlohmann::json json = classification_json(r, command.options);
+  nlohmann::json json = classification_json(scan.classification, command.options);
+  json["proxy"] = proxy_json(scan.proxy);
   json["mesh"] = command.mesh;
   json["spots"] = command.spots;
   json["vertices"] = vertices;
@@ -54,32 +57,42 @@ void register_classify(CLI::App& app, const GlobalOptions& global) {
       "classify",
       "Classify every vertex as relief or background (paper 000 §4.2): texture features at the "
       "training spots, feature selection, an RBF SVM (LIBSVM), and the selected features on "
-      "the whole mesh");
+      "the whole mesh (on a proxy of a scan much finer than its texture needs)");
   command->add_option("MESH", c->mesh, "mesh file")->required();
   command->add_option("--spots", c->spots, "training spots (spots.json)")->required();
   command->add_option("-o,--out", c->out, "output folder")->required();
   add_classifier_options(*command, c->options);
+  command->add_flag(
+      "!--no-proxy", c->proxy.enabled,
+      "classify the mesh itself even where it is much finer than the texture needs (by "
+      "default such a scan is remeshed to a twelfth of the texture period measured on the "
+      "background spots, classified there, and each vertex takes the values at its closest "
+      "point on it)");
   command->callback([c, &global] {
     check_output_folder(c->out);
     const auto start = std::chrono::steady_clock::now();
     ProgressBar progress(global, 6);
     progress.stage("reading " + c->mesh);
     const BuiltMesh built = read_mesh(c->mesh);
-    const SpotVertices spots = resolve_spots(built.mesh, read_spots(c->spots));
     ClassificationOptions options = c->options;
     options.progress = [&](std::string_view stage) { progress.stage(std::string(stage)); };
-    const ReliefClassification r = classify_relief(built.mesh, spots, options);
+    const ScanClassification scan =
+        classify_scan(built.mesh, read_spots(c->spots), options, c->proxy);
+    const ReliefClassification& r = scan.classification;
     progress.stage("writing " + c->out);
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_outputs(*c, built, r, report(*c, r, built.mesh.n_vertices(), total));
+    write_outputs(*c, built, r, report(*c, scan, built.mesh.n_vertices(), total));
     for (const std::string& problem : classification_problems(r)) spdlog::warn("{}", problem);
     std::string names;
     for (const FeatureId& id : r.features) names += (names.empty() ? "" : ",") + id.name();
     spdlog::info(
-        "{} of {} vertices relief; features {}; kappa {:.3f} on the training vertices, {:.3f} "
+        "{} of {} vertices relief{}; features {}; kappa {:.3f} on the training vertices, {:.3f} "
         "by {}-fold cross-validation; {} outlier training vertices; {:.1f} s; written to {}",
         std::count(r.labels.begin(), r.labels.end(), 1), r.labels.size(),
+        scan.proxy.mesh
+            ? fmt::format(" (classified on a proxy of {} vertices)", scan.proxy.mesh->n_vertices())
+            : "",
         r.features.size() > 12 ? fmt::format("({} of them)", r.features.size()) : names,
         r.training_kappa, r.cv_kappa, options.folds, r.outliers.size(), total, c->out);
   });

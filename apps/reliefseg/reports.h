@@ -13,7 +13,7 @@
 #include "reliefseg/eval/label_scores.h"
 #include "reliefseg/eval/part_scores.h"
 #include "reliefseg/relief/relief_extraction.h"
-#include "reliefseg/scan/proxy_extraction.h"
+#include "reliefseg/scan/scan_proxy.h"
 #include "reliefseg/snake/snake_evolution.h"
 
 namespace reliefseg {
@@ -50,9 +50,9 @@ nlohmann::json mesh_json(const BuiltMesh& built);
 nlohmann::json extraction_json(const ReliefExtraction& x, const ExtractionOptions& options,
                                std::size_t vertices, bool spots_given);
 
-/// Whether an extraction ran on a proxy of the scan (scan/proxy_extraction.h), as report.json's
-/// `proxy`: the texture period measured, the edge lengths, the proxy's size or why none was
-/// made, the remeshing's seconds.
+/// Whether an extraction or a classification ran on a proxy of the scan (scan/scan_proxy.h), as
+/// report.json's and classification.json's `proxy`: the texture period measured, the edge lengths,
+/// the proxy's size or why none was made, the seconds of remeshing and of carrying the result back.
 nlohmann::json proxy_json(const ProxyUse& proxy);
 
 /// Relief labels scored against the truth as `score --json` prints them: kappa, iou, accuracy,

@@ -123,6 +123,7 @@ def classify(
     search_samples: int = 1500,
     training_samples: int = 10000,
     progress: Progress = None,
+    proxy: bool = True,
 ) -> Classification: ...
 def extract(
     mesh: Mesh,

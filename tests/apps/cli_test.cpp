@@ -362,6 +362,8 @@ TEST_F(Cli, ClassifyWritesLabelsColoursAndAReport) {
   ASSERT_EQ(score.code, 0) << score.err;
   EXPECT_EQ(run("info " + quoted(out / "classification.ply")).code, 0);
   EXPECT_TRUE(fs::exists(out / "decision_values.npy"));
+  EXPECT_FALSE(report["proxy"]["used"].get<bool>());  // 6k vertices: coarser than 12 a period
+  EXPECT_NE(report["proxy"]["reason"].get<std::string>().find("no finer than"), std::string::npos);
 }
 
 TEST_F(Cli, ClassifyReportsARadiusUnderHalfTheTexturePeriod) {

@@ -52,6 +52,9 @@ def test_classify_gives_the_clis_labels_and_decision_values(scene, mesh, tmp_pat
     np.testing.assert_allclose(c.decision_values, decision.ravel(), rtol=1e-6)  # float32
     assert c.features == [f["name"] for f in c.report["features"]]
     assert c.labels.flags.owndata is False  # the library's vector, not a copy
+    assert c.report["proxy"]["used"] is False  # the scene is no finer than its texture needs
+    off = reliefseg.classify(mesh, scene / "spots.json", proxy=False)
+    assert off.report["proxy"]["reason"] == "no proxy asked for"
 
 
 def test_texture_features_give_the_clis_matrix(scene, mesh, tmp_path):

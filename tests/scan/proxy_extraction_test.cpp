@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include "reliefseg/core/errors.h"
 #include "reliefseg/synth/relief_scene.h"
 #include "test_support.h"
 
@@ -28,15 +27,6 @@ TEST(ProxyExtraction, WithoutBackgroundSpotsRunsOnTheInput) {
                                                     {.method = ExtractionMethod::Smooth});
   EXPECT_FALSE(x.proxy.mesh);
   EXPECT_EQ(x.proxy.reason, "no background spots to measure the texture period on");
-}
-
-TEST(ProxyExtraction, RefusesNonsenseOptions) {
-  const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 2000});
-  for (const ProxyOptions& bad : {ProxyOptions{.edges_per_period = 0},
-                                  ProxyOptions{.finer_than = -1}, ProxyOptions{.iterations = 0}}) {
-    EXPECT_THROW(extract_relief_from_scan(scene.mesh, scene.spots, scene.contours, {}, bad),
-                 InvalidInput);
-  }
 }
 
 }  // namespace

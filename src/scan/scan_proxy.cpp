@@ -1,0 +1,81 @@
+#include "reliefseg/scan/scan_proxy.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "detail/timing.h"
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/parts/fs_remeshing.h"
+
+namespace reliefseg {
+
+namespace {
+
+/// Triangles of edge `edge` that cover the mesh.
+std::size_t faces_of_edge(const SurfaceMesh& mesh, double edge) {
+  double area = 0;
+  for (Face f : mesh.faces()) area += face_area(mesh, f);
+  return std::size_t(std::llround(area / (std::sqrt(3.0) / 4 * edge * edge)));
+}
+
+}  // namespace
+
+ProxyUse plan_proxy(const SurfaceMesh& mesh, const std::optional<SpotVertices>& on_input,
+                    const ProxyOptions& options) {
+  if (!(options.edges_per_period > 0) || !(options.finer_than > 0) || options.iterations < 1) {
+    throw InvalidInput(fmt::format(
+        "the proxy needs positive edges per period and finer-than ratio and at least one "
+        "remeshing round (got {}, {}, {})",
+        options.edges_per_period, options.finer_than, options.iterations));
+  }
+  ProxyUse use;
+  use.input_edge = mean_edge_length(mesh);
+  if (!options.enabled) {
+    use.reason = "no proxy asked for";
+    return use;
+  }
+  if (!on_input || on_input->background.empty()) {
+    use.reason = "no background spots to measure the texture period on";
+    return use;
+  }
+  use.period = estimate_texture_period(mesh, on_input->background);
+  if (!(use.period.period > 0)) {
+    use.reason = "the background spots show no texture period";
+    return use;
+  }
+  const double edge = use.period.period / options.edges_per_period;
+  if (!(use.input_edge < options.finer_than * edge)) {
+    use.reason = fmt::format(
+        "the mesh is no finer than the texture needs (mean edge {:.3g}, texture period {:.3g})",
+        use.input_edge, use.period.period);
+    return use;
+  }
+  if (const std::size_t faces = faces_of_edge(mesh, edge); faces < kMinTargetFaces) {
+    use.reason = fmt::format("a proxy of edge {:.3g} would have {} faces", edge, faces);
+    return use;
+  }
+  use.edge = edge;
+  return use;
+}
+
+std::optional<SpotVertices> make_proxy(const ClosestPointQuery& input, const TrainingSpots& spots,
+                                       const ProxyOptions& options, ProxyUse& use) {
+  const auto start = detail::Clock::now();
+  FsRemeshing remeshed = fs_remesh(input, {.target_faces = faces_of_edge(input.mesh(), use.edge),
+                                           .embedding = {.sensitivity = 0},
+                                           .iterations = options.iterations});
+  use.remeshing_seconds += detail::seconds_since(start);
+  try {
+    std::optional<SpotVertices> on_proxy = resolve_spots(remeshed.mesh.mesh, spots);
+    use.mesh = std::move(remeshed.mesh.mesh);
+    return on_proxy;
+  } catch (const InvalidInput& e) {
+    use.reason = fmt::format("on the proxy, {}", e.what());
+    use.edge = 0;
+    return std::nullopt;
+  }
+}
+
+}  // namespace reliefseg
