@@ -1,7 +1,7 @@
 #include "reliefseg/scan/proxy_classification.h"
 
-#include <cstdint>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "detail/parallel.h"
