@@ -59,26 +59,42 @@ class Smoother {
     return f.is_valid() && g.is_valid() && labels_[f.idx()] != labels_[g.idx()];
   }
 
-  /// Pieces of boundary between fixed vertices (three or more regions, the mesh's border, or
-  /// more than two boundary edges); closed loops without one are split in two.
+  /// The boundary halfedge after h (region face(h) on its left): round to_vertex(h) through
+  /// the fan of faces of face(h)'s region from face(h), the first edge with another region, or
+  /// the mesh's border, across it. Where a region touches itself at a vertex (two of its fans
+  /// meet there, as mapping to a finer mesh leaves them), this stays on the fan it came along.
+  Halfedge next_on_boundary(Halfedge h) const {
+    const int region = labels_[mesh_.face(h).idx()];
+    Halfedge o = mesh_.next(h);
+    for (;;) {
+      const Face g = mesh_.face(mesh_.opposite(o));
+      if (!g.is_valid() || labels_[g.idx()] != region) return o;
+      o = mesh_.next(mesh_.opposite(o));
+    }
+  }
+
+  /// Pieces of boundary between fixed vertices (three or more regions, or the mesh's border);
+  /// closed loops without one are split in two. A vertex where a region touches itself is not
+  /// fixed: on a scan finer than the finest FS level the mapped boundaries touch themselves
+  /// every few vertices, and pieces that short would neither move nor be cheap (each walks a
+  /// band of band_rings rings).
   std::vector<Piece> trace(std::size_t& branching) {
-    VertexData<int> degree(mesh_.n_vertices(), 0);
+    VertexData<char> fixed(mesh_.n_vertices(), 0), on_cut(mesh_.n_vertices(), 0);
     for (const Edge e : mesh_.edges()) {
       if (!is_cut(e)) continue;
       const Halfedge h = mesh_.halfedge(e, 0);
-      ++degree[mesh_.from_vertex(h)], ++degree[mesh_.to_vertex(h)];
+      on_cut[mesh_.from_vertex(h)] = on_cut[mesh_.to_vertex(h)] = 1;
     }
-    VertexData<char> fixed(mesh_.n_vertices(), 0);
     branching = 0;
     for (const Vertex v : mesh_.vertices()) {
-      if (degree[v] == 0) continue;
+      if (!on_cut[v]) continue;
       std::vector<int> seen;
       for (const Face f : mesh_.incident_faces(v)) {
         if (std::find(seen.begin(), seen.end(), labels_[f.idx()]) == seen.end()) {
           seen.push_back(labels_[f.idx()]);
         }
       }
-      fixed[v] = seen.size() >= 3 || degree[v] != 2 || mesh_.is_boundary(v);
+      fixed[v] = seen.size() >= 3 || mesh_.is_boundary(v);
       branching += fixed[v];
     }
     EdgeData<char> done(mesh_.n_edges(), 0);
@@ -92,12 +108,9 @@ class Smoother {
         done[mesh_.edge(h)] = 1;
         const Vertex v = mesh_.to_vertex(h);
         piece.vertices.push_back(v);
-        if (fixed[v] || v == piece.vertices.front()) break;
-        Halfedge next;
-        for (const Halfedge o : mesh_.outgoing_halfedges(v)) {
-          if (!done[mesh_.edge(o)] && is_cut(mesh_.edge(o))) next = o;
-        }
-        if (!next.is_valid()) break;
+        if (fixed[v]) break;
+        const Halfedge next = next_on_boundary(h);
+        if (done[mesh_.edge(next)] || !is_cut(mesh_.edge(next))) break;  // the loop closed
         h = next;
       }
       return piece;

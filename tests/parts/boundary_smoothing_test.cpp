@@ -79,6 +79,40 @@ TEST(BoundarySmoothing, StraightensARaggedCutBetweenFixedEnds) {
   EXPECT_NEAR(double(count(r.labels, 0)), double(count(ragged, 0)), 0.03 * plane.n_faces());
 }
 
+// Vertices round which a region's faces form more than one fan: where it touches itself.
+std::size_t pinches(const SurfaceMesh& m, const std::vector<int>& labels) {
+  std::size_t n = 0;
+  for (Vertex v : m.vertices()) {
+    if (m.is_boundary(v)) continue;
+    const std::vector<Face> around = m.incident_faces(v);
+    std::map<int, int> changes;  // per label, how often the label starts a run round v
+    for (std::size_t i = 0; i < around.size(); ++i) {
+      const int l = labels[around[i].idx()];
+      if (labels[around[(i + around.size() - 1) % around.size()].idx()] != l) ++changes[l];
+    }
+    for (const auto& [label, runs] : changes) n += runs > 1;
+  }
+  return n;
+}
+
+// Mapped onto a finer mesh, a cut touches itself every few vertices (a region's faces meet at a
+// vertex from two sides): those vertices are not ends of pieces, so the ragged cut below is
+// still one piece from border to border, straightened as a whole.
+TEST(BoundarySmoothing, ACutThatTouchesItselfIsOnePiece) {
+  const SurfaceMesh plane = make_plane({.nx = 60, .ny = 60, .jitter = 0.3});
+  const std::vector<int> toothed = label_by(plane, [](const Vec3& c) {
+    return c.x() < 0.5 + 0.012 * std::sin(260 * c.y()) + 0.03 * std::sin(9 * c.y()) ? 0 : 1;
+  });
+  ASSERT_GT(pinches(plane, toothed), 3u);
+  const BoundarySmoothingResult r =
+      smooth_boundaries(plane, fs_embedding(plane), toothed, {.band_rings = 4});
+  EXPECT_EQ(r.segments, 1u);
+  EXPECT_EQ(r.branching_vertices, 2u) << "the cut's ends on the border";
+  EXPECT_LT(cut_length(plane, r.labels), 0.8 * cut_length(plane, toothed));
+  EXPECT_EQ(pinches(plane, r.labels), 0u);
+  EXPECT_EQ(pieces(plane, r.labels), (std::map<int, int>{{0, 1}, {1, 1}}));
+}
+
 TEST(BoundarySmoothing, KeepsBranchingVerticesWhereThreeRegionsMeet) {
   const SurfaceMesh plane = make_plane({.nx = 60, .ny = 60, .jitter = 0.3});
   // Three sectors about the centre, their borders ragged.

@@ -24,7 +24,8 @@ struct BoundarySmoothingResult {
 /// Feature-sensitive smoothing of region boundaries (paper 001 §5.3) on a per-face segmentation.
 /// Boundaries are split at branching vertices (three or more regions, or a boundary meeting the
 /// mesh's border), which stay fixed; a closed boundary without any is split at two vertices far
-/// apart along it. Each piece between regions a and b is replaced by the edge path between its
+/// apart along it. Where a region touches itself at a vertex, its boundary goes on along the fan
+/// of faces it came by. Each piece between regions a and b is replaced by the edge path between its
 /// ends that minimises a discrete spline-in-tension energy measured in R^6,
 ///   E = sum |e_i| + beta l^2 sum |t_{i+1} - t_i|^2 / ((|e_i| + |e_{i+1}|) / 2),
 /// (t the unit R^6 directions of consecutive edges, l the mean R^6 edge length), found exactly
