@@ -71,7 +71,8 @@ void register_classify(CLI::App& app, const GlobalOptions& global) {
   command->callback([c, &global] {
     check_output_folder(c->out);
     const auto start = std::chrono::steady_clock::now();
-    ProgressBar progress(global, 6);
+    // reading, remeshing a proxy (when one is made), the classification's five, writing
+    ProgressBar progress(global, 8);
     progress.stage("reading " + c->mesh);
     const BuiltMesh built = read_mesh(c->mesh);
     ClassificationOptions options = c->options;

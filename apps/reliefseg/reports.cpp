@@ -209,8 +209,8 @@ nlohmann::json proxy_json(const ProxyUse& proxy) {
                       {"texture_period", proxy.period.period},
                       {"input_edge", proxy.input_edge},
                       {"seconds", {{"remeshing", proxy.remeshing_seconds}}}};
-  if (proxy.mesh) j["seconds"]["carry_back"] = proxy.carry_seconds;
   if (proxy.mesh) {
+    j["seconds"]["carry_back"] = proxy.carry_seconds;
     j["edge"] = proxy.edge;
     j["vertices"] = proxy.mesh->n_vertices();
     j["faces"] = proxy.mesh->n_faces();
