@@ -52,8 +52,9 @@ NLOHMANN_JSON_SERIALIZE_ENUM(FailureReason,
                               {FailureReason::ReliefLeftOut, "relief left out"},
                               {FailureReason::StepMissing, "step missing"},
                               {FailureReason::SpotsContradict, "spots contradict"}})
-NLOHMANN_JSON_SERIALIZE_ENUM(FsNormals,
-                             {{FsNormals::OneRing, "one-ring"}, {FsNormals::QuadricFit, "quadric"}})
+NLOHMANN_JSON_SERIALIZE_ENUM(FsNormals, {{FsNormals::Auto, "auto"},
+                                         {FsNormals::OneRing, "one-ring"},
+                                         {FsNormals::QuadricFit, "quadric"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(TextureSampling,
                              {{TextureSampling::FsMesh, "fs"}, {TextureSampling::Input, "input"}})
 

@@ -117,7 +117,7 @@ void run(const RemeshCommand& c) {
        {{"target_faces", c.remeshing.target_faces},
         {"levels", c.hierarchy.levels},
         {"sensitivity", c.remeshing.embedding.sensitivity},
-        {"normals", name_of(c.remeshing.embedding.normals)},
+        {"normals", name_of(coarsest.embedding.estimate)},
         {"iterations", c.remeshing.iterations},
         {"relaxation_sweeps", c.hierarchy.relaxation_sweeps}}},
       {"target_length_r6", coarsest.target_length},
@@ -157,9 +157,10 @@ void register_remesh(CLI::App& app, const GlobalOptions&) {
       ->check(CLI::Range(0.0, 1.0));
   command
       ->add_option("--normals", c->remeshing.embedding.normals,
-                   "normal estimate: one-ring, or quadric (a 2-ring fit, for noisy scans)")
+                   "normal estimate: one-ring, quadric (a 2-ring fit, for noisy scans), or auto "
+                   "(quadric for an input of at least 16 times --faces triangles)")
       ->transform(one_of<FsNormals>())
-      ->default_str("one-ring");
+      ->default_str("auto");
   command->add_option("--iterations", c->remeshing.iterations, "remeshing rounds")
       ->default_val(c->remeshing.iterations)
       ->check(CLI::Range(1, 100));

@@ -144,18 +144,24 @@ class Smoother {
     relabel(path, piece);
   }
 
-  /// Marks the band: vertices within band_rings rings of the piece (vertex mark mark_), the
-  /// faces of a or b with all corners there (face mark mark_), and the interior vertices, all of
-  /// whose faces are band faces (vertex mark mark_ + 1).
+  /// Marks the band: vertices within band_rings rings of the piece, or as many as it has
+  /// vertices if fewer (vertex mark mark_), the faces of a or b with all corners there (face
+  /// mark mark_), and the interior vertices, all of whose faces are band faces (vertex mark
+  /// mark_ + 1).
   void band(const Piece& piece) {
     band_faces_.clear();
     std::vector<Vertex> ring(piece.vertices);
     for (const Vertex v : ring) vertex_mark_[v] = mark_;
     std::vector<Vertex> reached = ring;
-    for (int r = 0; r < options_.band_rings; ++r) {
+    // A piece moves no farther than its own length; the short ones between fixed vertices
+    // close together (the fringe where three mapped boundaries meet on a fine scan: 840
+    // branching vertices, 2,335 pieces on the 4M bird) would each walk the whole band.
+    const int rings = std::min(options_.band_rings, int(piece.vertices.size()));
+    for (int r = 0; r < rings; ++r) {
       std::vector<Vertex> next;
       for (const Vertex v : ring) {
-        for (const Vertex u : mesh_.one_ring(v)) {
+        for (const Halfedge h : mesh_.outgoing_halfedges(v)) {
+          const Vertex u = mesh_.to_vertex(h);
           if (vertex_mark_[u] == mark_) continue;
           vertex_mark_[u] = mark_;
           next.push_back(u);
@@ -165,8 +171,9 @@ class Smoother {
       ring = std::move(next);
     }
     for (const Vertex v : reached) {
-      for (const Face f : mesh_.incident_faces(v)) {
-        if (face_mark_[f] == mark_) continue;
+      for (const Halfedge h : mesh_.outgoing_halfedges(v)) {
+        const Face f = mesh_.face(h);
+        if (!f.is_valid() || face_mark_[f] == mark_) continue;
         const int l = labels_[f.idx()];
         const auto corners = mesh_.face_vertices(f);
         if ((l == piece.a || l == piece.b) &&
@@ -180,10 +187,10 @@ class Smoother {
     // Only face marks are read here, so marking interior vertices as they are found is safe.
     for (const Vertex v : reached) {
       if (mesh_.is_boundary(v)) continue;
-      const std::vector<Face> faces = mesh_.incident_faces(v);
-      if (std::all_of(faces.begin(), faces.end(), [&](Face f) { return face_mark_[f] == mark_; })) {
-        vertex_mark_[v] = mark_ + 1;
-      }
+      bool inside = true;
+      for (const Halfedge h : mesh_.outgoing_halfedges(v))
+        inside = inside && in_band(mesh_.face(h));
+      if (inside) vertex_mark_[v] = mark_ + 1;
     }
   }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "detail/parallel.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/texture/local_properties.h"
@@ -61,17 +62,28 @@ FsEmbedding fs_embedding(const SurfaceMesh& mesh, const FsEmbeddingOptions& opti
   e.sensitivity = options.sensitivity;
   e.normals = vertex_normals(mesh, NormalWeighting::Angle);
   if (options.normals == FsNormals::QuadricFit) {
+    e.estimate = FsNormals::QuadricFit;
     VertexData<Vec3> fitted(mesh, Vec3::Zero());
-    std::vector<Vertex> ring;
-    std::vector<Index> mark(mesh.n_vertices(), kInvalidIndex);
-    for (Vertex v : mesh.vertices()) {
-      // The normal of the paraboloid fitted to the 2-ring at its apex; the 1-ring normal where
-      // the fit has no linear terms (fewer than 6 neighbours) or fails.
-      two_ring(mesh, v, ring, mark);
-      const std::optional<Paraboloid> f = fit_paraboloid(mesh, e.normals, v, ring);
-      fitted[v] =
-          f ? Vec3((e.normals[v] - f->d * f->t1 - f->e * f->t2).normalized()) : e.normals[v];
+    const auto n = std::ptrdiff_t(mesh.n_vertices());
+    detail::ParallelErrors errors;
+#pragma omp parallel
+    {
+      std::vector<Vertex> ring;
+      std::vector<Index> mark(mesh.n_vertices(), kInvalidIndex);
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t i = 0; i < n; ++i) {
+        errors.run([&] {
+          // The normal of the paraboloid fitted to the 2-ring at its apex; the 1-ring normal
+          // where the fit has no linear terms (fewer than 6 neighbours) or fails.
+          const Vertex v{Index(i)};
+          two_ring(mesh, v, ring, mark);
+          const std::optional<Paraboloid> f = fit_paraboloid(mesh, e.normals, v, ring);
+          fitted[v] =
+              f ? Vec3((e.normals[v] - f->d * f->t1 - f->e * f->t2).normalized()) : e.normals[v];
+        });
+      }
     }
+    errors.rethrow();
     e.normals = std::move(fitted);
   }
   e.points = VertexData<Vec6>(mesh);

@@ -20,6 +20,12 @@ namespace {
 using detail::InputSurface;
 
 constexpr int kMaxPasses = 100;
+/// FsNormals::Auto fits quadrics where the input has at least this many times the triangles
+/// asked: the remeshing's edges then span 4 input edges, the 2-ring fit's width, so the fit
+/// smooths no variation the remeshing could show, only a fine scan's noise. One-ring normals
+/// of the 4M-vertex bird scene (noise 0.02 mm at 0.06 mm edges) vary by noise more than by
+/// shape: its remeshing to 4000 faces collapsed to 1 face and ended at 634.
+constexpr std::size_t kQuadricFitFaceRatio = 16;
 /// A split must leave halves at most this fraction of the edge's R^6 length (0.5 on a plane).
 constexpr double kSplitShrink = 0.8;
 
@@ -320,7 +326,13 @@ FsRemeshing remesh(const ClosestPointQuery& query, const FsRemeshingOptions& opt
   const SurfaceMesh& input = query.mesh();
   const auto start = std::chrono::steady_clock::now();
   FsRemeshing out;
-  out.embedding = fs_embedding(input, options.embedding);
+  FsEmbeddingOptions embedding = options.embedding;
+  if (embedding.normals == FsNormals::Auto) {
+    embedding.normals = input.n_faces() >= kQuadricFitFaceRatio * options.target_faces
+                            ? FsNormals::QuadricFit
+                            : FsNormals::OneRing;
+  }
+  out.embedding = fs_embedding(input, embedding);
   const InputSurface surface(query, out.embedding);
   Remesher remesher(surface, options);
   remesher.run();

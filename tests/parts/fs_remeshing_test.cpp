@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "parts_fixtures.h"
 #include "reliefseg/core/closest_point.h"
@@ -158,6 +159,32 @@ TEST(FsRemeshing, SphereGetsNearUniformTriangles) {
   // Chords of a unit sphere sag by about l^2 / 8.
   EXPECT_LT(q.hausdorff, 0.25 * mean);
   for (Vertex v : m.vertices()) ASSERT_NEAR(m.position(v).norm(), 1.0, 0.01);
+}
+
+TEST(FsRemeshing, AutomaticNormalsFitQuadricsOnAFineNoisyScan) {
+  // A sphere of 81,920 faces with radial noise of 0.3 mean edges: remeshed to 4,000 faces
+  // (an edge spans 4.5 input edges) its one-ring normals put noise into every R^6 length.
+  SurfaceMesh input = make_sphere(6);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0, 0.3 * mean_edge_length(input));
+  for (Vertex v : input.vertices()) input.position(v) *= 1 + noise(rng);
+  const FsRemeshing fit = fs_remesh(input, {.target_faces = 4000});
+  const FsRemeshing one =
+      fs_remesh(input, {.target_faces = 4000, .embedding = {.normals = FsNormals::OneRing}});
+  EXPECT_EQ(fit.embedding.estimate, FsNormals::QuadricFit);
+  EXPECT_EQ(one.embedding.estimate, FsNormals::OneRing);
+  const FsMeshQuality qf = fs_mesh_quality(input, fit.mesh);
+  const FsMeshQuality qo = fs_mesh_quality(input, one.mesh);
+  EXPECT_GT(qf.quality_r6.p5, qo.quality_r6.p5 + 0.03);
+  EXPECT_LT(qf.hausdorff / qf.mean_edge_length, qo.hausdorff / qo.mean_edge_length);
+  EXPECT_NEAR(double(fit.mesh.mesh.n_faces()), 4000, 100);
+  // 6,000 faces ask for edges of 3.7 input edges: the one-ring normals, as asked explicitly.
+  const FsRemeshing near = fs_remesh(input, {.target_faces = 6000});
+  EXPECT_EQ(near.embedding.estimate, FsNormals::OneRing);
+  EXPECT_EQ(near.mesh.mesh.positions().raw(),
+            fs_remesh(input, {.target_faces = 6000, .embedding = {.normals = FsNormals::OneRing}})
+                .mesh.mesh.positions()
+                .raw());
 }
 
 TEST(FsRemeshing, ASharedTreeChangesNothing) {

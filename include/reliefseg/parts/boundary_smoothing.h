@@ -30,11 +30,13 @@ struct BoundarySmoothingResult {
 ///   E = sum |e_i| + beta l^2 sum |t_{i+1} - t_i|^2 / ((|e_i| + |e_{i+1}|) / 2),
 /// (t the unit R^6 directions of consecutive edges, l the mean R^6 edge length), found exactly
 /// by Dijkstra over directed edges inside the band of faces of a and b within band_rings rings
-/// of the piece. R^6 lengths grow across creases, so the path does not zigzag over them. The
-/// band's faces then take the region of the side of the new path they lie on (the other pieces
-/// are walls); a band the path does not separate is left as it was. Last, every region is left
-/// in one piece: its smaller pieces join the neighbouring region they share most edges with
-/// (not done when rounds = 0).
+/// of the piece (or as many rings as the piece has vertices, if fewer: a piece moves no farther
+/// than its length, and the short ones between fringes of branching vertices, which a fine scan
+/// has where three mapped boundaries meet, stay cheap). R^6 lengths grow across creases, so the
+/// path does not zigzag over them. The band's faces then take the region of the side of the new
+/// path they lie on (the other pieces are walls); a band the path does not separate is left as it
+/// was. Last, every region is left in one piece: its smaller pieces join the neighbouring region
+/// they share most edges with (not done when rounds = 0).
 /// \throw InvalidInput if labels are not one per face, rounds or the bending weight is negative,
 ///        or band_rings < 1.
 BoundarySmoothingResult smooth_boundaries(const SurfaceMesh& mesh, const FsEmbedding& embedding,

@@ -11,13 +11,17 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 /// How the normals of the embedding are estimated.
 enum class FsNormals {
+  /// QuadricFit where a remeshing's triangles are at least 16 times the input's (its edges span
+  /// 4 input edges, the fit's width), else OneRing: see fs_remesh. fs_embedding reads it as
+  /// OneRing.
+  Auto,
   OneRing,     ///< angle-weighted mean of the 1-ring's face normals
   QuadricFit,  ///< normal of a least-squares quadric height field over the 2-ring (noisy scans)
 };
 
 struct FsEmbeddingOptions {
   double sensitivity = 0.05;  ///< w, the weight of the normal (paper 001 §3: 0.03-0.1)
-  FsNormals normals = FsNormals::OneRing;
+  FsNormals normals = FsNormals::Auto;
 };
 
 /// The feature-sensitive embedding x -> x_s = (x, w n) in R^6 of every vertex (paper 001 §3),
@@ -30,6 +34,7 @@ struct FsEmbedding {
   Vec3 origin = Vec3::Zero();  ///< the bounding box's minimum corner
   double scale = 1;            ///< 1 / the bounding box's longest side
   double sensitivity = 0;      ///< w
+  FsNormals estimate = FsNormals::OneRing;  ///< how `normals` were estimated (never Auto)
 
   /// The R^6 point of a point on the surface: the barycentric combination of its face's corners
   /// (the input's piecewise linear surface in R^6).
