@@ -327,10 +327,11 @@ FsRemeshing remesh(const ClosestPointQuery& query, const FsRemeshingOptions& opt
   const auto start = std::chrono::steady_clock::now();
   FsRemeshing out;
   FsEmbeddingOptions embedding = options.embedding;
-  if (embedding.normals == FsNormals::Auto) {
-    embedding.normals = input.n_faces() >= kQuadricFitFaceRatio * options.target_faces
-                            ? FsNormals::QuadricFit
-                            : FsNormals::OneRing;
+  if (embedding.normals == FsNormals::Auto) {  // w = 0 (uniform) gives the normals no weight
+    embedding.normals =
+        embedding.sensitivity > 0 && input.n_faces() >= kQuadricFitFaceRatio * options.target_faces
+            ? FsNormals::QuadricFit
+            : FsNormals::OneRing;
   }
   out.embedding = fs_embedding(input, embedding);
   const InputSurface surface(query, out.embedding);

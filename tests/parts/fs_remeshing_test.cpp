@@ -178,6 +178,10 @@ TEST(FsRemeshing, AutomaticNormalsFitQuadricsOnAFineNoisyScan) {
   EXPECT_GT(qf.quality_r6.p5, qo.quality_r6.p5 + 0.03);
   EXPECT_LT(qf.hausdorff / qf.mean_edge_length, qo.hausdorff / qo.mean_edge_length);
   EXPECT_NEAR(double(fit.mesh.mesh.n_faces()), 4000, 100);
+  // Uniform remeshing (w = 0) gives the normals no weight, and no fit.
+  EXPECT_EQ(
+      fs_remesh(input, {.target_faces = 4000, .embedding = {.sensitivity = 0}}).embedding.estimate,
+      FsNormals::OneRing);
   // 6,000 faces ask for edges of 3.7 input edges: the one-ring normals, as asked explicitly.
   const FsRemeshing near = fs_remesh(input, {.target_faces = 6000});
   EXPECT_EQ(near.embedding.estimate, FsNormals::OneRing);

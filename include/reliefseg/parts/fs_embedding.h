@@ -12,8 +12,8 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 /// How the normals of the embedding are estimated.
 enum class FsNormals {
   /// QuadricFit where a remeshing's triangles are at least 16 times the input's (its edges span
-  /// 4 input edges, the fit's width), else OneRing: see fs_remesh. fs_embedding reads it as
-  /// OneRing.
+  /// 4 input edges, the fit's width) and w > 0, else OneRing: see fs_remesh. fs_embedding reads
+  /// it as OneRing.
   Auto,
   OneRing,     ///< angle-weighted mean of the 1-ring's face normals
   QuadricFit,  ///< normal of a least-squares quadric height field over the 2-ring (noisy scans)

@@ -54,7 +54,7 @@ struct FsRemeshing {
 /// target count, corrected after every round but the last two to meet the count. Boundary
 /// vertices stay on the input's boundary; topology (genus, boundary loops) is kept.
 /// FsNormals::Auto takes the 2-ring quadric fit's normals for an input of at least 16 times
-/// target_faces triangles, the one-ring's otherwise.
+/// target_faces triangles, the one-ring's otherwise or where w = 0.
 /// \throw InvalidInput if the mesh has no faces or zero area, is a triangle soup (most faces
 ///        share no edge: weld it, ReadOptions::weld), target_faces < kMinTargetFaces or above
 ///        max_remeshed_faces, iterations < 1, or as fs_embedding.
