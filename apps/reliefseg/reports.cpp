@@ -120,6 +120,7 @@ namespace {
 
 nlohmann::json smoothing_json(const SmoothedCoarseOptions& options, const SmoothedBoundary& s) {
   return {{"scheme", name_of(options.scheme)},
+          {"radius", s.radius},
           {"iterations", s.smoothing_iterations},
           {"step_support", s.step_support},
           {"step_height", s.step.height},

@@ -369,10 +369,15 @@ void cut_relief_out(const SurfaceMesh& mesh, ReliefExtraction& result) {
 ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<SpotVertices>& spots,
                                 std::span<const Curve> contours, const ExtractionOptions& options) {
   ReliefExtraction result = extract_on(mesh, mesh, spots, contours, options);
-  if (!result.failure || result.failure->reason != FailureReason::NotRaised) return result;
-  // The region lies below the background on the side the faces' normals point to: an
-  // engraving, or a scan whose faces point inwards. On the surface with its faces reversed the
-  // relief stands raised.
+  const std::optional<Failure>& failure = result.failure;
+  if (!failure ||
+      (failure->reason != FailureReason::NotRaised && failure->reason != FailureReason::NoStep)) {
+    return result;
+  }
+  // The region lies below the background on the side the faces' normals point to, or the
+  // smoothed contours lie on no concave step (the only kind it counts): an engraving, or a
+  // scan whose faces point inwards. On the surface with its faces reversed the relief stands
+  // raised. (The 300k bird reversed, on its proxy, failed the step check with 28% on a step.)
   progress(options, "trying the other side of the surface");
   const SurfaceMesh reversed = reverse_orientation(mesh);
   ReliefExtraction other;

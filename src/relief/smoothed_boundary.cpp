@@ -81,11 +81,15 @@ class SmoothedTracer {
       : at_(at),
         options_(options),
         coarse_(coarse),
-        radius_(options.texture_radius > 0 ? options.texture_radius
-                                           : kDefaultRadiusEdges * at.edge) {}
+        radius_(coarse.texture_radius > 0    ? coarse.texture_radius
+                : options.texture_radius > 0 ? options.texture_radius
+                                             : kDefaultRadiusEdges * at.edge) {
+    options_.texture_radius = radius_;
+  }
 
   SmoothedBoundary run(std::span<const Curve> curves) {
     auto start = detail::Clock::now();
+    result_.radius = radius_;
     result_.smoothing_iterations = coarse_.smoothing_iterations > 0
                                        ? coarse_.smoothing_iterations
                                        : default_smoothing_iterations(radius_, at_.edge);
@@ -232,7 +236,7 @@ class SmoothedTracer {
   }
 
   const SurfaceContext& at_;
-  const BoundaryOptions& options_;
+  BoundaryOptions options_;  // with this approach's r
   const SmoothedCoarseOptions& coarse_;
   double radius_;
   SmoothedBoundary result_;
@@ -245,9 +249,11 @@ SmoothedBoundary trace_smoothed_boundary(const SurfaceContext& at, std::span<con
                                          const BoundaryOptions& options,
                                          const SmoothedCoarseOptions& coarse) {
   check_boundary_inputs(at, contours, options);
-  if (!(coarse.coarse_segment >= 0) || coarse.smoothing_iterations < 0 || coarse.refinements < 0) {
+  if (!(coarse.coarse_segment >= 0) || coarse.smoothing_iterations < 0 || coarse.refinements < 0 ||
+      !(coarse.texture_radius >= 0) || !std::isfinite(coarse.texture_radius)) {
     throw InvalidInput(
-        "the segment length, smoothing iterations and refinements must not be negative");
+        "the segment length, smoothing iterations, refinements and the smoothing's texture "
+        "radius must be finite and not negative");
   }
   // The umbrella step spreads a vertex over about edge * sqrt(iterations / 2): beyond
   // 2 (extent / edge)^2 iterations the whole mesh is one blur.

@@ -30,7 +30,11 @@ bool extract_on_proxy(const SurfaceMesh& mesh, const TrainingSpots& spots,
   x.proxy.remeshing_seconds = detail::seconds_since(start);
   const std::optional<SpotVertices> on_proxy = make_proxy(input, spots, proxy, x.proxy);
   if (!on_proxy) return false;
-  x.relief = extract_relief(*x.proxy.mesh, on_proxy, contours, options);
+  ExtractionOptions on_proxy_options = options;
+  if (!(options.boundary.texture_radius > 0) && !(options.smoothed.texture_radius > 0)) {
+    on_proxy_options.smoothed.texture_radius = x.proxy.radius;
+  }
+  x.relief = extract_relief(*x.proxy.mesh, on_proxy, contours, on_proxy_options);
   if (!x.relief.failure) {
     const auto carry = detail::Clock::now();
     x.relief.boundary.final = carried_onto(input, x.relief.boundary.final);

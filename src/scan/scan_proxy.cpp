@@ -8,6 +8,7 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/parts/fs_remeshing.h"
+#include "reliefseg/texture/texture_features.h"
 
 namespace reliefseg {
 
@@ -57,6 +58,7 @@ ProxyUse plan_proxy(const SurfaceMesh& mesh, const std::optional<SpotVertices>& 
     return use;
   }
   use.edge = edge;
+  use.radius = kDefaultRadiusEdges / kTunedEdgesPerPeriod * use.period.period;
   return use;
 }
 

@@ -631,6 +631,10 @@ TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
   }
   const auto report = nlohmann::json::parse(slurp(smooth / "report.json"));
   EXPECT_EQ(report["method"], "smooth");
+  // No proxy, no -r: r is 8 mean edges of the mesh.
+  EXPECT_NEAR(
+      report["smoothing"]["radius"].get<double>() / report["proxy"]["input_edge"].get<double>(), 8,
+      0.01);
   EXPECT_GT(report["smoothing"]["step_height"].get<double>(),
             1.5 * report["smoothing"]["texture_height"].get<double>());
   EXPECT_EQ(report["relief_components"], 1);

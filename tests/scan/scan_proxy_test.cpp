@@ -5,6 +5,7 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/synth/relief_scene.h"
+#include "reliefseg/texture/texture_features.h"
 
 namespace reliefseg {
 namespace {
@@ -38,6 +39,7 @@ TEST(ScanProxy, RemeshesAFinerMeshToTheEdgeAPeriodAsked) {
   ProxyUse use = plan_proxy(scene.mesh, resolve_spots(scene.mesh, scene.spots), options);
   ASSERT_GT(use.edge, 0) << use.reason;
   EXPECT_DOUBLE_EQ(use.edge, use.period.period / 3);
+  EXPECT_DOUBLE_EQ(use.radius, kDefaultRadiusEdges / kTunedEdgesPerPeriod * use.period.period);
   const std::optional<SpotVertices> spots =
       make_proxy(ClosestPointQuery(scene.mesh), scene.spots, options, use);
   ASSERT_TRUE(spots) << use.reason;

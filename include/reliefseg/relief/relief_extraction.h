@@ -68,7 +68,8 @@ struct ReliefExtraction {
 /// a contour's wiggle) to the side around them.
 /// Every step measures heights along the faces' normals and takes the relief to stand above
 /// the background. When the result is a region below the background (NotRaised: an engraving,
-/// or faces oriented inwards), the whole extraction runs again on the surface with its faces
+/// or faces oriented inwards) or smoothing's contours on no concave step (NoStep: such a relief
+/// shows convex steps), the whole extraction runs again on the surface with its faces
 /// reversed (core/mesh_builder.h reverse_orientation), where it stands raised, and that result
 /// is returned, `against_normals` set, if it passes its checks; the cut is of the input mesh.
 /// \throw InvalidInput as those, if Classify has no spots, or if the region is empty (the

@@ -12,6 +12,9 @@ namespace reliefseg {
 
 /// The smoothing approach's coarse phase (paper 000 §5) and its checks.
 struct SmoothedCoarseOptions {
+  /// r for this approach alone (its smoothing, segments, the step estimate and the contour
+  /// optimisation); 0 = BoundaryOptions::texture_radius.
+  double texture_radius = 0;
   SmoothingScheme scheme = SmoothingScheme::Laplacian;
   int smoothing_iterations = 0;  ///< 0 = default_smoothing_iterations(r, mean edge length)
   double coarse_segment = 0;     ///< segment length on the smoothed mesh; 0 = r / 2
@@ -31,6 +34,7 @@ struct SmoothedCoarseOptions {
 /// The relief boundary found by the smoothing approach, or why it was not.
 struct SmoothedBoundary {
   SurfaceMesh smoothed;  ///< the input, smoothed (same topology)
+  double radius = 0;     ///< the r it used
   int smoothing_iterations = 0;
   std::vector<Contour> on_smoothed;  ///< the contours after the evolution on the smoothed mesh
   /// coarse: on_smoothed mapped back onto the input; the rest as finish_boundary leaves it

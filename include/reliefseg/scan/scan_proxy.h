@@ -9,6 +9,10 @@
 
 namespace reliefseg {
 
+/// Mean edges a texture period of the scans the relief pipeline's defaults (in mean edges) were
+/// chosen on: the catalogue's 4 mm textures at 60k vertices.
+inline constexpr double kTunedEdgesPerPeriod = 9;
+
 struct ProxyOptions {
   bool enabled = true;           ///< false: work on the input whatever its resolution
   double edges_per_period = 12;  ///< the proxy's edge length is the texture period over this
@@ -19,9 +23,15 @@ struct ProxyOptions {
 
 /// Whether the work ran on a proxy of the input, and why.
 struct ProxyUse {
-  TexturePeriod period;             ///< measured on the input's background spots
-  double input_edge = 0;            ///< the input's mean edge length
-  double edge = 0;                  ///< the proxy's edge length wanted; 0 when none was made
+  TexturePeriod period;   ///< measured on the input's background spots
+  double input_edge = 0;  ///< the input's mean edge length
+  double edge = 0;        ///< the proxy's edge length wanted; 0 when none was made
+  /// The smoothing approach's r on the proxy where the caller gives no r:
+  /// kDefaultRadiusEdges / kTunedEdgesPerPeriod periods, the defaults' r against the texture
+  /// on the scans they were chosen on. 8 edges of the proxy would be 0.67 periods, too little
+  /// smoothing for the snake to settle (the 1M bird: "unsettled"). The classification keeps
+  /// 8 edges: with this r it lost 0.03-0.08 kappa on two of the six catalogue scenes at 1M.
+  double radius = 0;
   std::optional<SurfaceMesh> mesh;  ///< the proxy the work ran on, when one did
   std::string reason;               ///< why the work ran on the input
   double remeshing_seconds = 0;     ///< making the proxy, the input's closest-point tree included
