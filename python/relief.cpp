@@ -126,6 +126,11 @@ ProxyOptions proxy_options(const py::kwargs& kw) {
   return proxy;
 }
 
+/// The proxy the work ran on, or None.
+py::object proxy_mesh(ProxyUse&& proxy) {
+  return proxy.mesh ? as_mesh(std::move(*proxy.mesh)) : py::object(py::none());
+}
+
 py::dict classify(const Mesh& mesh, const py::object& spots, const py::kwargs& kw) {
   const ClassificationOptions options = classification_options(kw);
   const ProxyOptions proxy = proxy_options(kw);
@@ -134,6 +139,7 @@ py::dict classify(const Mesh& mesh, const py::object& spots, const py::kwargs& k
       without_gil([&] { return classify_scan(mesh_of(mesh), given, options, proxy); });
   py::dict d = classification_to_python(std::move(scan.classification), options);
   d["report"]["proxy"] = to_python(cli::proxy_json(scan.proxy));
+  d["proxy"] = proxy_mesh(std::move(scan.proxy));
   return d;
 }
 
@@ -188,6 +194,7 @@ py::dict extract(const Mesh& mesh, const py::object& contours, const py::object&
       x.failure ? to_python(nlohmann::json(x.failure->reason)) : py::object(py::none());
   d["relief_height"] = x.boundary.relief_height;
   d["against_normals"] = x.against_normals;
+  d["proxy"] = proxy_mesh(std::move(scan.proxy));
   if (x.failure) {
     d["labels"] = py::none();
     d["boundary"] = py::list();
@@ -229,7 +236,8 @@ callable given each stage's name), proxy (False: as --no-proxy).
 
 Returns a reliefseg.Classification: labels (int per vertex, 1 = relief), decision_values,
 features (the selected ones' names), radius, texture_period, training_kappa, cv_kappa,
-outliers (vertex ids), problems (warnings), report (as classification.json).)");
+outliers (vertex ids), problems (warnings), report (as classification.json), proxy (the
+remeshed scan it ran on, a Mesh, or None).)");
   m.def("extract", &extract, py::arg("mesh"), py::arg("contours"), py::kw_only(),
         py::arg("spots") = py::none(), py::arg("method") = "auto",
         R"(The relief cut out of the scan along a snake moved from rough contours (paper 000).
@@ -243,9 +251,9 @@ keywords.
 
 Returns a reliefseg.Extraction: labels (int per vertex, 1 = relief), boundary (the final
 curves), relief and background (Mesh), method, relief_height, against_normals, problems
-(warnings), report (as report.json). A result that fails its own checks (the CLI's exit 4)
-has failure and failure_reason set and labels, relief and background None; bad input raises
-ValueError.)");
+(warnings), report (as report.json), proxy (the remeshed scan it ran on, a Mesh, or None). A
+result that fails its own checks (the CLI's exit 4) has failure and failure_reason set and
+labels, relief and background None; bad input raises ValueError.)");
 }
 
 }  // namespace reliefseg::python

@@ -78,6 +78,7 @@ class Classification:
     outliers: np.ndarray  # training vertices the SVM puts in the other class
     problems: list[str]  # what the classification's own figures say against it
     report: dict[str, Any]  # as classification.json
+    proxy: Mesh | None  # the remeshed scan it ran on, when it ran on one (report["proxy"])
 
 
 @dataclasses.dataclass(frozen=True)
@@ -96,6 +97,7 @@ class Extraction:
     relief_height: float
     against_normals: bool  # the relief stands against the faces' normals
     report: dict[str, Any]  # as report.json
+    proxy: Mesh | None  # the remeshed scan it ran on, when it ran on one (report["proxy"])
 
 
 @dataclasses.dataclass(frozen=True)

@@ -53,8 +53,17 @@ def test_classify_gives_the_clis_labels_and_decision_values(scene, mesh, tmp_pat
     assert c.features == [f["name"] for f in c.report["features"]]
     assert c.labels.flags.owndata is False  # the library's vector, not a copy
     assert c.report["proxy"]["used"] is False  # the scene is no finer than its texture needs
+    assert c.proxy is None
     off = reliefseg.classify(mesh, scene / "spots.json", proxy=False)
     assert off.report["proxy"]["reason"] == "no proxy asked for"
+
+
+def test_a_scan_finer_than_its_texture_needs_is_classified_on_a_proxy_it_returns():
+    fine = reliefseg.synth("bird-dimples", vertices=300000)  # 18 edges a measured period
+    c = reliefseg.classify(fine.mesh, fine.spots)
+    assert c.report["proxy"]["used"] is True
+    assert c.proxy.n_vertices == c.report["proxy"]["vertices"] < fine.mesh.n_vertices / 2
+    assert c.labels.shape == (fine.mesh.n_vertices,)  # carried back onto the scan
 
 
 def test_texture_features_give_the_clis_matrix(scene, mesh, tmp_path):
