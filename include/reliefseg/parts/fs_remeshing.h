@@ -30,9 +30,11 @@ constexpr std::size_t max_remeshed_faces(std::size_t input_faces) {
 }
 
 struct FsRemeshingOptions {
-  std::size_t target_faces = 10000;  ///< triangles wanted (met within a few percent)
-  FsEmbeddingOptions embedding;      ///< w and the normal estimate
-  int iterations = 10;               ///< rounds of split, collapse, flip and relaxation
+  /// Triangles wanted: met within a few percent on clean models; 7-14% under on the noisy,
+  /// textured bird scene at 1M-10M vertices, whose count drifts down at a fixed target length.
+  std::size_t target_faces = 10000;
+  FsEmbeddingOptions embedding;  ///< w and the normal estimate
+  int iterations = 10;           ///< rounds of split, collapse, flip and relaxation
   /// Called after each round with (round, iterations); the library never prints.
   std::function<void(int, int)> progress;
 };
