@@ -702,6 +702,8 @@ TEST_F(Cli, RemeshWritesLevelsMapsAndAReport) {
   const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
   ASSERT_EQ(report["levels"].size(), 3u);
   EXPECT_EQ(report["parameters"]["sensitivity"], 0.06);
+  // --normals auto names what it chose: 12,946 input faces are over 16 times the 800 asked.
+  EXPECT_EQ(report["parameters"]["normals"], "quadric");
   const std::size_t input_faces = report["input"]["faces"];
   for (std::size_t l = 0; l < 3; ++l) {
     const nlohmann::json& level = report["levels"][l];
