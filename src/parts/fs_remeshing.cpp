@@ -24,7 +24,7 @@ constexpr int kMaxPasses = 100;
 /// asked: the remeshing's edges then span 4 input edges, the 2-ring fit's width, so the fit
 /// smooths no variation the remeshing could show, only a fine scan's noise. One-ring normals
 /// of the 4M-vertex bird scene (noise 0.02 mm at 0.06 mm edges) vary by noise more than by
-/// shape: its remeshing to 4000 faces collapsed to 1 face and ended at 634.
+/// shape: with them its remeshing to 4000 faces ends at 634 faces, with the fit at 3,946.
 constexpr std::size_t kQuadricFitFaceRatio = 16;
 /// A split must leave halves at most this fraction of the edge's R^6 length (0.5 on a plane).
 constexpr double kSplitShrink = 0.8;

@@ -377,7 +377,7 @@ ReliefExtraction extract_relief(const SurfaceMesh& mesh, const std::optional<Spo
   // The region lies below the background on the side the faces' normals point to, or the
   // smoothed contours lie on no concave step (the only kind it counts): an engraving, or a
   // scan whose faces point inwards. On the surface with its faces reversed the relief stands
-  // raised. (The 300k bird reversed, on its proxy, failed the step check with 28% on a step.)
+  // raised.
   progress(options, "trying the other side of the surface");
   const SurfaceMesh reversed = reverse_orientation(mesh);
   ReliefExtraction other;

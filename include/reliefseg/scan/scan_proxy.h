@@ -28,9 +28,9 @@ struct ProxyUse {
   double edge = 0;        ///< the proxy's edge length wanted; 0 when none was made
   /// The smoothing approach's r on the proxy where the caller gives no r:
   /// kDefaultRadiusEdges / kTunedEdgesPerPeriod periods, the defaults' r against the texture
-  /// on the scans they were chosen on. 8 edges of the proxy would be 0.67 periods, too little
-  /// smoothing for the snake to settle (the 1M bird: "unsettled"). The classification keeps
-  /// 8 edges: with this r it lost 0.03-0.08 kappa on two of the six catalogue scenes at 1M.
+  /// on the scans they were chosen on (8 of the proxy's edges are 0.67 periods: too little
+  /// smoothing to leave a step the snake settles on). The classification keeps 8 edges, which
+  /// scores higher on the catalogue at 1M (docs/large_scans.md).
   double radius = 0;
   std::optional<SurfaceMesh> mesh;  ///< the proxy the work ran on, when one did
   std::string reason;               ///< why the work ran on the input
