@@ -186,8 +186,29 @@ add_library(reliefseg_reports STATIC apps/reliefseg/reports.cpp)
 target_link_libraries(reliefseg_reports PUBLIC reliefseg nlohmann_json::nlohmann_json)
 target_compile_options(reliefseg_reports PRIVATE ${RELIEFSEG_WARNINGS})
 
-add_executable(reliefseg_cli
-  apps/reliefseg/main.cpp
+# The workbench page (web/): bundled by esbuild from the npm packages scripts/setup installs
+# (web/package-lock.json), then embedded in the binary, so that it serves no file from disk.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+set(RELIEFSEG_ESBUILD ${CMAKE_SOURCE_DIR}/web/node_modules/.bin/esbuild)
+if(NOT EXISTS ${RELIEFSEG_ESBUILD})
+  message(FATAL_ERROR "${RELIEFSEG_ESBUILD} is missing: run scripts/setup (npm ci in web/)")
+endif()
+set(RELIEFSEG_WEB_SOURCES web/src/main.js web/src/api.js web/src/viewer.js web/src/tools.js)
+set(RELIEFSEG_APP_JS ${CMAKE_BINARY_DIR}/web/app.js)
+add_custom_command(OUTPUT ${RELIEFSEG_APP_JS}
+  COMMAND ${RELIEFSEG_ESBUILD} ${CMAKE_SOURCE_DIR}/web/src/main.js --bundle --minify
+    --format=esm --log-level=warning --outfile=${RELIEFSEG_APP_JS}
+  DEPENDS ${RELIEFSEG_WEB_SOURCES} web/package-lock.json
+  COMMENT "Bundling the workbench page")
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/web_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_BINARY_DIR}/web_assets.cpp
+    "-DFILES=/=${CMAKE_SOURCE_DIR}/web/index.html\;/style.css=${CMAKE_SOURCE_DIR}/web/style.css\;/app.js=${RELIEFSEG_APP_JS}"
+    -P ${CMAKE_SOURCE_DIR}/cmake/embed_web.cmake
+  DEPENDS ${RELIEFSEG_APP_JS} web/index.html web/style.css cmake/embed_web.cmake)
+
+# The CLI's subcommands and the workbench, a library so that the tests can serve in-process.
+add_library(reliefseg_commands STATIC
   apps/reliefseg/cli.cpp
   apps/reliefseg/info.cpp
   apps/reliefseg/convert.cpp
@@ -200,16 +221,29 @@ add_executable(reliefseg_cli
   apps/reliefseg/partition.cpp
   apps/reliefseg/score.cpp
   apps/reliefseg/score_parts.cpp
+  apps/reliefseg/serve.cpp
+  apps/reliefseg/workbench.cpp
+  ${CMAKE_BINARY_DIR}/web_assets.cpp
 )
-set_target_properties(reliefseg_cli PROPERTIES OUTPUT_NAME reliefseg)
-target_link_libraries(reliefseg_cli PRIVATE reliefseg reliefseg_reports spdlog::spdlog nlohmann_json::nlohmann_json CLI11::CLI11)
-target_compile_options(reliefseg_cli PRIVATE ${RELIEFSEG_WARNINGS})
+target_include_directories(reliefseg_commands PUBLIC apps/reliefseg)
+target_link_libraries(reliefseg_commands PUBLIC reliefseg reliefseg_reports spdlog::spdlog
+  nlohmann_json::nlohmann_json CLI11::CLI11 PkgConfig::HTTPLIB)
+target_compile_options(reliefseg_commands PRIVATE ${RELIEFSEG_WARNINGS})
 # Every subcommand's source compiled CLI11's inline definitions (header-only, used in each) at
 # -O3 again: the CLI is one unity translation unit per 7 sources.
-set_target_properties(reliefseg_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+set_target_properties(reliefseg_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+# The page's bytes in a unit of their own; the workbench's State holds private types (GCC's
+# subobject-linkage warning inside a unity unit).
+set_source_files_properties(${CMAKE_BINARY_DIR}/web_assets.cpp apps/reliefseg/workbench.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+add_executable(reliefseg_cli apps/reliefseg/main.cpp)
+set_target_properties(reliefseg_cli PROPERTIES OUTPUT_NAME reliefseg)
+target_link_libraries(reliefseg_cli PRIVATE reliefseg_commands)
+target_compile_options(reliefseg_cli PRIVATE ${RELIEFSEG_WARNINGS})
 if(RELIEFSEG_SANITIZE)
   # The CLI's own code is glue; instrumenting CLI11 at -O1 takes 53 s per translation unit,
   # at -O0 20 s. The library it calls keeps the build's -O1.
+  target_compile_options(reliefseg_commands PRIVATE -O0)
   target_compile_options(reliefseg_cli PRIVATE -O0)
 endif()
 

@@ -60,10 +60,13 @@ add_executable(reliefseg_tests
   eval/part_scores_test.cpp
   eval/psb_dataset_test.cpp
   apps/cli_test.cpp
+  apps/workbench_test.cpp
 )
+# cpp-httplib includes <resolv.h>, whose macro _res breaks Eigen's headers in a later source.
+set_source_files_properties(apps/workbench_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # src/ for the tests of the private helpers in src/detail/.
 target_include_directories(reliefseg_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(reliefseg_tests PRIVATE reliefseg nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
+target_link_libraries(reliefseg_tests PRIVATE reliefseg reliefseg_commands nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
 add_dependencies(reliefseg_tests reliefseg_cli)
 # The tests' own code is set-up and checks: -O1 compiles it in half the time of Release's -O3
 # (the library under test keeps the build's flags).
@@ -104,3 +107,10 @@ target_compile_definitions(reliefseg_slow_tests PRIVATE
   RELIEFSEG_DATA_DIR="${RELIEFSEG_DATA_DIR}" RELIEFSEG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(reliefseg_slow_tests PROPERTIES LABELS slow TIMEOUT 1200
   ENVIRONMENT ${RELIEFSEG_TEST_ENVIRONMENT})
+
+# The workbench in a real headless browser (web/test/, node's test runner driving Debian's
+# chromium through puppeteer-core): label "browser", left out of the sanitizer build.
+add_test(NAME Workbench.Browser COMMAND node --test test/
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/web)
+set_tests_properties(Workbench.Browser PROPERTIES LABELS browser TIMEOUT 600
+  ENVIRONMENT "RELIEFSEG_CLI=$<TARGET_FILE:reliefseg_cli>")

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
+#include "commands.h"
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/core/npy.h"
 #include "reliefseg/scan/proxy_classification.h"
@@ -13,12 +14,6 @@
 namespace reliefseg::cli {
 
 namespace {
-
-struct ClassifyCommand {
-  std::string mesh, spots, out;
-  ClassificationOptions options;
-  ProxyOptions proxy;
-};
 
 nlohmann::json report(const ClassifyCommand& command, const ScanClassification& scan,
                       std::size_t vertices, double total) {
@@ -51,6 +46,37 @@ void write_outputs(const ClassifyCommand& command, const BuiltMesh& built,
 
 }  // namespace
 
+CommandResult classify_mesh(StartTime start, const BuiltMesh& built, const ClassifyCommand& c,
+                            const StageCallback& stage) {
+  ClassificationOptions options = c.options;
+  options.progress = [&](std::string_view name) { stage(std::string(name)); };
+  const ScanClassification scan = classify_scan(built.mesh, c.training, options, c.proxy);
+  const ReliefClassification& r = scan.classification;
+  stage("writing " + c.out);
+  const double total =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::json json = report(c, scan, built.mesh.n_vertices(), total);
+  write_outputs(c, built, r, json);
+  for (const std::string& problem : classification_problems(r)) spdlog::warn("{}", problem);
+  std::string names;
+  for (const FeatureId& id : r.features) names += (names.empty() ? "" : ",") + id.name();
+  spdlog::info(
+      "{} of {} vertices relief{}; features {}; kappa {:.3f} on the training vertices, {:.3f} "
+      "by {}-fold cross-validation; {} outlier training vertices; {:.1f} s; written to {}",
+      std::count(r.labels.begin(), r.labels.end(), 1), r.labels.size(),
+      scan.proxy.mesh
+          ? fmt::format(" (classified on a proxy of {} vertices)", scan.proxy.mesh->n_vertices())
+          : "",
+      r.features.size() > 12 ? fmt::format("({} of them)", r.features.size()) : names,
+      r.training_kappa, r.cv_kappa, options.folds, r.outliers.size(), total, c.out);
+  std::vector<float> outliers(r.labels.size(), 0.0f);
+  for (Vertex v : r.outliers) outliers[v.idx()] = 1.0f;
+  return {.report = std::move(json),
+          .values = {{"labels", {r.labels.begin(), r.labels.end()}},
+                     {"decision_values", {r.decision_values.begin(), r.decision_values.end()}},
+                     {"outliers", std::move(outliers)}}};
+}
+
 void register_classify(CLI::App& app, const GlobalOptions& global) {
   auto c = std::make_shared<ClassifyCommand>();
   CLI::App* command = app.add_subcommand(
@@ -70,32 +96,13 @@ void register_classify(CLI::App& app, const GlobalOptions& global) {
       "point on it)");
   command->callback([c, &global] {
     check_output_folder(c->out);
-    const auto start = std::chrono::steady_clock::now();
+    const StartTime start = std::chrono::steady_clock::now();
     // reading, remeshing a proxy (when one is made), the classification's five, writing
     ProgressBar progress(global, 8);
     progress.stage("reading " + c->mesh);
     const BuiltMesh built = read_mesh(c->mesh);
-    ClassificationOptions options = c->options;
-    options.progress = [&](std::string_view stage) { progress.stage(std::string(stage)); };
-    const ScanClassification scan =
-        classify_scan(built.mesh, read_spots(c->spots), options, c->proxy);
-    const ReliefClassification& r = scan.classification;
-    progress.stage("writing " + c->out);
-    const double total =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_outputs(*c, built, r, report(*c, scan, built.mesh.n_vertices(), total));
-    for (const std::string& problem : classification_problems(r)) spdlog::warn("{}", problem);
-    std::string names;
-    for (const FeatureId& id : r.features) names += (names.empty() ? "" : ",") + id.name();
-    spdlog::info(
-        "{} of {} vertices relief{}; features {}; kappa {:.3f} on the training vertices, {:.3f} "
-        "by {}-fold cross-validation; {} outlier training vertices; {:.1f} s; written to {}",
-        std::count(r.labels.begin(), r.labels.end(), 1), r.labels.size(),
-        scan.proxy.mesh
-            ? fmt::format(" (classified on a proxy of {} vertices)", scan.proxy.mesh->n_vertices())
-            : "",
-        r.features.size() > 12 ? fmt::format("({} of them)", r.features.size()) : names,
-        r.training_kappa, r.cv_kappa, options.folds, r.outliers.size(), total, c->out);
+    c->training = read_spots(c->spots);
+    classify_mesh(start, built, *c, [&](const std::string& stage) { progress.stage(stage); });
   });
 }
 

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "cli.h"
+#include "commands.h"
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/scan/proxy_extraction.h"
 #include "reports.h"
@@ -13,12 +14,6 @@
 namespace reliefseg::cli {
 
 namespace {
-
-struct ExtractCommand {
-  std::string mesh, spots, contour, out;
-  ExtractionOptions options;
-  ProxyOptions proxy;
-};
 
 nlohmann::json curves_json(std::span<const Contour> contours) {
   nlohmann::json curves = nlohmann::json::array();
@@ -78,29 +73,24 @@ void add_smoothing_options(CLI::App& command, SmoothedCoarseOptions& options) {
       ->default_str("laplacian");
 }
 
-/// Reads the inputs, extracts the relief, writes the outputs and says what came of it.
-void run(const ExtractCommand& c, const GlobalOptions& global) {
-  check_output_folder(c.out);
-  const auto start = std::chrono::steady_clock::now();
-  ProgressBar progress(global, 10);
-  progress.stage("reading " + c.mesh);
-  const BuiltMesh built = read_mesh(c.mesh);
-  if (c.spots.empty() && c.options.method == ExtractionMethod::Classify) {
+}  // namespace
+
+CommandResult extract_mesh(StartTime start, const BuiltMesh& built, const ExtractCommand& c,
+                           const StageCallback& stage) {
+  if (!c.training && c.options.method == ExtractionMethod::Classify) {
     throw InvalidInput("extract --method classify needs --spots (or try --method smooth)");
   }
-  std::optional<TrainingSpots> spots;
-  if (!c.spots.empty()) spots = read_spots(c.spots);
-  const std::vector<Curve> contours = read_curves(c.contour);
   ExtractionOptions options = c.options;
   options.boundary.texture_radius = options.classification.texture.radius;
-  options.progress = [&](std::string_view s) { progress.stage(std::string(s)); };
+  options.progress = [&](std::string_view s) { stage(std::string(s)); };
   const ScanExtraction scan =
-      extract_relief_from_scan(built.mesh, spots, contours, options, c.proxy);
+      extract_relief_from_scan(built.mesh, c.training, c.contours, options, c.proxy);
   const ReliefExtraction& x = scan.relief;
-  progress.stage("writing " + c.out);
+  stage("writing " + c.out);
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  nlohmann::json json = extraction_json(x, c.options, built.mesh.n_vertices(), !c.spots.empty());
+  nlohmann::json json =
+      extraction_json(x, c.options, built.mesh.n_vertices(), c.training.has_value());
   json["proxy"] = proxy_json(scan.proxy);
   json["mesh"] = c.mesh;
   json["spots"] = c.spots;
@@ -124,9 +114,8 @@ void run(const ExtractCommand& c, const GlobalOptions& global) {
                           "oriented inwards)"
                         : "",
       total, c.out);
+  return {.report = std::move(json), .values = {{"labels", {x.labels.begin(), x.labels.end()}}}};
 }
-
-}  // namespace
 
 void register_extract(CLI::App& app, const GlobalOptions& global) {
   auto c = std::make_shared<ExtractCommand>();
@@ -175,7 +164,16 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       "background spots, the relief found there and the mesh cut along it)");
   add_smoothing_options(*command, c->options.smoothed);
   add_classifier_options(*command, c->options.classification);
-  command->callback([c, &global] { run(*c, global); });
+  command->callback([c, &global] {
+    check_output_folder(c->out);
+    const StartTime start = std::chrono::steady_clock::now();
+    ProgressBar progress(global, 10);
+    progress.stage("reading " + c->mesh);
+    const BuiltMesh built = read_mesh(c->mesh);
+    if (!c->spots.empty()) c->training = read_spots(c->spots);
+    c->contours = read_curves(c->contour);
+    extract_mesh(start, built, *c, [&](const std::string& stage) { progress.stage(stage); });
+  });
 }
 
 }  // namespace reliefseg::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   cli::register_partition(app, global);
   cli::register_score(app, global);
   cli::register_score_parts(app, global);
+  cli::register_serve(app, global);
   app.parse_complete_callback([&] { cli::setup_logging(global); });
 
   auto error = [](const char* message) { std::fprintf(stderr, "reliefseg: error: %s\n", message); };

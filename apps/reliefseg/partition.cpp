@@ -8,21 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
+#include "commands.h"
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/parts/partition.h"
 
 namespace reliefseg::cli {
 
 namespace {
-
-struct PartitionCommand {
-  std::string mesh, out;
-  std::size_t k = 0;
-  bool auto_k = false;
-  std::vector<double> weights;
-  PartitionOptions options;
-  NonManifoldPolicy non_manifold = NonManifoldPolicy::Split;
-};
 
 /// Distinct colours for region ids (hues a golden angle apart).
 Rgb region_colour(int id) {
@@ -132,7 +124,9 @@ nlohmann::json report_json(const PartitionCommand& c, const BuiltMesh& built,
           {"peak_memory_mib", peak_memory_mib()}};
 }
 
-void run(PartitionCommand& c, const GlobalOptions& global) {
+}  // namespace
+
+void resolve_partition_options(PartitionCommand& c) {
   if (c.k > 0 && c.auto_k) throw CLI::ValidationError("partition", "give -k or --auto-k, not both");
   if (!c.weights.empty()) {
     if (c.weights.size() != 2 || !(c.weights[0] >= 0) || !(c.weights[1] >= 0) ||
@@ -143,20 +137,19 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
     c.options.distance.curvature_weight = c.weights[1];
   }
   c.options.k = c.k;
-  check_output_folder(c.out);
-  const auto start = std::chrono::steady_clock::now();
-  const BuiltMesh built = read_mesh(c.mesh, {.non_manifold = c.non_manifold});
+}
+
+CommandResult partition_mesh(StartTime start, const BuiltMesh& built, const PartitionCommand& c,
+                             const StageCallback& stage) {
   const SurfaceMesh& input = built.mesh;
-  spdlog::info("{}: {} vertices, {} faces", c.mesh, input.n_vertices(), input.n_faces());
   if (c.options.k > c.options.coarse_faces) {
     throw InvalidInput(fmt::format("-k {} is more regions than the coarsest level's {} faces",
                                    c.options.k, c.options.coarse_faces));
   }
-  ProgressBar bar(global, 3 + 2 * c.options.levels);
-  c.options.progress = [&bar](std::string_view stage) { bar.stage(std::string(stage)); };
-  const PartitionResult r = partition(input, c.options);
+  PartitionOptions options = c.options;
+  options.progress = [&](std::string_view name) { stage(std::string(name)); };
+  const PartitionResult r = partition(input, options);
   spdlog::info("partitioned in {:.2f} s", r.seconds.total);
-
   const std::filesystem::path dir = c.out;
   start_output_set(dir, "report.json", [](const std::string& name) {
     return name == "faces.seg" || name == "segmentation.ply" || name == "hierarchy.json";
@@ -186,12 +179,11 @@ void run(PartitionCommand& c, const GlobalOptions& global) {
   for (const TriangleDistanceTerms& t : r.mean_terms) {
     terms.push_back({{"geodesic", t.geodesic}, {"curvature", t.curvature}, {"texture", t.texture}});
   }
-  write_file_atomically(dir / "report.json",
-                        report_json(c, built, r, parts, problems, terms, start).dump(1) + "\n");
+  const nlohmann::json report = report_json(c, built, r, parts, problems, terms, start);
+  write_file_atomically(dir / "report.json", report.dump(1) + "\n");
   spdlog::info("wrote {} parts to {}", parts, c.out);
+  return {.report = report, .values = {{"parts", {r.labels.begin(), r.labels.end()}}}};
 }
-
-}  // namespace
 
 /// The distance's, the texture's and the boundary smoothing's options.
 void add_distance_options(CLI::App& command, PartitionOptions& options) {
@@ -270,7 +262,16 @@ void register_partition(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::Range(std::size_t(1), std::size_t(100'000'000)));
   add_distance_options(*command, c->options);
   add_non_manifold_option(*command, c->non_manifold);
-  command->callback([c, &global] { run(*c, global); });
+  command->callback([c, &global] {
+    resolve_partition_options(*c);
+    check_output_folder(c->out);
+    const StartTime start = std::chrono::steady_clock::now();
+    const BuiltMesh built = read_mesh(c->mesh, {.non_manifold = c->non_manifold});
+    spdlog::info("{}: {} vertices, {} faces", c->mesh, built.mesh.n_vertices(),
+                 built.mesh.n_faces());
+    ProgressBar bar(global, 3 + 2 * c->options.levels);
+    partition_mesh(start, built, *c, [&bar](const std::string& stage) { bar.stage(stage); });
+  });
 }
 
 }  // namespace reliefseg::cli

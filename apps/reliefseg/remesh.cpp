@@ -6,6 +6,7 @@
 #include <regex>
 
 #include "cli.h"
+#include "commands.h"
 #include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/parts/fs_hierarchy.h"
@@ -14,13 +15,6 @@
 namespace reliefseg::cli {
 
 namespace {
-
-struct RemeshCommand {
-  std::string mesh, out;
-  FsRemeshingOptions remeshing;
-  FsHierarchyOptions hierarchy;
-  NonManifoldPolicy non_manifold = NonManifoldPolicy::Split;
-};
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -64,19 +58,23 @@ void write_ids(const std::filesystem::path& path, const std::vector<Index>& ids,
   write_labels(path, values);
 }
 
-void run(const RemeshCommand& c) {
-  check_output_folder(c.out);
-  auto start = std::chrono::steady_clock::now();
-  const BuiltMesh built = read_mesh(c.mesh, {.non_manifold = c.non_manifold});
+}  // namespace
+
+CommandResult remesh_mesh(StartTime start, const BuiltMesh& built, const RemeshCommand& c,
+                          const StageCallback& stage) {
   const SurfaceMesh& input = built.mesh;
   const double read_seconds = seconds_since(start);
-  spdlog::info("{}: {} vertices, {} faces", c.mesh, input.n_vertices(), input.n_faces());
-
   check_hierarchy_faces(input.n_faces(), c.remeshing.target_faces, c.hierarchy.levels);
+  stage("closest-point tree");
   start = std::chrono::steady_clock::now();
   const ClosestPointQuery tree(input);  // shared by the remeshing, hierarchy and quality
   const double tree_seconds = seconds_since(start);
-  const FsRemeshing coarsest = fs_remesh(tree, c.remeshing);
+  FsRemeshingOptions remeshing = c.remeshing;
+  remeshing.progress = [&](int round, int rounds) {
+    stage(fmt::format("remeshing, round {} of {}", round, rounds));
+  };
+  const FsRemeshing coarsest = fs_remesh(tree, remeshing);
+  stage("finer levels");
   start = std::chrono::steady_clock::now();
   const FsHierarchy hierarchy = fs_hierarchy(tree, coarsest, c.hierarchy);
   const double hierarchy_seconds = seconds_since(start);
@@ -84,6 +82,7 @@ void run(const RemeshCommand& c) {
                coarsest.mesh.mesh.n_faces(), coarsest.seconds, c.hierarchy.levels,
                hierarchy_seconds);
 
+  stage("quality");
   start = std::chrono::steady_clock::now();
   nlohmann::json levels = nlohmann::json::array();
   for (const FsLevel& level : hierarchy.levels) {
@@ -91,6 +90,7 @@ void run(const RemeshCommand& c) {
   }
   const double quality_seconds = seconds_since(start);
 
+  stage("writing " + c.out);
   start = std::chrono::steady_clock::now();
   const std::filesystem::path dir = c.out;
   // levelK.ply, levelK_to_input.txt, input_to_levelK.txt, levelK_parents.txt, for any K.
@@ -131,11 +131,10 @@ void run(const RemeshCommand& c) {
         {"write", seconds_since(start)}}}};
   write_file_atomically(dir / "report.json", report.dump(1) + "\n");
   spdlog::info("wrote {} levels to {}", hierarchy.levels.size(), c.out);
+  return {.report = report};
 }
 
-}  // namespace
-
-void register_remesh(CLI::App& app, const GlobalOptions&) {
+void register_remesh(CLI::App& app, const GlobalOptions& global) {
   auto c = std::make_shared<RemeshCommand>();
   CLI::App* command = app.add_subcommand(
       "remesh",
@@ -170,7 +169,15 @@ void register_remesh(CLI::App& app, const GlobalOptions&) {
       ->default_val(c->hierarchy.relaxation_sweeps)
       ->check(CLI::Range(0, 100));
   add_non_manifold_option(*command, c->non_manifold);
-  command->callback([c] { run(*c); });
+  command->callback([c, &global] {
+    check_output_folder(c->out);
+    const StartTime start = std::chrono::steady_clock::now();
+    const BuiltMesh built = read_mesh(c->mesh, {.non_manifold = c->non_manifold});
+    spdlog::info("{}: {} vertices, {} faces", c->mesh, built.mesh.n_vertices(),
+                 built.mesh.n_faces());
+    ProgressBar bar(global, c->remeshing.iterations + 4);
+    remesh_mesh(start, built, *c, [&bar](const std::string& stage) { bar.stage(stage); });
+  });
 }
 
 }  // namespace reliefseg::cli
