@@ -18,7 +18,9 @@
 #include "commands.h"
 #include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
 #include "reliefseg/core/io.h"
+#include "reliefseg/snake/snake_curve.h"
 #include "reports.h"
 #include "web_assets.h"
 
@@ -128,6 +130,16 @@ struct Session {
   json info;
   std::map<std::string, std::shared_ptr<Job>> jobs;
   std::uint64_t last_used = 0;
+
+  /// The open mesh and its closest-point tree (made on first need).
+  /// \throw HttpError 409 when no mesh is open.
+  std::pair<std::shared_ptr<const BuiltMesh>, std::shared_ptr<const ClosestPointQuery>>
+  surface_of() {
+    std::lock_guard lock(mutex);
+    if (!mesh) throw HttpError(409, "open a mesh first");
+    if (!surface) surface = std::make_shared<const ClosestPointQuery>(mesh->mesh);
+    return {mesh, surface};
+  }
 };
 
 const char* content_type_of(const fs::path& file) {
@@ -354,13 +366,7 @@ std::shared_ptr<Job> Workbench::State::make_job(Session& s, const json& request)
     if (!c.training) c.spots.clear();
     if (!request.contains("contour")) throw HttpError(400, "extract needs a contour");
     c.contours = parse_curves(request["contour"].dump(), "contour");
-    std::shared_ptr<const ClosestPointQuery> surface;
-    {
-      std::lock_guard lock(s.mutex);
-      if (!s.surface) s.surface = std::make_shared<const ClosestPointQuery>(mesh->mesh);
-      surface = s.surface;
-    }
-    check_curves(*surface, c.contours);
+    check_curves(*s.surface_of().second, c.contours);
     c.options.boundary.relief_height =
         number_option(o, "relief_height", c.options.boundary.relief_height, 1e-12, 1e12);
     classifier(c.options.classification);
@@ -573,6 +579,18 @@ void Workbench::State::routes() {
     }
     if (!mesh) throw HttpError(409, "open a mesh first");
     res.set_content(mesh_bytes(mesh->mesh), "application/octet-stream");
+  });
+
+  // The contours as extract joins their points: shortest paths along the surface's edges.
+  server.Post(session + "/paths", [this](const Request& req, Response& res) {
+    auto s = this->session(req.matches[1]);
+    const auto [mesh, surface] = s->surface_of();
+    const double edge = mean_edge_length(mesh->mesh);
+    std::vector<Curve> paths;
+    for (const Curve& curve : parse_curves(req.body, "contour")) {
+      paths.push_back(to_curve(initial_snake(mesh->mesh, *surface, curve, edge)));
+    }
+    res.set_content(format_curves(paths), "application/json");
   });
 
   server.Post(session + "/jobs", [this](const Request& req, Response& res) {

@@ -150,14 +150,18 @@ void write_spots(const std::filesystem::path& path, const TrainingSpots& spots) 
   write_file_atomically(path, root.dump(2) + "\n");
 }
 
-void write_curves(const std::filesystem::path& path, const std::vector<Curve>& curves) {
+std::string format_curves(const std::vector<Curve>& curves) {
   json root{{"contours", json::array()}};
   for (const Curve& c : curves) {
     json points = json::array();
     for (const Vec3& p : c.points) points.push_back({p[0], p[1], p[2]});
     root["contours"].push_back({{"closed", c.closed}, {"points", std::move(points)}});
   }
-  write_file_atomically(path, root.dump(1) + "\n");
+  return root.dump(1) + "\n";
+}
+
+void write_curves(const std::filesystem::path& path, const std::vector<Curve>& curves) {
+  write_file_atomically(path, format_curves(curves));
 }
 
 SpotVertices resolve_spots(const SurfaceMesh& mesh, const TrainingSpots& spots) {

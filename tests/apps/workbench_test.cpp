@@ -13,7 +13,9 @@
 #include <thread>
 
 #include "reliefseg/core/annotations.h"
+#include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
 #include "reliefseg/core/io.h"
 #include "reliefseg/synth/relief_scene.h"
 
@@ -234,6 +236,42 @@ TEST(Workbench, RefusesBadJobsWithTheLibrarysMessage) {
       served.post("/api/sessions/" + served.session() + "/jobs", {{"kind", "partition"}});
   EXPECT_EQ(no_mesh->status, 409);
   EXPECT_EQ(served.client().Get("/api/sessions/" + std::string(32, 'a'))->status, 404);
+}
+
+TEST(Workbench, JoinsAContoursPointsByPathsOnTheSurface) {
+  Served served({});
+  const std::string s = served.session_with_mesh();
+  const SceneFiles& f = scene_files();
+  auto res =
+      served.client().Post("/api/sessions/" + s + "/paths", f.contour.dump(), "application/json");
+  ASSERT_EQ(res->status, 200) << res->body;
+  const json paths = json::parse(res->body)["contours"];
+  ASSERT_EQ(paths.size(), f.contour["contours"].size());
+  const BuiltMesh mesh = read_mesh(f.dir / "data" / "scene" / "mesh.ply");
+  const ClosestPointQuery surface(mesh.mesh);
+  const double edge = mean_edge_length(mesh.mesh);
+  auto point = [](const json& p) { return Vec3(p[0], p[1], p[2]); };
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    EXPECT_EQ(paths[i]["closed"], true);
+    // on the surface, and passing every point it joins (resampled at about an edge)
+    for (const json& p : paths[i]["points"]) {
+      ASSERT_LT((surface.closest(point(p)).position - point(p)).norm(), 1e-6);
+    }
+    for (const json& given : f.contour["contours"][i]["points"]) {
+      double nearest = 1e300;
+      for (const json& p : paths[i]["points"]) {
+        nearest = std::min(nearest, (point(p) - point(given)).norm());
+      }
+      EXPECT_LT(nearest, 1.5 * edge);
+    }
+  }
+  auto one_point = served.client().Post(
+      "/api/sessions/" + s + "/paths",
+      R"({"contours": [{"closed": true, "points": [[50, 35, 0]]}]})", "application/json");
+  EXPECT_EQ(one_point->status, 400);
+  auto no_mesh = served.client().Post("/api/sessions/" + served.session() + "/paths",
+                                      f.contour.dump(), "application/json");
+  EXPECT_EQ(no_mesh->status, 409);
 }
 
 TEST(Workbench, ExtractsAndServesTheOutputsAndValues) {

@@ -57,6 +57,8 @@ export class Session {
       indices: new Uint32Array(bytes, 16 + 12 * nv, 3 * nf),
     };
   }
+  /** contour.json's curves as extract joins their points: paths along the surface. */
+  paths(contour) { return request('POST', `${this.base}/paths`, contour); }
   submit(job) { return request('POST', `${this.base}/jobs`, job); }
   job(id) { return request('GET', `${this.base}/jobs/${id}`); }
   cancel(id) { return request('DELETE', `${this.base}/jobs/${id}`); }

@@ -7,7 +7,7 @@ import { Viewer, colours, heatColour, partColour } from './viewer.js';
 
 const $ = (id) => document.getElementById(id);
 const viewer = new Viewer($('view'));
-const annotations = new Annotations(viewer, listInput);
+const annotations = new Annotations(viewer, listInput, (contour) => state.session.paths(contour));
 const state = { session: null, mesh: null, info: null, job: null, values: {}, snakes: null, smoothed: null, opened: 0 };
 window.workbench = { state, viewer, annotations };  // for the browser tests and the console
 
@@ -91,7 +91,7 @@ function listInput() {
     return li;
   }));
   $('contours').replaceChildren(...annotations.contours.map((c, i) => {
-    const li = element('li', `${c.closed ? 'closed' : 'open'} contour, ${c.points.length} points`);
+    const li = element('li', `${c.closed ? 'closed' : 'open'} contour, ${c.points.length} points${c.pathError ? `: ${c.pathError}` : ''}`);
     li.append(element('button', 'delete', { onclick: () => annotations.removeContour(i) }));
     return li;
   }));

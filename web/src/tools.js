@@ -18,11 +18,15 @@ function onSurface(viewer, p) {
 }
 
 export class Annotations {
-  constructor(viewer, onChange) {
+  /** pathsOf(contourJson) answers the surface paths of contours (the server's /paths). */
+  constructor(viewer, onChange, pathsOf) {
     this.viewer = viewer;
     this.onChange = onChange;
+    this.pathsOf = pathsOf;
     this.spots = [];     // { kind: 'relief'|'background', center, normal, radius }
-    this.contours = [];  // { closed, points: [{ point, normal }] }
+    // { closed, points: [{ point, normal }], version (counts edits), path: [[x, y, z]] of
+    //   version pathVersion, pathError }
+    this.contours = [];
     this.current = -1;   // the contour that clicks extend
     this.tool = 'view';  // 'view' | 'relief' | 'background' | 'contour'
     this.curves = [];    // a result's curves, drawn with the input
@@ -41,22 +45,50 @@ export class Annotations {
     this.viewer.drawOverlays({ spots: this.spots, contours: this.contours, curves: this.curves,
                                levels: this.levels });
     this.onChange();
+    if (!this.drag) this.updatePaths();
+  }
+
+  /** Asks for the surface path of every contour edited since its last one; until it comes
+   *  (or when the server refuses the contour, saying why in pathError) it is drawn straight. */
+  updatePaths() {
+    for (const contour of this.contours) {
+      const version = contour.version;
+      if (contour.pathVersion === version || contour.asked === version) continue;
+      if (contour.points.length < (contour.closed ? 3 : 2)) {
+        contour.path = null;
+        contour.pathError = null;
+        continue;
+      }
+      contour.asked = version;
+      const json = { contours: [{ closed: contour.closed, points: contour.points.map((p) => p.point.toArray()) }] };
+      this.pathsOf(json).then((answer) => {
+        if (contour.version !== version) return;
+        Object.assign(contour, { path: answer.contours[0].points, pathVersion: version, pathError: null });
+        this.changed();
+      }, (error) => {
+        if (contour.version !== version) return;
+        Object.assign(contour, { path: null, pathVersion: version, pathError: error.message });
+        this.changed();
+      });
+    }
   }
 
   down(event) {
     if (this.tool === 'view' || event.button !== 0) return;
     const near = this.tool === 'contour' && this.nearestPoint(event);
     if (near) {
-      this.drag = { moving: near };
+      this.drag = near;
     } else {
       const hit = this.viewer.pick(event);
       if (!hit) return;
       if (this.tool === 'contour') {
         if (this.current < 0) {
-          this.contours.push({ closed: this.closedContours !== false, points: [] });
+          this.contours.push({ closed: this.closedContours !== false, points: [], version: 0 });
           this.current = this.contours.length - 1;
         }
-        this.contours[this.current].points.push({ point: hit.point, normal: hit.normal });
+        const contour = this.contours[this.current];
+        contour.points.push({ point: hit.point, normal: hit.normal });
+        ++contour.version;
       } else {
         const spot = { kind: this.tool, center: hit.point, normal: hit.normal, radius: 1e-6 };
         this.spots.push(spot);
@@ -72,7 +104,10 @@ export class Annotations {
     const hit = this.viewer.pick(event);
     if (!hit) return;
     if (this.drag.spot) this.drag.spot.radius = hit.point.distanceTo(this.drag.spot.center);
-    if (this.drag.moving) Object.assign(this.drag.moving, { point: hit.point, normal: hit.normal });
+    if (this.drag.moving) {
+      Object.assign(this.drag.moving, { point: hit.point, normal: hit.normal });
+      ++this.drag.contour.version;
+    }
     this.changed();
   }
 
@@ -86,12 +121,12 @@ export class Annotations {
     this.changed();
   }
 
-  /** The contour point within 8 pixels of the pointer, if any. */
+  /** The contour point within 8 pixels of the pointer, if any: { contour, moving }. */
   nearestPoint(event) {
     for (const contour of this.contours) {
       for (const p of contour.points) {
         const s = this.viewer.toScreen(p.point);
-        if (Math.hypot(s.x - event.clientX, s.y - event.clientY) < 8) return p;
+        if (Math.hypot(s.x - event.clientX, s.y - event.clientY) < 8) return { contour, moving: p };
       }
     }
     return null;
@@ -109,6 +144,7 @@ export class Annotations {
     const contour = this.contours[this.current >= 0 ? this.current : this.contours.length - 1];
     if (!contour) return;
     contour.points.pop();
+    ++contour.version;
     if (contour.points.length === 0) this.removeContour(this.contours.indexOf(contour));
     else this.changed();
   }
@@ -142,6 +178,7 @@ export class Annotations {
   loadContours(json) {
     this.contours = (json.contours || []).map((c) => ({
       closed: c.closed !== false,
+      version: 0,
       points: c.points.map((p) => onSurface(this.viewer, new THREE.Vector3(...p))),
     }));
     this.current = -1;

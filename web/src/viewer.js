@@ -194,9 +194,11 @@ export class Viewer {
     }
     for (const contour of contours) {
       const points = contour.points.map((p) => p.point.clone().addScaledVector(p.normal, lift));
-      if (points.length > 1) {
-        const line = contour.closed ? THREE.LineLoop : THREE.Line;
-        this.overlays.add(new line(new THREE.BufferGeometry().setFromPoints(points),
+      // the surface path the server joined the points by, or straight segments until it has
+      const line = contour.path ? contour.path.map(([x, y, z]) => new THREE.Vector3(x, y, z)) : points;
+      if (line.length > 1) {
+        const kind = contour.closed ? THREE.LineLoop : THREE.Line;
+        this.overlays.add(new kind(new THREE.BufferGeometry().setFromPoints(line),
                                    new THREE.LineBasicMaterial({ color: colours.contour })));
       }
       for (const p of points) {

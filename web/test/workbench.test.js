@@ -95,6 +95,10 @@ test('draws a contour by clicks', async () => {
   await page.click('#finish');
   const points = await page.evaluate(() => window.workbench.annotations.contours.map((c) => c.points.length));
   assert.deepEqual(points, [4]);
+  // drawn as the surface path extract joins the points by, once the server answers
+  await page.waitForFunction(() => window.workbench.annotations.contours[0].path);
+  const path = await page.evaluate(() => window.workbench.annotations.contours[0].path.length);
+  assert.ok(path > 4, `path of ${path} points`);
   await page.click('#contours li button');
   await page.click('input[name=tool][value=view]');
 });

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -40,6 +41,8 @@ std::vector<Curve> parse_curves(std::string_view text, std::string_view name);
 /// Written atomically. \throw IoError.
 void write_spots(const std::filesystem::path& path, const TrainingSpots& spots);
 void write_curves(const std::filesystem::path& path, const std::vector<Curve>& curves);
+/// The text write_curves writes.
+std::string format_curves(const std::vector<Curve>& curves);
 
 /// Points farther from the mesh than this many mean edge lengths are refused.
 inline constexpr double kMaxSnapDistance = 5.0;
