@@ -109,8 +109,9 @@ gtest_discover_tests(reliefseg_slow_tests PROPERTIES LABELS slow TIMEOUT 1200
   ENVIRONMENT ${RELIEFSEG_TEST_ENVIRONMENT})
 
 # The workbench in a real headless browser (web/test/, node's test runner driving Debian's
-# chromium through puppeteer-core): label "browser", left out of the sanitizer build.
+# chromium through puppeteer-core): label "browser", left out of the sanitizer build. Its
+# screenshots and the 1M-triangle open time go to out/workbench/.
 add_test(NAME Workbench.Browser COMMAND node --test test/
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/web)
 set_tests_properties(Workbench.Browser PROPERTIES LABELS browser TIMEOUT 600
-  ENVIRONMENT "RELIEFSEG_CLI=$<TARGET_FILE:reliefseg_cli>")
+  ENVIRONMENT "RELIEFSEG_CLI=$<TARGET_FILE:reliefseg_cli>;RELIEFSEG_SCREENSHOTS=${CMAKE_SOURCE_DIR}/out/workbench")

@@ -20,6 +20,8 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/io.h"
+#include "reliefseg/core/label_io.h"
+#include "reliefseg/eval/label_scores.h"
 #include "reliefseg/snake/snake_curve.h"
 #include "reports.h"
 #include "web_assets.h"
@@ -68,7 +70,8 @@ const char* name_of(JobState s) {
 struct Job {
   std::string id, kind;
   fs::path dir;
-  json options;  ///< as given, for the page
+  json options;                    ///< as given, for the page
+  std::size_t input_vertices = 0;  ///< of the mesh file the job ran on
   std::function<CommandResult(const StageCallback&)> work;
   std::atomic<bool> cancel{false};
 
@@ -331,6 +334,7 @@ std::shared_ptr<Job> Workbench::State::make_job(Session& s, const json& request)
   job->id = random_token();
   job->kind = request["kind"].get<std::string>();
   job->dir = s.dir / job->id;
+  job->input_vertices = mesh->report.input_vertices;
   job->options = request.value("options", json::object());
   const json& o = job->options;
   auto spots = [&](bool required) -> std::optional<TrainingSpots> {
@@ -654,6 +658,27 @@ void Workbench::State::routes() {
     if (it == j->values.end()) throw HttpError(404, "the job has no such values (yet)");
     res.set_content(reinterpret_cast<const char*>(it->second.data()),
                     it->second.size() * sizeof(float), "application/octet-stream");
+  });
+
+  // A job's 0/1 values (`labels`, or ?values=NAME) scored against a truth in labels.txt's
+  // layout, one per vertex of the mesh file: what `reliefseg score` prints.
+  server.Post(job + "/score", [this](const Request& req, Response& res) {
+    auto s = this->session(req.matches[1]);
+    const std::shared_ptr<Job> j = this->job(*s, req.matches[2]);
+    const std::vector<int> truth = parse_labels(req.body, "truth");
+    const std::string name = req.has_param("values") ? req.get_param_value("values") : "labels";
+    std::vector<int> predicted;
+    {
+      std::lock_guard lock(j->mutex);
+      const auto it = j->values.find(name);
+      if (it == j->values.end()) throw HttpError(404, "the job has no such values (yet)");
+      if (truth.size() != j->input_vertices || it->second.size() < truth.size()) {
+        throw HttpError(400, fmt::format("the truth has {} labels, the mesh {} vertices",
+                                         truth.size(), j->input_vertices));
+      }
+      predicted.assign(it->second.begin(), it->second.begin() + long(truth.size()));
+    }
+    send_json(res, label_scores_json(score_labels(truth, predicted)));
   });
 
   server.Get(job + R"(/files/([A-Za-z0-9_.]+))", [this](const Request& req, Response& res) {

@@ -17,6 +17,8 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/io.h"
+#include "reliefseg/core/label_io.h"
+#include "reliefseg/eval/label_scores.h"
 #include "reliefseg/synth/relief_scene.h"
 
 // Last: it includes <resolv.h>, whose macro _res breaks Eigen's headers.
@@ -43,6 +45,7 @@ struct SceneFiles {
                make_scene(find_scene("bird-dimples"), {.vertices = 60000}).mesh);
     write_spots(dir / "spots.json", scene.spots);
     write_curves(dir / "contour.json", scene.contours);
+    write_labels(dir / "truth.txt", std::vector<int>(scene.labels.begin(), scene.labels.end()));
     spots = json::parse(read_file(dir / "spots.json"));
     contour = json::parse(read_file(dir / "contour.json"));
     vertices = scene.mesh.n_vertices();
@@ -298,6 +301,15 @@ TEST(Workbench, ExtractsAndServesTheOutputsAndValues) {
   const auto relief = std::count(values.begin(), values.end(), 1.0f);
   EXPECT_GT(relief, 0);
   EXPECT_LT(relief, long(f.vertices) / 2);
+  // scored against the truth as `reliefseg score` does
+  auto score = served.client().Post(base + "/score", read_file(f.dir / "truth.txt"), "text/plain");
+  ASSERT_EQ(score->status, 200) << score->body;
+  const std::vector<int> truth = read_labels(f.dir / "truth.txt");
+  const std::vector<int> written =
+      parse_labels(served.client().Get(base + "/files/labels.txt")->body, "labels");
+  EXPECT_DOUBLE_EQ(json::parse(score->body)["kappa"].get<double>(),
+                   score_labels(truth, written).kappa);
+  EXPECT_EQ(served.client().Post(base + "/score", "0\n1\n", "text/plain")->status, 400);
   auto report = served.client().Get(base + "/files/report.json");
   EXPECT_EQ(json::parse(report->body)["method"], "smooth");
   EXPECT_EQ(served.client().Get(base + "/files/nothing.ply")->status, 404);

@@ -1,6 +1,7 @@
 // The workbench page: open a mesh, mark spots and contours on it, run the library's commands
 // on the server and look at what they made (docs/workbench.md).
 
+import * as THREE from 'three';
 import { Session } from './api.js';
 import { Annotations } from './tools.js';
 import { Viewer, colours, heatColour, partColour } from './viewer.js';
@@ -9,7 +10,7 @@ const $ = (id) => document.getElementById(id);
 const viewer = new Viewer($('view'));
 const annotations = new Annotations(viewer, listInput, (contour) => state.session.paths(contour));
 const state = { session: null, mesh: null, info: null, job: null, values: {}, snakes: null, smoothed: null, opened: 0 };
-window.workbench = { state, viewer, annotations };  // for the browser tests and the console
+window.workbench = { state, viewer, annotations, THREE };  // for the browser tests and the console
 
 function showError(error) {
   $('error').textContent = error ? String(error.message || error) : '';

@@ -5,18 +5,21 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn, execFileSync } from 'node:child_process';
-import { mkdtempSync, rmSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import puppeteer from 'puppeteer-core';
 
 const cli = process.env.RELIEFSEG_CLI || 'build/release/reliefseg';
-const screenshots = process.env.RELIEFSEG_SCREENSHOTS;  // a folder for the docs' pictures
+// A folder for the screenshots (ctest: out/workbench/, CI's artefacts; the docs' pictures).
+const screenshots = process.env.RELIEFSEG_SCREENSHOTS;
 let dir, server, url, browser, page;
 
 before(async () => {
   dir = mkdtempSync(join(tmpdir(), 'reliefseg-workbench-'));
   execFileSync(cli, ['-q', 'synth', 'bird-dimples', '--vertices', '20000', '-o', join(dir, 'data', 'bird')]);
+  execFileSync(cli, ['-q', 'synth', 'bird-dimples', '--vertices', '500000', '-o', join(dir, 'data', 'large')]);
+  if (screenshots) mkdirSync(screenshots, { recursive: true });
   writeFileSync(join(dir, 'one-point.json'), JSON.stringify({ contours: [{ closed: true, points: [[50, 35, 0]] }] }));
   server = spawn(cli, ['serve', '--port', '0', '--data-dir', join(dir, 'data')], { stdio: ['ignore', 'pipe', 'inherit'] });
   url = await new Promise((resolve, reject) => {
@@ -50,11 +53,18 @@ after(async () => {
 
 const text = (selector) => page.$eval(selector, (e) => e.textContent);
 
-async function openBird() {
-  await page.select('#mesh-list', 'bird/mesh.ply');
+async function open(name) {
+  const opened = await page.evaluate(() => window.workbench.state.opened);
+  await page.select('#mesh-list', name);
   await page.click('#open');
-  await page.waitForFunction(() => window.workbench.state.opened > 0);
+  await page.waitForFunction((n) => window.workbench.state.opened > n, { timeout: 120000 }, opened);
 }
+
+/** Where a model point shows on the page. */
+const screenOf = (p) => page.evaluate(([x, y, z]) => {
+  const s = window.workbench.viewer.toScreen(new window.workbench.THREE.Vector3(x, y, z));
+  return [s.x, s.y];
+}, p);
 
 async function runJob(button) {
   await page.click(button);
@@ -63,7 +73,7 @@ async function runJob(button) {
 }
 
 test('opens a listed mesh and shows its info', async () => {
-  await openBird();
+  await open('bird/mesh.ply');
   const info = await text('#info');
   const vertices = JSON.parse(execFileSync(cli, ['info', '--json', join(dir, 'data', 'bird', 'mesh.ply')])).vertices;
   assert.match(info, new RegExp(`vertices${vertices}`));
@@ -104,6 +114,7 @@ test('draws a contour by clicks', async () => {
 });
 
 async function loadInputs(contour = 'contour.json') {
+  await page.evaluate(() => { window.workbench.annotations.clear(); window.workbench.annotations.changed(); });
   await (await page.$('#load-spots')).uploadFile(join(dir, 'data', 'bird', 'spots.json'));
   await page.waitForFunction(() => window.workbench.annotations.spots.length === 7);
   const file = contour === 'contour.json' ? join(dir, 'data', 'bird', contour) : join(dir, contour);
@@ -111,22 +122,64 @@ async function loadInputs(contour = 'contour.json') {
   await page.waitForFunction(() => window.workbench.annotations.contours.length > 0);
 }
 
-test('extracts the relief by smoothing and shows it', async () => {
-  await loadInputs();
-  await page.select('#method', 'smooth');
+test('extracts the relief from spots painted and contours drawn with the mouse', async () => {
+  // the scene's own spots and contours, given as a user would: a drag per spot, a click per point
+  const spots = JSON.parse(readFileSync(join(dir, 'data', 'bird', 'spots.json'), 'utf8'));
+  for (const kind of ['relief', 'background']) {
+    await page.click(`input[name=tool][value=${kind}]`);
+    for (const spot of spots[kind]) {
+      const [x, y] = await screenOf(spot.center);
+      const [ex] = await screenOf([spot.center[0] + spot.radius, spot.center[1], spot.center[2]]);
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      await page.mouse.move(ex, y, { steps: 4 });
+      await page.mouse.up();
+    }
+  }
+  const contours = JSON.parse(readFileSync(join(dir, 'data', 'bird', 'contour.json'), 'utf8')).contours;
+  // a click per point, but none within 12 pixels of the last or the first (a click that near
+  // a point drags it): a user clicks fewer points round the small loop between the legs
+  await page.click('input[name=tool][value=contour]');
+  const clicked = [];
+  for (const contour of contours) {
+    const kept = [];
+    for (const p of contour.points) {
+      const [x, y] = await screenOf(p);
+      if (kept.some(([kx, ky]) => Math.hypot(kx - x, ky - y) < 12)) continue;
+      kept.push([x, y]);
+      await page.mouse.click(x, y);
+    }
+    clicked.push(kept.length);
+    await page.click('#finish');
+  }
+  await page.click('input[name=tool][value=view]');
+  const drawn = await page.evaluate(() => ({
+    spots: window.workbench.annotations.spots.length,
+    points: window.workbench.annotations.contours.map((c) => c.points.length),
+  }));
+  assert.deepEqual(drawn, { spots: 7, points: clicked });
+  assert.ok(clicked[1] >= 4, `${clicked[1]} points round the hole`);
+
   await runJob('#run-extract');
   assert.equal(await page.$eval('#error', (e) => e.hidden), true, await text('#error'));
   const job = await page.evaluate(() => window.workbench.state.job);
   assert.equal(job.state, 'done');
-  // the page colours what the server's labels say, and the labels agree with the truth
-  const truth = readFileSync(join(dir, 'data', 'bird', 'gt_labels.txt'), 'utf8').trim().split('\n').map(Number);
-  const labels = await page.evaluate(() => Array.from(window.workbench.state.values.labels));
-  const agree = labels.filter((l, i) => l === truth[i]).length / truth.length;
-  assert.ok(agree > 0.97, `agreement ${agree}`);
+  // the page colours the server's labels; the API scores them against the scene's truth
+  const truth = readFileSync(join(dir, 'data', 'bird', 'gt_labels.txt'), 'utf8');
+  const score = await page.evaluate(async (truth) => {
+    const { session, job } = window.workbench.state;
+    const response = await fetch(`/api/sessions/${session.id}/jobs/${job.id}/score`, { method: 'POST', body: truth });
+    return response.json();
+  }, truth);
+  assert.ok(score.kappa > 0.95, `kappa ${score.kappa}`);
+  const relief = await page.evaluate(() => {
+    const { values } = window.workbench.state;
+    return values.labels.filter((l) => l === 1).length;
+  });
+  assert.equal(relief, score.confusion.true_relief + score.confusion.false_relief);
   const downloads = await page.$$eval('#downloads a', (a) => a.map((e) => e.textContent));
   for (const f of ['relief.ply', 'labels.txt', 'report.json', 'snake.json']) assert.ok(downloads.includes(f), f);
   assert.equal(await page.$eval('#phase-row', (e) => e.hidden), false);
-  assert.equal(await page.$eval('#smoothed-row', (e) => e.hidden), false);
   const size = await page.evaluate(async () => {
     const a = document.querySelector('#downloads a[download="relief.ply"]');
     return (await (await fetch(a.href)).arrayBuffer()).byteLength;
@@ -135,7 +188,8 @@ test('extracts the relief by smoothing and shows it', async () => {
   if (screenshots) await page.screenshot({ path: join(screenshots, 'workbench-extract.jpg'), quality: 85 });
 });
 
-test('classifies and shows the decision values', async () => {
+test('loads spots.json and contour.json, classifies and shows the decision values', async () => {
+  await loadInputs();
   await runJob('#run-classify');
   assert.equal(await page.$eval('#error', (e) => e.hidden), true, await text('#error'));
   assert.match(await text('#summary'), /vertices relief; kappa/);
@@ -151,4 +205,17 @@ test('says what is wrong with a one-point contour, and stays usable', async () =
   await runJob('#run-partition');
   assert.equal(await page.$eval('#error', (e) => e.hidden), true, await text('#error'));
   assert.match(await text('#summary'), /\d+ parts/);
+});
+
+test('opens a 1M-triangle mesh', async () => {
+  const start = performance.now();
+  await open('large/mesh.ply');
+  await page.evaluate(() => new Promise((drawn) => requestAnimationFrame(() => requestAnimationFrame(drawn))));
+  const seconds = (performance.now() - start) / 1000;
+  const faces = await page.evaluate(() => window.workbench.state.info.faces);
+  console.log(`opened ${faces} faces in ${seconds.toFixed(2)} s`);
+  assert.ok(faces > 990000);
+  // the target is 3 s (docs/performance.md measures it); this bound only catches a collapse
+  assert.ok(seconds < 30, `${seconds} s`);
+  if (screenshots) writeFileSync(join(screenshots, 'open-1m.json'), JSON.stringify({ faces, seconds }));
 });
