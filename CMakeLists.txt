@@ -104,6 +104,7 @@ reliefseg_module(texture USES reliefseg_core SOURCES
   src/texture/neighbourhoods.cpp
   src/texture/ball_statistics.cpp
   src/texture/texture_features.cpp
+  src/texture/texture_feature_cache.cpp
 )
 reliefseg_module(learn USES reliefseg_core SOURCES
   src/learn/confusion_matrix.cpp

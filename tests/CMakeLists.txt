@@ -22,6 +22,7 @@ add_executable(reliefseg_tests
   synth/texture_bands_test.cpp
   texture/local_properties_test.cpp
   texture/texture_features_test.cpp
+  texture/texture_feature_cache_test.cpp
   texture/ball_statistics_test.cpp
   learn/confusion_matrix_test.cpp
   learn/feature_scaling_test.cpp

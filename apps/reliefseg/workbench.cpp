@@ -129,6 +129,7 @@ struct Session {
   std::mutex mutex;
   std::shared_ptr<const BuiltMesh> mesh;
   std::shared_ptr<const ClosestPointQuery> surface;  ///< of `mesh`, made on first need
+  std::shared_ptr<TextureFeatureCache> features;     ///< of `mesh`, for its classifications
   std::string mesh_name;
   json info;
   std::map<std::string, std::shared_ptr<Job>> jobs;
@@ -311,6 +312,7 @@ json Workbench::State::open_mesh(Session& s, std::shared_ptr<const BuiltMesh> me
   json info = mesh_json(*mesh);
   info["name"] = name;
   std::lock_guard lock(s.mutex);
+  s.features = std::make_shared<TextureFeatureCache>(mesh->mesh);
   s.mesh = std::move(mesh);
   s.surface.reset();
   s.mesh_name = name;
@@ -322,9 +324,11 @@ json Workbench::State::open_mesh(Session& s, std::shared_ptr<const BuiltMesh> me
 /// the session's mesh. \throw HttpError 400 or 409, InvalidInput.
 std::shared_ptr<Job> Workbench::State::make_job(Session& s, const json& request) {
   std::shared_ptr<const BuiltMesh> mesh;
+  std::shared_ptr<TextureFeatureCache> cache;
   {
     std::lock_guard lock(s.mutex);
     mesh = s.mesh;
+    cache = s.features;
   }
   if (!mesh) throw HttpError(409, "open a mesh first");
   if (!request.is_object() || !request.contains("kind") || !request["kind"].is_string()) {
@@ -347,6 +351,7 @@ std::shared_ptr<Job> Workbench::State::make_job(Session& s, const json& request)
     return t;
   };
   auto classifier = [&](ClassificationOptions& c) {
+    c.feature_cache = cache.get();  // the lambdas below hold `cache`
     c.strategy = enum_option(o, "select", c.strategy);
     c.texture.radius = number_option(o, "radius", c.texture.radius, 1e-12, 1e12);
     c.seed = number_option<std::uint64_t>(o, "seed", c.seed, 0, 1e15);
@@ -358,7 +363,7 @@ std::shared_ptr<Job> Workbench::State::make_job(Session& s, const json& request)
     c.training = *spots(true);
     classifier(c.options);
     c.proxy.enabled = o.value("proxy", true);
-    job->work = [mesh, c](const StageCallback& stage) {
+    job->work = [mesh, cache, c](const StageCallback& stage) {
       return classify_mesh(std::chrono::steady_clock::now(), *mesh, c, stage);
     };
   } else if (job->kind == "extract") {
@@ -375,7 +380,7 @@ std::shared_ptr<Job> Workbench::State::make_job(Session& s, const json& request)
         number_option(o, "relief_height", c.options.boundary.relief_height, 1e-12, 1e12);
     classifier(c.options.classification);
     c.proxy.enabled = o.value("proxy", true);
-    job->work = [mesh, c](const StageCallback& stage) {
+    job->work = [mesh, cache, c](const StageCallback& stage) {
       return extract_mesh(std::chrono::steady_clock::now(), *mesh, c, stage);
     };
   } else if (job->kind == "partition") {
@@ -552,7 +557,15 @@ void Workbench::State::routes() {
     std::lock_guard lock(s->mutex);
     json jobs = json::array();
     for (const auto& [id, j] : s->jobs) jobs.push_back(id);
-    send_json(res, {{"mesh", s->mesh ? json(s->info) : json()}, {"jobs", jobs}});
+    json cache;
+    if (s->features) {
+      const TextureFeatureCacheStats stats = s->features->stats();
+      cache = {{"rows_computed", stats.rows_computed},
+               {"columns_computed", stats.columns_computed}};
+    }
+    send_json(
+        res,
+        {{"mesh", s->mesh ? json(s->info) : json()}, {"jobs", jobs}, {"feature_cache", cache}});
   });
 
   server.Post(session + "/open", [this](const Request& req, Response& res) {

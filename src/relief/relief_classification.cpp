@@ -58,8 +58,12 @@ class ReliefClassifier {
                          std::optional<std::span<const Vertex>> vertices = std::nullopt) {
     TextureFeatureOptions texture = options_.texture;
     texture.features = std::move(ids);
+    TextureFeatureCache* cache = options_.feature_cache;
+    if (cache && &cache->mesh() != &mesh_) cache = nullptr;  // a proxy's classification
     FeatureMatrix f =
-        vertices ? texture_features(mesh_, texture, *vertices) : texture_features(mesh_, texture);
+        cache      ? (vertices ? cache->features(texture, *vertices) : cache->features(texture))
+        : vertices ? texture_features(mesh_, texture, *vertices)
+                   : texture_features(mesh_, texture);
     result_.radius = f.radius;
     return f;
   }

@@ -316,6 +316,33 @@ TEST(Workbench, ExtractsAndServesTheOutputsAndValues) {
   EXPECT_EQ(served.client().Get(base + "/values/nothing")->status, 404);
 }
 
+TEST(Workbench, ASecondClassificationComputesOnlyTheFeaturesTheFirstDidNot) {
+  Served served({});
+  const std::string s = served.session_with_mesh();
+  const SceneFiles& f = scene_files();
+  auto cache = [&] {
+    return json::parse(served.client().Get("/api/sessions/" + s)->body)["feature_cache"];
+  };
+  const json first = served.run(s, {{"kind", "classify"}, {"spots", f.spots}});
+  ASSERT_EQ(first["state"], "done") << first.dump();
+  const json after_first = cache();
+  EXPECT_GT(after_first["rows_computed"].get<int>(), 0);
+  EXPECT_GT(after_first["columns_computed"].get<int>(), 0);
+  // the same spots again: nothing computed, the same result
+  const json second = served.run(s, {{"kind", "classify"}, {"spots", f.spots}});
+  EXPECT_EQ(cache(), after_first);
+  EXPECT_EQ(second["report"]["features"], first["report"]["features"]);
+  EXPECT_EQ(second["report"]["kappa"], first["report"]["kappa"]);
+  // a spot moved: only its vertices' features are new
+  json moved = f.spots;
+  moved["background"][0]["center"][0] = moved["background"][0]["center"][0].get<double>() + 3.0;
+  ASSERT_EQ(served.run(s, {{"kind", "classify"}, {"spots", moved}})["state"], "done");
+  const int new_rows =
+      cache()["rows_computed"].get<int>() - after_first["rows_computed"].get<int>();
+  EXPECT_GT(new_rows, 0);
+  EXPECT_LT(new_rows, after_first["rows_computed"].get<int>() / 4);
+}
+
 TEST(Workbench, StreamsAJobsStagesAsServerSentEvents) {
   Served served({});
   const std::string s = served.session_with_mesh();

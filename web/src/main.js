@@ -219,7 +219,7 @@ function summary(job) {
   const count = (v) => (v ? v.reduce((n, x) => n + (x > 0), 0) : 0);
   switch (job.kind) {
     case 'classify':
-      return `${count(state.values.labels)} of ${state.info.vertices} vertices relief; kappa ${r.training_kappa?.toFixed(3)} on the training vertices, ${r.cv_kappa?.toFixed(3)} by cross-validation`;
+      return `${count(state.values.labels)} of ${state.info.vertices} vertices relief; kappa ${r.kappa.training.toFixed(3)} on the training vertices, ${r.kappa.cross_validation.toFixed(3)} by cross-validation`;
     case 'extract':
       return job.state === 'done'
         ? `relief (${r.method}): ${count(state.values.labels)} of ${state.info.vertices} vertices`

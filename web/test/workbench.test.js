@@ -192,7 +192,7 @@ test('loads spots.json and contour.json, classifies and shows the decision value
   await loadInputs();
   await runJob('#run-classify');
   assert.equal(await page.$eval('#error', (e) => e.hidden), true, await text('#error'));
-  assert.match(await text('#summary'), /vertices relief; kappa/);
+  assert.match(await text('#summary'), /vertices relief; kappa \d\.\d{3} on the training vertices, \d\.\d{3} by cross-validation/);
   await page.select('#colour-by', 'decision values');
   if (screenshots) await page.screenshot({ path: join(screenshots, 'workbench-classify.jpg'), quality: 85 });
 });

@@ -11,6 +11,7 @@
 #include "reliefseg/learn/feature_selection.h"
 #include "reliefseg/learn/svm_classifier.h"
 #include "reliefseg/relief/texture_period.h"
+#include "reliefseg/texture/texture_feature_cache.h"
 #include "reliefseg/texture/texture_features.h"
 
 namespace reliefseg {
@@ -61,6 +62,9 @@ struct ClassificationOptions {
   double kappa_threshold = 0.75;  ///< FeatureStrategy::Kappa: 'excellent' (paper 000 §5)
   std::uint64_t seed = 1;         ///< the sample and the folds
   std::function<void(std::string_view stage)> progress;  ///< called as each stage starts
+  /// Where set, and a cache of the mesh classified, the features are taken from and kept in it
+  /// (a second classification of the mesh computes only what the first did not).
+  TextureFeatureCache* feature_cache = nullptr;
 };
 
 /// Seconds per stage.
