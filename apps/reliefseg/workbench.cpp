@@ -488,10 +488,17 @@ void Workbench::State::run_job(Job& job) {
 
 void Workbench::State::routes() {
   using httplib::Request, httplib::Response;
+  // The token: as a bearer header (scripts), in the query (the printed URL, links), or in the
+  // cookie set by a request that gave it in the query (the page's own files and requests).
   server.set_pre_routing_handler([this](const Request& req, Response& res) {
     if (options.token.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    const bool ok = req.get_header_value("Authorization") == "Bearer " + options.token ||
-                    req.get_param_value("token") == options.token;
+    const std::string cookie = "reliefseg_token=" + options.token;
+    const std::string cookies = req.get_header_value("Cookie");
+    const bool in_query = req.get_param_value("token") == options.token;
+    const bool ok = in_query ||
+                    req.get_header_value("Authorization") == "Bearer " + options.token ||
+                    ("; " + cookies + ";").find("; " + cookie + ";") != std::string::npos;
+    if (in_query) res.set_header("Set-Cookie", cookie + "; Path=/; HttpOnly; SameSite=Strict");
     if (ok) return httplib::Server::HandlerResponse::Unhandled;
     send_json(res, {{"error", "this server needs its token (?token= or Authorization: Bearer)"}},
               401);

@@ -453,6 +453,17 @@ TEST(Workbench, AServerWithATokenRefusesRequestsWithoutIt) {
   httplib::Headers bearer = {{"Authorization", "Bearer " + options.token}};
   EXPECT_EQ(served.client().Get("/api/meshes", bearer)->status, 200);
   EXPECT_EQ(served.client().Get("/", bearer)->status, 200);
+  // the page's URL sets a cookie with the token, which its own requests then carry
+  auto page = served.client().Get("/?token=" + options.token);
+  ASSERT_EQ(page->status, 200);
+  const std::string cookie = page->get_header_value("Set-Cookie");
+  EXPECT_EQ(cookie.rfind("reliefseg_token=" + options.token + ";", 0), 0u) << cookie;
+  EXPECT_NE(cookie.find("HttpOnly"), std::string::npos);
+  httplib::Headers with_cookie = {{"Cookie", "theme=dark; reliefseg_token=" + options.token}};
+  EXPECT_EQ(served.client().Get("/app.js", with_cookie)->status, 200);
+  EXPECT_EQ(served.client().Get("/app.js")->status, 401);
+  httplib::Headers wrong_cookie = {{"Cookie", "reliefseg_token=" + options.token + "x"}};
+  EXPECT_EQ(served.client().Get("/app.js", wrong_cookie)->status, 401);
 }
 
 TEST(Workbench, RefusesAnOpenHostWithoutATokenAndAMissingDataFolder) {

@@ -1,10 +1,32 @@
 // Times opening a large mesh in the workbench: from the click on Open until the page shows it
 // (the server reading the file, the binary transfer, the page's BVH and buffers), in headless
-// chromium. Usage: node bench/open.js RELIEFSEG_CLI DATA_DIR MESH_NAME [RUNS]
+// chromium; the page builds its BVH for picking after that frame. Usage:
+// node bench/open.js RELIEFSEG_CLI DATA_DIR MESH_NAME [RUNS]
 import { spawn } from 'node:child_process';
 import puppeteer from 'puppeteer-core';
 
 const [cli, dataDir, name, runs = '3'] = process.argv.slice(2);
+
+/** In the page: clicks Open, waits until the page has the mesh, then for the frame the viewer
+ *  renders it in and for that frame to be drawn (a pixel read waits for every draw before it);
+ *  the seconds in between, measured in the page (a task after the frame, the BVH's build,
+ *  would delay the answer to the test but not the picture). */
+function timeOpen(n) {
+  return new Promise((done) => {
+    const start = performance.now();
+    document.getElementById('open').click();
+    const poll = () => {
+      if (window.workbench.state.opened <= n) return setTimeout(poll, 5);
+      requestAnimationFrame(() => {
+        const gl = window.workbench.viewer.renderer.getContext();
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+        done((performance.now() - start) / 1000);
+      });
+    };
+    poll();
+  });
+}
+
 const server = spawn(cli, ['-q', 'serve', '--port', '0', '--data-dir', dataDir], { stdio: ['ignore', 'pipe', 'inherit'] });
 const url = await new Promise((resolve) => {
   let out = '';
@@ -21,12 +43,9 @@ try {
   await page.waitForFunction(() => document.querySelectorAll('#mesh-list option').length > 0);
   await page.select('#mesh-list', name);
   for (let i = 0; i < Number(runs); ++i) {
-    const start = performance.now();
-    await page.click('#open');
-    await page.waitForFunction((n) => window.workbench.state.opened > n, { timeout: 120000, polling: 20 }, i);
-    await page.evaluate(() => new Promise((drawn) => requestAnimationFrame(() => requestAnimationFrame(drawn))));
+    const seconds = await page.evaluate(timeOpen, i);
     const faces = await page.evaluate(() => window.workbench.state.info.faces);
-    console.log(`open ${name}: ${faces} faces in ${((performance.now() - start) / 1000).toFixed(2)} s`);
+    console.log(`open ${name}: ${faces} faces in ${seconds.toFixed(2)} s`);
   }
 } finally {
   await browser.close();

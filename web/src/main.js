@@ -73,7 +73,7 @@ const hints = {
   view: 'Drag to orbit, right-drag to pan, wheel to zoom.',
   relief: 'Press on the relief and drag out the spot\'s radius.',
   background: 'Press on the background and drag out the spot\'s radius.',
-  contour: 'Click to add points, drag a point to move it; "End contour" starts the next one.',
+  contour: 'Click to add points, drag a point to move it, double-click one to delete it; "End contour" starts the next one.',
 };
 for (const radio of document.querySelectorAll('input[name=tool]')) {
   radio.onchange = () => {
@@ -87,7 +87,15 @@ $('undo').onclick = () => annotations.undoPoint();
 
 function listInput() {
   $('spots').replaceChildren(...annotations.spots.map((s, i) => {
-    const li = element('li', `${s.kind} spot, radius ${s.radius.toPrecision(3)}`);
+    const li = element('li', `${s.kind} spot, radius `);
+    li.append(element('input', undefined, {
+      type: 'number', min: 0, step: 'any', value: s.radius.toPrecision(3), className: 'radius',
+      ariaLabel: `radius of spot ${i + 1}`,
+      onchange: (e) => {
+        const r = Number(e.target.value);
+        if (r > 0) { s.radius = r; annotations.changed(); }
+      },
+    }));
     li.append(element('button', 'delete', { onclick: () => annotations.removeSpot(i) }));
     return li;
   }));
@@ -191,8 +199,8 @@ const painters = {
 };
 
 function paint() {
-  const painter = painters[$('colour-by').value] || painters.none;
-  viewer.paint(painter(state.values));
+  const by = $('colour-by').value;
+  viewer.paint((painters[by] || painters.none)(state.values), by === 'parts');
 }
 $('colour-by').onchange = paint;
 

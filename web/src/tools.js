@@ -6,14 +6,8 @@ import * as THREE from 'three';
 
 /** The surface point nearest to p: { point, normal } (through the mesh's BVH). */
 function onSurface(viewer, p) {
-  const geometry = viewer.mesh.geometry;
-  const hit = geometry.boundsTree.closestPointToPoint(p);
-  const a = new THREE.Vector3(), b = new THREE.Vector3(), c = new THREE.Vector3();
-  const pos = geometry.attributes.position;
-  a.fromBufferAttribute(pos, 3 * hit.faceIndex);
-  b.fromBufferAttribute(pos, 3 * hit.faceIndex + 1);
-  c.fromBufferAttribute(pos, 3 * hit.faceIndex + 2);
-  const normal = new THREE.Triangle(a, b, c).getNormal(new THREE.Vector3());
+  const hit = viewer.surface().closestPointToPoint(p);
+  const normal = viewer.triangle(hit.faceIndex).getNormal(new THREE.Vector3());
   return { point: hit.point.clone(), normal };
 }
 
@@ -34,6 +28,7 @@ export class Annotations {
     canvas.addEventListener('pointerdown', (e) => this.down(e));
     canvas.addEventListener('pointermove', (e) => this.move(e));
     canvas.addEventListener('pointerup', (e) => this.up(e));
+    canvas.addEventListener('dblclick', (e) => this.removePoint(e));
   }
 
   setTool(tool) {
@@ -130,6 +125,18 @@ export class Annotations {
       }
     }
     return null;
+  }
+
+  /** Deletes the contour point double-clicked (with its contour when too few remain). */
+  removePoint(event) {
+    if (this.tool !== 'contour') return;
+    const near = this.nearestPoint(event);
+    if (!near) return;
+    const { contour, moving } = near;
+    contour.points.splice(contour.points.indexOf(moving), 1);
+    ++contour.version;
+    if (contour.points.length === 0) this.removeContour(this.contours.indexOf(contour));
+    else this.changed();
   }
 
   /** Ends the contour being drawn; the next click starts a new one. */

@@ -75,34 +75,12 @@ export class Viewer {
 
   /** Shows a mesh { positions, indices }, smooth-shaded, and frames the camera on it. */
   setMesh({ positions, indices }) {
-    if (this.mesh) {
-      this.scene.remove(this.mesh);
-      this.mesh.geometry.disposeBoundsTree();
-      this.mesh.geometry.dispose();
-    }
-    if (this.wire) {
-      this.scene.remove(this.wire);
-      this.wire.geometry.dispose();
-      this.wire = null;
-    }
-    const indexed = new THREE.BufferGeometry();
-    indexed.setAttribute('position', new THREE.BufferAttribute(positions, 3));
-    indexed.setIndex(new THREE.BufferAttribute(indices, 1));
-    indexed.computeVertexNormals();
-    const geometry = indexed.toNonIndexed();
-    indexed.dispose();
+    this.positions = positions;
     this.indices = indices;
     this.vertexCount = positions.length / 3;
-    geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * indices.length), 3));
-    geometry.computeBoundsTree();
-    geometry.computeBoundingSphere();
-    this.mesh = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({
-      vertexColors: true, roughness: 0.8, metalness: 0.0, side: THREE.DoubleSide,
-      polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
-    }));
-    this.scene.add(this.mesh);
+    this.build(false);
     this.paint(() => colours.surface);
-    const { center, radius } = geometry.boundingSphere;
+    const { center, radius } = this.mesh.geometry.boundingSphere;
     this.radius = radius;
     this.controls.target.copy(center);
     this.camera.near = radius / 100;
@@ -113,35 +91,91 @@ export class Viewer {
     this.render();
   }
 
-  /** Moves the mesh's vertices (a smoothed mesh of the same connectivity) or back. */
-  setPositions(positions) {
-    const out = this.mesh.geometry.attributes.position;
-    for (let c = 0; c < this.indices.length; ++c) {
-      const v = this.indices[c];
-      out.setXYZ(c, positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]);
+  /** Makes the drawn geometry from this.positions and this.indices: indexed, one colour per
+   *  vertex (a sixth of the vertices to shade), or with `perFace` one vertex per face corner,
+   *  so that faces can differ in colour (a partition's parts). */
+  build(perFace) {
+    const shownWire = this.wire?.visible;
+    if (this.mesh) {
+      this.scene.remove(this.mesh);
+      this.mesh.geometry.disposeBoundsTree();
+      this.mesh.geometry.dispose();
     }
-    out.needsUpdate = true;
-    this.mesh.geometry.computeVertexNormals();
-    this.mesh.geometry.computeBoundsTree();
-    if (this.wire) {  // made again from the moved vertices when next shown
-      const shown = this.wire.visible;
+    if (this.wire) {
       this.scene.remove(this.wire);
       this.wire.geometry.dispose();
       this.wire = null;
-      this.setWireframe(shown);
     }
+    let geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(this.positions, 3));
+    // a copy: the BVH reorders the geometry's index, the faces' ids stay those of this.indices
+    geometry.setIndex(new THREE.BufferAttribute(this.indices.slice(), 1));
+    geometry.computeVertexNormals();
+    if (perFace) {
+      geometry.setIndex(new THREE.BufferAttribute(this.indices, 1));
+      const expanded = geometry.toNonIndexed();
+      geometry.dispose();
+      geometry = expanded;
+    }
+    const n = geometry.attributes.position.count;
+    geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * n), 3));
+    geometry.computeBoundingSphere();
+    this.perFace = perFace;
+    this.mesh = new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({
+      vertexColors: true, roughness: 0.8, metalness: 0.0, side: THREE.DoubleSide,
+      polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+    }));
+    this.scene.add(this.mesh);
+    if (shownWire) this.setWireframe(true);
+    // the BVH (0.4 s at 1M triangles) after the first frame; a pick before it builds it
+    requestAnimationFrame(() => setTimeout(() => this.mesh && this.surface()));
+  }
+
+  /** The mesh's BVH, built on first need: picking, nearest surface points. */
+  surface() {
+    const geometry = this.mesh.geometry;
+    if (!geometry.boundsTree) geometry.computeBoundsTree();
+    return geometry.boundsTree;
+  }
+
+  /** The corners of a face of the drawn geometry (a face index the BVH or a pick gave). */
+  triangle(face) {
+    const geometry = this.mesh.geometry, pos = geometry.attributes.position;
+    const corner = (k) => new THREE.Vector3().fromBufferAttribute(
+      pos, geometry.index ? geometry.index.getX(3 * face + k) : 3 * face + k);
+    return new THREE.Triangle(corner(0), corner(1), corner(2));
+  }
+
+  /** Moves the mesh's vertices (a smoothed mesh of the same connectivity) or back. */
+  setPositions(positions) {
+    const colour = this.mesh.geometry.attributes.color.array.slice();
+    this.positions = positions;
+    this.build(this.perFace);
+    this.mesh.geometry.attributes.color.array.set(colour);
     this.render();
   }
 
-  /** Colours every face corner by colourOf(vertex, face). */
-  paint(colourOf) {
+  /** Colours the mesh by colourOf(vertex, face): per vertex (face undefined), or with
+   *  `perFace` per face corner. */
+  paint(colourOf, perFace = false) {
+    if (perFace !== this.perFace) this.build(perFace);
     const attribute = this.mesh.geometry.attributes.color;
-    const out = attribute.array, indices = this.indices;
-    for (let c = 0; c < indices.length; ++c) {
-      const rgb = colourOf(indices[c], (c / 3) | 0);
-      out[3 * c] = rgb[0];
-      out[3 * c + 1] = rgb[1];
-      out[3 * c + 2] = rgb[2];
+    const out = attribute.array;
+    if (perFace) {
+      const indices = this.indices;
+      for (let c = 0; c < indices.length; ++c) {
+        const rgb = colourOf(indices[c], (c / 3) | 0);
+        out[3 * c] = rgb[0];
+        out[3 * c + 1] = rgb[1];
+        out[3 * c + 2] = rgb[2];
+      }
+    } else {
+      for (let v = 0; v < this.vertexCount; ++v) {
+        const rgb = colourOf(v);
+        out[3 * v] = rgb[0];
+        out[3 * v + 1] = rgb[1];
+        out[3 * v + 2] = rgb[2];
+      }
     }
     attribute.needsUpdate = true;
     this.render();
@@ -165,6 +199,7 @@ export class Viewer {
     const ndc = new THREE.Vector2(((event.clientX - rect.left) / rect.width) * 2 - 1,
                                   -((event.clientY - rect.top) / rect.height) * 2 + 1);
     this.raycaster.setFromCamera(ndc, this.camera);
+    this.surface();
     const hit = this.raycaster.intersectObject(this.mesh)[0];
     return hit ? { point: hit.point, normal: hit.face.normal.clone(), face: hit.faceIndex } : null;
   }

@@ -79,7 +79,7 @@ test('opens a listed mesh and shows its info', async () => {
   assert.match(info, new RegExp(`vertices${vertices}`));
 });
 
-test('paints a spot by click-and-drag and deletes it', async () => {
+test('paints a spot by click-and-drag, edits its radius and deletes it', async () => {
   await page.click('input[name=tool][value=relief]');
   const box = await (await page.$('#view')).boundingBox();
   const x = box.x + box.width / 2, y = box.y + box.height / 2;
@@ -91,25 +91,46 @@ test('paints a spot by click-and-drag and deletes it', async () => {
   assert.equal(spots.length, 1);
   assert.equal(spots[0].kind, 'relief');
   assert.ok(spots[0].radius > 0.5 && spots[0].radius < 20, `radius ${spots[0].radius}`);
-  await page.click('#spots li button');
+  await page.$eval('#spots li input.radius', (input) => { input.value = '4.5'; input.dispatchEvent(new Event('change')); });
+  assert.equal(await page.evaluate(() => window.workbench.annotations.spots[0].radius), 4.5);
+  await page.$eval('#spots li button', (b) => b.click());
   assert.equal(await page.evaluate(() => window.workbench.annotations.spots.length), 0);
   await page.click('input[name=tool][value=view]');
 });
 
-test('draws a contour by clicks', async () => {
+test('draws a contour by clicks, drags a point and deletes one', async () => {
   await page.click('input[name=tool][value=contour]');
   const box = await (await page.$('#view')).boundingBox();
-  for (const [dx, dy] of [[-60, -40], [60, -40], [60, 40], [-60, 40]]) {
-    await page.mouse.click(box.x + box.width / 2 + dx, box.y + box.height / 2 + dy);
+  const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  for (const [dx, dy] of [[-60, -40], [60, -40], [60, 40], [-60, 40], [-80, 0]]) {
+    await page.mouse.click(cx + dx, cy + dy);
   }
   await page.click('#finish');
-  const points = await page.evaluate(() => window.workbench.annotations.contours.map((c) => c.points.length));
-  assert.deepEqual(points, [4]);
+  const contour = () => page.evaluate(() => window.workbench.annotations.contours.map((c) => ({
+    points: c.points.map((p) => p.point.toArray()), path: c.path?.length ?? 0,
+  })));
+  let [drawn] = await contour();
+  assert.equal(drawn.points.length, 5);
   // drawn as the surface path extract joins the points by, once the server answers
   await page.waitForFunction(() => window.workbench.annotations.contours[0].path);
-  const path = await page.evaluate(() => window.workbench.annotations.contours[0].path.length);
-  assert.ok(path > 4, `path of ${path} points`);
-  await page.click('#contours li button');
+  [drawn] = await contour();
+  assert.ok(drawn.path > 5, `path of ${drawn.path} points`);
+  // a drag moves the point pressed, without adding one
+  const before = drawn.points[1];
+  await page.mouse.move(cx + 60, cy - 40);
+  await page.mouse.down();
+  await page.mouse.move(cx + 90, cy - 60, { steps: 5 });
+  await page.mouse.up();
+  [drawn] = await contour();
+  assert.equal(drawn.points.length, 5);
+  assert.ok(drawn.points[1][0] > before[0] + 1, `moved from ${before} to ${drawn.points[1]}`);
+  // a double-click deletes a point
+  await page.mouse.click(cx - 80, cy, { clickCount: 2 });
+  [drawn] = await contour();
+  assert.equal(drawn.points.length, 4);
+  // in the page: a path arriving re-renders the list between a query and a click
+  await page.$eval('#contours li button', (b) => b.click());
+  assert.equal(await page.evaluate(() => window.workbench.annotations.contours.length), 0);
   await page.click('input[name=tool][value=view]');
 });
 
@@ -210,7 +231,11 @@ test('says what is wrong with a one-point contour, and stays usable', async () =
 test('opens a 1M-triangle mesh', async () => {
   const start = performance.now();
   await open('large/mesh.ply');
-  await page.evaluate(() => new Promise((drawn) => requestAnimationFrame(() => requestAnimationFrame(drawn))));
+  await page.evaluate(() => new Promise((drawn) => requestAnimationFrame(() => {
+    const gl = window.workbench.viewer.renderer.getContext();  // waits for the frame to be drawn
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+    drawn();
+  })));
   const seconds = (performance.now() - start) / 1000;
   const faces = await page.evaluate(() => window.workbench.state.info.faces);
   console.log(`opened ${faces} faces in ${seconds.toFixed(2)} s`);
@@ -218,4 +243,29 @@ test('opens a 1M-triangle mesh', async () => {
   // the target is 3 s (docs/performance.md measures it); this bound only catches a collapse
   assert.ok(seconds < 30, `${seconds} s`);
   if (screenshots) writeFileSync(join(screenshots, 'open-1m.json'), JSON.stringify({ faces, seconds }));
+});
+
+test('a server started with --token serves its page at the URL it printed, and nothing without it', async () => {
+  const guarded = spawn(cli, ['-q', 'serve', '--port', '0', '--token', '--data-dir', join(dir, 'data')],
+                        { stdio: ['ignore', 'pipe', 'inherit'] });
+  try {
+    const printed = await new Promise((resolve) => {
+      let out = '';
+      guarded.stdout.on('data', (d) => { out += d; const m = out.match(/http:\/\/\S+/); if (m) resolve(m[0]); });
+    });
+    assert.match(printed, /\?token=[0-9a-f]{32}$/);
+    const other = await browser.newPage();
+    await other.goto(printed);
+    await other.waitForFunction(() => document.querySelectorAll('#mesh-list option').length > 0);
+    await other.select('#mesh-list', 'bird/mesh.ply');
+    await other.click('#open');
+    await other.waitForFunction(() => window.workbench.state.opened > 0);
+    await other.close();
+    const bare = new URL(printed);
+    bare.search = '';
+    assert.equal((await fetch(new URL('/api/meshes', bare))).status, 401);
+    assert.equal((await fetch(new URL('/app.js', bare))).status, 401);
+  } finally {
+    guarded.kill('SIGTERM');
+  }
 });
