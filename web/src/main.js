@@ -71,8 +71,8 @@ $('wireframe').onchange = () => viewer.setWireframe($('wireframe').checked);
 
 const hints = {
   view: 'Drag to orbit, right-drag to pan, wheel to zoom.',
-  relief: 'Press on the relief and drag out the spot\'s radius.',
-  background: 'Press on the background and drag out the spot\'s radius.',
+  relief: 'Press on the relief and drag out the spot\'s radius; drag a spot\'s centre to move it.',
+  background: 'Press on the background and drag out the spot\'s radius; drag a spot\'s centre to move it.',
   contour: 'Click to add points, drag a point to move it, double-click one to delete it; "End contour" starts the next one.',
 };
 for (const radio of document.querySelectorAll('input[name=tool]')) {

@@ -70,7 +70,7 @@ export class Annotations {
 
   down(event) {
     if (this.tool === 'view' || event.button !== 0) return;
-    const near = this.tool === 'contour' && this.nearestPoint(event);
+    const near = this.tool === 'contour' ? this.nearestPoint(event) : this.nearestSpot(event);
     if (near) {
       this.drag = near;
     } else {
@@ -99,6 +99,7 @@ export class Annotations {
     const hit = this.viewer.pick(event);
     if (!hit) return;
     if (this.drag.spot) this.drag.spot.radius = hit.point.distanceTo(this.drag.spot.center);
+    if (this.drag.centre) Object.assign(this.drag.centre, { center: hit.point, normal: hit.normal });
     if (this.drag.moving) {
       Object.assign(this.drag.moving, { point: hit.point, normal: hit.normal });
       ++this.drag.contour.version;
@@ -114,6 +115,15 @@ export class Annotations {
     // nothing; give it two edge lengths
     if (spot && spot.radius < 2 * this.edge) spot.radius = 2 * this.edge;
     this.changed();
+  }
+
+  /** The spot whose centre lies within 8 pixels of the pointer, if any: { centre }. */
+  nearestSpot(event) {
+    for (const spot of this.spots) {
+      const s = this.viewer.toScreen(spot.center);
+      if (Math.hypot(s.x - event.clientX, s.y - event.clientY) < 8) return { centre: spot };
+    }
+    return null;
   }
 
   /** The contour point within 8 pixels of the pointer, if any: { contour, moving }. */

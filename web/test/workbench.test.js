@@ -39,6 +39,8 @@ before(async () => {
     userDataDir: join(dir, 'chromium'),
   });
   page = await browser.newPage();
+  // generous: ctest runs this beside other tests on two cores
+  page.setDefaultTimeout(120000);
   await page.setViewport({ width: 1280, height: 800 });
   page.on('pageerror', (e) => { throw e; });
   await page.goto(url);
@@ -92,6 +94,17 @@ test('paints a spot by click-and-drag, edits its radius and deletes it', async (
   assert.equal(spots[0].kind, 'relief');
   assert.ok(spots[0].radius > 0.5 && spots[0].radius < 20, `radius ${spots[0].radius}`);
   await page.$eval('#spots li input.radius', (input) => { input.value = '4.5'; input.dispatchEvent(new Event('change')); });
+  assert.equal(await page.evaluate(() => window.workbench.annotations.spots[0].radius), 4.5);
+  // a drag from its centre moves it, keeping its radius
+  const centre = () => page.evaluate(() => window.workbench.annotations.spots[0].center.toArray());
+  const before = await centre();
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x - 40, y + 20, { steps: 5 });
+  await page.mouse.up();
+  const after = await centre();
+  assert.equal(await page.evaluate(() => window.workbench.annotations.spots.length), 1);
+  assert.ok(after[0] < before[0] - 1 && after[1] < before[1] - 0.5, `moved from ${before} to ${after}`);
   assert.equal(await page.evaluate(() => window.workbench.annotations.spots[0].radius), 4.5);
   await page.$eval('#spots li button', (b) => b.click());
   assert.equal(await page.evaluate(() => window.workbench.annotations.spots.length), 0);
@@ -254,7 +267,9 @@ test('a server started with --token serves its page at the URL it printed, and n
       guarded.stdout.on('data', (d) => { out += d; const m = out.match(/http:\/\/\S+/); if (m) resolve(m[0]); });
     });
     assert.match(printed, /\?token=[0-9a-f]{32}$/);
+    await page.goto('about:blank');  // the 1M-triangle mesh's page, which may share a process
     const other = await browser.newPage();
+    other.setDefaultTimeout(120000);
     await other.goto(printed);
     await other.waitForFunction(() => document.querySelectorAll('#mesh-list option').length > 0);
     await other.select('#mesh-list', 'bird/mesh.ply');
