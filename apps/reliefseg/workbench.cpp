@@ -720,7 +720,7 @@ Workbench::Workbench(WorkbenchOptions options)
   const bool loopback =
       s.options.host == "127.0.0.1" || s.options.host == "localhost" || s.options.host == "::1";
   if (!loopback && s.options.token.empty()) {
-    throw InvalidInput(fmt::format("serving on {} needs a token", s.options.host));
+    throw InvalidInput(fmt::format("serving on {} needs --token", s.options.host));
   }
   s.list_meshes();
   s.work = s.options.work_dir.empty()
@@ -728,6 +728,12 @@ Workbench::Workbench(WorkbenchOptions options)
                : s.options.work_dir;
   create_output_folder(s.work);
   s.server.set_payload_max_length(s.options.upload_limit);
+  // SO_REUSEADDR only: cpp-httplib's default SO_REUSEPORT lets a second server bind a port in
+  // use, and the kernel then splits the requests (and the sessions) between the two.
+  s.server.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   s.routes();
   s.port = s.options.port == 0
                ? s.server.bind_to_any_port(s.options.host)

@@ -466,6 +466,16 @@ TEST(Workbench, AServerWithATokenRefusesRequestsWithoutIt) {
   EXPECT_EQ(served.client().Get("/app.js", wrong_cookie)->status, 401);
 }
 
+TEST(Workbench, RefusesAPortInUse) {
+  WorkbenchOptions first;
+  first.port = 0;
+  first.data_dir = scene_files().dir / "data";
+  const Workbench serving(first);
+  WorkbenchOptions second = first;
+  second.port = serving.port();
+  EXPECT_THROW(Workbench{second}, IoError);
+}
+
 TEST(Workbench, RefusesAnOpenHostWithoutATokenAndAMissingDataFolder) {
   WorkbenchOptions open;
   open.host = "0.0.0.0";
