@@ -49,23 +49,12 @@ struct JobCancelled {};
 
 enum class JobState { Queued, Running, Done, NoResult, Failed, Cancelled };
 
-const char* name_of(JobState s) {
-  switch (s) {
-    case JobState::Queued:
-      return "queued";
-    case JobState::Running:
-      return "running";
-    case JobState::Done:
-      return "done";
-    case JobState::NoResult:
-      return "no_result";
-    case JobState::Failed:
-      return "failed";
-    case JobState::Cancelled:
-      return "cancelled";
-  }
-  return "";
-}
+NLOHMANN_JSON_SERIALIZE_ENUM(JobState, {{JobState::Queued, "queued"},
+                                        {JobState::Running, "running"},
+                                        {JobState::Done, "done"},
+                                        {JobState::NoResult, "no_result"},
+                                        {JobState::Failed, "failed"},
+                                        {JobState::Cancelled, "cancelled"}})
 
 struct Job {
   std::string id, kind;
@@ -100,7 +89,7 @@ struct Job {
   /// The job as the API shows it; the report and the value names once finished.
   json describe() const {
     std::lock_guard lock(mutex);
-    json j = {{"id", id},       {"kind", kind},     {"state", name_of(state)},
+    json j = {{"id", id},       {"kind", kind},     {"state", state},
               {"stage", stage}, {"stages", stages}, {"options", options}};
     if (!error.empty()) j["error"] = error;
     if (finished()) {
@@ -347,7 +336,7 @@ std::shared_ptr<Job> Workbench::State::make_job(Session& s, const json& request)
       return std::nullopt;
     }
     TrainingSpots t = parse_spots(request["spots"].dump(), "spots");
-    resolve_spots(mesh->mesh, t);  // spots off the surface are refused now
+    resolve_spots(*s.surface_of().second, t);  // spots off the surface are refused now
     return t;
   };
   auto classifier = [&](ClassificationOptions& c) {

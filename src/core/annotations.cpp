@@ -165,9 +165,13 @@ void write_curves(const std::filesystem::path& path, const std::vector<Curve>& c
 }
 
 SpotVertices resolve_spots(const SurfaceMesh& mesh, const TrainingSpots& spots) {
+  return resolve_spots(ClosestPointQuery(mesh), spots);
+}
+
+SpotVertices resolve_spots(const ClosestPointQuery& query, const TrainingSpots& spots) {
   if (spots.relief.empty()) throw InvalidInput("no relief spots given");
   if (spots.background.empty()) throw InvalidInput("no background spots given");
-  const ClosestPointQuery query(mesh);
+  const SurfaceMesh& mesh = query.mesh();
   const double unit = mean_edge_length(mesh);
   BoundedDijkstra dijkstra(mesh);
   auto resolve = [&](const std::vector<Spot>& list, const char* kind) {

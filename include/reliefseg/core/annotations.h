@@ -59,6 +59,8 @@ struct SpotVertices {
 ///        lengths from the mesh, a vertex id out of range, or a spot that covers no vertex; the
 ///        message names the spot ("relief spot 2").
 SpotVertices resolve_spots(const SurfaceMesh& mesh, const TrainingSpots& spots);
+/// The same through a closest-point query of the mesh (one kept for other queries).
+SpotVertices resolve_spots(const ClosestPointQuery& surface, const TrainingSpots& spots);
 
 /// Checks curves against a mesh: enough distinct points (3 closed, 2 open), every point within
 /// kMaxSnapDistance mean edge lengths of the surface (of the query's mesh, through the query),

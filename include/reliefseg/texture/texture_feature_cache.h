@@ -21,11 +21,11 @@ struct TextureFeatureCacheStats {
 /// only what was not asked before: the 81 features' rows at vertices (the training vertices),
 /// and features' columns at every vertex (the selected features). The values are those of
 /// texture_features up to rounding (a vertex's values computed among other vertices differ in
-/// the last bits, 3e-15 at most on the scenes). One radius, bin count and ball kind at a time:
-/// asking with others drops what was kept. A classification after its spots were edited (the
-/// workbench's sessions keep one cache per mesh) computes the features of the new spots' vertices
-/// and of the selected features not computed yet. Holds a reference to the mesh; thread-safe (one
-/// computation at a time).
+/// the last bits: at most 3e-15 on the cache's test scene). One radius, bin count and ball kind at
+/// a time: asking with others drops what was kept. A classification after its spots were edited
+/// (the workbench's sessions keep one cache per mesh) computes the features of the new spots'
+/// vertices and of the selected features not computed yet. Holds a reference to the mesh;
+/// thread-safe (one computation at a time).
 class TextureFeatureCache {
  public:
   explicit TextureFeatureCache(const SurfaceMesh& mesh) : mesh_(mesh) {}
