@@ -54,7 +54,8 @@ NLOHMANN_JSON_SERIALIZE_ENUM(FailureReason,
                               {FailureReason::SpotsContradict, "spots contradict"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(FsNormals, {{FsNormals::Auto, "auto"},
                                          {FsNormals::OneRing, "one-ring"},
-                                         {FsNormals::QuadricFit, "quadric"}})
+                                         {FsNormals::QuadricFit, "quadric"},
+                                         {FsNormals::Patch, "patch"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(TextureSampling,
                              {{TextureSampling::FsMesh, "fs"}, {TextureSampling::Input, "input"}})
 

@@ -110,7 +110,7 @@ CommandResult remesh_mesh(StartTime start, const BuiltMesh& built, const RemeshC
     write_ids(dir / fmt::format("input_to_level{}.txt", l), first_triangle, level.face_of_input);
     if (l > 0) write_ids(dir / fmt::format("level{}_parents.txt", l), level.parent);
   }
-  const nlohmann::json report = {
+  nlohmann::json report = {
       {"mesh", c.mesh},
       {"input", {{"vertices", input.n_vertices()}, {"faces", built.report.input_faces}}},
       {"parameters",
@@ -129,6 +129,9 @@ CommandResult remesh_mesh(StartTime start, const BuiltMesh& built, const RemeshC
         {"hierarchy", hierarchy_seconds},
         {"quality", quality_seconds},
         {"write", seconds_since(start)}}}};
+  if (coarsest.embedding.estimate == FsNormals::Patch) {
+    report["parameters"]["patch_radius"] = coarsest.embedding.patch_radius;
+  }
   write_file_atomically(dir / "report.json", report.dump(1) + "\n");
   spdlog::info("wrote {} levels to {}", hierarchy.levels.size(), c.out);
   return {.report = report};
@@ -156,8 +159,9 @@ void register_remesh(CLI::App& app, const GlobalOptions& global) {
       ->check(CLI::Range(0.0, 1.0));
   command
       ->add_option("--normals", c->remeshing.embedding.normals,
-                   "normal estimate: one-ring, quadric (a 2-ring fit, for noisy scans), or auto "
-                   "(quadric for an input of at least 16 times --faces triangles)")
+                   "normal estimate: one-ring, quadric (a 2-ring fit, for noisy scans), patch (the "
+                   "mean over half an edge asked for, for fine scans), or auto (patch for an "
+                   "input of at least 16 times --faces triangles, else one-ring)")
       ->transform(one_of<FsNormals>())
       ->default_str("auto");
   command->add_option("--iterations", c->remeshing.iterations, "remeshing rounds")

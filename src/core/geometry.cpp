@@ -55,6 +55,12 @@ FaceData<double> face_areas(const SurfaceMesh& mesh) {
   return areas;
 }
 
+double surface_area(const SurfaceMesh& mesh) {
+  double area = 0;
+  for (Face f : mesh.faces()) area += face_area(mesh, f);
+  return area;
+}
+
 VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighting) {
   VertexData<Vec3> normals(mesh, Vec3::Zero());
   const std::int64_t n = mesh.n_vertices();

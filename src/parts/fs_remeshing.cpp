@@ -11,6 +11,7 @@
 #include "input_surface.h"
 #include "reliefseg/core/editable_mesh.h"
 #include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
 #include "reliefseg/core/mesh_builder.h"
 
 namespace reliefseg {
@@ -20,14 +21,23 @@ namespace {
 using detail::InputSurface;
 
 constexpr int kMaxPasses = 100;
-/// FsNormals::Auto fits quadrics where the input has at least this many times the triangles
-/// asked: the remeshing's edges then span 4 input edges, the 2-ring fit's width, so the fit
-/// smooths no variation the remeshing could show, only a fine scan's noise. One-ring normals
-/// of the 4M-vertex bird scene (noise 0.02 mm at 0.06 mm edges) vary by noise more than by
-/// shape: with them its remeshing to 4000 faces ends at 634 faces, with the fit at 3,946.
-constexpr std::size_t kQuadricFitFaceRatio = 16;
+/// FsNormals::Auto averages normals over patches where the input has at least this many times
+/// the triangles asked: an edge asked for then spans at least 4 input edges, and normals at the
+/// input's resolution vary more by a fine scan's noise than by shape. Remeshed to 4,000 faces
+/// with one-ring normals, the 4M-vertex bird scene (noise 0.02 mm at 0.06 mm edges) ended at 634
+/// faces; with 2-ring quadric normals the 10M one still ended at 503.
+constexpr std::size_t kPatchNormalsFaceRatio = 16;
+/// Patch normals average over this fraction of the R^3 edge asked for (the 2-ring fit's width
+/// at the ratio above).
+constexpr double kPatchRadiusPerEdge = 0.5;
+
 /// A split must leave halves at most this fraction of the edge's R^6 length (0.5 on a plane).
 constexpr double kSplitShrink = 0.8;
+
+/// The edge of `faces` equilateral triangles of total area `area`.
+double equilateral_edge(double area, std::size_t faces) {
+  return std::sqrt(4 * area / (std::sqrt(3.0) * double(faces)));
+}
 
 Vec3 triangle_normal(const Vec3& a, const Vec3& b, const Vec3& c) {
   return (b - a).cross(c - a);
@@ -49,7 +59,7 @@ class Remesher {
       area += triangle_area(p[a], p[b], p[c]);
     }
     if (!(area > 0)) throw InvalidInput("remeshing: the mesh has zero area");
-    set_target_length(std::sqrt(4 * area / (std::sqrt(3.0) * double(options.target_faces))));
+    set_target_length(equilateral_edge(area, options.target_faces));
   }
 
   double target_length() const { return target_; }
@@ -328,10 +338,14 @@ FsRemeshing remesh(const ClosestPointQuery& query, const FsRemeshingOptions& opt
   FsRemeshing out;
   FsEmbeddingOptions embedding = options.embedding;
   if (embedding.normals == FsNormals::Auto) {  // w = 0 (uniform) gives the normals no weight
-    embedding.normals =
-        embedding.sensitivity > 0 && input.n_faces() >= kQuadricFitFaceRatio * options.target_faces
-            ? FsNormals::QuadricFit
-            : FsNormals::OneRing;
+    embedding.normals = embedding.sensitivity > 0 &&
+                                input.n_faces() >= kPatchNormalsFaceRatio * options.target_faces
+                            ? FsNormals::Patch
+                            : FsNormals::OneRing;
+  }
+  if (embedding.normals == FsNormals::Patch && embedding.patch_radius == 0) {
+    embedding.patch_radius =
+        kPatchRadiusPerEdge * equilateral_edge(surface_area(input), options.target_faces);
   }
   out.embedding = fs_embedding(input, embedding);
   const InputSurface surface(query, out.embedding);

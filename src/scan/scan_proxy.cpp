@@ -16,9 +16,7 @@ namespace {
 
 /// Triangles of edge `edge` that cover the mesh.
 std::size_t faces_of_edge(const SurfaceMesh& mesh, double edge) {
-  double area = 0;
-  for (Face f : mesh.faces()) area += face_area(mesh, f);
-  return std::size_t(std::llround(area / (std::sqrt(3.0) / 4 * edge * edge)));
+  return std::size_t(std::llround(surface_area(mesh) / (std::sqrt(3.0) / 4 * edge * edge)));
 }
 
 }  // namespace

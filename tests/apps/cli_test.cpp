@@ -703,7 +703,9 @@ TEST_F(Cli, RemeshWritesLevelsMapsAndAReport) {
   ASSERT_EQ(report["levels"].size(), 3u);
   EXPECT_EQ(report["parameters"]["sensitivity"], 0.06);
   // --normals auto names what it chose: 12,946 input faces are over 16 times the 800 asked.
-  EXPECT_EQ(report["parameters"]["normals"], "quadric");
+  EXPECT_EQ(report["parameters"]["normals"], "patch");
+  const double side = 0.5 * report["levels"][0]["mean_edge_length"].get<double>();
+  EXPECT_NEAR(report["parameters"]["patch_radius"].get<double>(), side, 0.2 * side);
   const std::size_t input_faces = report["input"]["faces"];
   for (std::size_t l = 0; l < 3; ++l) {
     const nlohmann::json& level = report["levels"][l];

@@ -161,24 +161,29 @@ TEST(FsRemeshing, SphereGetsNearUniformTriangles) {
   for (Vertex v : m.vertices()) ASSERT_NEAR(m.position(v).norm(), 1.0, 0.01);
 }
 
-TEST(FsRemeshing, AutomaticNormalsFitQuadricsOnAFineNoisyScan) {
+TEST(FsRemeshing, AutomaticNormalsAveragePatchesOnAFineNoisyScan) {
   // A sphere of 81,920 faces with radial noise of 0.3 mean edges: remeshed to 4,000 faces
   // (an edge spans 4.5 input edges) its one-ring normals put noise into every R^6 length.
+  // (R^6 quality p5 0.92 against 0.86, Hausdorff 0.17 edges against 0.20; the 2-ring quadric
+  // fit's 0.90 and 0.18.)
   SurfaceMesh input = make_sphere(6);
   std::mt19937 rng(5);
   std::normal_distribution<double> noise(0, 0.3 * mean_edge_length(input));
   for (Vertex v : input.vertices()) input.position(v) *= 1 + noise(rng);
-  const FsRemeshing fit = fs_remesh(input, {.target_faces = 4000});
+  const FsRemeshing patch = fs_remesh(input, {.target_faces = 4000});
   const FsRemeshing one =
       fs_remesh(input, {.target_faces = 4000, .embedding = {.normals = FsNormals::OneRing}});
-  EXPECT_EQ(fit.embedding.estimate, FsNormals::QuadricFit);
+  EXPECT_EQ(patch.embedding.estimate, FsNormals::Patch);
   EXPECT_EQ(one.embedding.estimate, FsNormals::OneRing);
-  const FsMeshQuality qf = fs_mesh_quality(input, fit.mesh);
+  // Half the edge of 4,000 equilateral triangles of the input's area (4 pi before the noise).
+  EXPECT_NEAR(patch.embedding.patch_radius,
+              0.5 * std::sqrt(4 * surface_area(input) / (std::sqrt(3.0) * 4000)), 1e-12);
+  const FsMeshQuality qp = fs_mesh_quality(input, patch.mesh);
   const FsMeshQuality qo = fs_mesh_quality(input, one.mesh);
-  EXPECT_GT(qf.quality_r6.p5, qo.quality_r6.p5 + 0.03);
-  EXPECT_LT(qf.hausdorff / qf.mean_edge_length, qo.hausdorff / qo.mean_edge_length);
-  EXPECT_NEAR(double(fit.mesh.mesh.n_faces()), 4000, 100);
-  // Uniform remeshing (w = 0) gives the normals no weight, and no fit.
+  EXPECT_GT(qp.quality_r6.p5, qo.quality_r6.p5 + 0.03);
+  EXPECT_LT(qp.hausdorff / qp.mean_edge_length, qo.hausdorff / qo.mean_edge_length);
+  EXPECT_NEAR(double(patch.mesh.mesh.n_faces()), 4000, 100);
+  // Uniform remeshing (w = 0) gives the normals no weight, and no estimate beyond the one-ring.
   EXPECT_EQ(
       fs_remesh(input, {.target_faces = 4000, .embedding = {.sensitivity = 0}}).embedding.estimate,
       FsNormals::OneRing);

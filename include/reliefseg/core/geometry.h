@@ -16,6 +16,8 @@ double face_area(const SurfaceMesh& mesh, Face f);
 Vec3 face_centroid(const SurfaceMesh& mesh, Face f);
 FaceData<Vec3> face_normals(const SurfaceMesh& mesh);
 FaceData<double> face_areas(const SurfaceMesh& mesh);
+/// Total area of the faces.
+double surface_area(const SurfaceMesh& mesh);
 
 /// How face normals are weighted into vertex normals.
 enum class NormalWeighting {

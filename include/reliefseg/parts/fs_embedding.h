@@ -11,17 +11,21 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 /// How the normals of the embedding are estimated.
 enum class FsNormals {
-  /// QuadricFit where a remeshing's triangles are at least 16 times the input's (its edges span
-  /// 4 input edges, the fit's width) and w > 0, else OneRing: see fs_remesh. fs_embedding reads
-  /// it as OneRing.
+  /// Patch where the input has at least 16 times the triangles a remeshing asks for and w > 0,
+  /// else OneRing: see fs_remesh. fs_embedding reads it as OneRing.
   Auto,
   OneRing,     ///< angle-weighted mean of the 1-ring's face normals
   QuadricFit,  ///< normal of a least-squares quadric height field over the 2-ring (noisy scans)
+  /// Area-weighted mean of the face normals within about patch_radius of the vertex: normals
+  /// at a scale in model units, whatever the input's resolution (fine, noisy scans).
+  Patch,
 };
 
 struct FsEmbeddingOptions {
   double sensitivity = 0.05;  ///< w, the weight of the normal (paper 001 §3: 0.03-0.1)
   FsNormals normals = FsNormals::Auto;
+  /// For FsNormals::Patch, in model units; 0 lets fs_remesh take half its target edge.
+  double patch_radius = 0;
 };
 
 /// The feature-sensitive embedding x -> x_s = (x, w n) in R^6 of every vertex (paper 001 §3),
@@ -35,6 +39,7 @@ struct FsEmbedding {
   double scale = 1;            ///< 1 / the bounding box's longest side
   double sensitivity = 0;      ///< w
   FsNormals estimate = FsNormals::OneRing;  ///< how `normals` were estimated (never Auto)
+  double patch_radius = 0;                  ///< FsNormals::Patch's radius, in model units
 
   /// The R^6 point of a point on the surface: the barycentric combination of its face's corners
   /// (the input's piecewise linear surface in R^6).
@@ -43,7 +48,14 @@ struct FsEmbedding {
   Vec6 point(const Vec3& position, const Vec3& normal) const;
 };
 
-/// \throw InvalidInput if the mesh has no faces, a zero-size bounding box or w < 0.
+/// Patch normals sum the faces' area-weighted normals in a grid of cubes 2 patch_radius wide; a
+/// vertex's normal is the trilinear blend of the 8 cubes whose centres surround it. Each cube's
+/// faces are summed in two halves, split across the cube's dominant normal axis (the principal
+/// axis of its normals' tensor), and a vertex takes the halves that face the blend of all of
+/// them, or where that blend is under half their total (the halves cancel: the two sides of a
+/// wall thinner than the radius), those that face its one-ring normal.
+/// \throw InvalidInput if the mesh has no faces, a zero-size bounding box, w < 0, or Patch
+///        normals with a radius that is not positive or under 2^-20 of the box's extent.
 FsEmbedding fs_embedding(const SurfaceMesh& mesh, const FsEmbeddingOptions& options = {});
 
 /// Length of every edge in R^6 (in units of the scaled model), for the geodesic solvers.

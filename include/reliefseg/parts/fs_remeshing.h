@@ -30,8 +30,8 @@ constexpr std::size_t max_remeshed_faces(std::size_t input_faces) {
 }
 
 struct FsRemeshingOptions {
-  /// Triangles wanted: met within a few percent on clean models; 7-14% under on the noisy,
-  /// textured bird scene at 1M-10M vertices, whose count drifts down at a fixed target length.
+  /// Triangles wanted: met within a few percent (the bird scene at 1M-10M vertices within 1%
+  /// with FsNormals::Auto; 7-14% under with 1-ring or quadric normals there).
   std::size_t target_faces = 10000;
   FsEmbeddingOptions embedding;  ///< w and the normal estimate
   int iterations = 10;           ///< rounds of split, collapse, flip and relaxation
@@ -55,8 +55,9 @@ struct FsRemeshing {
 /// map, and project it back onto the input surface. L follows from the input's R^6 area and the
 /// target count, corrected after every round but the last two to meet the count. Boundary
 /// vertices stay on the input's boundary; topology (genus, boundary loops) is kept.
-/// FsNormals::Auto takes the 2-ring quadric fit's normals for an input of at least 16 times
-/// target_faces triangles, the one-ring's otherwise or where w = 0.
+/// FsNormals::Auto takes Patch normals of half the R^3 edge of target_faces equilateral triangles
+/// (FsEmbedding::patch_radius) for an input of at least 16 times target_faces triangles, the
+/// one-ring's otherwise or where w = 0; Patch with patch_radius 0 takes the same radius.
 /// \throw InvalidInput if the mesh has no faces or zero area, is a triangle soup (most faces
 ///        share no edge: weld it, ReadOptions::weld), target_faces < kMinTargetFaces or above
 ///        max_remeshed_faces, iterations < 1, or as fs_embedding.
