@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 #include <utility>
 
 #include "detail/parallel.h"
@@ -63,45 +64,82 @@ std::pair<Vec3, Vec3> nearest_on_triangle(const SurfaceMesh& mesh, const Vec3& p
 
 }  // namespace
 
-ClosestPointQuery::ClosestPointQuery(const SurfaceMesh& mesh) : mesh_(mesh) {
-  if (mesh.n_faces() == 0) throw InvalidInput("closest point query on a mesh without faces");
-  faces_.reserve(mesh.n_faces());
-  std::vector<Vec3> centroids(mesh.n_faces());
-  for (Face f : mesh.faces()) {
-    faces_.push_back(f);
-    centroids[f.idx()] = face_centroid(mesh, f);
-  }
-  nodes_.reserve(2 * mesh.n_faces() / kLeafSize + 2);
-  nodes_.emplace_back();
-  build(0, 0, Index(faces_.size()), centroids);
-  corners_.reserve(faces_.size());
-  for (Face f : faces_) corners_.push_back(mesh.face_vertices(f));
+struct ClosestPointQuery::Entry {
+  Eigen::Vector3f centroid;  ///< float: it only places the splits
+  Face face;
+};
+
+namespace {
+
+/// Subtrees of more faces than this are built as their own OpenMP task.
+constexpr Index kTaskFaces = 1 << 15;
+
+/// The nodes under a node of `n` faces, split at the median down to leaves of kLeafSize; `memo`
+/// keeps them by n for every node size below (a level's nodes have at most two sizes).
+Index descendants(Index n, std::unordered_map<Index, Index>& memo) {
+  if (n <= kLeafSize) return 0;
+  if (const auto it = memo.find(n); it != memo.end()) return it->second;
+  const Index count = 2 + descendants(n / 2, memo) + descendants(n - n / 2, memo);
+  memo.emplace(n, count);
+  return count;
 }
 
-void ClosestPointQuery::build(Index node, Index begin, Index end,
-                              const std::vector<Vec3>& centroids) {
-  Eigen::AlignedBox3d box, centre_box;
-  for (Index i = begin; i < end; ++i) {
-    for (Vertex v : mesh_.face_vertices(faces_[i])) box.extend(mesh_.position(v));
-    centre_box.extend(centroids[faces_[i].idx()]);
-  }
-  nodes_[node].box = box;
+}  // namespace
+
+ClosestPointQuery::ClosestPointQuery(const SurfaceMesh& mesh) : mesh_(mesh) {
+  if (mesh.n_faces() == 0) throw InvalidInput("closest point query on a mesh without faces");
+  const Index n = Index(mesh.n_faces());
+  std::vector<Entry> entries(n);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) entries[i] = {face_centroid(mesh, Face(i)).cast<float>(), Face(i)};
+  // Every node's place is known before it is built (a node's children side by side, then the
+  // left child's descendants, then the right's), so subtrees build in parallel, and the tree
+  // is the same whatever the thread count.
+  std::unordered_map<Index, Index> counts;
+  nodes_.resize(1 + descendants(n, counts));
+  faces_.resize(n);
+  corners_.resize(n);
+#pragma omp parallel
+#pragma omp single
+  build(0, 1, 0, n, entries, counts);
+}
+
+void ClosestPointQuery::build(Index node, Index children, Index begin, Index end,
+                              std::vector<Entry>& entries,
+                              const std::unordered_map<Index, Index>& descendants) {
+  Node& out = nodes_[node];
   if (end - begin <= kLeafSize) {
-    nodes_[node].first = begin;
-    nodes_[node].count = end - begin;
+    out.first = begin;
+    out.count = end - begin;
+    for (Index i = begin; i < end; ++i) {
+      faces_[i] = entries[i].face;
+      corners_[i] = mesh_.face_vertices(faces_[i]);
+      for (Vertex v : corners_[i]) out.box.extend(mesh_.position(v));
+    }
     return;
   }
+  Eigen::AlignedBox3f centres;
+  for (Index i = begin; i < end; ++i) centres.extend(entries[i].centroid);
   int axis = 0;
-  centre_box.sizes().maxCoeff(&axis);
+  centres.sizes().maxCoeff(&axis);
   const Index middle = begin + (end - begin) / 2;
   std::nth_element(
-      faces_.begin() + begin, faces_.begin() + middle, faces_.begin() + end,
-      [&](Face x, Face y) { return centroids[x.idx()][axis] < centroids[y.idx()][axis]; });
-  const Index left = Index(nodes_.size());
-  nodes_[node].first = left;
-  nodes_.resize(nodes_.size() + 2);
-  build(left, begin, middle, centroids);
-  build(left + 1, middle, end, centroids);
+      entries.begin() + begin, entries.begin() + middle, entries.begin() + end,
+      [axis](const Entry& x, const Entry& y) { return x.centroid[axis] < y.centroid[axis]; });
+  out.first = children;
+  out.count = 0;
+  const Index left = children + 2;
+  const Index right = left + (middle - begin <= kLeafSize ? 0 : descendants.at(middle - begin));
+  if (end - begin > kTaskFaces) {
+#pragma omp task default(shared)
+    build(children, left, begin, middle, entries, descendants);
+    build(children + 1, right, middle, end, entries, descendants);
+#pragma omp taskwait
+  } else {
+    build(children, left, begin, middle, entries, descendants);
+    build(children + 1, right, middle, end, entries, descendants);
+  }
+  out.box = nodes_[children].box.merged(nodes_[children + 1].box);
 }
 
 ClosestPoint ClosestPointQuery::closest(const Vec3& p) const {

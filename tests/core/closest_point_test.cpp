@@ -1,6 +1,7 @@
 #include "reliefseg/core/closest_point.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <random>
 
@@ -43,6 +44,26 @@ TEST(ClosestPoint, AgreesWithBruteForceOnAPerturbedSphereAndAPlane) {
       EXPECT_GE(hit.point.bary.minCoeff(), -1e-15);
       EXPECT_NEAR(hit.point.bary.sum(), 1.0, 1e-12);
     }
+  }
+}
+
+TEST(ClosestPoint, ATreeBuiltInParallelIsRightAndTheSameOnAnyThreadCount) {
+  // 81,920 faces: the subtrees above 32k faces are built as parallel tasks.
+  const SurfaceMesh sphere = make_sphere(6);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const ClosestPointQuery serial(sphere);
+  omp_set_num_threads(std::max(2, threads));
+  const ClosestPointQuery parallel(sphere);
+  omp_set_num_threads(threads);
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> coordinate(-1.5, 1.5);
+  for (int q = 0; q < 40; ++q) {
+    const Vec3 p(coordinate(random), coordinate(random), coordinate(random));
+    const ClosestPoint a = serial.closest(p), b = parallel.closest(p);
+    EXPECT_NEAR(b.distance, brute_force_distance(sphere, p), 1e-12);
+    EXPECT_EQ(a.point.face, b.point.face);
+    EXPECT_EQ(a.point.bary, b.point.bary);
   }
 }
 

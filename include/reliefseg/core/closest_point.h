@@ -1,5 +1,6 @@
 #pragma once
 
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -42,7 +43,11 @@ class ClosestPointQuery {
     Index first = 0;  ///< leaf: first entry in faces_; inner: index of the left child
     Index count = 0;  ///< leaf: number of faces; 0 for an inner node (right child = left + 1)
   };
-  void build(Index node, Index begin, Index end, const std::vector<Vec3>& centroids);
+  struct Entry;  ///< a face and its centroid, while the tree is built
+  /// Builds the subtree of `node` over entries [begin, end), its descendants from `children` on;
+  /// `descendants` holds the node count under a node by its face count.
+  void build(Index node, Index children, Index begin, Index end, std::vector<Entry>& entries,
+             const std::unordered_map<Index, Index>& descendants);
 
   ClosestPoint search(const Vec3& p, ClosestPoint best) const;
   ClosestPoint on_face(const Vec3& p, Face f) const;  ///< the nearest point of f
