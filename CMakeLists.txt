@@ -130,6 +130,7 @@ reliefseg_module(relief USES reliefseg_texture reliefseg_learn reliefseg_snake S
   src/relief/texture_period.cpp
   src/relief/contour.cpp
   src/relief/contour_region.cpp
+  src/relief/relief_base.cpp
   src/relief/relief_height.cpp
   src/relief/relief_foot.cpp
   src/relief/relief_wall.cpp
@@ -220,6 +221,7 @@ add_library(reliefseg_commands STATIC
   apps/reliefseg/extract.cpp
   apps/reliefseg/remesh.cpp
   apps/reliefseg/partition.cpp
+  apps/reliefseg/relief_base.cpp
   apps/reliefseg/score.cpp
   apps/reliefseg/score_parts.cpp
   apps/reliefseg/serve.cpp

@@ -385,4 +385,37 @@ ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options) {
   return scene;
 }
 
+SceneBaseTruth scene_base_truth(const SceneSpec& spec, const SceneOptions& options,
+                                const ReliefScene& scene) {
+  // The mesh's parameter points, as make_scene laid them out before displacing them.
+  const SurfaceMesh patch = synth_detail::make_patch(options.vertices, options.seed);
+  if (patch.n_vertices() != scene.mesh.n_vertices()) {
+    throw std::logic_error("scene_base_truth: the scene was not made with these options");
+  }
+  constexpr int kSamples = 8;  // a side of the square the texture's mean is taken over
+  SceneBaseTruth truth;
+  truth.base.resize(patch.n_vertices());
+  truth.normal.resize(patch.n_vertices());
+  truth.height.resize(patch.n_vertices());
+  const auto n = std::ptrdiff_t(patch.n_vertices());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const Vertex v{Index(i)};
+    const Vec2 p = patch.position(v).head<2>();
+    double mean = 0;
+    for (int a = 0; a < kSamples; ++a) {
+      for (int b = 0; b < kSamples; ++b) {
+        const Vec2 q = p + spec.texture_period * (Vec2(a, b) / kSamples - Vec2(0.5, 0.5));
+        mean += synth_detail::texture_height(spec, q, options.seed);
+      }
+    }
+    mean /= kSamples * kSamples;
+    const synth_detail::BasePoint b = synth_detail::base_point(spec.base, p);
+    truth.base[v.idx()] = b.position + mean * b.normal;
+    truth.normal[v.idx()] = b.normal;
+    truth.height[v.idx()] = (scene.mesh.position(v) - b.position).dot(b.normal) - mean;
+  }
+  return truth;
+}
+
 }  // namespace reliefseg

@@ -693,6 +693,37 @@ TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
   EXPECT_EQ(extract(figure, "--method smooth --wall-reach 1e9", dir_ / "far").code, 0);
 }
 
+TEST_F(Cli, ReliefBaseWritesTheReliefItsBaseAndItsHeights) {
+  // 20k vertices: 5 a period of the dimples, enough to measure it.
+  const fs::path scene = dir_ / "bird", out = dir_ / "base";
+  ASSERT_EQ(run("-q synth bird-dimples --vertices 20000 -o " + quoted(scene)).code, 0);
+  const std::string mesh = quoted(scene / "mesh.ply");
+  const CliRun r = run("-q relief-base " + mesh + " --labels " + quoted(scene / "gt_labels.txt") +
+                       " -o " + quoted(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  for (const char* file : {"relief.ply", "base.ply", "filled.ply", "height.npy"}) {
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_TRUE(report["texture_period"]["measured"].get<bool>());
+  EXPECT_NEAR(report["texture_period"]["value"].get<double>(), 4.0, 1.0);  // the dimples' 4 mm
+  EXPECT_NEAR(report["height"]["max"].get<double>(), 2.4, 0.3);            // h = 2.4 mm
+  const BuiltMesh relief = read_mesh(out / "relief.ply"), base = read_mesh(out / "base.ply");
+  EXPECT_EQ(relief.mesh.n_faces(), report["relief"]["faces"].get<std::size_t>());
+  EXPECT_EQ(base.mesh.n_faces(), relief.mesh.n_faces());
+  EXPECT_EQ(read_mesh(out / "filled.ply").mesh.n_vertices(),
+            read_mesh(scene / "mesh.ply").mesh.n_vertices());
+  // Labels that do not fit the mesh: one line naming the file, exit 3, no report.
+  std::ofstream(dir_ / "short.txt") << "0\n1\n";
+  const CliRun bad = run("relief-base " + mesh + " --labels " + quoted(dir_ / "short.txt") +
+                         " -o " + quoted(dir_ / "bad"));
+  EXPECT_EQ(bad.code, 3) << bad.err;
+  EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+  EXPECT_NE(bad.err.find("short.txt: 2 labels"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad" / "report.json"));
+}
+
 TEST_F(Cli, RemeshWritesLevelsMapsAndAReport) {
   const fs::path mesh = test::data_dir() / "meshes" / "fandisk.off", out = dir_ / "fs";
   const CliRun r =

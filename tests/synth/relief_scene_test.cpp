@@ -131,6 +131,32 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, Scenes, ::testing::ValuesIn([] {
                          }()),
                          test::scene_test_name);
 
+TEST(Scene, TheBaseTruthIsTheTexturesMeanLevelAndTheHeightsAboveIt) {
+  // bird-dimples lies on the plane z = 0 with dimples (depressions) of a 4 mm grid: the base
+  // without texture is the plane at their mean level, the same everywhere, and the relief's
+  // top stands h above the base plane, h + |mean| above the truth's base.
+  const SceneSpec& spec = find_scene("bird-dimples");
+  const SceneOptions options{.vertices = 8000, .noise = 0};
+  const ReliefScene scene = make_scene(spec, options);
+  const SceneBaseTruth truth = scene_base_truth(spec, options, scene);
+  ASSERT_EQ(truth.base.size(), scene.mesh.n_vertices());
+  const double mean = truth.base[0].z();
+  EXPECT_LT(mean, -0.01);
+  EXPECT_GT(mean, -spec.texture_depth);
+  double background = 0;
+  std::size_t count = 0;
+  for (Vertex v : scene.mesh.vertices()) {
+    ASSERT_NEAR(truth.base[v.idx()].z(), mean, 0.01 * spec.texture_depth);
+    ASSERT_EQ(truth.normal[v.idx()], Vec3(0, 0, 1));
+    ASSERT_NEAR(truth.height[v.idx()], scene.mesh.position(v).z() - truth.base[v.idx()].z(), 1e-12);
+    if (scene.labels[v.idx()] == 0) background += truth.height[v.idx()], ++count;
+  }
+  EXPECT_NEAR(background / double(count), 0, 0.05 * spec.texture_depth);  // the mean level
+  EXPECT_NEAR(*std::max_element(truth.height.begin(), truth.height.end()), spec.step_height - mean,
+              0.01 * spec.texture_depth);
+  EXPECT_THROW(scene_base_truth(spec, {.vertices = 9000}, scene), std::logic_error);
+}
+
 TEST(Scene, WeakStepIsNoHigherThanThePits) {
   const SceneSpec& lady = find_scene("lady-weak-step");
   EXPECT_LE(lady.step_height, lady.texture_depth);

@@ -87,6 +87,20 @@ struct ReliefScene {
 ///        exclusive), texture depth or period are out of range.
 ReliefScene make_scene(const SceneSpec& spec, const SceneOptions& options = {});
 
+/// What the scene's relief sits on, per vertex of its mesh: the base without the texture (the
+/// base surface displaced along its normal by the texture's local mean level, the mean of the
+/// texture over a square one period wide: the level a smoothing of the background finds), its
+/// normal, and each vertex's height above it along that normal (scanner noise included).
+struct SceneBaseTruth {
+  std::vector<Vec3> base;
+  std::vector<Vec3> normal;
+  std::vector<double> height;
+};
+
+/// The truth under `scene`, made by make_scene(spec, options).
+SceneBaseTruth scene_base_truth(const SceneSpec& spec, const SceneOptions& options,
+                                const ReliefScene& scene);
+
 std::string_view to_string(SceneBase base);
 std::string_view to_string(TextureKind texture);
 std::string_view to_string(ReliefTop top);

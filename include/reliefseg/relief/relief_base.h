@@ -1,0 +1,73 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "reliefseg/core/mesh_builder.h"
+#include "reliefseg/core/surface_mesh.h"
+
+namespace reliefseg {
+
+struct ReliefBaseOptions {
+  /// The background texture's period in model units; 0 measures it on the background
+  /// (relief/texture_period.h).
+  double texture_period = 0;
+  /// The fit keeps the base's variations longer than this many periods and removes shorter ones
+  /// (the cutoff wavelength of the thin-plate fit).
+  double cutoff_periods = 4;
+  /// Background vertices within this many periods of the relief give the fit no data: a
+  /// labelling's boundary may leave some of the relief's foot outside.
+  double margin_periods = 0.25;
+  /// The fit solves for the relief and the background within this many cutoffs of it; farther
+  /// background cannot move the base under the relief by much, and the solve's cost grows
+  /// faster than its size.
+  double reach_cutoffs = 1;
+};
+
+/// The surface a relief sits on, as if neither it nor the background's texture were there.
+struct ReliefBase {
+  /// per vertex: the fitted surface (the mesh's connectivity) over the relief and the background
+  /// within the reach, the mesh itself beyond
+  VertexData<Vec3> base;
+  VertexData<double> height;  ///< signed distance above the base along its normal; 0 beyond reach
+  double texture_period = 0;  ///< model units
+  bool period_measured = false;   ///< measured on the background, not given
+  double cutoff = 0;              ///< the fit's cutoff wavelength, model units
+  std::size_t data_vertices = 0;  ///< background vertices the fit follows (beyond the margin)
+  double background_rms = 0;      ///< RMS height of those vertices: the texture the fit removed
+  double seconds = 0;
+};
+
+/// The base under a segmented relief, the step before re-applying it to a new surface (paper
+/// 000 §1; the paper's group later fitted a B-spline patch): the base B minimises
+///     sum_background w_v |B_v - x_v|^2 + lambda |L B|^2,
+/// a thin-plate smoothing spline on the mesh (L the umbrella operator, w_v = 1 beyond the
+/// margin, 0 elsewhere): the background's texture is averaged to its mean level, and under the
+/// relief, where there are no data, the bending term fills a fair surface meeting the
+/// background in position and tangent. With L ~ (e^2 / 4) grad^2 on a mesh of mean edge e,
+/// lambda = (cutoff / (pi e))^4 puts the fit's cutoff at `cutoff_periods` texture periods,
+/// whatever the resolution. One sparse Cholesky solve (Eigen). Heights are signed distances
+/// from each vertex to the fitted surface (its closest point), positive on the side the faces'
+/// normals point to.
+/// \throw InvalidInput if labels are not one per vertex, no vertex is relief, none is
+///        background beyond the margin, a component of relief touches no background, the
+///        options are not positive (the period may be 0), or the period cannot be measured.
+ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels,
+                                const ReliefBaseOptions& options = {});
+
+/// The relief as a mesh of its own (the faces whose three corners are labelled relief) and the
+/// base under it with the same connectivity, each vertex's height above the base, and the mesh
+/// vertex each comes from (relief.input_vertex: a vertex the faces meet at only, split in two,
+/// maps to one).
+struct ReliefPiece {
+  BuiltMesh relief;
+  SurfaceMesh base;
+  std::vector<double> height;
+};
+
+/// \throw InvalidInput if no face has three relief corners.
+ReliefPiece relief_piece(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels,
+                         const ReliefBase& base);
+
+}  // namespace reliefseg

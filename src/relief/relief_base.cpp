@@ -1,0 +1,266 @@
+#include "reliefseg/relief/relief_base.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "detail/timing.h"
+#include "reliefseg/core/closest_point.h"
+#include "reliefseg/core/dijkstra.h"
+#include "reliefseg/core/errors.h"
+#include "reliefseg/core/geometry.h"
+#include "reliefseg/core/topology.h"
+#include "reliefseg/relief/texture_period.h"
+
+namespace reliefseg {
+
+namespace {
+
+void check_options(const ReliefBaseOptions& o) {
+  const auto finite = [](double x) { return std::isfinite(x); };
+  if (!(o.texture_period >= 0) || !(o.cutoff_periods > 0) || !(o.margin_periods >= 0) ||
+      !(o.reach_cutoffs > 0) ||
+      !(finite(o.texture_period) && finite(o.cutoff_periods) && finite(o.margin_periods) &&
+        finite(o.reach_cutoffs))) {
+    throw InvalidInput(fmt::format(
+        "relief base: texture period {} (0 to measure it), cutoff {} and margin {} periods and "
+        "reach {} cutoffs must be finite, the cutoff and reach positive, the others not negative",
+        o.texture_period, o.cutoff_periods, o.margin_periods, o.reach_cutoffs));
+  }
+}
+
+/// The vertices the fit solves for: the relief and the background within `reach` of it (by
+/// edge paths), and of those the data, the background beyond `margin`.
+struct FitRegion {
+  std::vector<Vertex> relief, vertices, data;
+};
+
+FitRegion fit_region(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels, double margin,
+                     double reach) {
+  FitRegion region;
+  for (Vertex v : mesh.vertices()) {
+    if (labels[v.idx()] == 1) region.relief.push_back(v);
+  }
+  BoundedDijkstra dijkstra(mesh);
+  for (const Reached& r : dijkstra.run(region.relief, reach)) {
+    if (!mesh.halfedge(r.vertex).is_valid()) continue;
+    region.vertices.push_back(r.vertex);
+    if (labels[r.vertex.idx()] == 0 && r.distance >= margin) region.data.push_back(r.vertex);
+  }
+  return region;
+}
+
+/// Background spots for measuring the texture's period: kDiscs discs spread over the background
+/// (farthest points among a sample of its vertices), each of geodesic radius 0.15 times that of
+/// a disc of the background's area, a size in model units whatever the resolution.
+std::vector<Vertex> background_discs(const SurfaceMesh& mesh,
+                                     std::span<const std::uint8_t> labels) {
+  constexpr std::size_t kDiscs = 6, kCandidates = 2000;
+  double area = 0;
+  std::vector<Vertex> background;
+  for (Face f : mesh.faces()) {
+    const auto corners = mesh.face_vertices(f);
+    if (std::none_of(corners.begin(), corners.end(),
+                     [&](Vertex v) { return labels[v.idx()] == 1; })) {
+      area += face_area(mesh, f);
+    }
+  }
+  for (Vertex v : mesh.vertices()) {
+    if (labels[v.idx()] == 0 && mesh.halfedge(v).is_valid()) background.push_back(v);
+  }
+  if (background.empty()) return {};
+  std::vector<Vertex> candidates;
+  const std::size_t stride = std::max<std::size_t>(1, background.size() / kCandidates);
+  for (std::size_t i = 0; i < background.size(); i += stride) candidates.push_back(background[i]);
+  std::vector<Vertex> centres{candidates[candidates.size() / 2]};
+  std::vector<double> nearest(candidates.size(), std::numeric_limits<double>::infinity());
+  while (centres.size() < std::min(kDiscs, candidates.size())) {
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      nearest[i] = std::min(nearest[i],
+                            (mesh.position(candidates[i]) - mesh.position(centres.back())).norm());
+      if (nearest[i] > nearest[best]) best = i;
+    }
+    centres.push_back(candidates[best]);
+  }
+  const double radius = 0.15 * std::sqrt(area / std::numbers::pi);
+  BoundedDijkstra dijkstra(mesh);
+  std::vector<char> taken(mesh.n_vertices(), 0);
+  std::vector<Vertex> spots;
+  for (Vertex c : centres) {
+    for (const Reached& r : dijkstra.run(std::span(&c, 1), radius)) {
+      if (labels[r.vertex.idx()] == 0 && !taken[r.vertex.idx()]) {
+        taken[r.vertex.idx()] = 1;
+        spots.push_back(r.vertex);
+      }
+    }
+  }
+  return spots;
+}
+
+/// Refuses a component with relief and no data: nothing would hold its base in place.
+void check_components(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels,
+                      const std::vector<Vertex>& data) {
+  const Components components = connected_components(mesh);
+  std::vector<char> has_data(components.count, 0), has_relief(components.count, 0);
+  for (Vertex v : data) has_data[components.vertex_component[v]] = 1;
+  for (Vertex v : mesh.vertices()) {
+    if (labels[v.idx()] == 1) has_relief[components.vertex_component[v]] = 1;
+  }
+  for (Index c = 0; c < components.count; ++c) {
+    if (has_relief[c] && !has_data[c]) {
+      throw InvalidInput(
+          "relief base: a connected part of the mesh holds relief and no background beyond the "
+          "margin, so nothing places the base under it");
+    }
+  }
+}
+
+}  // namespace
+
+ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels,
+                                const ReliefBaseOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  check_options(options);
+  if (labels.size() != mesh.n_vertices()) {
+    throw InvalidInput(fmt::format("relief base: {} labels for a mesh of {} vertices",
+                                   labels.size(), mesh.n_vertices()));
+  }
+  ReliefBase out;
+  out.texture_period = options.texture_period;
+  if (out.texture_period == 0) {
+    out.texture_period = estimate_texture_period(mesh, background_discs(mesh, labels)).period;
+    out.period_measured = true;
+    if (!(out.texture_period > 0)) {
+      throw InvalidInput(
+          "relief base: the background shows no texture period to measure; give one "
+          "(--texture-period)");
+    }
+  }
+  out.cutoff = options.cutoff_periods * out.texture_period;
+  const FitRegion region = fit_region(mesh, labels, options.margin_periods * out.texture_period,
+                                      options.reach_cutoffs * out.cutoff);
+  if (region.relief.empty()) throw InvalidInput("relief base: no vertex is labelled relief");
+  if (region.data.empty()) {
+    throw InvalidInput("relief base: no background vertex lies beyond the margin of the relief");
+  }
+  check_components(mesh, labels, region.data);
+  out.data_vertices = region.data.size();
+
+  // (W + lambda L^T L) B = W x over the region's vertices, L = I - D^-1 A (the umbrella
+  // operator) at those whose neighbours lie in the region.
+  const auto n = Eigen::Index(region.vertices.size());
+  std::vector<Index> unknown(mesh.n_vertices(), kInvalidIndex);
+  for (std::size_t i = 0; i < region.vertices.size(); ++i)
+    unknown[region.vertices[i].idx()] = Index(i);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(7 * region.vertices.size());
+  Eigen::Index rows = 0;
+  std::vector<Vertex> ring;
+  for (Vertex v : region.vertices) {
+    // A border vertex averages its two border neighbours, as relief/mesh_smoothing.h's
+    // umbrella does: over all of them it would pull the border in along the surface where
+    // no data hold it (a relief reaching the mesh's border).
+    ring.clear();
+    if (mesh.is_boundary(v)) {
+      const Halfedge out = mesh.halfedge(v);  // a border vertex's is its outgoing border halfedge
+      ring = {mesh.to_vertex(out), mesh.from_vertex(mesh.prev(out))};
+    } else {
+      for (Vertex a : mesh.one_ring(v)) ring.push_back(a);
+    }
+    const bool inside = std::all_of(ring.begin(), ring.end(),
+                                    [&](Vertex a) { return unknown[a.idx()] != kInvalidIndex; });
+    if (!inside || ring.empty()) continue;
+    entries.emplace_back(rows, unknown[v.idx()], 1.0);
+    for (Vertex a : ring) entries.emplace_back(rows, unknown[a.idx()], -1.0 / double(ring.size()));
+    ++rows;
+  }
+  Eigen::SparseMatrix<double> laplacian(rows, n);
+  laplacian.setFromTriplets(entries.begin(), entries.end());
+  const double edge = mean_edge_length(mesh);
+  const double lambda = std::pow(out.cutoff / (std::numbers::pi * edge), 4);
+  Eigen::SparseMatrix<double> system =
+      lambda * Eigen::SparseMatrix<double>(laplacian.transpose() * laplacian);
+  Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(n, 3);
+  for (Vertex v : region.data) {
+    system.coeffRef(unknown[v.idx()], unknown[v.idx()]) += 1;
+    rhs.row(unknown[v.idx()]) = mesh.position(v).transpose();
+  }
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
+  if (solver.info() != Eigen::Success) {
+    throw InvalidInput("relief base: the fit's system could not be factorised");
+  }
+  const Eigen::MatrixX3d fitted = solver.solve(rhs);
+  out.base = VertexData<Vec3>(mesh);
+  for (Vertex v : mesh.vertices()) {
+    const Index i = unknown[v.idx()];
+    out.base[v] = i == kInvalidIndex ? mesh.position(v) : Vec3(fitted.row(i).transpose());
+  }
+
+  SurfaceMesh base_mesh = mesh;
+  for (Vertex v : mesh.vertices()) base_mesh.position(v) = out.base[v];
+  const ClosestPointQuery query(base_mesh);
+  out.height = VertexData<double>(mesh, 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < region.vertices.size(); ++i) {
+    const Vertex v = region.vertices[i];
+    const Halfedge h = mesh.halfedge(v);
+    const Face hint = mesh.face(h).is_valid() ? mesh.face(h) : mesh.face(mesh.opposite(h));
+    const ClosestPoint c = query.closest(mesh.position(v), hint);
+    const Vec3 normal = face_normal(base_mesh, c.point.face);
+    out.height[v] = (mesh.position(v) - c.position).dot(normal) >= 0 ? c.distance : -c.distance;
+  }
+  double squares = 0;
+  for (Vertex v : region.data) squares += out.height[v] * out.height[v];
+  out.background_rms = std::sqrt(squares / double(region.data.size()));
+  out.seconds = detail::seconds_since(start);
+  return out;
+}
+
+ReliefPiece relief_piece(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels,
+                         const ReliefBase& base) {
+  if (labels.size() != mesh.n_vertices()) {
+    throw InvalidInput(fmt::format("relief piece: {} labels for a mesh of {} vertices",
+                                   labels.size(), mesh.n_vertices()));
+  }
+  PolygonSoup soup;
+  std::vector<Index> piece_of(mesh.n_vertices(), kInvalidIndex);
+  std::vector<Vertex> vertex_of;
+  for (Face f : mesh.faces()) {
+    const auto corners = mesh.face_vertices(f);
+    if (!std::all_of(corners.begin(), corners.end(),
+                     [&](Vertex v) { return labels[v.idx()] == 1; })) {
+      continue;
+    }
+    for (Vertex v : corners) {
+      if (piece_of[v.idx()] == kInvalidIndex) {
+        piece_of[v.idx()] = Index(vertex_of.size());
+        vertex_of.push_back(v);
+        soup.points.push_back(mesh.position(v));
+      }
+      soup.indices.push_back(piece_of[v.idx()]);
+    }
+    soup.face_offsets.push_back(soup.indices.size());
+  }
+  if (soup.n_faces() == 0) throw InvalidInput("relief piece: no face has three relief corners");
+  ReliefPiece out;
+  out.relief = build_mesh(std::move(soup), {.source = "the relief"});
+  // Through the builder's map (it may split a vertex the faces meet at only) to mesh vertices.
+  for (Index& v : out.relief.input_vertex) v = vertex_of[v].idx();
+  out.base = out.relief.mesh;
+  out.height.resize(out.relief.mesh.n_vertices());
+  for (Vertex v : out.relief.mesh.vertices()) {
+    const Vertex m(out.relief.input_vertex[v.idx()]);
+    out.base.position(v) = base.base[m];
+    out.height[v.idx()] = base.height[m];
+  }
+  return out;
+}
+
+}  // namespace reliefseg

@@ -1,0 +1,115 @@
+#include "reliefseg/relief/relief_base.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "reliefseg/core/errors.h"
+#include "reliefseg/synth/relief_scene.h"
+
+namespace reliefseg {
+namespace {
+
+struct Errors {
+  double base_rms = 0, base_max = 0, height_rms = 0;  ///< in units of h
+};
+
+/// The fit's errors at the relief's vertices against the scene's truth: the fitted base's
+/// offset from the true one along the true normal, and the heights' error.
+Errors errors_against_truth(const SceneSpec& spec, const SceneOptions& options,
+                            const ReliefScene& scene, const ReliefBase& base) {
+  const SceneBaseTruth truth = scene_base_truth(spec, options, scene);
+  Errors e;
+  std::size_t count = 0;
+  for (Vertex v : scene.mesh.vertices()) {
+    if (scene.labels[v.idx()] != 1) continue;
+    const double off = (base.base[v] - truth.base[v.idx()]).dot(truth.normal[v.idx()]);
+    e.base_rms += off * off;
+    e.base_max = std::max(e.base_max, std::abs(off));
+    e.height_rms += std::pow(base.height[v] - truth.height[v.idx()], 2);
+    ++count;
+  }
+  const double h = scene.relief_height;
+  e.base_rms = std::sqrt(e.base_rms / double(count)) / h;
+  e.base_max /= h;
+  e.height_rms = std::sqrt(e.height_rms / double(count)) / h;
+  return e;
+}
+
+TEST(ReliefBase, FollowsTheTrueBaseOnTheCatalogueScenes) {
+  // The true labels and period, 20k vertices. Measured 2026-12-24: base RMS 0.5-2.3% of h,
+  // largest error 2.3-8.6%, heights as the base; lady-weak-step 11% (its pits, 1 mm deep, are
+  // deeper than its 0.8 mm step: their mean level under the relief is uncertain by more).
+  for (const SceneSpec& spec : scene_catalogue()) {
+    const SceneOptions options{.vertices = 20000};
+    const ReliefScene scene = make_scene(spec, options);
+    const ReliefBase base =
+        estimate_relief_base(scene.mesh, scene.labels, {.texture_period = spec.texture_period});
+    EXPECT_FALSE(base.period_measured);
+    EXPECT_NEAR(base.cutoff, 4 * spec.texture_period, 1e-12);
+    const Errors e = errors_against_truth(spec, options, scene, base);
+    const double rms = spec.name == "lady-weak-step" ? 0.15 : 0.03;
+    EXPECT_LT(e.base_rms, rms) << spec.name;
+    EXPECT_LT(e.height_rms, rms) << spec.name;
+    EXPECT_LT(e.base_max, spec.name == "lady-weak-step" ? 0.5 : 0.1) << spec.name;
+    // The texture the fit removed: the background's heights over the base.
+    EXPECT_GT(base.background_rms, 0.1 * spec.texture_depth) << spec.name;
+    EXPECT_LT(base.background_rms, spec.texture_depth) << spec.name;
+  }
+}
+
+TEST(ReliefBase, MeasuresARegularTexturesPeriodOnTheBackground) {
+  // figure-pits' stochastic pits are left out: their structure function levels off at 14 mm.
+  for (const std::string name :
+       {"bird-dimples", "men-two-textures", "letters-knurl", "band-grooves", "vase-bird"}) {
+    const SceneSpec& spec = find_scene(name);
+    const SceneOptions options{.vertices = 20000};
+    const ReliefScene scene = make_scene(spec, options);
+    const ReliefBase base = estimate_relief_base(scene.mesh, scene.labels);
+    EXPECT_TRUE(base.period_measured);
+    EXPECT_NEAR(base.texture_period, spec.texture_period, 0.25 * spec.texture_period) << name;
+    EXPECT_LT(errors_against_truth(spec, options, scene, base).base_rms, 0.03) << name;
+  }
+}
+
+TEST(ReliefBase, ThePieceIsTheReliefAndTheBaseUnderItWithOneConnectivity) {
+  const SceneSpec& spec = find_scene("bird-dimples");
+  const ReliefScene scene = make_scene(spec, {.vertices = 8000});
+  const ReliefBase base = estimate_relief_base(scene.mesh, scene.labels, {.texture_period = 4});
+  const ReliefPiece piece = relief_piece(scene.mesh, scene.labels, base);
+  const SurfaceMesh& relief = piece.relief.mesh;
+  ASSERT_GT(relief.n_faces(), 100u);
+  ASSERT_EQ(piece.base.n_faces(), relief.n_faces());
+  ASSERT_EQ(piece.base.n_vertices(), relief.n_vertices());
+  for (Face f : relief.faces()) ASSERT_EQ(piece.base.face_vertices(f), relief.face_vertices(f));
+  for (Vertex v : relief.vertices()) {
+    const Vertex m(piece.relief.input_vertex[v.idx()]);
+    ASSERT_EQ(scene.labels[m.idx()], 1);
+    ASSERT_EQ(relief.position(v), scene.mesh.position(m));
+    ASSERT_EQ(piece.base.position(v), base.base[m]);
+    ASSERT_EQ(piece.height[v.idx()], base.height[m]);
+  }
+}
+
+TEST(ReliefBase, RefusesInputItCannotFit) {
+  const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 4000});
+  std::vector<std::uint8_t> labels = scene.labels;
+  labels.pop_back();
+  EXPECT_THROW(estimate_relief_base(scene.mesh, labels, {.texture_period = 4}), InvalidInput);
+  labels.assign(scene.mesh.n_vertices(), 0);  // no relief
+  EXPECT_THROW(estimate_relief_base(scene.mesh, labels, {.texture_period = 4}), InvalidInput);
+  EXPECT_THROW(relief_piece(scene.mesh, labels, {}), InvalidInput);
+  labels.assign(scene.mesh.n_vertices(), 1);  // no background
+  EXPECT_THROW(estimate_relief_base(scene.mesh, labels, {.texture_period = 4}), InvalidInput);
+  for (const ReliefBaseOptions& bad :
+       {ReliefBaseOptions{.texture_period = -1}, ReliefBaseOptions{.cutoff_periods = 0},
+        ReliefBaseOptions{.margin_periods = std::nan("")}, ReliefBaseOptions{.reach_cutoffs = 0}}) {
+    EXPECT_THROW(estimate_relief_base(scene.mesh, scene.labels, bad), InvalidInput);
+  }
+}
+
+}  // namespace
+}  // namespace reliefseg
