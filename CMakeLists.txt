@@ -29,6 +29,7 @@ find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(PNG REQUIRED)
 find_library(LIBSVM_LIBRARY svm REQUIRED)
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
 
@@ -98,7 +99,9 @@ reliefseg_module(core USES Eigen3::Eigen fmt::fmt SOURCES
   src/core/annotations.cpp
   src/core/label_io.cpp
   src/core/npy.cpp
+  src/core/png.cpp
 )
+target_link_libraries(reliefseg_core PRIVATE PNG::PNG)
 reliefseg_module(texture USES reliefseg_core SOURCES
   src/texture/local_properties.cpp
   src/texture/neighbourhoods.cpp
@@ -131,6 +134,7 @@ reliefseg_module(relief USES reliefseg_texture reliefseg_learn reliefseg_snake S
   src/relief/contour.cpp
   src/relief/contour_region.cpp
   src/relief/relief_base.cpp
+  src/relief/height_map.cpp
   src/relief/relief_height.cpp
   src/relief/relief_foot.cpp
   src/relief/relief_wall.cpp

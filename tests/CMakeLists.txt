@@ -36,6 +36,7 @@ add_executable(reliefseg_tests
   relief/marked_regions_test.cpp
   relief/texture_period_test.cpp
   relief/relief_base_test.cpp
+  relief/height_map_test.cpp
   relief/relief_height_test.cpp
   relief/relief_foot_test.cpp
   relief/relief_wall_test.cpp

@@ -702,9 +702,15 @@ TEST_F(Cli, ReliefBaseWritesTheReliefItsBaseAndItsHeights) {
                        " -o " + quoted(out));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
-  for (const char* file : {"relief.ply", "base.ply", "filled.ply", "height.npy"}) {
+  for (const char* file : {"relief.ply", "base.ply", "filled.ply", "height.npy", "heightmap.png",
+                           "heightmap_mask.png", "heightmap_preview.png", "heightmap.npy"}) {
     EXPECT_TRUE(fs::exists(out / file)) << file;
   }
+  // The plane's base flattens without distortion; the PNG's range is the heights'.
+  const nlohmann::json map = nlohmann::json::parse(slurp(out / "heightmap.json"));
+  EXPECT_NEAR(map["distortion"]["conformal_max"].get<double>(), 1, 1e-3);
+  EXPECT_GT(map["width"].get<int>(), map["height"].get<int>());  // the bird is wider than tall
+  EXPECT_NEAR(map["png_range"]["65535"].get<double>(), 2.4, 0.3);
   const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
   EXPECT_TRUE(report["texture_period"]["measured"].get<bool>());
   EXPECT_NEAR(report["texture_period"]["value"].get<double>(), 4.0, 1.0);  // the dimples' 4 mm

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "reliefseg/core/surface_mesh.h"
+
+namespace reliefseg {
+
+struct HeightMapOptions {
+  double pixel = 0;  ///< model units a pixel; 0 takes the base's mean edge length
+};
+
+/// How far a flattening is from an isometry, over its triangles weighted by their 3D area.
+struct FlatteningDistortion {
+  double area_p5 = 0, area_p95 = 0;  ///< chart area / 3D area, 5th and 95th percentiles
+  double conformal_mean = 0;         ///< sigma1 / sigma2 of each triangle's map (1 = conformal)
+  double conformal_max = 0;
+};
+
+/// A relief's heights over its base as an image: the base flattened, the heights rasterised.
+struct HeightMap {
+  int width = 0, height = 0;  ///< pixels
+  double pixel = 0;           ///< model units a pixel
+  std::vector<float> values;  ///< row-major, the first row at the chart's top (largest y); NaN
+                              ///< outside the relief
+  std::vector<Eigen::Vector2d> chart;  ///< per base vertex, its flattened position
+  std::size_t charts = 0;              ///< connected pieces
+  FlatteningDistortion distortion;
+  double seconds = 0;
+};
+
+/// Flattens `base` (the surface under a relief, relief_base.h's ReliefPiece::base) by least
+/// squares conformal maps (Lévy, Petitjean, Ray & Maillot 2002: the Cauchy-Riemann residual of
+/// each triangle's linear map, weighted by its area, minimised with two vertices of each
+/// connected piece pinned at their 3D distance apart; one sparse Cholesky solve per piece),
+/// each chart scaled to its piece's 3D area and turned and moved onto its piece seen along the
+/// faces' mean normal (Kabsch's rotation: the map keeps the scan's orientation and layout;
+/// charts that would overlap go side by side along x), then samples `heights` (one per base
+/// vertex) at every pixel centre inside a chart triangle, linearly.
+/// \throw InvalidInput if heights are not one per vertex and finite, the base has no face, or
+///        the pixel is not positive or makes an image over 16384 pixels a side.
+HeightMap make_height_map(const SurfaceMesh& base, std::span<const double> heights,
+                          const HeightMapOptions& options = {});
+
+}  // namespace reliefseg
