@@ -7,10 +7,13 @@
 // workbench colours the mesh by.
 
 #include <chrono>
+#include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,6 +21,8 @@
 #include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/parts/fs_hierarchy.h"
 #include "reliefseg/parts/partition.h"
+#include "reliefseg/relief/height_map.h"
+#include "reliefseg/relief/relief_base.h"
 #include "reliefseg/relief/relief_extraction.h"
 #include "reliefseg/scan/scan_proxy.h"
 
@@ -55,6 +60,8 @@ struct ExtractCommand {
   std::vector<Curve> contours;
   ExtractionOptions options;
   ProxyOptions proxy;
+  std::optional<ReliefBaseOptions> base;  ///< --base: the base under the result, as relief-base
+  HeightMapOptions height_map;
 };
 
 /// Extracts the relief of `built` and writes labels.txt, boundary.json, relief.ply,
@@ -63,6 +70,18 @@ struct ExtractCommand {
 /// \throw NoResult (after writing snake.json and report.json) when the method's checks fail.
 CommandResult extract_mesh(StartTime start, const BuiltMesh& built, const ExtractCommand& c,
                            const StageCallback& stage);
+
+/// Whether `name` is one of write_relief_base's files.
+bool is_relief_base_output(const std::string& name);
+
+/// The base under `relief` (a mesh on `mesh`'s surface; `labels` 1 on the relief's vertices),
+/// written to `dir`: base.ply (the relief's connectivity), filled.ply, height.npy,
+/// heightmap.png, heightmap_mask.png, heightmap_preview.png, heightmap.npy, heightmap.json.
+/// Returns the report's part: the period, the cutoff, the fit's data, the heights, seconds.
+nlohmann::json write_relief_base(const std::filesystem::path& dir, const SurfaceMesh& mesh,
+                                 std::span<const std::uint8_t> labels, const SurfaceMesh& relief,
+                                 const ReliefBaseOptions& options, const HeightMapOptions& pixel,
+                                 const StageCallback& stage);
 
 struct PartitionCommand {
   std::string mesh, out;

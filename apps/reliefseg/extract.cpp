@@ -36,15 +36,17 @@ void write_snakes(const std::filesystem::path& dir, const ReliefExtraction& x) {
   write_file_atomically(dir / "snake.json", snakes.dump(1) + "\n");
 }
 
-void write_outputs(const ExtractCommand& c, const BuiltMesh& built, const ReliefExtraction& x,
-                   const nlohmann::json& json) {
+void write_outputs(const ExtractCommand& c, const BuiltMesh& built, const ScanExtraction& scan,
+                   nlohmann::json& json, const StageCallback& stage) {
+  const ReliefExtraction& x = scan.relief;
   const SurfaceMesh& mesh = built.mesh;
   const std::filesystem::path dir = c.out;
   static const std::set<std::string> kOutputs{"labels.txt",     "boundary.json",    "relief.ply",
                                               "background.ply", "segmentation.ply", "smoothed.ply",
                                               "snake.json"};
-  start_output_set(dir, "report.json",
-                   [](const std::string& name) { return kOutputs.contains(name); });
+  start_output_set(dir, "report.json", [](const std::string& name) {
+    return kOutputs.contains(name) || is_relief_base_output(name);
+  });
   if (x.smoothing) write_mesh(dir / "smoothed.ply", x.smoothing->smoothed);
   if (!x.failure) {
     const std::vector<Rgb> colours = relief_colours(x.labels);
@@ -56,6 +58,15 @@ void write_outputs(const ExtractCommand& c, const BuiltMesh& built, const Relief
     write_mesh(dir / "background.ply", x.cut.background.mesh);
     write_mesh(dir / "segmentation.ply", mesh,
                {.vertex_colors = colours, .vertex_labels = x.labels});
+    if (c.base) {
+      // The period the spots showed, where the user gave none and they showed one.
+      ReliefBaseOptions options = *c.base;
+      if (options.texture_period == 0) options.texture_period = scan.proxy.period.period;
+      const std::vector<std::uint8_t> labels(x.labels.begin(), x.labels.end());
+      json["base"] =
+          write_relief_base(dir, mesh, labels, x.cut.relief.mesh, options, c.height_map, stage);
+      json["base"]["texture_period"]["measured"] = true;
+    }
   }
   write_snakes(dir, x);
   write_file_atomically(dir / "report.json", json.dump(1) + "\n");
@@ -96,7 +107,7 @@ CommandResult extract_mesh(StartTime start, const BuiltMesh& built, const Extrac
   json["spots"] = c.spots;
   json["contour"] = c.contour;
   json["seconds"]["total"] = total;
-  write_outputs(c, built, x, json);
+  write_outputs(c, built, scan, json, stage);
   if (x.failure) {
     throw NoResult(fmt::format("{}: no relief written (report in {})", x.failure->message, c.out));
   }
@@ -162,12 +173,16 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       "extract on the mesh itself even where it is much finer than the texture needs (by "
       "default such a scan is remeshed to a twelfth of the texture period measured on the "
       "background spots, the relief found there and the mesh cut along it)");
+  command->add_flag_callback(
+      "--base", [c] { c->base = ReliefBaseOptions{}; },
+      "also the base under the relief, its heights and their height map (as relief-base: "
+      "base.ply, filled.ply, height.npy, heightmap*; the texture period from the spots)");
   add_smoothing_options(*command, c->options.smoothed);
   add_classifier_options(*command, c->options.classification);
   command->callback([c, &global] {
     check_output_folder(c->out);
     const StartTime start = std::chrono::steady_clock::now();
-    ProgressBar progress(global, 10);
+    ProgressBar progress(global, c->base ? 14 : 10);
     progress.stage("reading " + c->mesh);
     const BuiltMesh built = read_mesh(c->mesh);
     if (!c->spots.empty()) c->training = read_spots(c->spots);

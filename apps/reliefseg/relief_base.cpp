@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
+#include "commands.h"
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/core/npy.h"
 #include "reliefseg/core/png.h"
@@ -110,50 +111,63 @@ void run(const ReliefBaseCommand& c, const GlobalOptions& global) {
   const BuiltMesh built = read_mesh(c.mesh, {.non_manifold = c.non_manifold});
   const std::vector<std::uint8_t> labels = vertex_labels(c.labels, built);
   ProgressBar bar(global, 4);
-  bar.stage("fitting the base");
-  const ReliefBase base = estimate_relief_base(built.mesh, labels, c.options);
-  bar.stage("cutting the relief out");
-  const ReliefPiece piece = relief_piece(built.mesh, labels, base);
-  bar.stage("flattening the height map");
-  const HeightMap map = make_height_map(piece.base, piece.height, c.map);
-  bar.stage("writing");
   const std::filesystem::path dir(c.out);
   start_output_set(dir, "report.json", [](const std::string& name) {
-    return name == "relief.ply" || name == "base.ply" || name == "filled.ply" ||
-           name == "height.npy" || name.starts_with("heightmap");
+    return name == "relief.ply" || is_relief_base_output(name);
   });
-  SurfaceMesh filled = built.mesh;
-  for (Vertex v : filled.vertices()) filled.position(v) = base.base[v];
-  write_mesh(dir / "relief.ply", piece.relief.mesh);
-  write_mesh(dir / "base.ply", piece.base);
-  write_mesh(dir / "filled.ply", filled);
-  write_npy(dir / "height.npy", Eigen::Map<const Eigen::VectorXd>(
-                                    piece.height.data(), Eigen::Index(piece.height.size())));
-  write_height_map(dir, map);
-  const auto [low, high] = std::minmax_element(piece.height.begin(), piece.height.end());
-  double mean = 0;
-  for (double h : piece.height) mean += h;
-  mean /= double(piece.height.size());
-  const nlohmann::json report = {
-      {"mesh", c.mesh},
-      {"labels", c.labels},
-      {"texture_period", {{"value", base.texture_period}, {"measured", base.period_measured}}},
-      {"cutoff", base.cutoff},
-      {"parameters",
-       {{"cutoff_periods", c.options.cutoff_periods},
-        {"margin_periods", c.options.margin_periods}}},
-      {"data_vertices", base.data_vertices},
-      {"background_rms", base.background_rms},
-      {"relief",
-       {{"vertices", piece.relief.mesh.n_vertices()}, {"faces", piece.relief.mesh.n_faces()}}},
-      {"height", {{"min", *low}, {"max", *high}, {"mean", mean}}},
-      {"seconds", {{"base", base.seconds}, {"height_map", map.seconds}}}};
+  const BuiltMesh relief = relief_faces(built.mesh, labels);
+  write_mesh(dir / "relief.ply", relief.mesh);
+  nlohmann::json report = {{"mesh", c.mesh}, {"labels", c.labels}};
+  report.update(write_relief_base(dir, built.mesh, labels, relief.mesh, c.options, c.map,
+                                  [&bar](const std::string& stage) { bar.stage(stage); }));
   write_file_atomically(dir / "report.json", report.dump(1) + "\n");
   spdlog::info("relief {:.3g} to {:.3g} above its base (texture period {:.3g}{}), written to {}",
-               *low, *high, base.texture_period, base.period_measured ? ", measured" : "", c.out);
+               report["height"]["min"].get<double>(), report["height"]["max"].get<double>(),
+               report["texture_period"]["value"].get<double>(),
+               report["texture_period"]["measured"].get<bool>() ? ", measured" : "", c.out);
 }
 
 }  // namespace
+
+bool is_relief_base_output(const std::string& name) {
+  return name == "base.ply" || name == "filled.ply" || name == "height.npy" ||
+         name.starts_with("heightmap");
+}
+
+nlohmann::json write_relief_base(const std::filesystem::path& dir, const SurfaceMesh& mesh,
+                                 std::span<const std::uint8_t> labels, const SurfaceMesh& relief,
+                                 const ReliefBaseOptions& options, const HeightMapOptions& pixel,
+                                 const StageCallback& stage) {
+  stage("fitting the base");
+  const ReliefBase base = estimate_relief_base(mesh, labels, options);
+  stage("the base under the relief");
+  const BaseUnder under = base_under(relief, ClosestPointQuery(mesh), base);
+  stage("flattening the height map");
+  const HeightMap map = make_height_map(under.base, under.height, pixel);
+  stage("writing the base");
+  SurfaceMesh filled = mesh;
+  for (Vertex v : filled.vertices()) filled.position(v) = base.base[v];
+  write_mesh(dir / "base.ply", under.base);
+  write_mesh(dir / "filled.ply", filled);
+  write_npy(dir / "height.npy", Eigen::Map<const Eigen::VectorXd>(
+                                    under.height.data(), Eigen::Index(under.height.size())));
+  write_height_map(dir, map);
+  const auto [low, high] = std::minmax_element(under.height.begin(), under.height.end());
+  double mean = 0;
+  for (double h : under.height) mean += h;
+  mean /= double(under.height.size());
+  return {{"texture_period", {{"value", base.texture_period}, {"measured", base.period_measured}}},
+          {"cutoff", base.cutoff},
+          {"parameters",
+           {{"cutoff_periods", options.cutoff_periods},
+            {"margin_periods", options.margin_periods},
+            {"reach_cutoffs", options.reach_cutoffs}}},
+          {"data_vertices", base.data_vertices},
+          {"background_rms", base.background_rms},
+          {"relief", {{"vertices", relief.n_vertices()}, {"faces", relief.n_faces()}}},
+          {"height", {{"min", *low}, {"max", *high}, {"mean", mean}}},
+          {"seconds", {{"base", base.seconds}, {"height_map", map.seconds}}}};
+}
 
 void register_relief_base(CLI::App& app, const GlobalOptions& global) {
   auto c = std::make_shared<ReliefBaseCommand>();

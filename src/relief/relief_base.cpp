@@ -223,15 +223,14 @@ ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::ui
   return out;
 }
 
-ReliefPiece relief_piece(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels,
-                         const ReliefBase& base) {
+BuiltMesh relief_faces(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels) {
   if (labels.size() != mesh.n_vertices()) {
-    throw InvalidInput(fmt::format("relief piece: {} labels for a mesh of {} vertices",
+    throw InvalidInput(fmt::format("relief faces: {} labels for a mesh of {} vertices",
                                    labels.size(), mesh.n_vertices()));
   }
   PolygonSoup soup;
   std::vector<Index> piece_of(mesh.n_vertices(), kInvalidIndex);
-  std::vector<Vertex> vertex_of;
+  std::vector<Index> vertex_of;
   for (Face f : mesh.faces()) {
     const auto corners = mesh.face_vertices(f);
     if (!std::all_of(corners.begin(), corners.end(),
@@ -241,24 +240,32 @@ ReliefPiece relief_piece(const SurfaceMesh& mesh, std::span<const std::uint8_t> 
     for (Vertex v : corners) {
       if (piece_of[v.idx()] == kInvalidIndex) {
         piece_of[v.idx()] = Index(vertex_of.size());
-        vertex_of.push_back(v);
+        vertex_of.push_back(v.idx());
         soup.points.push_back(mesh.position(v));
       }
       soup.indices.push_back(piece_of[v.idx()]);
     }
     soup.face_offsets.push_back(soup.indices.size());
   }
-  if (soup.n_faces() == 0) throw InvalidInput("relief piece: no face has three relief corners");
-  ReliefPiece out;
-  out.relief = build_mesh(std::move(soup), {.source = "the relief"});
+  if (soup.n_faces() == 0) throw InvalidInput("relief faces: no face has three relief corners");
+  BuiltMesh out = build_mesh(std::move(soup), {.source = "the relief"});
   // Through the builder's map (it may split a vertex the faces meet at only) to mesh vertices.
-  for (Index& v : out.relief.input_vertex) v = vertex_of[v].idx();
-  out.base = out.relief.mesh;
-  out.height.resize(out.relief.mesh.n_vertices());
-  for (Vertex v : out.relief.mesh.vertices()) {
-    const Vertex m(out.relief.input_vertex[v.idx()]);
-    out.base.position(v) = base.base[m];
-    out.height[v.idx()] = base.height[m];
+  for (Index& v : out.input_vertex) v = vertex_of[v];
+  return out;
+}
+
+BaseUnder base_under(const SurfaceMesh& relief, const ClosestPointQuery& mesh,
+                     const ReliefBase& base) {
+  if (base.base.size() != mesh.mesh().n_vertices() ||
+      base.height.size() != mesh.mesh().n_vertices()) {
+    throw InvalidInput("base under: the base was not fitted on this mesh");
+  }
+  BaseUnder out{relief, std::vector<double>(relief.n_vertices())};
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < Index(relief.n_vertices()); ++i) {
+    const SurfacePoint p = mesh.closest(relief.position(Vertex(i))).point;
+    out.base.position(Vertex(i)) = interpolate(mesh.mesh(), base.base, p);
+    out.height[i] = interpolate(mesh.mesh(), base.height, p);
   }
   return out;
 }

@@ -136,7 +136,8 @@ TEST_F(Cli, AnUnwritableOutputIsRefusedBeforeAnyWork) {
        {"extract missing.ply --contour c.json -o " + out,
         "classify missing.ply --spots s.json -o " + out, "features missing.ply -o " + out + ".npy",
         "convert missing.ply " + out + ".off", "partition missing.ply -k 2 -o " + out,
-        "remesh missing.ply --faces 100 -o " + out, "synth bird-dimples -o " + out}) {
+        "remesh missing.ply --faces 100 -o " + out, "synth bird-dimples -o " + out,
+        "relief-base missing.ply --labels l.txt -o " + out}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.code, 1) << args;
     EXPECT_EQ(lines(r.err), 1u) << r.err;
@@ -720,6 +721,17 @@ TEST_F(Cli, ReliefBaseWritesTheReliefItsBaseAndItsHeights) {
   EXPECT_EQ(base.mesh.n_faces(), relief.mesh.n_faces());
   EXPECT_EQ(read_mesh(out / "filled.ply").mesh.n_vertices(),
             read_mesh(scene / "mesh.ply").mesh.n_vertices());
+  // extract --base writes the same next to its relief, the base under extract's own relief.ply.
+  const fs::path both = dir_ / "both";
+  const CliRun x =
+      run("-q extract " + mesh + " --spots " + quoted(scene / "spots.json") + " --contour " +
+          quoted(scene / "contour.json") + " --base -o " + quoted(both));
+  ASSERT_EQ(x.code, 0) << x.err;
+  const nlohmann::json extracted = nlohmann::json::parse(slurp(both / "report.json"));
+  EXPECT_NEAR(extracted["base"]["height"]["max"].get<double>(), 2.4, 0.3);
+  EXPECT_EQ(read_mesh(both / "base.ply").mesh.n_faces(),
+            read_mesh(both / "relief.ply").mesh.n_faces());
+  EXPECT_TRUE(fs::exists(both / "heightmap.png"));
   // Labels that do not fit the mesh: one line naming the file, exit 3, no report.
   std::ofstream(dir_ / "short.txt") << "0\n1\n";
   const CliRun bad = run("relief-base " + mesh + " --labels " + quoted(dir_ / "short.txt") +

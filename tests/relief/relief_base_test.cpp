@@ -7,7 +7,10 @@
 #include <map>
 #include <string>
 
+#include "reliefseg/core/annotations.h"
 #include "reliefseg/core/errors.h"
+#include "reliefseg/relief/cut_mesh.h"
+#include "reliefseg/relief/relief_extraction.h"
 #include "reliefseg/synth/relief_scene.h"
 
 namespace reliefseg {
@@ -75,22 +78,56 @@ TEST(ReliefBase, MeasuresARegularTexturesPeriodOnTheBackground) {
   }
 }
 
-TEST(ReliefBase, ThePieceIsTheReliefAndTheBaseUnderItWithOneConnectivity) {
+TEST(ReliefBase, HoldsWithExtractsOwnLabels) {
+  // extract's labels (its default method, the scenes' spots and contours; 20k vertices) and the
+  // measured period, errors at the true relief's vertices. Measured 2026-12-24: base RMS 0.65%
+  // and 1.0% of h, heights the same (men 2.1%, band 0.4%, figure-pits 2.4%; extract gives no
+  // result on lady-weak-step and vase-bird at 20k).
+  for (const std::string name : {"bird-dimples", "letters-knurl"}) {
+    const SceneSpec& spec = find_scene(name);
+    const SceneOptions options{.vertices = 20000};
+    const ReliefScene scene = make_scene(spec, options);
+    const ReliefExtraction x =
+        extract_relief(scene.mesh, resolve_spots(scene.mesh, scene.spots), scene.contours);
+    ASSERT_FALSE(x.failure) << name;
+    const std::vector<std::uint8_t> labels(x.labels.begin(), x.labels.end());
+    const Errors e =
+        errors_against_truth(spec, options, scene, estimate_relief_base(scene.mesh, labels));
+    EXPECT_LT(e.base_rms, 0.02) << name;
+    EXPECT_LT(e.base_max, 0.08) << name;
+    EXPECT_LT(e.height_rms, 0.03) << name;
+  }
+}
+
+TEST(ReliefBase, TheBaseUnderAReliefMeshFollowsItVertexForVertex) {
+  // The relief's faces: each vertex on a mesh vertex, whose base and height it takes exactly.
+  // A relief cut along a curve (the mesh cut where x = 50): vertices inside faces, whose base
+  // lies between their corners'.
   const SceneSpec& spec = find_scene("bird-dimples");
   const ReliefScene scene = make_scene(spec, {.vertices = 8000});
   const ReliefBase base = estimate_relief_base(scene.mesh, scene.labels, {.texture_period = 4});
-  const ReliefPiece piece = relief_piece(scene.mesh, scene.labels, base);
-  const SurfaceMesh& relief = piece.relief.mesh;
-  ASSERT_GT(relief.n_faces(), 100u);
-  ASSERT_EQ(piece.base.n_faces(), relief.n_faces());
-  ASSERT_EQ(piece.base.n_vertices(), relief.n_vertices());
-  for (Face f : relief.faces()) ASSERT_EQ(piece.base.face_vertices(f), relief.face_vertices(f));
-  for (Vertex v : relief.vertices()) {
-    const Vertex m(piece.relief.input_vertex[v.idx()]);
+  const ClosestPointQuery query(scene.mesh);
+  const BuiltMesh relief = relief_faces(scene.mesh, scene.labels);
+  ASSERT_GT(relief.mesh.n_faces(), 100u);
+  const BaseUnder under = base_under(relief.mesh, query, base);
+  ASSERT_EQ(under.base.n_faces(), relief.mesh.n_faces());
+  for (Face f : relief.mesh.faces()) {
+    ASSERT_EQ(under.base.face_vertices(f), relief.mesh.face_vertices(f));
+  }
+  for (Vertex v : relief.mesh.vertices()) {
+    const Vertex m(relief.input_vertex[v.idx()]);
     ASSERT_EQ(scene.labels[m.idx()], 1);
-    ASSERT_EQ(relief.position(v), scene.mesh.position(m));
-    ASSERT_EQ(piece.base.position(v), base.base[m]);
-    ASSERT_EQ(piece.height[v.idx()], base.height[m]);
+    ASSERT_EQ(relief.mesh.position(v), scene.mesh.position(m));
+    ASSERT_LT((under.base.position(v) - base.base[m]).norm(), 1e-9);
+    ASSERT_NEAR(under.height[v.idx()], base.height[m], 1e-9);
+  }
+  VertexData<double> x(scene.mesh);
+  for (Vertex v : scene.mesh.vertices()) x[v] = scene.mesh.position(v).x() - 50;
+  const SurfaceMesh& half = cut_along_zero_set(scene.mesh, x).relief.mesh;
+  const BaseUnder cut = base_under(half, query, base);
+  for (Vertex v : half.vertices()) {
+    const SurfacePoint p = query.closest(half.position(v)).point;
+    ASSERT_LT((cut.base.position(v) - interpolate(scene.mesh, base.base, p)).norm(), 1e-9);
   }
 }
 
@@ -101,7 +138,7 @@ TEST(ReliefBase, RefusesInputItCannotFit) {
   EXPECT_THROW(estimate_relief_base(scene.mesh, labels, {.texture_period = 4}), InvalidInput);
   labels.assign(scene.mesh.n_vertices(), 0);  // no relief
   EXPECT_THROW(estimate_relief_base(scene.mesh, labels, {.texture_period = 4}), InvalidInput);
-  EXPECT_THROW(relief_piece(scene.mesh, labels, {}), InvalidInput);
+  EXPECT_THROW(relief_faces(scene.mesh, labels), InvalidInput);
   labels.assign(scene.mesh.n_vertices(), 1);  // no background
   EXPECT_THROW(estimate_relief_base(scene.mesh, labels, {.texture_period = 4}), InvalidInput);
   for (const ReliefBaseOptions& bad :

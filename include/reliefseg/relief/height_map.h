@@ -32,7 +32,7 @@ struct HeightMap {
   double seconds = 0;
 };
 
-/// Flattens `base` (the surface under a relief, relief_base.h's ReliefPiece::base) by least
+/// Flattens `base` (the surface under a relief, relief_base.h's BaseUnder::base) by least
 /// squares conformal maps (Lévy, Petitjean, Ray & Maillot 2002: the Cauchy-Riemann residual of
 /// each triangle's linear map, weighted by its area, minimised with two vertices of each
 /// connected piece pinned at their 3D distance apart; one sparse Cholesky solve per piece),

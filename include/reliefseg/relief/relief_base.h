@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <span>
 
+#include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/core/surface_mesh.h"
 
@@ -56,18 +57,21 @@ struct ReliefBase {
 ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels,
                                 const ReliefBaseOptions& options = {});
 
-/// The relief as a mesh of its own (the faces whose three corners are labelled relief) and the
-/// base under it with the same connectivity, each vertex's height above the base, and the mesh
-/// vertex each comes from (relief.input_vertex: a vertex the faces meet at only, split in two,
-/// maps to one).
-struct ReliefPiece {
-  BuiltMesh relief;
-  SurfaceMesh base;
+/// The faces whose three corners are labelled relief, as a mesh of their own (input_vertex:
+/// the mesh vertex each comes from; a vertex the faces meet at only is split in two).
+/// \throw InvalidInput if labels are not one per vertex or no face has three relief corners.
+BuiltMesh relief_faces(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels);
+
+/// The base under a relief mesh, vertex for vertex, and each vertex's height above it.
+struct BaseUnder {
+  SurfaceMesh base;  ///< the relief's connectivity, the base's positions
   std::vector<double> height;
 };
 
-/// \throw InvalidInput if no face has three relief corners.
-ReliefPiece relief_piece(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels,
-                         const ReliefBase& base);
+/// For a relief mesh whose vertices lie on the surface `mesh` searches (relief_faces', or
+/// extract's relief.ply, cut along its contours): each vertex takes the base and the height
+/// interpolated at its closest point there.
+BaseUnder base_under(const SurfaceMesh& relief, const ClosestPointQuery& mesh,
+                     const ReliefBase& base);
 
 }  // namespace reliefseg
