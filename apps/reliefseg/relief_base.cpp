@@ -1,13 +1,12 @@
 #include "reliefseg/relief/relief_base.h"
 
-#include <cmath>
-#include <cstdint>
-#include <limits>
-
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "cli.h"

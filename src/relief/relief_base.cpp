@@ -15,7 +15,6 @@
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
-#include "reliefseg/core/topology.h"
 #include "reliefseg/relief/texture_period.h"
 
 namespace reliefseg {
@@ -104,20 +103,32 @@ std::vector<Vertex> background_discs(const SurfaceMesh& mesh,
   return spots;
 }
 
-/// Refuses a component with relief and no data: nothing would hold its base in place.
-void check_components(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels,
-                      const std::vector<Vertex>& data) {
-  const Components components = connected_components(mesh);
-  std::vector<char> has_data(components.count, 0), has_relief(components.count, 0);
-  for (Vertex v : data) has_data[components.vertex_component[v]] = 1;
-  for (Vertex v : mesh.vertices()) {
-    if (labels[v.idx()] == 1) has_relief[components.vertex_component[v]] = 1;
-  }
-  for (Index c = 0; c < components.count; ++c) {
-    if (has_relief[c] && !has_data[c]) {
-      throw InvalidInput(
-          "relief base: a connected part of the mesh holds relief and no background beyond the "
-          "margin, so nothing places the base under it");
+/// Refuses a connected piece of the region with no data: nothing would hold its base in place
+/// (its system would be singular).
+void check_pieces(const SurfaceMesh& mesh, const FitRegion& region) {
+  std::vector<char> state(mesh.n_vertices(), 0);  // 1 in the region, 2 reached, 3 data
+  for (Vertex v : region.vertices) state[v.idx()] = 1;
+  std::vector<char> is_data(mesh.n_vertices(), 0);
+  for (Vertex v : region.data) is_data[v.idx()] = 1;
+  std::vector<Vertex> stack;
+  for (Vertex seed : region.vertices) {
+    if (state[seed.idx()] != 1) continue;
+    bool has_data = false;
+    stack = {seed};
+    state[seed.idx()] = 2;
+    while (!stack.empty()) {
+      const Vertex v = stack.back();
+      stack.pop_back();
+      has_data = has_data || is_data[v.idx()];
+      for (Vertex a : mesh.one_ring(v)) {
+        if (state[a.idx()] == 1) state[a.idx()] = 2, stack.push_back(a);
+      }
+    }
+    if (!has_data) {
+      throw InvalidInput(fmt::format(
+          "relief base: the relief near vertex {} has no background beyond the margin within "
+          "reach, so nothing places the base under it",
+          seed.idx()));
     }
   }
 }
@@ -131,6 +142,9 @@ ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::ui
   if (labels.size() != mesh.n_vertices()) {
     throw InvalidInput(fmt::format("relief base: {} labels for a mesh of {} vertices",
                                    labels.size(), mesh.n_vertices()));
+  }
+  if (std::find(labels.begin(), labels.end(), 1) == labels.end()) {
+    throw InvalidInput("relief base: no vertex is labelled relief");
   }
   ReliefBase out;
   out.texture_period = options.texture_period;
@@ -146,19 +160,19 @@ ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::ui
   out.cutoff = options.cutoff_periods * out.texture_period;
   const FitRegion region = fit_region(mesh, labels, options.margin_periods * out.texture_period,
                                       options.reach_cutoffs * out.cutoff);
-  if (region.relief.empty()) throw InvalidInput("relief base: no vertex is labelled relief");
   if (region.data.empty()) {
     throw InvalidInput("relief base: no background vertex lies beyond the margin of the relief");
   }
-  check_components(mesh, labels, region.data);
+  check_pieces(mesh, region);
   out.data_vertices = region.data.size();
 
   // (W + lambda L^T L) B = W x over the region's vertices, L = I - D^-1 A (the umbrella
   // operator) at those whose neighbours lie in the region.
   const auto n = Eigen::Index(region.vertices.size());
   std::vector<Index> unknown(mesh.n_vertices(), kInvalidIndex);
-  for (std::size_t i = 0; i < region.vertices.size(); ++i)
+  for (std::size_t i = 0; i < region.vertices.size(); ++i) {
     unknown[region.vertices[i].idx()] = Index(i);
+  }
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(7 * region.vertices.size());
   Eigen::Index rows = 0;
@@ -169,8 +183,8 @@ ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::ui
     // no data hold it (a relief reaching the mesh's border).
     ring.clear();
     if (mesh.is_boundary(v)) {
-      const Halfedge out = mesh.halfedge(v);  // a border vertex's is its outgoing border halfedge
-      ring = {mesh.to_vertex(out), mesh.from_vertex(mesh.prev(out))};
+      const Halfedge border = mesh.halfedge(v);  // a border vertex's: its outgoing border one
+      ring = {mesh.to_vertex(border), mesh.from_vertex(mesh.prev(border))};
     } else {
       for (Vertex a : mesh.one_ring(v)) ring.push_back(a);
     }

@@ -139,6 +139,10 @@ TEST(ReliefBase, RefusesInputItCannotFit) {
   labels.assign(scene.mesh.n_vertices(), 0);  // no relief
   EXPECT_THROW(estimate_relief_base(scene.mesh, labels, {.texture_period = 4}), InvalidInput);
   EXPECT_THROW(relief_faces(scene.mesh, labels), InvalidInput);
+  // A margin beyond the reach leaves the fit no data: its system would be singular.
+  EXPECT_THROW(
+      estimate_relief_base(scene.mesh, scene.labels, {.texture_period = 4, .margin_periods = 10}),
+      InvalidInput);
   labels.assign(scene.mesh.n_vertices(), 1);  // no background
   EXPECT_THROW(estimate_relief_base(scene.mesh, labels, {.texture_period = 4}), InvalidInput);
   for (const ReliefBaseOptions& bad :

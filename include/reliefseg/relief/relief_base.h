@@ -51,9 +51,9 @@ struct ReliefBase {
 /// whatever the resolution. One sparse Cholesky solve (Eigen). Heights are signed distances
 /// from each vertex to the fitted surface (its closest point), positive on the side the faces'
 /// normals point to.
-/// \throw InvalidInput if labels are not one per vertex, no vertex is relief, none is
-///        background beyond the margin, a component of relief touches no background, the
-///        options are not positive (the period may be 0), or the period cannot be measured.
+/// \throw InvalidInput if labels are not one per vertex, no vertex is relief, a piece of relief
+///        has no background beyond the margin within reach, the options are not positive (the
+///        period and margin may be 0), or the period cannot be measured.
 ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels,
                                 const ReliefBaseOptions& options = {});
 
