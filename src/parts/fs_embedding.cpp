@@ -52,16 +52,16 @@ class PatchNormals {
       if (added) tensors.push_back(Eigen::Matrix3d::Zero());
       tensors[it->second] += n * n.transpose() / std::max(n.norm(), 1e-300);
     }
-    axes_.resize(tensors.size());
+    std::vector<Vec3> axes(tensors.size());
     for (std::size_t c = 0; c < tensors.size(); ++c) {
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(tensors[c]);
-      axes_[c] = solver.eigenvectors().col(2);
+      axes[c] = solver.eigenvectors().col(2);
     }
     halves_.assign(tensors.size(), {Vec3::Zero(), Vec3::Zero()});
     for (Face f : mesh.faces()) {
       const auto [n, cube] = face(f);
       const Index c = index_.at(cube);
-      halves_[c][n.dot(axes_[c]) >= 0 ? 0 : 1] += n;
+      halves_[c][n.dot(axes[c]) >= 0 ? 0 : 1] += n;
     }
   }
 
@@ -124,7 +124,6 @@ class PatchNormals {
   Vec3 origin_;
   double side_;  ///< of a cube
   std::unordered_map<std::uint64_t, Index> index_;
-  std::vector<Vec3> axes_;
   std::vector<std::array<Vec3, 2>> halves_;
 };
 

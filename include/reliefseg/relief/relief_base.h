@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "reliefseg/core/closest_point.h"
 #include "reliefseg/core/mesh_builder.h"

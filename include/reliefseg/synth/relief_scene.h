@@ -98,6 +98,7 @@ struct SceneBaseTruth {
 };
 
 /// The truth under `scene`, made by make_scene(spec, options).
+/// \throw std::logic_error if the scene has another vertex count than those options make.
 SceneBaseTruth scene_base_truth(const SceneSpec& spec, const SceneOptions& options,
                                 const ReliefScene& scene);
 
