@@ -134,7 +134,9 @@ reliefseg_module(relief USES reliefseg_texture reliefseg_learn reliefseg_snake S
   src/relief/contour.cpp
   src/relief/contour_region.cpp
   src/relief/relief_base.cpp
+  src/relief/conformal_flattening.cpp
   src/relief/height_map.cpp
+  src/relief/relief_transfer.cpp
   src/relief/relief_height.cpp
   src/relief/relief_foot.cpp
   src/relief/relief_wall.cpp
@@ -226,6 +228,7 @@ add_library(reliefseg_commands STATIC
   apps/reliefseg/remesh.cpp
   apps/reliefseg/partition.cpp
   apps/reliefseg/relief_base.cpp
+  apps/reliefseg/transfer.cpp
   apps/reliefseg/score.cpp
   apps/reliefseg/score_parts.cpp
   apps/reliefseg/serve.cpp

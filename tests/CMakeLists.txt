@@ -15,6 +15,7 @@ add_executable(reliefseg_tests
   core/shared_data_test.cpp
   core/annotations_test.cpp
   core/label_io_test.cpp
+  core/npy_test.cpp
   detail/parallel_test.cpp
   synth/relief_scene_test.cpp
   synth/random_scene_test.cpp
@@ -37,6 +38,7 @@ add_executable(reliefseg_tests
   relief/texture_period_test.cpp
   relief/relief_base_test.cpp
   relief/height_map_test.cpp
+  relief/relief_transfer_test.cpp
   relief/relief_height_test.cpp
   relief/relief_foot_test.cpp
   relief/relief_wall_test.cpp

@@ -146,6 +146,7 @@ void register_extract(CLI::App& app, const GlobalOptions& global);
 void register_remesh(CLI::App& app, const GlobalOptions& global);
 void register_partition(CLI::App& app, const GlobalOptions& global);
 void register_relief_base(CLI::App& app, const GlobalOptions& global);
+void register_transfer(CLI::App& app, const GlobalOptions& global);
 void register_serve(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace reliefseg::cli

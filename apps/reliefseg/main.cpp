@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cli::register_remesh(app, global);
   cli::register_partition(app, global);
   cli::register_relief_base(app, global);
+  cli::register_transfer(app, global);
   cli::register_score(app, global);
   cli::register_score_parts(app, global);
   cli::register_serve(app, global);

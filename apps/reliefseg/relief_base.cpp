@@ -69,17 +69,11 @@ void write_height_map(const std::filesystem::path& dir, const HeightMap& map) {
     for (int i = 0; i < map.width; ++i) values(j, i) = at(i, j);
   }
   write_npy(dir / "heightmap.npy", values);
-  const nlohmann::json info = {{"pixel", map.pixel},
-                               {"width", map.width},
-                               {"height", map.height},
-                               {"png_range", {{"0", low}, {"65535", high}}},
-                               {"charts", map.charts},
-                               {"distortion",
-                                {{"area_p5", map.distortion.area_p5},
-                                 {"area_p95", map.distortion.area_p95},
-                                 {"conformal_mean", map.distortion.conformal_mean},
-                                 {"conformal_max", map.distortion.conformal_max}}},
-                               {"seconds", map.seconds}};
+  const nlohmann::json info = {
+      {"pixel", map.pixel},    {"width", map.width},
+      {"height", map.height},  {"png_range", {{"0", low}, {"65535", high}}},
+      {"charts", map.charts},  {"distortion", distortion_json(map.distortion)},
+      {"seconds", map.seconds}};
   write_file_atomically(dir / "heightmap.json", info.dump(1) + "\n");
 }
 
@@ -127,6 +121,13 @@ void run(const ReliefBaseCommand& c, const GlobalOptions& global) {
 }
 
 }  // namespace
+
+nlohmann::json distortion_json(const FlatteningDistortion& d) {
+  return {{"area_p5", d.area_p5},
+          {"area_p95", d.area_p95},
+          {"conformal_mean", d.conformal_mean},
+          {"conformal_max", d.conformal_max}};
+}
 
 bool is_relief_base_output(const std::string& name) {
   return name == "base.ply" || name == "filled.ply" || name == "height.npy" ||

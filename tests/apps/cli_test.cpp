@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "reliefseg/core/io.h"
+#include "reliefseg/synth/primitives.h"
 #include "test_support.h"
 
 namespace reliefseg {
@@ -137,7 +139,8 @@ TEST_F(Cli, AnUnwritableOutputIsRefusedBeforeAnyWork) {
         "classify missing.ply --spots s.json -o " + out, "features missing.ply -o " + out + ".npy",
         "convert missing.ply " + out + ".off", "partition missing.ply -k 2 -o " + out,
         "remesh missing.ply --faces 100 -o " + out, "synth bird-dimples -o " + out,
-        "relief-base missing.ply --labels l.txt -o " + out}) {
+        "relief-base missing.ply --labels l.txt -o " + out,
+        "transfer missing --onto missing.ply --at 0,0,0 -o " + out}) {
     const CliRun r = run(args);
     EXPECT_EQ(r.code, 1) << args;
     EXPECT_EQ(lines(r.err), 1u) << r.err;
@@ -740,6 +743,47 @@ TEST_F(Cli, ReliefBaseWritesTheReliefItsBaseAndItsHeights) {
   EXPECT_EQ(lines(bad.err), 1u) << bad.err;
   EXPECT_NE(bad.err.find("short.txt: 2 labels"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir_ / "bad" / "report.json"));
+}
+
+TEST_F(Cli, TransferPlacesTheReliefOnAnotherSurface) {
+  const fs::path scene = dir_ / "bird", maps = dir_ / "maps", out = dir_ / "moved";
+  ASSERT_EQ(run("-q synth bird-dimples --vertices 20000 -o " + quoted(scene)).code, 0);
+  ASSERT_EQ(run("-q relief-base " + quoted(scene / "mesh.ply") + " --labels " +
+                quoted(scene / "gt_labels.txt") + " -o " + quoted(maps))
+                .code,
+            0);
+  const fs::path target = dir_ / "cylinder.obj";
+  write_mesh(target, make_cylinder({.radius = 60, .length = 100, .around = 240, .along = 50}));
+  const CliRun r = run("-q transfer " + quoted(maps) + " --onto " + quoted(target) +
+                       " --at 62,0,50 --rotate 10 --height-scale 1.5 -o " + quoted(out));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const nlohmann::json report = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_NEAR(report["anchor"][0].get<double>(), 60, 1e-9);
+  EXPECT_GT(report["added_vertices"].get<std::size_t>(), 1000u);
+  const BuiltMesh moved = read_mesh(out / "mesh.ply");
+  EXPECT_EQ(moved.mesh.n_vertices(), report["vertices"].get<std::size_t>());
+  EXPECT_EQ(lines(slurp(out / "labels.txt")), moved.mesh.n_vertices());
+  // The relief stands 1.5 times as high on the cylinder: relief-base measures it there.
+  const CliRun back =
+      run("-q relief-base " + quoted(out / "mesh.ply") + " --labels " + quoted(out / "labels.txt") +
+          " --texture-period 4 -o " + quoted(dir_ / "back"));
+  ASSERT_EQ(back.code, 0) << back.err;
+  const nlohmann::json again = nlohmann::json::parse(slurp(dir_ / "back" / "report.json"));
+  EXPECT_NEAR(again["height"]["max"].get<double>(), 1.5 * 2.4, 0.5);
+  // Bad input: one line naming the fault, exit 3, nothing written.
+  const auto refused = [&](const std::string& args, const std::string& words) {
+    const CliRun bad = run("transfer " + args + " -o " + quoted(dir_ / "bad"));
+    EXPECT_EQ(bad.code, 3) << args << ": " << bad.err;
+    EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+    EXPECT_NE(bad.err.find(words), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(dir_ / "bad" / "report.json"));
+  };
+  refused(quoted(maps) + " --onto " + quoted(target) + " --at 200,0,50", "farther than 5%");
+  refused(quoted(scene) + " --onto " + quoted(target) + " --at 60,0,50", "heightmap.json");
+  std::ofstream(dir_ / "heightmap.npy", std::ios::binary) << "\x93NUMPY\x01";
+  fs::copy_file(maps / "heightmap.json", dir_ / "heightmap.json");
+  refused(quoted(dir_) + " --onto " + quoted(target) + " --at 60,0,50", "heightmap.npy");
 }
 
 TEST_F(Cli, RemeshWritesLevelsMapsAndAReport) {

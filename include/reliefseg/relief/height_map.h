@@ -6,18 +6,12 @@
 #include <vector>
 
 #include "reliefseg/core/surface_mesh.h"
+#include "reliefseg/relief/conformal_flattening.h"
 
 namespace reliefseg {
 
 struct HeightMapOptions {
   double pixel = 0;  ///< model units a pixel; 0 takes the base's mean edge length
-};
-
-/// How far a flattening is from an isometry, over its triangles weighted by their 3D area.
-struct FlatteningDistortion {
-  double area_p5 = 0, area_p95 = 0;  ///< chart area / 3D area, 5th and 95th percentiles
-  double conformal_mean = 0;         ///< sigma1 / sigma2 of each triangle's map (1 = conformal)
-  double conformal_max = 0;
 };
 
 /// A relief's heights over its base as an image: the base flattened, the heights rasterised.
@@ -44,5 +38,10 @@ struct HeightMap {
 ///        the pixel is not positive or makes an image over 16384 pixels a side.
 HeightMap make_height_map(const SurfaceMesh& base, std::span<const double> heights,
                           const HeightMapOptions& options = {});
+
+/// The map's height at a point in pixel coordinates (pixel (i, j)'s centre at (i + 0.5, j + 0.5),
+/// j counted down from the top row): bilinear between the four nearest pixel centres, over those
+/// inside the relief where some are not; NaN where none is.
+double height_at(const HeightMap& map, const Eigen::Vector2d& point);
 
 }  // namespace reliefseg
