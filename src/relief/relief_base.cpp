@@ -133,6 +133,154 @@ void check_pieces(const SurfaceMesh& mesh, const FitRegion& region) {
   }
 }
 
+/// A sparse Cholesky factorisation and the structure of the system it was ordered for: a system
+/// of the same structure skips the ordering.
+struct FitSolver {
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky;
+  std::vector<int> outer, inner;
+
+  /// \throw InvalidInput if the system cannot be factorised.
+  Eigen::MatrixX3d solve(Eigen::SparseMatrix<double>& system, const Eigen::MatrixX3d& rhs) {
+    system.makeCompressed();
+    const int* o = system.outerIndexPtr();
+    const int* i = system.innerIndexPtr();
+    if (outer.size() != std::size_t(system.outerSize() + 1) ||
+        !std::equal(outer.begin(), outer.end(), o) ||
+        inner.size() != std::size_t(system.nonZeros()) ||
+        !std::equal(inner.begin(), inner.end(), i)) {
+      cholesky.analyzePattern(system);
+      outer.assign(o, o + system.outerSize() + 1);
+      inner.assign(i, i + system.nonZeros());
+    }
+    cholesky.factorize(system);
+    if (cholesky.info() != Eigen::Success) {
+      throw InvalidInput("relief base: the fit's system could not be factorised");
+    }
+    return cholesky.solve(rhs);
+  }
+};
+
+/// The operator the fit's bending term applies.
+enum class Bending {
+  Umbrella,   ///< uniform weights: combinatorial, so blind to the relief's shape under the fit
+  Cotangent,  ///< the Laplace-Beltrami operator of a given surface: blind to the mesh's density
+};
+
+/// cot a + cot b of the angles opposite edge e in its faces of `surface`; a degenerate corner
+/// counts 0.
+double cotan_weight(const SurfaceMesh& surface, Edge e) {
+  double sum = 0;
+  for (int side = 0; side < 2; ++side) {
+    const Halfedge h = surface.halfedge(e, side);
+    if (surface.is_boundary(h)) continue;
+    const Vec3& o = surface.position(surface.to_vertex(surface.next(h)));
+    const Vec3 a = surface.position(surface.from_vertex(h)) - o,
+               b = surface.position(surface.to_vertex(h)) - o;
+    const double sine = a.cross(b).norm();
+    if (sine > 0) sum += a.dot(b) / sine;
+  }
+  return sum;
+}
+
+/// Per vertex, a third of its faces' areas (its barycentric cell).
+VertexData<double> cell_areas(const SurfaceMesh& surface) {
+  VertexData<double> area(surface, 0.0);
+  for (Face f : surface.faces()) {
+    const double a = face_area(surface, f) / 3;
+    for (Vertex v : surface.face_vertices(f)) area[v] += a;
+  }
+  return area;
+}
+
+/// The bending term's rows, one at each region vertex whose neighbours all lie in the region:
+/// the umbrella (the vertex minus its neighbours' mean) or the cotangent Laplacian per unit
+/// area times the root of the vertex's `area`. A border vertex takes the curve Laplacian along
+/// the border (its two border neighbours, as relief/mesh_smoothing.h's umbrella does): over all
+/// of them it would pull the border in along the surface where no data hold it; in the
+/// cotangent rows at the umbrella's weight relative to the interior (twice the root of its
+/// area).
+Eigen::SparseMatrix<double> bending_rows(const SurfaceMesh& surface, const FitRegion& region,
+                                         std::span<const Index> unknown, Bending bending,
+                                         const VertexData<double>& area) {
+  const bool cotangent = bending == Bending::Cotangent;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(7 * region.vertices.size());
+  Eigen::Index rows = 0;
+  std::vector<std::pair<Vertex, double>> ring;  // neighbour, weight
+  for (Vertex v : region.vertices) {
+    ring.clear();
+    if (surface.is_boundary(v)) {
+      const Halfedge border = surface.halfedge(v);  // a border vertex's: its outgoing border one
+      const Vertex a = surface.to_vertex(border), b = surface.from_vertex(surface.prev(border));
+      const double la = (surface.position(a) - surface.position(v)).norm(),
+                   lb = (surface.position(b) - surface.position(v)).norm();
+      if (!cotangent) {
+        ring = {{a, 0.5}, {b, 0.5}};
+      } else if (la > 0 && lb > 0) {
+        ring = {{a, 2 / (la * (la + lb))}, {b, 2 / (lb * (la + lb))}};
+      }
+    } else {
+      for (Halfedge h : surface.outgoing_halfedges(v)) {
+        ring.emplace_back(surface.to_vertex(h),
+                          cotangent ? 0.5 * cotan_weight(surface, surface.edge(h)) / area[v] : 1);
+      }
+      if (!cotangent) {
+        for (auto& entry : ring) entry.second = 1.0 / double(ring.size());
+      }
+    }
+    const bool inside = std::all_of(ring.begin(), ring.end(), [&](const auto& entry) {
+      return unknown[entry.first.idx()] != kInvalidIndex;
+    });
+    if (!inside || ring.empty() || !(area[v] > 0)) continue;
+    const double root = std::sqrt(area[v]) * (cotangent && surface.is_boundary(v) ? 2 : 1);
+    double sum = 0;
+    for (const auto& [a, w] : ring) {
+      entries.emplace_back(rows, unknown[a.idx()], root * w);
+      sum += w;
+    }
+    entries.emplace_back(rows, unknown[v.idx()], -root * sum);
+    ++rows;
+  }
+  Eigen::SparseMatrix<double> laplacian(rows, Eigen::Index(region.vertices.size()));
+  laplacian.setFromTriplets(entries.begin(), entries.end());
+  return laplacian;
+}
+
+/// The thin-plate fit over the region: minimises sum_data w_v |B_v - x_v|^2 + lambda |L B|^2
+/// with L of `bending` on `surface` (the mesh's connectivity; its positions give the cotangent
+/// weights and areas), the data x_v the mesh's own positions. Umbrella: w_v = 1,
+/// lambda = (cutoff / (pi e))^4 (L ~ (e^2 / 4) grad^2 on a mesh of mean edge e). Cotangent: w_v
+/// the vertex's area, |L B|^2 the integral of |Laplacian B|^2, lambda = (cutoff / (2 pi))^4.
+/// Both pass half of a wavelength `cutoff`. In the cotangent fit a border vertex without data
+/// follows `surface` (the umbrella fit) as data: a thin plate's free border is its least
+/// determined part, and on reliefs crossing the mesh's border the cotangent fit alone lifts it
+/// there (random training seeds 18, 20: base RMS 7.2 -> 11.5% and 2.6 -> 3.4% of h; with the
+/// border following and its rows' weight, 9.4% and 2.6%).
+Eigen::MatrixX3d thin_plate_fit(const SurfaceMesh& mesh, const SurfaceMesh& surface,
+                                const FitRegion& region, std::span<const Index> unknown,
+                                double cutoff, Bending bending, FitSolver& solver) {
+  const bool cotangent = bending == Bending::Cotangent;
+  const VertexData<double> area = cotangent ? cell_areas(surface) : VertexData<double>(mesh, 1.0);
+  const Eigen::SparseMatrix<double> laplacian =
+      bending_rows(surface, region, unknown, bending, area);
+  const double lambda = std::pow(cotangent ? cutoff / (2 * std::numbers::pi)
+                                           : cutoff / (std::numbers::pi * mean_edge_length(mesh)),
+                                 4);
+  Eigen::SparseMatrix<double> system =
+      lambda * Eigen::SparseMatrix<double>(laplacian.transpose() * laplacian);
+  Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(Eigen::Index(region.vertices.size()), 3);
+  std::vector<char> is_data(mesh.n_vertices(), 0);
+  const auto follow = [&](Vertex v, const Vec3& x) {
+    system.coeffRef(unknown[v.idx()], unknown[v.idx()]) += area[v];
+    rhs.row(unknown[v.idx()]) = area[v] * x.transpose();
+  };
+  for (Vertex v : region.data) is_data[v.idx()] = 1, follow(v, mesh.position(v));
+  for (Vertex v : region.vertices) {
+    if (cotangent && !is_data[v.idx()] && surface.is_boundary(v)) follow(v, surface.position(v));
+  }
+  return solver.solve(system, rhs);
+}
+
 }  // namespace
 
 ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels,
@@ -166,51 +314,23 @@ ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::ui
   check_pieces(mesh, region);
   out.data_vertices = region.data.size();
 
-  // (W + lambda L^T L) B = W x over the region's vertices, L = I - D^-1 A (the umbrella
-  // operator) at those whose neighbours lie in the region.
-  const auto n = Eigen::Index(region.vertices.size());
   std::vector<Index> unknown(mesh.n_vertices(), kInvalidIndex);
   for (std::size_t i = 0; i < region.vertices.size(); ++i) {
     unknown[region.vertices[i].idx()] = Index(i);
   }
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(7 * region.vertices.size());
-  Eigen::Index rows = 0;
-  std::vector<Vertex> ring;
-  for (Vertex v : region.vertices) {
-    // A border vertex averages its two border neighbours, as relief/mesh_smoothing.h's
-    // umbrella does: over all of them it would pull the border in along the surface where
-    // no data hold it (a relief reaching the mesh's border).
-    ring.clear();
-    if (mesh.is_boundary(v)) {
-      const Halfedge border = mesh.halfedge(v);  // a border vertex's: its outgoing border one
-      ring = {mesh.to_vertex(border), mesh.from_vertex(mesh.prev(border))};
-    } else {
-      for (Vertex a : mesh.one_ring(v)) ring.push_back(a);
-    }
-    const bool inside = std::all_of(ring.begin(), ring.end(),
-                                    [&](Vertex a) { return unknown[a.idx()] != kInvalidIndex; });
-    if (!inside || ring.empty()) continue;
-    entries.emplace_back(rows, unknown[v.idx()], 1.0);
-    for (Vertex a : ring) entries.emplace_back(rows, unknown[a.idx()], -1.0 / double(ring.size()));
-    ++rows;
+  // Two fits: the umbrella's, whose uniform weights do not see the relief's walls under the
+  // fill but bend it where the mesh's density changes (by 0.3 mm under a relief placed on a
+  // cylinder of radius 40 with coarser faces around it); then the cotangent one on the first
+  // fit's surface, which has the base's metric and no dependence on the density.
+  FitSolver solver;
+  const Eigen::MatrixX3d first =
+      thin_plate_fit(mesh, mesh, region, unknown, out.cutoff, Bending::Umbrella, solver);
+  SurfaceMesh surface = mesh;
+  for (std::size_t i = 0; i < region.vertices.size(); ++i) {
+    surface.position(region.vertices[i]) = first.row(Eigen::Index(i)).transpose();
   }
-  Eigen::SparseMatrix<double> laplacian(rows, n);
-  laplacian.setFromTriplets(entries.begin(), entries.end());
-  const double edge = mean_edge_length(mesh);
-  const double lambda = std::pow(out.cutoff / (std::numbers::pi * edge), 4);
-  Eigen::SparseMatrix<double> system =
-      lambda * Eigen::SparseMatrix<double>(laplacian.transpose() * laplacian);
-  Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(n, 3);
-  for (Vertex v : region.data) {
-    system.coeffRef(unknown[v.idx()], unknown[v.idx()]) += 1;
-    rhs.row(unknown[v.idx()]) = mesh.position(v).transpose();
-  }
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(system);
-  if (solver.info() != Eigen::Success) {
-    throw InvalidInput("relief base: the fit's system could not be factorised");
-  }
-  const Eigen::MatrixX3d fitted = solver.solve(rhs);
+  const Eigen::MatrixX3d fitted =
+      thin_plate_fit(mesh, surface, region, unknown, out.cutoff, Bending::Cotangent, solver);
   out.base = VertexData<Vec3>(mesh);
   for (Vertex v : mesh.vertices()) {
     const Index i = unknown[v.idx()];

@@ -43,8 +43,8 @@ Errors errors_against_truth(const SceneSpec& spec, const SceneOptions& options,
 }
 
 TEST(ReliefBase, FollowsTheTrueBaseOnTheCatalogueScenes) {
-  // The true labels and period, 20k vertices. Measured 2026-12-24: base RMS 0.5-2.3% of h,
-  // largest error 2.3-8.6%, heights as the base; lady-weak-step 11% (its pits, 1 mm deep, are
+  // The true labels and period, 20k vertices. Measured 2026-12-24: base RMS 0.45-2.3% of h,
+  // largest error 2.0-8.7%, heights as the base; lady-weak-step 11% (its pits, 1 mm deep, are
   // deeper than its 0.8 mm step: their mean level under the relief is uncertain by more).
   for (const SceneSpec& spec : scene_catalogue()) {
     const SceneOptions options{.vertices = 20000};
@@ -80,8 +80,8 @@ TEST(ReliefBase, MeasuresARegularTexturesPeriodOnTheBackground) {
 
 TEST(ReliefBase, HoldsWithExtractsOwnLabels) {
   // extract's labels (its default method, the scenes' spots and contours; 20k vertices) and the
-  // measured period, errors at the true relief's vertices. Measured 2026-12-24: base RMS 0.65%
-  // and 1.0% of h, heights the same (men 2.1%, band 0.4%, figure-pits 2.4%; extract gives no
+  // measured period, errors at the true relief's vertices. Measured 2026-12-24: base RMS 0.52%
+  // and 0.93% of h, heights the same (men 2.0%, band 0.35%, figure-pits 2.4%; extract gives no
   // result on lady-weak-step and vase-bird at 20k).
   for (const std::string name : {"bird-dimples", "letters-knurl"}) {
     const SceneSpec& spec = find_scene(name);

@@ -130,11 +130,11 @@ TEST(ReliefTransfer, OnAPlaneTheHeightsAreTheMapsAndTheFootprintTurnsAndScales) 
 TEST(ReliefTransfer, RoundTripOntoACylinderKeepsTheHeights) {
   // The issue's round trip: the bird (its scene a plane) onto cylinders, then relief-base's
   // fit on the result against the heights the transfer gave. Measured 2026-12-24, RMS in h:
-  // targets with edges near the map's pixel (nothing refined) 0.0009 at radius 80, 0.0068 at
-  // 40; a target of 1.6 pixel edges, refined under the footprint, 0.061 at 80: relief-base's
-  // umbrella operator bends its fill where the mesh's density changes (docs/relief_base.md).
+  // targets with edges near the map's pixel (nothing refined) 0.12% at radius 80, 0.49% at 40;
+  // coarser targets, refined under the footprint, 0.25% (radius 80, edges of 1.6 pixels) and
+  // 0.71% (radius 40, 3 pixels). Issue 31 asks 3%.
   const Bird& b = bird();
-  for (const auto& [radius, edge] : {std::pair{80.0, 0.9}, {40.0, 0.9}, {80.0, 1.6}}) {
+  for (const auto& [radius, edge] : {std::pair{80.0, 0.9}, {40.0, 0.9}, {80.0, 1.6}, {40.0, 3.0}}) {
     const double e = edge * b.map.pixel;
     const SurfaceMesh cylinder =
         make_cylinder({.radius = radius,
@@ -156,7 +156,7 @@ TEST(ReliefTransfer, RoundTripOntoACylinderKeepsTheHeights) {
     }
     const double rms = std::sqrt(sum / double(count)) / b.scene.relief_height;
     EXPECT_EQ(t.added_vertices == 0, edge < 4.0 / 3.0) << radius << " " << edge;
-    EXPECT_LT(rms, edge < 4.0 / 3.0 ? 0.01 : 0.08) << radius << " " << edge;
+    EXPECT_LT(rms, 0.015) << radius << " " << edge;
     // The map's y runs along the axis: the bird stands upright on the cylinder.
     Eigen::AlignedBox3d box;
     for (Vertex v : t.mesh.vertices()) {

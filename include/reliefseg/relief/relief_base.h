@@ -44,14 +44,16 @@ struct ReliefBase {
 /// The base under a segmented relief, the step before re-applying it to a new surface (paper
 /// 000 §1; the paper's group later fitted a B-spline patch): the base B minimises
 ///     sum_background w_v |B_v - x_v|^2 + lambda |L B|^2,
-/// a thin-plate smoothing spline on the mesh (L the umbrella operator, w_v = 1 beyond the
-/// margin, 0 elsewhere): the background's texture is averaged to its mean level, and under the
-/// relief, where there are no data, the bending term fills a fair surface meeting the
-/// background in position and tangent. With L ~ (e^2 / 4) grad^2 on a mesh of mean edge e,
-/// lambda = (cutoff / (pi e))^4 puts the fit's cutoff at `cutoff_periods` texture periods,
-/// whatever the resolution. One sparse Cholesky solve (Eigen). Heights are signed distances
-/// from each vertex to the fitted surface (its closest point), positive on the side the faces'
-/// normals point to.
+/// a thin-plate smoothing spline on the mesh (w_v = 0 within the margin): the background's
+/// texture is averaged to its mean level, and under the relief, where there are no data, the
+/// bending term fills a fair surface meeting the background in position and tangent. Solved
+/// twice: with L the umbrella operator (uniform weights, blind to the relief's walls under the
+/// fill), then with L the cotangent Laplacian of that first fit's surface per unit area and w_v
+/// the vertices' areas (the integral of |Laplacian B|^2: blind to the mesh's density, which
+/// bends the umbrella's fill where it changes). lambda puts the fit's cutoff at
+/// `cutoff_periods` texture periods in model units, whatever the resolution. Two sparse
+/// Cholesky factorisations (Eigen). Heights are signed distances from each vertex to the
+/// fitted surface (its closest point), positive on the side the faces' normals point to.
 /// \throw InvalidInput if labels are not one per vertex, no vertex is relief, a piece of relief
 ///        has no background beyond the margin within reach, the options are not positive (the
 ///        period and margin may be 0), or the period cannot be measured.
