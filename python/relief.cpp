@@ -5,6 +5,9 @@
 #include <optional>
 
 #include "python_support.h"
+#include "reliefseg/relief/height_map.h"
+#include "reliefseg/relief/relief_base.h"
+#include "reliefseg/relief/relief_transfer.h"
 #include "reliefseg/scan/proxy_classification.h"
 #include "reliefseg/scan/proxy_extraction.h"
 #include "reliefseg/texture/texture_features.h"
@@ -211,6 +214,100 @@ py::dict extract(const Mesh& mesh, const py::object& contours, const py::object&
   return d;
 }
 
+py::dict distortion_dict(const FlatteningDistortion& d) {
+  py::dict out;
+  out["area_p5"] = d.area_p5;
+  out["area_p95"] = d.area_p95;
+  out["conformal_mean"] = d.conformal_mean;
+  out["conformal_max"] = d.conformal_max;
+  return out;
+}
+
+py::dict relief_base(const Mesh& mesh,
+                     const py::array_t<int, py::array::c_style | py::array::forcecast>& labels,
+                     double texture_period, double cutoff_periods, double margin_periods,
+                     double pixel) {
+  const SurfaceMesh& input = mesh.built.mesh;
+  if (labels.ndim() != 1 || std::size_t(labels.size()) != input.n_vertices()) {
+    throw InvalidInput(fmt::format("labels: expected one 0/1 per vertex ({})", input.n_vertices()));
+  }
+  std::vector<std::uint8_t> relief_labels(input.n_vertices());
+  for (std::size_t v = 0; v < relief_labels.size(); ++v) {
+    const int label = labels.data()[v];
+    if (label != 0 && label != 1) {
+      throw InvalidInput(fmt::format("labels: {} at vertex {} is neither 0 nor 1", label, v));
+    }
+    relief_labels[v] = std::uint8_t(label);
+  }
+  const ReliefBaseOptions options{.texture_period = texture_period,
+                                  .cutoff_periods = cutoff_periods,
+                                  .margin_periods = margin_periods};
+  struct Result {
+    ReliefBase base;
+    BuiltMesh relief;
+    BaseUnder under;
+    HeightMap map;
+  };
+  Result r = without_gil([&] {
+    Result out{.base = estimate_relief_base(input, relief_labels, options),
+               .relief = relief_faces(input, relief_labels)};
+    out.under = base_under(out.relief.mesh, ClosestPointQuery(input), out.base);
+    out.map = make_height_map(out.under.base, out.under.height, {.pixel = pixel});
+    return out;
+  });
+  SurfaceMesh filled = input;
+  for (Vertex v : filled.vertices()) filled.position(v) = r.base.base[v];
+  py::dict d;
+  d["relief"] = as_mesh(std::move(r.relief.mesh));
+  d["base"] = as_mesh(std::move(r.under.base));
+  d["filled"] = as_mesh(std::move(filled));
+  d["height"] = to_numpy(std::move(r.under.height));
+  d["height_map"] = to_numpy(std::move(r.map.values), {r.map.height, r.map.width});
+  d["pixel"] = r.map.pixel;
+  d["distortion"] = distortion_dict(r.map.distortion);
+  d["texture_period"] = r.base.texture_period;
+  d["period_measured"] = r.base.period_measured;
+  d["cutoff"] = r.base.cutoff;
+  return d;
+}
+
+Vec3 point_from_python(const std::vector<double>& p, std::string_view what) {
+  if (p.size() != 3) throw InvalidInput(fmt::format("{}: expected 3 coordinates", what));
+  return Vec3(p[0], p[1], p[2]);
+}
+
+py::dict transfer(const py::array_t<double, py::array::c_style | py::array::forcecast>& heights,
+                  double pixel, const Mesh& target, const std::vector<double>& at,
+                  const std::optional<std::vector<double>>& direction, double rotate, double scale,
+                  double height_scale, double blend, double sharp_angle) {
+  if (heights.ndim() != 2) {
+    throw InvalidInput("height_map: expected a 2D array (rows top first, NaN outside the relief)");
+  }
+  HeightMap map{.width = int(heights.shape(1)), .height = int(heights.shape(0)), .pixel = pixel};
+  map.values.assign(heights.data(), heights.data() + heights.size());
+  ReliefTransferOptions options{.at = point_from_python(at, "at"),
+                                .rotate = rotate,
+                                .scale = scale,
+                                .height_scale = height_scale,
+                                .blend = blend,
+                                .sharp_angle = sharp_angle};
+  if (direction) options.direction = point_from_python(*direction, "direction");
+  ReliefTransfer t = without_gil([&] { return transfer_relief(target.built.mesh, map, options); });
+  std::vector<double> points;
+  points.reserve(2 * t.map_point.size());
+  for (const Eigen::Vector2d& p : t.map_point) points.insert(points.end(), {p.x(), p.y()});
+  py::dict d;
+  d["labels"] = to_numpy(std::vector<int>(t.labels.begin(), t.labels.end()));
+  d["height"] = to_numpy(std::move(t.height));
+  d["map_point"] = to_numpy(std::move(points), {py::ssize_t(t.map_point.size()), 2});
+  d["mesh"] = as_mesh(std::move(t.mesh));
+  d["anchor"] = std::vector<double>{t.anchor.x(), t.anchor.y(), t.anchor.z()};
+  d["normal"] = std::vector<double>{t.normal.x(), t.normal.y(), t.normal.z()};
+  d["added_vertices"] = t.added_vertices;
+  d["distortion"] = distortion_dict(t.distortion);
+  return d;
+}
+
 }  // namespace
 
 void bind_relief(py::module_& m) {
@@ -254,6 +351,34 @@ curves), relief and background (Mesh), method, relief_height, against_normals, p
 (warnings), report (as report.json), proxy (the remeshed scan it ran on, a Mesh, or None). A
 result that fails its own checks (the CLI's exit 4) has failure and failure_reason set and
 labels, relief and background None; bad input raises ValueError.)");
+  m.def("relief_base", &relief_base, py::arg("mesh"), py::arg("labels"), py::kw_only(),
+        py::arg("texture_period") = 0.0, py::arg("cutoff_periods") = 4.0,
+        py::arg("margin_periods") = 0.25, py::arg("pixel") = 0.0,
+        R"(The surface under a segmented relief, its heights and their height map.
+
+As `reliefseg relief-base` (docs/relief_base.md). labels: one 0/1 per vertex (1 = relief);
+texture_period: model units, 0 measures it; pixel: the height map's, 0 takes the relief's mean
+edge length.
+
+Returns a reliefseg.ReliefBase: relief (Mesh: the faces with three relief corners), base (Mesh:
+the same faces at the base), filled (Mesh: the input with the fit in place), height (per relief
+vertex), height_map (float32 rows top first, NaN outside the relief), pixel, distortion,
+texture_period, period_measured, cutoff.)");
+  m.def("transfer", &transfer, py::arg("height_map"), py::arg("pixel"), py::arg("target"),
+        py::arg("at"), py::kw_only(), py::arg("direction") = py::none(), py::arg("rotate") = 0.0,
+        py::arg("scale") = 1.0, py::arg("height_scale") = 1.0, py::arg("blend") = 0.0,
+        py::arg("sharp_angle") = 40.0,
+        R"(A height map's relief placed on another surface.
+
+As `reliefseg transfer` (docs/relief_base.md). height_map: a 2D array as relief_base gives
+(rows top first, NaN outside the relief); pixel: its pixel in model units; at: the point the
+relief's centre goes to (the target's point nearest it); direction: place it where the ray from
+`at` along this meets the target instead.
+
+Returns a reliefseg.Transfer: mesh (the target with the relief), labels (1 where the relief or
+its blend moved a vertex), height (how far each vertex moved), map_point ((n, 2): the map point,
+in pixels, each vertex took its height from; NaN beyond the footprint), anchor, normal,
+added_vertices, distortion.)");
 }
 
 }  // namespace reliefseg::python

@@ -26,16 +26,20 @@ __all__ = [
     "Level",
     "Mesh",
     "Partition",
+    "ReliefBase",
     "Scene",
+    "Transfer",
     "classify",
     "extract",
     "partition",
     "read_mesh",
+    "relief_base",
     "remesh",
     "score",
     "score_parts",
     "synth",
     "texture_features",
+    "transfer",
 ]
 
 
@@ -101,6 +105,36 @@ class Extraction:
 
 
 @dataclasses.dataclass(frozen=True)
+class ReliefBase:
+    """The surface under a segmented relief and the relief's heights (`reliefseg relief-base`)."""
+
+    relief: Mesh  # the faces whose three corners are relief
+    base: Mesh  # the same faces at the fitted base
+    filled: Mesh  # the input with the fit in place of the relief and the background near it
+    height: np.ndarray  # per relief vertex, its height above the base
+    height_map: np.ndarray  # float32 (rows, columns), rows top first, NaN outside the relief
+    pixel: float  # the height map's, model units
+    distortion: dict[str, float]  # of the flattening
+    texture_period: float
+    period_measured: bool
+    cutoff: float
+
+
+@dataclasses.dataclass(frozen=True)
+class Transfer:
+    """A height map's relief placed on another surface (`reliefseg transfer`)."""
+
+    mesh: Mesh  # the target, refined under the footprint and displaced
+    labels: np.ndarray  # int per vertex, 1 where the relief or its foot's blend moved it
+    height: np.ndarray  # per vertex, how far it moved along the target's normal
+    map_point: np.ndarray  # (n, 2) the map point (pixels) each vertex sampled; NaN beyond
+    anchor: list[float]
+    normal: list[float]
+    added_vertices: int
+    distortion: dict[str, float]
+
+
+@dataclasses.dataclass(frozen=True)
 class Level:
     """A level of the feature-sensitive remeshing (`reliefseg remesh`)."""
 
@@ -144,4 +178,6 @@ texture_features = _returning(Features)(_reliefseg.texture_features)
 classify = _returning(Classification)(_reliefseg.classify)
 extract = _returning(Extraction)(_reliefseg.extract)
 partition = _returning(Partition)(_reliefseg.partition)
+relief_base = _returning(ReliefBase)(_reliefseg.relief_base)
+transfer = _returning(Transfer)(_reliefseg.transfer)
 remesh = _returning(Level, many=True)(_reliefseg.remesh)

@@ -70,6 +70,28 @@ class Partition:
     fs_level_faces: list[int]
     seconds: float
 
+class ReliefBase:
+    relief: Mesh
+    base: Mesh
+    filled: Mesh
+    height: npt.NDArray[np.float64]
+    height_map: npt.NDArray[np.float32]
+    pixel: float
+    distortion: dict[str, float]
+    texture_period: float
+    period_measured: bool
+    cutoff: float
+
+class Transfer:
+    mesh: Mesh
+    labels: npt.NDArray[np.int32]
+    height: npt.NDArray[np.float64]
+    map_point: npt.NDArray[np.float64]
+    anchor: list[float]
+    normal: list[float]
+    added_vertices: int
+    distortion: dict[str, float]
+
 class Mesh:
     @staticmethod
     def from_arrays(
@@ -152,6 +174,28 @@ def partition(
     seed: int = 1,
     progress: Progress = None,
 ) -> Partition: ...
+def relief_base(
+    mesh: Mesh,
+    labels: npt.ArrayLike,
+    *,
+    texture_period: float = 0.0,
+    cutoff_periods: float = 4.0,
+    margin_periods: float = 0.25,
+    pixel: float = 0.0,
+) -> ReliefBase: ...
+def transfer(
+    height_map: npt.ArrayLike,
+    pixel: float,
+    target: Mesh,
+    at: Sequence[float],
+    *,
+    direction: Sequence[float] | None = None,
+    rotate: float = 0.0,
+    scale: float = 1.0,
+    height_scale: float = 1.0,
+    blend: float = 0.0,
+    sharp_angle: float = 40.0,
+) -> Transfer: ...
 def score_parts(
     mesh: Mesh, labels: npt.ArrayLike, truths: Sequence[npt.ArrayLike]
 ) -> dict[str, Any]: ...

@@ -133,3 +133,33 @@ def test_the_gil_is_released_while_the_library_runs(scene, mesh):
         spins += 1
     thread.join()
     assert spins > 100000
+
+
+def test_relief_base_and_transfer_give_the_clis_results(scene, mesh, tmp_path):
+    cli("relief-base", scene / "mesh.ply", "--labels", scene / "gt_labels.txt", "-o",
+        tmp_path / "base")
+    b = reliefseg.relief_base(mesh, read_labels(scene / "gt_labels.txt"))
+    np.testing.assert_allclose(b.height, np.load(tmp_path / "base" / "height.npy")[:, 0],
+                               atol=1e-5)
+    np.testing.assert_array_equal(np.isnan(b.height_map),
+                                  np.isnan(np.load(tmp_path / "base" / "heightmap.npy")))
+    assert b.period_measured and b.base.n_faces == b.relief.n_faces
+    # The bird onto a plane 200 mm square, from the library and from the CLI.
+    target_path = tmp_path / "plane.obj"
+    xs, ys = np.meshgrid(np.linspace(0, 200, 41), np.linspace(0, 200, 41))
+    vertices = np.c_[xs.ravel(), ys.ravel(), np.zeros(xs.size)]
+    quads = [(j * 41 + i, j * 41 + i + 1, (j + 1) * 41 + i + 1, (j + 1) * 41 + i)
+             for j in range(40) for i in range(40)]
+    faces = [f for a, b0, c, d in quads for f in ((a, b0, c), (a, c, d))]
+    target = reliefseg.Mesh.from_arrays(vertices, faces)
+    target.write(target_path)
+    t = reliefseg.transfer(b.height_map, b.pixel, target, [100, 100, 3], rotate=30)
+    cli("transfer", tmp_path / "base", "--onto", target_path, "--at", "100,100,3", "--rotate", "30",
+        "-o", tmp_path / "moved")
+    moved = reliefseg.read_mesh(tmp_path / "moved" / "mesh.ply")
+    assert t.mesh.n_vertices == moved.n_vertices
+    np.testing.assert_array_equal(t.labels, read_labels(tmp_path / "moved" / "labels.txt"))
+    # On the plane z = 0 every vertex stands at the height it was given.
+    np.testing.assert_allclose(t.mesh.vertices[:, 2], t.height, atol=1e-9)
+    with pytest.raises(ValueError, match="farther than 5%"):
+        reliefseg.transfer(b.height_map, b.pixel, target, [100, 100, 100])
