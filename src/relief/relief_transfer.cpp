@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -30,7 +31,7 @@ using Vec2 = Eigen::Vector2d;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// The most pixels the footprint (the relief and its blend) may cover: about as many vertices
 /// are added to the target.
-constexpr std::size_t kMaxFootprintPixels = 16'000'000;
+constexpr std::size_t kMaxFootprintPixels = 8'000'000;
 
 std::string point_text(const Vec3& p) {
   return fmt::format("({:.4g}, {:.4g}, {:.4g})", p.x(), p.y(), p.z());
@@ -154,22 +155,26 @@ std::optional<Patch> disc_patch(const SurfaceMesh& target, const SurfacePoint& a
   Patch patch{.mesh = relief_faces(target, inside)};
   const SurfaceMesh& mesh = patch.mesh.mesh;
   std::vector<Index> patch_vertex(target.n_vertices(), kInvalidIndex);
-  bool copies = false;
-  for (Vertex v : mesh.vertices()) {
-    Index& p = patch_vertex[patch.mesh.input_vertex[v.idx()]];
-    copies = copies || p != kInvalidIndex;
-    p = v.idx();
-  }
-  const auto [a, b, c] = target.face_vertices(anchor.face);
-  const Halfedge h =
-      mesh.find_halfedge(Vertex(patch_vertex[a.idx()]), Vertex(patch_vertex[b.idx()]));
+  for (Vertex v : mesh.vertices()) patch_vertex[patch.mesh.input_vertex[v.idx()]] = v.idx();
+  const auto corners = target.face_vertices(anchor.face);
+  const Index a = patch_vertex[corners[0].idx()], b = patch_vertex[corners[1].idx()];
+  if (a == kInvalidIndex || b == kInvalidIndex) return std::nullopt;
+  const Halfedge h = mesh.find_halfedge(Vertex(a), Vertex(b));
   if (!h.is_valid() || !mesh.face(h).is_valid()) return std::nullopt;
   patch.anchor_face = mesh.face(h);
-  (void)c;
   const Components pieces = connected_components(mesh);
   const Index piece = pieces.face_component[patch.anchor_face];
+  // A target vertex the reader split in two within the piece: the patch touches itself there.
+  std::vector<std::uint8_t> seen(target.n_vertices(), 0);
+  bool copies = false;
   std::size_t vertices = 0, edges = 0, loops = 0;
-  for (Vertex v : mesh.vertices()) vertices += pieces.vertex_component[v] == piece;
+  for (Vertex v : mesh.vertices()) {
+    if (pieces.vertex_component[v] != piece) continue;
+    ++vertices;
+    std::uint8_t& once = seen[patch.mesh.input_vertex[v.idx()]];
+    copies = copies || once;
+    once = 1;
+  }
   for (Edge e : mesh.edges()) {
     edges += pieces.vertex_component[mesh.to_vertex(mesh.halfedge(e, 0))] == piece;
   }
@@ -179,8 +184,7 @@ std::optional<Patch> disc_patch(const SurfaceMesh& target, const SurfacePoint& a
   for (Face f : mesh.faces()) {
     if (pieces.face_component[f] == piece) patch.faces.push_back(f);
   }
-  // A disc: Euler characteristic 1 and one border; a vertex the reader split in two means the
-  // patch touches itself there.
+  // A disc: Euler characteristic 1 and one border.
   if (copies || loops != 1 || vertices + patch.faces.size() != edges + 1) return std::nullopt;
   patch.chart.assign(mesh.n_vertices(), Vec2::Zero());
   patch.vertices = conformal_flattening(mesh, patch.faces, patch.chart);
@@ -252,6 +256,13 @@ class Transfer {
     const double blend = options_.blend > 0 ? options_.blend / step_ : 4.0;
     radius_ += 1 + blend;
     blended_ = blended_map(map_, blend, pad_);
+    for (int j = 0; j < blended_.height; ++j) {
+      for (int i = 0; i < blended_.width; ++i) {
+        if (blended_.values[std::size_t(j) * std::size_t(blended_.width) + std::size_t(i)] != 0) {
+          support_.extend(Vec2(i, j)).extend(Vec2(i + 1, j + 1));
+        }
+      }
+    }
     const std::size_t covered = std::size_t(std::count_if(
         blended_.values.begin(), blended_.values.end(), [](float h) { return h != 0; }));
     if (covered > kMaxFootprintPixels) {
@@ -322,9 +333,16 @@ class Transfer {
     if (x.norm() < 0.1) x = Vec3::UnitY() - normal_.y() * normal_;
     x.normalize();
     const Vec3 y = normal_.cross(x);
-    const auto [a, b, c] = mesh.face_vertices(patch_->anchor_face);
-    const Vec2 origin = anchor_.bary[0] * chart[a.idx()] + anchor_.bary[1] * chart[b.idx()] +
-                        anchor_.bary[2] * chart[c.idx()];
+    // The anchor's chart point: its barycentric coordinates are over the target face's corners.
+    Vec2 origin = Vec2::Zero();
+    const auto corners = target_.face_vertices(anchor_.face);
+    for (Vertex p : mesh.face_vertices(patch_->anchor_face)) {
+      for (int k = 0; k < 3; ++k) {
+        if (patch_->mesh.input_vertex[p.idx()] == corners[k].idx()) {
+          origin += anchor_.bary[k] * chart[p.idx()];
+        }
+      }
+    }
     // Rotation and scale from the patch around the anchor: its vertices within half the
     // footprint (at least two edges) and the faces between them.
     const double near = std::max(0.5 * footprint, 2 * edge);
@@ -370,6 +388,40 @@ class Transfer {
     const int steps = int(std::ceil((b - a).norm())) + 1;
     for (int k = 0; k <= steps; ++k) {
       if (blended_height(a + (b - a) * (double(k) / steps)) != 0) return true;
+    }
+    return false;
+  }
+
+  /// Whether the face of h (in the refined mesh) covers a pixel centre of the blended heights'
+  /// support: a face larger than the relief holds it without any of its edges crossing it.
+  bool covers(Halfedge h) const {
+    const EditableMesh& mesh = *mesh_;
+    if (mesh.is_boundary(h)) return false;
+    const std::array<Vec2, 3> q = {map_point_[mesh.from_vertex(h).idx()],
+                                   map_point_[mesh.to_vertex(h).idx()],
+                                   map_point_[mesh.to_vertex(mesh.next(h)).idx()]};
+    Eigen::AlignedBox2d box;
+    for (const Vec2& p : q) {
+      if (!p.allFinite()) return false;
+      box.extend(p);
+    }
+    box = box.intersection(support_);
+    if (box.isEmpty()) return false;
+    const double det =
+        (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
+    if (det == 0) return false;
+    for (int j = int(std::floor(box.min().y() - 0.5)); j <= int(std::ceil(box.max().y())); ++j) {
+      for (int i = int(std::floor(box.min().x() - 0.5)); i <= int(std::ceil(box.max().x())); ++i) {
+        if (i < 0 || j < 0 || i >= blended_.width || j >= blended_.height ||
+            blended_.values[std::size_t(j) * std::size_t(blended_.width) + std::size_t(i)] == 0)
+          continue;
+        const Vec2 p(i + 0.5, j + 0.5);
+        const double l1 =
+            ((p - q[0]).x() * (q[2] - q[0]).y() - (p - q[0]).y() * (q[2] - q[0]).x()) / det;
+        const double l2 =
+            ((q[1] - q[0]).x() * (p - q[0]).y() - (q[1] - q[0]).y() * (p - q[0]).x()) / det;
+        if (l1 >= 0 && l2 >= 0 && l1 + l2 <= 1) return true;
+      }
     }
     return false;
   }
@@ -475,7 +527,8 @@ class Transfer {
       const Halfedge h = mesh.halfedge(e, 0);
       const Vertex a = mesh.from_vertex(h), b = mesh.to_vertex(h);
       const double length = (mesh.position(a) - mesh.position(b)).norm();
-      if (length > limit && touches(map_point_[a.idx()], map_point_[b.idx()])) {
+      if (length > limit && (touches(map_point_[a.idx()], map_point_[b.idx()]) ||
+                             covers(mesh.halfedge(e, 0)) || covers(mesh.halfedge(e, 1)))) {
         queue_.emplace(length, e.idx());
       }
     };
@@ -582,7 +635,8 @@ class Transfer {
   double step_ = 0;             ///< a pixel on the target, model units
   HeightMap blended_;
   int pad_ = 0;
-  VertexData<Vec3> normals_;  ///< outward, per target vertex (then per refined one)
+  Eigen::AlignedBox2d support_;  ///< of the blended heights' non-zero pixels
+  VertexData<Vec3> normals_;     ///< outward, per target vertex (then per refined one)
   SurfacePoint anchor_;
   Vec3 anchor_position_ = Vec3::Zero(), normal_ = Vec3::Zero();
   bool mirrored_ = false;  ///< the faces' normals point inwards

@@ -127,6 +127,20 @@ TEST(ReliefTransfer, OnAPlaneTheHeightsAreTheMapsAndTheFootprintTurnsAndScales) 
   EXPECT_NEAR(scaled_top, 0.5 * top, 0.02 * top);
 }
 
+TEST(ReliefTransfer, AFaceLargerThanTheReliefIsRefinedUnderIt) {
+  // A plane of two triangles (a CAD model's): no edge crosses the relief, its faces cover it.
+  const Bird& b = bird();
+  const SurfaceMesh square = make_plane({.nx = 1, .ny = 1, .width = 200, .height = 200});
+  const ReliefTransfer t = transfer_relief(square, b.map, {.at = Vec3(100, 100, 0)});
+  EXPECT_GT(t.added_vertices, 5000u);
+  double top = 0;
+  for (float h : b.map.values) top = std::isnan(h) ? top : std::max(top, double(h));
+  double highest = 0;
+  for (Vertex v : t.mesh.vertices()) highest = std::max(highest, t.mesh.position(v).z());
+  EXPECT_NEAR(highest, top, 0.05 * top);
+  EXPECT_EQ(bad_faces(t.mesh, [](const Vec3&) { return Vec3::UnitZ(); }), 0u);
+}
+
 TEST(ReliefTransfer, RoundTripOntoACylinderKeepsTheHeights) {
   // The round trip: the bird (its scene a plane) onto cylinders, then relief-base's
   // fit on the result against the heights the transfer gave. Measured 2026-12-24, RMS in h:
