@@ -115,7 +115,7 @@ void register_transfer(CLI::App& app, const GlobalOptions& global) {
       "Places a relief's height map (relief-base's output folder) on another surface: the target "
       "refined under the footprint to the map's pixel and displaced along its normals by the "
       "heights, blended at the foot; mesh.ply (the whole target with the relief), labels.txt "
-      "(1 under the relief), report.json");
+      "(1 where the relief or its blend moved a vertex), report.json");
   command->add_option("HEIGHTMAP_DIR", c->maps, "relief-base's output folder")->required();
   command->add_option("--onto", c->target, "the target mesh")->required();
   command
