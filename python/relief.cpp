@@ -268,6 +268,7 @@ py::dict relief_base(const Mesh& mesh,
   d["texture_period"] = r.base.texture_period;
   d["period_measured"] = r.base.period_measured;
   d["cutoff"] = r.base.cutoff;
+  d["problems"] = r.base.problems;
   return d;
 }
 
@@ -363,7 +364,7 @@ edge length.
 Returns a reliefseg.ReliefBase: relief (Mesh: the faces with three relief corners), base (Mesh:
 the same faces at the base), filled (Mesh: the input with the fit in place), height (per relief
 vertex), height_map (float32 rows top first, NaN outside the relief), pixel, distortion,
-texture_period, period_measured, cutoff.)");
+texture_period, period_measured, cutoff, problems (what the fit cannot vouch for).)");
   m.def("transfer", &transfer, py::arg("height_map"), py::arg("pixel"), py::arg("target"),
         py::arg("at"), py::kw_only(), py::arg("direction") = py::none(), py::arg("rotate") = 0.0,
         py::arg("scale") = 1.0, py::arg("height_scale") = 1.0, py::arg("blend") = 0.0,

@@ -156,7 +156,9 @@ nlohmann::json write_relief_base(const std::filesystem::path& dir, const Surface
   double mean = 0;
   for (double h : under.height) mean += h;
   mean /= double(under.height.size());
+  for (const std::string& problem : base.problems) spdlog::warn("{}", problem);
   return {{"texture_period", {{"value", base.texture_period}, {"measured", base.period_measured}}},
+          {"problems", base.problems},
           {"cutoff", base.cutoff},
           {"parameters",
            {{"cutoff_periods", options.cutoff_periods},

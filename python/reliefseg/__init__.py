@@ -118,6 +118,7 @@ class ReliefBase:
     texture_period: float
     period_measured: bool
     cutoff: float
+    problems: list[str]  # what the fit cannot vouch for (an uncertain period)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -81,6 +81,7 @@ class ReliefBase:
     texture_period: float
     period_measured: bool
     cutoff: float
+    problems: list[str]
 
 class Transfer:
     mesh: Mesh

@@ -297,7 +297,20 @@ ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::ui
   ReliefBase out;
   out.texture_period = options.texture_period;
   if (out.texture_period == 0) {
-    out.texture_period = estimate_texture_period(mesh, background_discs(mesh, labels)).period;
+    const TexturePeriod measured = estimate_texture_period(mesh, background_discs(mesh, labels));
+    out.texture_period = measured.period;
+    // The structure function's maximum needs pairs of vertices well beyond its lag: a lag over
+    // a third of the discs' diameter rests on their few farthest pairs (on the catalogue at
+    // 8k-60k vertices every reading with a lag over 0.42 of it was 2-4 times the true period,
+    // every right one under 0.25).
+    if (measured.period > 0 && measured.lag > measured.spot_diameter / 3) {
+      out.problems.push_back(fmt::format(
+          "relief base: the texture period read on the background, {:.3g}, is uncertain: its lag "
+          "is over a third of the {:.3g} across the discs it was measured on (too few pairs of "
+          "vertices reach it; a texture under about 4 edges a period, or none); give the period "
+          "(--texture-period)",
+          measured.period, measured.spot_diameter));
+    }
     out.period_measured = true;
     if (!(out.texture_period > 0)) {
       throw InvalidInput(

@@ -75,7 +75,18 @@ TEST(ReliefBase, MeasuresARegularTexturesPeriodOnTheBackground) {
     EXPECT_TRUE(base.period_measured);
     EXPECT_NEAR(base.texture_period, spec.texture_period, 0.25 * spec.texture_period) << name;
     EXPECT_LT(errors_against_truth(spec, options, scene, base).base_rms, 0.03) << name;
+    EXPECT_TRUE(base.problems.empty()) << name << ": " << base.problems.front();
   }
+  // At 8k vertices (3.6 edges a period) the dimples read 10.7 mm: the reading says it is
+  // uncertain. A given period is not questioned.
+  const SceneSpec& bird = find_scene("bird-dimples");
+  const ReliefScene coarse = make_scene(bird, {.vertices = 8000});
+  const ReliefBase guessed = estimate_relief_base(coarse.mesh, coarse.labels);
+  EXPECT_GT(guessed.texture_period, 2 * bird.texture_period);
+  ASSERT_EQ(guessed.problems.size(), 1u);
+  EXPECT_NE(guessed.problems[0].find("uncertain"), std::string::npos);
+  EXPECT_TRUE(
+      estimate_relief_base(coarse.mesh, coarse.labels, {.texture_period = 4}).problems.empty());
 }
 
 TEST(ReliefBase, HoldsWithExtractsOwnLabels) {
