@@ -35,13 +35,13 @@ struct ReliefBase {
   VertexData<Vec3> base;
   VertexData<double> height;  ///< signed distance above the base along its normal; 0 beyond reach
   double texture_period = 0;  ///< model units
-  bool period_measured = false;  ///< measured on the background, not given
-  /// What the fit's own checks cannot vouch for (a period measured from too few pairs), one
-  /// sentence each; empty when nothing is in doubt.
-  std::vector<std::string> problems;
+  bool period_measured = false;   ///< measured on the background, not given
   double cutoff = 0;              ///< the fit's cutoff wavelength, model units
   std::size_t data_vertices = 0;  ///< background vertices the fit follows (beyond the margin)
   double background_rms = 0;      ///< RMS height of those vertices: the texture the fit removed
+  /// What the fit's own checks cannot vouch for (a period measured from too few pairs), one
+  /// sentence each; empty when nothing is in doubt.
+  std::vector<std::string> problems;
   double seconds = 0;
 };
 
