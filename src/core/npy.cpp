@@ -84,9 +84,9 @@ Eigen::MatrixXd read_npy(const std::filesystem::path& path) {
   }
   const std::size_t rows = dims[0], cols = dims.size() == 2 ? dims[1] : 1;
   const std::size_t width = descr[3] == "4" ? 4 : 8;
-  if (bytes.size() - preamble - length != rows * cols * width) {
-    throw fault(
-        fmt::format("{} bytes of data for shape ({})", bytes.size() - preamble - length, list));
+  const std::size_t data_bytes = bytes.size() - preamble - length;
+  if ((cols != 0 && rows > data_bytes / width / cols) || data_bytes != rows * cols * width) {
+    throw fault(fmt::format("{} bytes of data for shape ({})", data_bytes, list));
   }
   Eigen::MatrixXd out(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
   const char* data = bytes.data() + preamble + length;

@@ -80,6 +80,8 @@ TEST(Npy, RefusesWhatItCannotRead) {
     return bytes + header + std::string(data, '\0');
   };
   refused(file("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 2), }", 12), "12 bytes");
+  refused(file("{'descr': '<f8', 'fortran_order': False, 'shape': (2147483648, 2147483648), }", 0),
+          "0 bytes");  // the product of the sizes does not wrap round to the data's
   refused(file("{'descr': '<i4', 'fortran_order': False, 'shape': (1,), }", 4), "type");
   refused(file("{'descr': '<f4', 'fortran_order': True, 'shape': (1,), }", 4), "Fortran");
   refused(file("{'descr': '<f4', 'fortran_order': False, 'shape': (1, 1, 1), }", 4), "shape");
