@@ -204,6 +204,35 @@ Eigen::Matrix2d rotation_between(const std::vector<Vec2>& from, const std::vecto
   return svd.matrixV() * flip * svd.matrixU().transpose();
 }
 
+/// Twice the signed area of the map triangle q.
+double twice_area(const std::array<Vec2, 3>& q) {
+  return (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
+}
+
+/// Calls visit(i, j) for each pixel (i, j) of a `width` x `height` grid inside `clip` whose
+/// centre lies in the map triangle q (to 1e-9 of its barycentric coordinates), until visit
+/// returns true; returns whether it did. A degenerate triangle holds no pixel.
+template <typename Visit>
+bool visit_pixels(const std::array<Vec2, 3>& q, Eigen::AlignedBox2d clip, int width, int height,
+                  Visit&& visit) {
+  const double det = twice_area(q);
+  if (det == 0) return false;
+  Eigen::AlignedBox2d box;
+  for (const Vec2& p : q) box.extend(p);
+  box = box.intersection(clip);
+  if (box.isEmpty()) return false;
+  const int j1 = std::min(height - 1, int(std::ceil(box.max().y())));
+  const int i1 = std::min(width - 1, int(std::ceil(box.max().x())));
+  for (int j = std::max(0, int(std::floor(box.min().y() - 0.5))); j <= j1; ++j) {
+    for (int i = std::max(0, int(std::floor(box.min().x() - 0.5))); i <= i1; ++i) {
+      const Vec2 p(i + 0.5, j + 0.5);
+      const double l1 = twice_area({q[0], p, q[2]}) / det, l2 = twice_area({q[0], q[1], p}) / det;
+      if (l1 >= -1e-9 && l2 >= -1e-9 && 1 - l1 - l2 >= -1e-9 && visit(i, j)) return true;
+    }
+  }
+  return false;
+}
+
 class Transfer {
  public:
   Transfer(const SurfaceMesh& target, const HeightMap& map, const ReliefTransferOptions& options)
@@ -400,30 +429,12 @@ class Transfer {
     const std::array<Vec2, 3> q = {map_point_[mesh.from_vertex(h).idx()],
                                    map_point_[mesh.to_vertex(h).idx()],
                                    map_point_[mesh.to_vertex(mesh.next(h)).idx()]};
-    Eigen::AlignedBox2d box;
     for (const Vec2& p : q) {
       if (!p.allFinite()) return false;
-      box.extend(p);
     }
-    box = box.intersection(support_);
-    if (box.isEmpty()) return false;
-    const double det =
-        (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
-    if (det == 0) return false;
-    for (int j = int(std::floor(box.min().y() - 0.5)); j <= int(std::ceil(box.max().y())); ++j) {
-      for (int i = int(std::floor(box.min().x() - 0.5)); i <= int(std::ceil(box.max().x())); ++i) {
-        if (i < 0 || j < 0 || i >= blended_.width || j >= blended_.height ||
-            blended_.values[std::size_t(j) * std::size_t(blended_.width) + std::size_t(i)] == 0)
-          continue;
-        const Vec2 p(i + 0.5, j + 0.5);
-        const double l1 =
-            ((p - q[0]).x() * (q[2] - q[0]).y() - (p - q[0]).y() * (q[2] - q[0]).x()) / det;
-        const double l2 =
-            ((q[1] - q[0]).x() * (p - q[0]).y() - (q[1] - q[0]).y() * (p - q[0]).x()) / det;
-        if (l1 >= 0 && l2 >= 0 && l1 + l2 <= 1) return true;
-      }
-    }
-    return false;
+    return visit_pixels(q, support_, blended_.width, blended_.height, [&](int i, int j) {
+      return blended_.values[std::size_t(j) * std::size_t(blended_.width) + std::size_t(i)] != 0;
+    });
   }
 
   /// The relief lies on the patch (its pixels inside the patch's chart) and crosses no sharp
@@ -437,8 +448,7 @@ class Transfer {
       for (int k = 0; k < 3; ++k) q[k] = map_point_[patch_->mesh.input_vertex[corners[k].idx()]];
       // The map's y runs down: a triangle counterclockwise seen from outside is clockwise here
       // (its corners run the other way round where the faces face inwards).
-      const double det =
-          (q[1] - q[0]).x() * (q[2] - q[0]).y() - (q[1] - q[0]).y() * (q[2] - q[0]).x();
+      const double det = twice_area(q);
       if (det == 0) continue;  // a degenerate face of the target
       if (mirrored_ ? det < 0 : det > 0) {
         if (touches(q[0], q[1]) || touches(q[1], q[2]) || touches(q[2], q[0])) {
@@ -449,21 +459,11 @@ class Transfer {
         }
         continue;
       }
-      Eigen::AlignedBox2d box;
-      for (const Vec2& p : q) box.extend(p);
-      for (int j = std::max(0, int(std::floor(box.min().y() - 0.5)));
-           j <= std::min(blended_.height - 1, int(std::ceil(box.max().y()))); ++j) {
-        for (int i = std::max(0, int(std::floor(box.min().x() - 0.5)));
-             i <= std::min(blended_.width - 1, int(std::ceil(box.max().x()))); ++i) {
-          const Vec2 p(i + 0.5, j + 0.5);
-          const double l1 =
-              ((p - q[0]).x() * (q[2] - q[0]).y() - (p - q[0]).y() * (q[2] - q[0]).x()) / det;
-          const double l2 =
-              ((q[1] - q[0]).x() * (p - q[0]).y() - (q[1] - q[0]).y() * (p - q[0]).x()) / det;
-          if (l1 >= -1e-9 && l2 >= -1e-9 && 1 - l1 - l2 >= -1e-9)
-            covered[std::size_t(j) * std::size_t(blended_.width) + std::size_t(i)] = 1;
-        }
-      }
+      visit_pixels(q, Eigen::AlignedBox2d(Vec2::Zero(), Vec2(blended_.width, blended_.height)),
+                   blended_.width, blended_.height, [&](int i, int j) {
+                     covered[std::size_t(j) * std::size_t(blended_.width) + std::size_t(i)] = 1;
+                     return false;
+                   });
     }
     for (int j = 0; j < map_.height; ++j) {
       for (int i = 0; i < map_.width; ++i) {
