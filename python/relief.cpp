@@ -214,15 +214,6 @@ py::dict extract(const Mesh& mesh, const py::object& contours, const py::object&
   return d;
 }
 
-py::dict distortion_dict(const FlatteningDistortion& d) {
-  py::dict out;
-  out["area_p5"] = d.area_p5;
-  out["area_p95"] = d.area_p95;
-  out["conformal_mean"] = d.conformal_mean;
-  out["conformal_max"] = d.conformal_max;
-  return out;
-}
-
 py::dict relief_base(const Mesh& mesh,
                      const py::array_t<int, py::array::c_style | py::array::forcecast>& labels,
                      double texture_period, double cutoff_periods, double margin_periods,
@@ -264,7 +255,7 @@ py::dict relief_base(const Mesh& mesh,
   d["height"] = to_numpy(std::move(r.under.height));
   d["height_map"] = to_numpy(std::move(r.map.values), {r.map.height, r.map.width});
   d["pixel"] = r.map.pixel;
-  d["distortion"] = distortion_dict(r.map.distortion);
+  d["distortion"] = to_python(cli::distortion_json(r.map.distortion));
   d["texture_period"] = r.base.texture_period;
   d["period_measured"] = r.base.period_measured;
   d["cutoff"] = r.base.cutoff;
@@ -305,7 +296,7 @@ py::dict transfer(const py::array_t<double, py::array::c_style | py::array::forc
   d["anchor"] = std::vector<double>{t.anchor.x(), t.anchor.y(), t.anchor.z()};
   d["normal"] = std::vector<double>{t.normal.x(), t.normal.y(), t.normal.z()};
   d["added_vertices"] = t.added_vertices;
-  d["distortion"] = distortion_dict(t.distortion);
+  d["distortion"] = to_python(cli::distortion_json(t.distortion));
   return d;
 }
 

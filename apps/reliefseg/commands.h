@@ -71,9 +71,6 @@ struct ExtractCommand {
 CommandResult extract_mesh(StartTime start, const BuiltMesh& built, const ExtractCommand& c,
                            const StageCallback& stage);
 
-/// A flattening's distortion as heightmap.json and transfer's report.json write it.
-nlohmann::json distortion_json(const FlatteningDistortion& d);
-
 /// Whether `name` is one of write_relief_base's files.
 bool is_relief_base_output(const std::string& name);
 

@@ -15,6 +15,7 @@
 #include "reliefseg/core/npy.h"
 #include "reliefseg/core/png.h"
 #include "reliefseg/relief/height_map.h"
+#include "reports.h"
 
 namespace reliefseg::cli {
 
@@ -121,13 +122,6 @@ void run(const ReliefBaseCommand& c, const GlobalOptions& global) {
 }
 
 }  // namespace
-
-nlohmann::json distortion_json(const FlatteningDistortion& d) {
-  return {{"area_p5", d.area_p5},
-          {"area_p95", d.area_p95},
-          {"conformal_mean", d.conformal_mean},
-          {"conformal_max", d.conformal_max}};
-}
 
 bool is_relief_base_output(const std::string& name) {
   return name == "base.ply" || name == "filled.ply" || name == "height.npy" ||

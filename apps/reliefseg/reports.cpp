@@ -269,5 +269,12 @@ std::vector<Rgb> relief_colours(std::span<const int> labels) {
   return colours;
 }
 
+nlohmann::json distortion_json(const FlatteningDistortion& d) {
+  return {{"area_p5", d.area_p5},
+          {"area_p95", d.area_p95},
+          {"conformal_mean", d.conformal_mean},
+          {"conformal_max", d.conformal_max}};
+}
+
 }  // namespace cli
 }  // namespace reliefseg

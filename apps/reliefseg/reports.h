@@ -12,6 +12,7 @@
 #include "reliefseg/eval/boundary_distance.h"
 #include "reliefseg/eval/label_scores.h"
 #include "reliefseg/eval/part_scores.h"
+#include "reliefseg/relief/conformal_flattening.h"
 #include "reliefseg/relief/relief_extraction.h"
 #include "reliefseg/scan/scan_proxy.h"
 #include "reliefseg/snake/snake_evolution.h"
@@ -54,6 +55,9 @@ nlohmann::json extraction_json(const ReliefExtraction& x, const ExtractionOption
 /// report.json's and classification.json's `proxy`: the texture period measured, the edge lengths,
 /// the proxy's size or why none was made, the seconds of remeshing and of carrying the result back.
 nlohmann::json proxy_json(const ProxyUse& proxy);
+
+/// A flattening's distortion as heightmap.json and transfer's report.json write it.
+nlohmann::json distortion_json(const FlatteningDistortion& d);
 
 /// Relief labels scored against the truth as `score --json` prints them: kappa, iou, accuracy,
 /// confusion.

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli.h"
-#include "commands.h"
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/core/npy.h"
+#include "reports.h"
 
 namespace reliefseg::cli {
 
