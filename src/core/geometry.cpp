@@ -83,10 +83,7 @@ VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighti
 
 EdgeData<double> edge_lengths(const SurfaceMesh& mesh) {
   EdgeData<double> lengths(mesh);
-  for (Edge e : mesh.edges()) {
-    const Halfedge h = mesh.halfedge(e, 0);
-    lengths[e] = (mesh.position(mesh.to_vertex(h)) - mesh.position(mesh.from_vertex(h))).norm();
-  }
+  for (Edge e : mesh.edges()) lengths[e] = edge_length(mesh, e);
   return lengths;
 }
 
@@ -105,9 +102,8 @@ void check_edge_lengths(const SurfaceMesh& mesh, const EdgeData<double>& lengths
 
 double mean_edge_length(const SurfaceMesh& mesh) {
   if (mesh.n_edges() == 0) return 0;
-  const EdgeData<double> lengths = edge_lengths(mesh);
   double sum = 0;
-  for (double l : lengths.raw()) sum += l;
+  for (Edge e : mesh.edges()) sum += edge_length(mesh, e);
   return sum / double(mesh.n_edges());
 }
 
@@ -116,12 +112,11 @@ double mean_edge_length(const SurfaceMesh& mesh, std::span<const Vertex> near) {
   const Components parts = connected_components(mesh);
   std::vector<char> kept(parts.count, 0);
   for (Vertex v : near) kept[parts.vertex_component[v]] = 1;
-  const EdgeData<double> lengths = edge_lengths(mesh);
   double sum = 0;
   std::size_t count = 0;
   for (Edge e : mesh.edges()) {  // in edge order, as above: the same sum when all are kept
     if (!kept[parts.vertex_component[mesh.from_vertex(mesh.halfedge(e, 0))]]) continue;
-    sum += lengths[e];
+    sum += edge_length(mesh, e);
     ++count;
   }
   return count > 0 ? sum / double(count) : 0;

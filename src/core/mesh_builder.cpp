@@ -15,8 +15,10 @@ namespace detail {
 
 /// Fills a SurfaceMesh's arrays; the only code that touches them directly.
 struct MeshAssembler {
+  /// `scratch`: any array, whose memory holds the halfedge ids of the corners (fresh memory
+  /// costs its page faults: 240 MB at 10M vertices).
   static SurfaceMesh assemble(VertexData<Vec3> positions, const std::vector<Index>& corner_vertex,
-                              const std::vector<Index>& glued);
+                              const std::vector<Index>& glued, std::vector<Index> scratch);
 };
 
 }  // namespace detail
@@ -83,30 +85,38 @@ void check_face(std::span<const Index> face, std::size_t f, std::size_t n_points
 }
 
 /// Fan triangulation into corners: corner 3t+i is vertex i of triangle t. Fills the map from
-/// triangles to input faces.
-std::vector<Index> triangulate(const PolygonSoup& soup, const BuildOptions& options,
+/// triangles to input faces. A soup of triangles only gives its own index array (moved, not
+/// copied: 240 MB at 10M vertices).
+std::vector<Index> triangulate(PolygonSoup& soup, const BuildOptions& options,
                                std::vector<Index>& input_face, MeshReport& report) {
   const std::size_t n_faces = soup.n_faces();
   std::size_t n_triangles = 0;
+  bool triangles = true;
   for (std::size_t f = 0; f < n_faces; ++f) {
     const std::size_t size = soup.face_offsets[f + 1] - soup.face_offsets[f];
     n_triangles += size > 2 ? size - 2 : 0;
+    triangles = triangles && size == 3;
   }
   std::vector<Index> corners, scratch;
-  detail::assign_huge(corners, 3 * n_triangles, Index(0));
   detail::assign_huge(input_face, n_triangles, Index(0));
+  if (!triangles) detail::assign_huge(corners, 3 * n_triangles, Index(0));
   std::size_t t = 0;
   for (std::size_t f = 0; f < n_faces; ++f) {
     const auto face = soup.face(f);
     check_face(face, f, soup.points.size(), options, scratch);
     if (face.size() > 3) ++report.triangulated_polygons;
     for (std::size_t k = 1; k + 1 < face.size(); ++k, ++t) {
-      corners[3 * t] = face[0];
-      corners[3 * t + 1] = face[k];
-      corners[3 * t + 2] = face[k + 1];
+      if (!triangles) {
+        corners[3 * t] = face[0];
+        corners[3 * t + 1] = face[k];
+        corners[3 * t + 2] = face[k + 1];
+      }
       input_face[t] = Index(f);
     }
   }
+  if (triangles) corners = std::move(soup.indices);
+  soup.indices = {};
+  soup.face_offsets = {};
   return corners;
 }
 
@@ -290,12 +300,13 @@ void split_fans(std::vector<Index>& corner_vertex, const CornersByVertex& out,
 
 SurfaceMesh detail::MeshAssembler::assemble(VertexData<Vec3> positions,
                                             const std::vector<Index>& corner_vertex,
-                                            const std::vector<Index>& glued) {
+                                            const std::vector<Index>& glued,
+                                            std::vector<Index> scratch) {
   const Index n_corners = Index(corner_vertex.size());
   SurfaceMesh mesh;
   // Halfedge ids: every corner gets one; a glued pair shares an edge, an unglued corner's edge
   // gets a boundary twin.
-  std::vector<Index> hid;
+  std::vector<Index> hid = std::move(scratch);
   detail::assign_huge(hid, n_corners, kInvalidIndex);
   Index n_halfedges = 0;
   for (Index c = 0; c < n_corners; ++c) {
@@ -360,13 +371,15 @@ BuiltMesh build_mesh(PolygonSoup soup, const BuildOptions& options) {
   positions.raw() = std::move(soup.points);
   result.input_vertex.resize(n_points);
   std::iota(result.input_vertex.begin(), result.input_vertex.end(), 0);
-  std::vector<Index> glued;
+  std::vector<Index> glued, scratch;
   {
-    const CornersByVertex out(n_points, corner_vertex);
+    CornersByVertex out(n_points, corner_vertex);
     glued = glue_edges(corner_vertex, out, options, report);
     split_fans(corner_vertex, out, glued, options, positions, result.input_vertex, report);
+    scratch = std::move(out.corners);
   }
-  result.mesh = detail::MeshAssembler::assemble(std::move(positions), corner_vertex, glued);
+  result.mesh = detail::MeshAssembler::assemble(std::move(positions), corner_vertex, glued,
+                                                std::move(scratch));
   return result;
 }
 

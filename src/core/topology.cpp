@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <numeric>
+
 #include "reliefseg/core/errors.h"
 
 namespace reliefseg {
@@ -25,29 +27,29 @@ std::vector<std::vector<Halfedge>> boundary_loops(const SurfaceMesh& mesh) {
 
 namespace {
 
-/// Gives every element its region's id, regions being elements joined through
-/// `neighbours(element, visit)` with equal labels, numbered in the order of their first
-/// element; returns how many there are.
-template <class Element, class Elements, class Neighbours>
-Index fill_regions(const Elements& elements, std::span<const int> labels,
-                   ElementData<Element, Index>& region, Neighbours neighbours) {
+/// Numbers the regions of elements 0 .. n-1 that `pairs(join)` joins (join(a, b) for each pair
+/// of neighbours to be in one region) in the order of their first element: a union-find whose
+/// roots are their set's lowest element, so every parent is lower than its child and one pass
+/// in element order turns the parents into region ids. The callers sweep the edges in order, in
+/// memory order, where a flood fill over the halfedges jumped about the mesh (on a 10M-vertex
+/// scan that fill was a fifth of `info`'s time).
+template <class Element, class Pairs>
+Index fill_regions(ElementData<Element, Index>& region, Pairs pairs) {
+  std::vector<Index>& parent = region.raw();
+  std::iota(parent.begin(), parent.end(), Index(0));
+  const auto find = [&](Index x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  pairs([&](Index a, Index b) {
+    a = find(a);
+    b = find(b);
+    if (a < b) parent[b] = a;
+    if (b < a) parent[a] = b;
+  });
   Index count = 0;
-  std::vector<Element> stack;
-  for (Element seed : elements) {
-    if (region[seed] != kInvalidIndex) continue;
-    const Index id = count++;
-    region[seed] = id;
-    stack.push_back(seed);
-    while (!stack.empty()) {
-      const Element e = stack.back();
-      stack.pop_back();
-      neighbours(e, [&](Element n) {
-        if (!n.is_valid() || region[n] != kInvalidIndex || labels[n.idx()] != labels[e.idx()])
-          return;
-        region[n] = id;
-        stack.push_back(n);
-      });
-    }
+  for (Index x = 0; x < Index(parent.size()); ++x) {
+    parent[x] = parent[x] == x ? count++ : parent[parent[x]];
   }
   return count;
 }
@@ -63,27 +65,37 @@ void check_label_count(std::size_t labels, std::size_t elements, const char* wha
 Regions label_regions(const SurfaceMesh& mesh, std::span<const int> labels) {
   check_label_count(labels.size(), mesh.n_vertices(), "vertices");
   Regions result{.vertex_region = VertexData<Index>(mesh, kInvalidIndex)};
-  result.count =
-      fill_regions(mesh.vertices(), labels, result.vertex_region, [&](Vertex v, auto visit) {
-        for (Halfedge h : mesh.outgoing_halfedges(v)) visit(mesh.to_vertex(h));
-      });
+  result.count = fill_regions(result.vertex_region, [&](auto join) {
+    for (Edge e : mesh.edges()) {
+      const Index a = mesh.to_vertex(mesh.halfedge(e, 0)).idx();
+      const Index b = mesh.to_vertex(mesh.halfedge(e, 1)).idx();
+      if (labels[a] == labels[b]) join(a, b);
+    }
+  });
   return result;
 }
 
 FaceRegions label_face_regions(const SurfaceMesh& mesh, std::span<const int> labels) {
   check_label_count(labels.size(), mesh.n_faces(), "faces");
   FaceRegions result{.face_region = FaceData<Index>(mesh, kInvalidIndex)};
-  result.count = fill_regions(mesh.faces(), labels, result.face_region, [&](Face f, auto visit) {
-    for (Face g : mesh.face_neighbours(f)) visit(g);
+  result.count = fill_regions(result.face_region, [&](auto join) {
+    for (Edge e : mesh.edges()) {
+      const Face f = mesh.face(mesh.halfedge(e, 0)), g = mesh.face(mesh.halfedge(e, 1));
+      if (f.is_valid() && g.is_valid() && labels[f.idx()] == labels[g.idx()])
+        join(f.idx(), g.idx());
+    }
   });
   return result;
 }
 
 Components connected_components(const SurfaceMesh& mesh) {
-  Regions regions = label_regions(mesh, std::vector<int>(mesh.n_vertices(), 0));
-  Components result{.vertex_component = std::move(regions.vertex_region),
-                    .face_component = FaceData<Index>(mesh, kInvalidIndex),
-                    .count = regions.count};
+  Components result{.vertex_component = VertexData<Index>(mesh, kInvalidIndex),
+                    .face_component = FaceData<Index>(mesh, kInvalidIndex)};
+  result.count = fill_regions(result.vertex_component, [&](auto join) {
+    for (Edge e : mesh.edges()) {
+      join(mesh.to_vertex(mesh.halfedge(e, 0)).idx(), mesh.to_vertex(mesh.halfedge(e, 1)).idx());
+    }
+  });
   for (Face f : mesh.faces()) {
     result.face_component[f] = result.vertex_component[mesh.to_vertex(mesh.halfedge(f))];
   }

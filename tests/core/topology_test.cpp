@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/synth/primitives.h"
@@ -53,6 +55,37 @@ TEST(Topology, LabelRegionsSplitAtLabelChanges) {
               labels[a.idx()] == labels[b.idx()]);
   }
   EXPECT_THROW(label_regions(plane, std::vector<int>{0}), InvalidInput);
+}
+
+TEST(Topology, LabelRegionsOfRandomLabelsAreTheirFloodFillsInVertexOrder) {
+  // Random labels on a grid make regions of every shape (spirals, trees, single vertices):
+  // each must be what a flood fill from its first vertex reaches, numbered in that order.
+  const SurfaceMesh plane = make_plane({.nx = 40, .ny = 40});
+  std::mt19937 random(3);
+  std::vector<int> labels;
+  for (std::size_t i = 0; i < plane.n_vertices(); ++i) labels.push_back(int(random() % 2));
+  const Regions regions = label_regions(plane, labels);
+  VertexData<Index> expected(plane, kInvalidIndex);
+  Index count = 0;
+  for (Vertex seed : plane.vertices()) {
+    if (expected[seed] != kInvalidIndex) continue;
+    std::vector<Vertex> stack{seed};
+    expected[seed] = count;
+    while (!stack.empty()) {
+      const Vertex v = stack.back();
+      stack.pop_back();
+      for (Halfedge h : plane.outgoing_halfedges(v)) {
+        const Vertex w = plane.to_vertex(h);
+        if (expected[w] != kInvalidIndex || labels[w.idx()] != labels[v.idx()]) continue;
+        expected[w] = count;
+        stack.push_back(w);
+      }
+    }
+    ++count;
+  }
+  EXPECT_GT(count, 100u);
+  EXPECT_EQ(regions.count, count);
+  EXPECT_EQ(regions.vertex_region.raw(), expected.raw());
 }
 
 TEST(Topology, FaceRegionsSplitAtLabelChangesAndFollowTheFaceOrder) {

@@ -29,6 +29,12 @@ enum class NormalWeighting {
 VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh,
                                 NormalWeighting weighting = NormalWeighting::Angle);
 
+/// Euclidean length of an edge.
+inline double edge_length(const SurfaceMesh& mesh, Edge e) {
+  return (mesh.position(mesh.to_vertex(mesh.halfedge(e, 0))) -
+          mesh.position(mesh.to_vertex(mesh.halfedge(e, 1))))
+      .norm();
+}
 /// Euclidean length of every edge.
 EdgeData<double> edge_lengths(const SurfaceMesh& mesh);
 /// Checks caller-given edge lengths: one per edge, finite and non-negative.
