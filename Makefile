@@ -42,7 +42,8 @@ fuzz: setup
 	@scripts/fuzz build/fuzz $(FUZZ_SECONDS)
 
 # Benchmarks, then CGAL's isotropic remeshing beside ours, the Princeton benchmark's scores of
-# partition (with CGAL's shape-diameter segmentation beside them), then the CLI's timings.
+# partition (psb-dev with CGAL's shape-diameter segmentation beside them; psb-train with k
+# given and chosen), then the CLI's timings.
 bench:
 	@scripts/setup --bench
 	@cmake -S . -B build/bench $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=Release -DRELIEFSEG_BENCH=ON -DRELIEFSEG_TESTS=OFF >/dev/null
@@ -50,6 +51,8 @@ bench:
 	@build/bench/bench/reliefseg_bench
 	@build/bench/bench/reliefseg_remesh_vs_cgal $(DATA)
 	@build/bench/bench/reliefseg_psb $(DATA)/psb-dev
+	@build/bench/bench/reliefseg_psb $(DATA)/psb-train --skip-cgal 1
+	@build/bench/bench/reliefseg_psb $(DATA)/psb-train --skip-cgal 1 --auto-k 1
 	@cmake --build build/bench --target reliefseg_cli -j $(JOBS) >/dev/null
 	@scripts/bench-cli build/bench/reliefseg $(DATA)
 
