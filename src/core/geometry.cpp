@@ -81,6 +81,15 @@ VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh, NormalWeighting weighti
   return normals;
 }
 
+VertexData<double> vertex_areas(const SurfaceMesh& mesh) {
+  VertexData<double> area(mesh, 0.0);
+  for (Face f : mesh.faces()) {
+    const double third = face_area(mesh, f) / 3;
+    for (Vertex v : mesh.face_vertices(f)) area[v] += third;
+  }
+  return area;
+}
+
 EdgeData<double> edge_lengths(const SurfaceMesh& mesh) {
   EdgeData<double> lengths(mesh);
   for (Edge e : mesh.edges()) lengths[e] = edge_length(mesh, e);

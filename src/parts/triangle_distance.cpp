@@ -252,11 +252,7 @@ TextureSamples input_texture_samples(const SurfaceMesh& mesh, const VertexData<V
                                      const MappingDistortionOptions& options) {
   const VertexData<VertexDistortion> distortion = mapping_distortion(mesh, points, options);
   TextureSamples t;
-  t.areas.assign(mesh.n_vertices(), 0.0);
-  for (const Face f : mesh.faces()) {
-    const double third = face_area(mesh, f) / 3;
-    for (const Vertex v : mesh.face_vertices(f)) t.areas[v.idx()] += third;
-  }
+  t.areas = vertex_areas(mesh).raw();
   t.offsets.push_back(0);
   for (const Vertex v : mesh.vertices()) {
     t.positions.push_back(mesh.position(v));

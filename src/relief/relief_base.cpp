@@ -182,16 +182,6 @@ double cotan_weight(const SurfaceMesh& surface, Edge e) {
   return sum;
 }
 
-/// Per vertex, a third of its faces' areas (its barycentric cell).
-VertexData<double> cell_areas(const SurfaceMesh& surface) {
-  VertexData<double> area(surface, 0.0);
-  for (Face f : surface.faces()) {
-    const double a = face_area(surface, f) / 3;
-    for (Vertex v : surface.face_vertices(f)) area[v] += a;
-  }
-  return area;
-}
-
 /// The bending term's rows, one at each region vertex whose neighbours all lie in the region:
 /// the umbrella (the vertex minus its neighbours' mean) or the cotangent Laplacian per unit
 /// area times the root of the vertex's `area`. A border vertex takes the curve Laplacian along
@@ -260,7 +250,7 @@ Eigen::MatrixX3d thin_plate_fit(const SurfaceMesh& mesh, const SurfaceMesh& surf
                                 const FitRegion& region, std::span<const Index> unknown,
                                 double cutoff, Bending bending, FitSolver& solver) {
   const bool cotangent = bending == Bending::Cotangent;
-  const VertexData<double> area = cotangent ? cell_areas(surface) : VertexData<double>(mesh, 1.0);
+  const VertexData<double> area = cotangent ? vertex_areas(surface) : VertexData<double>(mesh, 1.0);
   const Eigen::SparseMatrix<double> laplacian =
       bending_rows(surface, region, unknown, bending, area);
   const double lambda = std::pow(cotangent ? cutoff / (2 * std::numbers::pi)

@@ -285,15 +285,15 @@ class Transfer {
     const double blend = options_.blend > 0 ? options_.blend / step_ : 4.0;
     radius_ += 1 + blend;
     blended_ = blended_map(map_, blend, pad_);
+    std::size_t covered = 0;
     for (int j = 0; j < blended_.height; ++j) {
       for (int i = 0; i < blended_.width; ++i) {
         if (blended_.values[std::size_t(j) * std::size_t(blended_.width) + std::size_t(i)] != 0) {
           support_.extend(Vec2(i, j)).extend(Vec2(i + 1, j + 1));
+          ++covered;
         }
       }
     }
-    const std::size_t covered = std::size_t(std::count_if(
-        blended_.values.begin(), blended_.values.end(), [](float h) { return h != 0; }));
     if (covered > kMaxFootprintPixels) {
       throw InvalidInput(fmt::format(
           "transfer: the footprint covers {} pixels of the map, over {}; give a larger pixel "

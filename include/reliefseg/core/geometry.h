@@ -29,6 +29,8 @@ enum class NormalWeighting {
 VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh,
                                 NormalWeighting weighting = NormalWeighting::Angle);
 
+/// Per vertex, a third of its faces' areas (its barycentric cell).
+VertexData<double> vertex_areas(const SurfaceMesh& mesh);
 /// Euclidean length of an edge.
 inline double edge_length(const SurfaceMesh& mesh, Edge e) {
   return (mesh.position(mesh.to_vertex(mesh.halfedge(e, 0))) -
