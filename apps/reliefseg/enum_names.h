@@ -51,7 +51,8 @@ NLOHMANN_JSON_SERIALIZE_ENUM(FailureReason,
                               {FailureReason::MissingParts, "missing parts"},
                               {FailureReason::ReliefLeftOut, "relief left out"},
                               {FailureReason::StepMissing, "step missing"},
-                              {FailureReason::SpotsContradict, "spots contradict"}})
+                              {FailureReason::SpotsContradict, "spots contradict"},
+                              {FailureReason::HoleOutside, "hole outside"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(FsNormals, {{FsNormals::Auto, "auto"},
                                          {FsNormals::OneRing, "one-ring"},
                                          {FsNormals::QuadricFit, "quadric"},

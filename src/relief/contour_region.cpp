@@ -171,6 +171,17 @@ std::vector<bool> hole_contours(const SurfaceMesh& mesh, std::span<const SnakeCu
   return holes;
 }
 
+std::optional<std::size_t> misnested_contour(const SurfaceMesh& mesh,
+                                             std::span<const Contour> contours) {
+  std::vector<SnakeCurve> curves;
+  for (const Contour& c : contours) curves.push_back(c.curve);
+  const std::vector<bool> holes = hole_contours(mesh, curves);
+  for (std::size_t k = 0; k < contours.size(); ++k) {
+    if (contours[k].curve.closed && holes[k] != (contours[k].side == SnakeSide::Outside)) return k;
+  }
+  return std::nullopt;
+}
+
 std::vector<Contour> initial_contours(
     const SurfaceContext& at, std::span<const Curve> contours, double segment_length,
     const std::function<SnakeSide(const SnakeCurve&)>& open_side) {

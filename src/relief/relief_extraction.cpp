@@ -278,6 +278,21 @@ std::optional<Failure> check_spots(const SurfaceMesh& mesh, const SpotVertices& 
   return std::nullopt;
 }
 
+/// The final contours nest otherwise than their sides say (misnested_contour): most often a
+/// contour round a relief the classification labelled background shrank past its hole's
+/// contour (on a random scene, a wedge of background out to the patch's edge was relief,
+/// kappa 0.40 with exit 0).
+std::optional<Failure> check_nesting(const SurfaceMesh& mesh, std::span<const Contour> contours) {
+  const std::optional<std::size_t> k = misnested_contour(mesh, contours);
+  if (!k) return std::nullopt;
+  return Failure{FailureReason::HoleOutside,
+                 contours[*k].side == SnakeSide::Outside
+                     ? "a hole's contour no longer lies inside the contour round its relief: that "
+                       "contour shrank past it (the relief lost)"
+                     : "a contour round a relief lies inside another: the contours do not nest "
+                       "as they were drawn"};
+}
+
 /// The cut along the final contours, and what the region they bound counts.
 void cut_out(const SurfaceMesh& mesh, Region region, ReliefExtraction& result) {
   result.speck_vertices = region.specks;
@@ -344,6 +359,7 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
   if (!result.failure && classified) {
     result.failure = check_classified(at, result, region.labels, options);
   }
+  if (!result.failure) result.failure = check_nesting(mesh, result.boundary.final);
   if (result.failure) return result;
   cut_out(input, std::move(region), result);
   result.region_seconds = detail::seconds_since(start);

@@ -133,6 +133,30 @@ TEST(ContourRegion, AContourInsideAnotherIsAHoleOfTheRelief) {
   EXPECT_TRUE(hole_contours(mesh, {}).empty());
 }
 
+TEST(ContourRegion, ContoursThatNoLongerNestAsTheirSidesSayAreFound) {
+  const SurfaceMesh mesh = make_plane({.nx = 50, .ny = 50, .jitter = 0.3});
+  const ClosestPointQuery surface(mesh);
+  const SnakeCurve ring = snake_of(surface, test::circle(0.4, 0.5, 0.3, 40));
+  const SnakeCurve hole = snake_of(surface, test::circle(0.4, 0.5, 0.1, 20));
+  const SnakeCurve open =
+      snake_of(surface, {.closed = false, .points = {Vec3(0.7, 0.02, 0), Vec3(0.98, 0.1, 0)}});
+  using Contours = std::vector<Contour>;
+  EXPECT_FALSE(misnested_contour(
+      mesh,
+      Contours{{ring, SnakeSide::Enclosed}, {hole, SnakeSide::Outside}, {open, SnakeSide::Left}}));
+  // The contour round the relief shrank to a small loop beside its hole's contour: the hole
+  // lies inside nothing, and the region reaches from the hole's contour to the patch's edge.
+  const SnakeCurve shrunk = snake_of(surface, test::circle(0.6, 0.5, 0.04, 8));
+  const Contours lost{{shrunk, SnakeSide::Enclosed}, {hole, SnakeSide::Outside}};
+  EXPECT_EQ(misnested_contour(mesh, lost), std::optional<std::size_t>(1));
+  const std::vector<int> region = contour_region(mesh, lost);
+  EXPECT_GT(std::count(region.begin(), region.end(), 1), std::ptrdiff_t(mesh.n_vertices() / 4));
+  // A contour round a relief inside another one.
+  EXPECT_EQ(
+      misnested_contour(mesh, Contours{{ring, SnakeSide::Enclosed}, {hole, SnakeSide::Enclosed}}),
+      std::optional<std::size_t>(1));
+}
+
 TEST(ContourRegion, InitialContoursTakeTheirSides) {
   const SurfaceMesh mesh = make_plane({.nx = 50, .ny = 50, .jitter = 0.3});
   const SurfaceContext at(mesh);

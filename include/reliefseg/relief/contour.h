@@ -52,6 +52,7 @@ enum class FailureReason {
   ReliefLeftOut,     ///< relief the classification found lies well outside the final contours
   StepMissing,       ///< along part of the contours no relief step lies across them
   SpotsContradict,   ///< most of a training spot lies on the other class's side of the contours
+  HoleOutside,       ///< a hole's contour no longer lies inside the contour round its relief
 };
 
 struct Failure {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -37,6 +38,14 @@ std::vector<int> contour_region(const SurfaceMesh& mesh, std::span<const Contour
 /// (SnakeSide::Outside). Nesting is tested at each contour's first snaxel, by the signed
 /// distance above. Open contours are not holes.
 std::vector<bool> hole_contours(const SurfaceMesh& mesh, std::span<const SnakeCurve> contours);
+
+/// The first closed contour whose side contradicts how the contours nest, if any: a hole's
+/// (Outside) that is not inside an odd number of the other closed contours, or one round a
+/// relief (Enclosed) that is. The region of such contours is not what they bound: a contour
+/// round a relief that shrank past the contour of its hole leaves that one nearest to the
+/// vertices beyond, and those on its outer side count as relief.
+std::optional<std::size_t> misnested_contour(const SurfaceMesh& mesh,
+                                             std::span<const Contour> contours);
 
 /// The user's contours as snakes of `segment_length` on the surface (initial_snake,
 /// snake/snake_curve.h), each with the side its relief lies on: Outside for a hole
