@@ -147,6 +147,12 @@ nlohmann::json extraction_json(const ReliefExtraction& x, const ExtractionOption
         "one open contour and no training spots: the relief is taken to run from it to the "
         "mesh's border; a band needs a contour along each edge, and spots would check the side");
   }
+  for (const std::size_t k : x.collapsed_holes) {
+    problems.push_back(
+        fmt::format("contour {} (in a hole) collapsed: the hole is part of the "
+                    "relief region",
+                    k));
+  }
   if (x.classification) {
     for (const std::string& p : classification_problems(*x.classification)) problems.push_back(p);
   }

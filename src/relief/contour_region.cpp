@@ -182,6 +182,27 @@ std::optional<std::size_t> misnested_contour(const SurfaceMesh& mesh,
   return std::nullopt;
 }
 
+std::vector<std::size_t> collapsed_holes(const SurfaceMesh& mesh,
+                                         std::span<const Contour> contours) {
+  std::vector<std::size_t> collapsed;
+  const double edge = mean_edge_length(mesh);
+  const VertexData<Vec3> normals = vertex_normals(mesh);
+  for (std::size_t k = 0; k < contours.size(); ++k) {
+    const SnakeCurve& c = contours[k].curve;
+    if (contours[k].side != SnakeSide::Outside || c.size() < 3) {
+      if (contours[k].side == SnakeSide::Outside) collapsed.push_back(k);
+      continue;
+    }
+    Vec3 normal = Vec3::Zero(), area = Vec3::Zero();
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      normal += interpolate(mesh, normals, c.snaxels[i].point);
+      area += (c.position(i) - c.position(0)).cross(c.position(c.next(i)) - c.position(0));
+    }
+    if (0.5 * std::abs(area.dot(normal.normalized())) < edge * edge) collapsed.push_back(k);
+  }
+  return collapsed;
+}
+
 std::vector<Contour> initial_contours(
     const SurfaceContext& at, std::span<const Curve> contours, double segment_length,
     const std::function<SnakeSide(const SnakeCurve&)>& open_side) {

@@ -278,15 +278,23 @@ std::optional<Failure> check_spots(const SurfaceMesh& mesh, const SpotVertices& 
   return std::nullopt;
 }
 
-/// The final contours nest otherwise than their sides say (misnested_contour): most often a
-/// contour round a relief the classification labelled background shrank past its hole's
-/// contour (on a random scene, a wedge of background out to the patch's edge was relief,
-/// kappa 0.40 with exit 0).
-std::optional<Failure> check_nesting(const SurfaceMesh& mesh, std::span<const Contour> contours) {
-  const std::optional<std::size_t> k = misnested_contour(mesh, contours);
+/// The final contours nest otherwise than their sides say (misnested_contour), those of
+/// collapsed holes left out (a sliver's pseudo-normals can put a far point inside it): most
+/// often a contour round a relief the classification labelled background shrank past its
+/// hole's contour (on a random scene, a wedge of background out to the patch's edge was
+/// relief, kappa 0.40 with exit 0).
+std::optional<Failure> check_nesting(const SurfaceMesh& mesh, std::span<const Contour> contours,
+                                     std::span<const std::size_t> collapsed) {
+  std::vector<Contour> kept;
+  for (std::size_t k = 0; k < contours.size(); ++k) {
+    if (std::find(collapsed.begin(), collapsed.end(), k) == collapsed.end()) {
+      kept.push_back(contours[k]);
+    }
+  }
+  const std::optional<std::size_t> k = misnested_contour(mesh, kept);
   if (!k) return std::nullopt;
   return Failure{FailureReason::HoleOutside,
-                 contours[*k].side == SnakeSide::Outside
+                 kept[*k].side == SnakeSide::Outside
                      ? "a hole's contour no longer lies inside the contour round its relief: that "
                        "contour shrank past it (the relief lost)"
                      : "a contour round a relief lies inside another: the contours do not nest "
@@ -359,7 +367,10 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
   if (!result.failure && classified) {
     result.failure = check_classified(at, result, region.labels, options);
   }
-  if (!result.failure) result.failure = check_nesting(mesh, result.boundary.final);
+  result.collapsed_holes = collapsed_holes(mesh, result.boundary.final);
+  if (!result.failure) {
+    result.failure = check_nesting(mesh, result.boundary.final, result.collapsed_holes);
+  }
   if (result.failure) return result;
   cut_out(input, std::move(region), result);
   result.region_seconds = detail::seconds_since(start);

@@ -48,6 +48,9 @@ struct ReliefExtraction {
   /// One per closed contour round the relief (not those in its holes); one for open contours.
   std::size_t expected_components = 0;
   std::size_t speck_vertices = 0;  ///< vertices of specks moved to the side around them
+  /// The final contours in holes that enclose no vertex (collapsed_holes): each such hole is
+  /// part of the region (report.json `problems`).
+  std::vector<std::size_t> collapsed_holes;
   /// The relief stands on the side opposite the faces' normals (an engraving, or a scan whose
   /// faces point inwards): it was found on the surface with its faces reversed.
   bool against_normals = false;
