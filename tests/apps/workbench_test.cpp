@@ -287,6 +287,11 @@ TEST(Workbench, ExtractsAndServesTheOutputsAndValues) {
                                   {"options", {{"method", "smooth"}}}});
   ASSERT_EQ(job["state"], "done") << job.dump();
   EXPECT_EQ(job["report"]["method"], "smooth");
+  // At 6,000 vertices the hole between the bird's legs and the branch is one coarse segment
+  // across: its contour collapses, and the report says the hole is part of the region.
+  EXPECT_EQ(
+      job["report"]["problems"],
+      json::array({"contour 1 (in a hole) collapsed: the hole is part of the relief region"}));
   EXPECT_EQ(job["values"], json::array({"labels"}));
   for (const char* file :
        {"relief.ply", "labels.txt", "boundary.json", "report.json", "snake.json"}) {
