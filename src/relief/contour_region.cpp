@@ -188,11 +188,8 @@ std::vector<std::size_t> collapsed_holes(const SurfaceMesh& mesh,
   const double edge = mean_edge_length(mesh);
   const VertexData<Vec3> normals = vertex_normals(mesh);
   for (std::size_t k = 0; k < contours.size(); ++k) {
+    if (contours[k].side != SnakeSide::Outside) continue;
     const SnakeCurve& c = contours[k].curve;
-    if (contours[k].side != SnakeSide::Outside || c.size() < 3) {
-      if (contours[k].side == SnakeSide::Outside) collapsed.push_back(k);
-      continue;
-    }
     Vec3 normal = Vec3::Zero(), area = Vec3::Zero();
     for (std::size_t i = 0; i < c.size(); ++i) {
       normal += interpolate(mesh, normals, c.snaxels[i].point);

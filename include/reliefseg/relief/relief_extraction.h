@@ -48,8 +48,8 @@ struct ReliefExtraction {
   /// One per closed contour round the relief (not those in its holes); one for open contours.
   std::size_t expected_components = 0;
   std::size_t speck_vertices = 0;  ///< vertices of specks moved to the side around them
-  /// The final contours in holes that enclose no vertex (collapsed_holes): each such hole is
-  /// part of the region (report.json `problems`).
+  /// The final contours in holes that collapsed (relief/contour_region.h collapsed_holes):
+  /// each such hole is part of the region (report.json `problems`).
   std::vector<std::size_t> collapsed_holes;
   /// The relief stands on the side opposite the faces' normals (an engraving, or a scan whose
   /// faces point inwards): it was found on the surface with its faces reversed.
@@ -65,10 +65,11 @@ struct ReliefExtraction {
 /// or the region its optimised contours bound (before the move to the foot) has more
 /// connected parts than expected_components. By classification, the final contours are then
 /// checked as smoothing checks its own, for a relief step across them all along
-/// (BoundaryOptions::max_stepless; a failure, not a relief, when it is missing). Then the
-/// region the final contours bound (relief/contour_region.h) is cut out along them
-/// (relief/cut_mesh.h), after moving specks (regions of either side under 10 vertices, left by
-/// a contour's wiggle) to the side around them.
+/// (BoundaryOptions::max_stepless; a failure, not a relief, when it is missing). Final
+/// contours that no longer nest as their sides say (misnested_contour, holes' contours that
+/// collapsed left out) are a HoleOutside failure. Then the region the final contours bound
+/// (relief/contour_region.h) is cut out along them (relief/cut_mesh.h), after moving specks
+/// (regions of either side under 10 vertices, left by a contour's wiggle) to the side around them.
 /// Every step measures heights along the faces' normals and takes the relief to stand above
 /// the background. When the result is a region below the background (NotRaised: an engraving,
 /// or faces oriented inwards) or smoothing's contours on no concave step (NoStep: such a relief
