@@ -182,20 +182,18 @@ std::optional<std::size_t> misnested_contour(const SurfaceMesh& mesh,
   return std::nullopt;
 }
 
-std::vector<std::size_t> collapsed_holes(const SurfaceMesh& mesh,
+std::vector<std::size_t> collapsed_holes(const SurfaceContext& at,
                                          std::span<const Contour> contours) {
   std::vector<std::size_t> collapsed;
-  const double edge = mean_edge_length(mesh);
-  const VertexData<Vec3> normals = vertex_normals(mesh);
   for (std::size_t k = 0; k < contours.size(); ++k) {
     if (contours[k].side != SnakeSide::Outside) continue;
     const SnakeCurve& c = contours[k].curve;
     Vec3 normal = Vec3::Zero(), area = Vec3::Zero();
     for (std::size_t i = 0; i < c.size(); ++i) {
-      normal += interpolate(mesh, normals, c.snaxels[i].point);
+      normal += interpolate(at.mesh, at.normals, c.snaxels[i].point);
       area += (c.position(i) - c.position(0)).cross(c.position(c.next(i)) - c.position(0));
     }
-    if (0.5 * std::abs(area.dot(normal.normalized())) < edge * edge) collapsed.push_back(k);
+    if (0.5 * std::abs(area.dot(normal.normalized())) < at.edge * at.edge) collapsed.push_back(k);
   }
   return collapsed;
 }

@@ -367,7 +367,7 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
   if (!result.failure && classified) {
     result.failure = check_classified(at, result, region.labels, options);
   }
-  result.collapsed_holes = collapsed_holes(mesh, result.boundary.final);
+  result.collapsed_holes = collapsed_holes(at, result.boundary.final);
   if (!result.failure) {
     result.failure = check_nesting(mesh, result.boundary.final, result.collapsed_holes);
   }

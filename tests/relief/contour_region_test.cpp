@@ -159,7 +159,8 @@ TEST(ContourRegion, ContoursThatNoLongerNestAsTheirSidesSayAreFound) {
 
 TEST(ContourRegion, AHolesContourThatEnclosesLessThanAnEdgeSquaredCollapsed) {
   const SurfaceMesh mesh = make_plane({.nx = 50, .ny = 50, .jitter = 0.3});
-  const ClosestPointQuery surface(mesh);
+  const SurfaceContext at(mesh);
+  const ClosestPointQuery& surface = at.surface;
   const SnakeCurve ring = snake_of(surface, test::circle(0.4, 0.5, 0.3, 40));
   const SnakeCurve hole = snake_of(surface, test::circle(0.4, 0.5, 0.1, 20));
   // A sliver a tenth of an edge wide (the plane's edges are 0.02 long).
@@ -167,15 +168,14 @@ TEST(ContourRegion, AHolesContourThatEnclosesLessThanAnEdgeSquaredCollapsed) {
       surface, {.closed = true,
                 .points = {Vec3(0.401, 0.501, 0), Vec3(0.409, 0.5012, 0), Vec3(0.405, 0.5025, 0)}});
   using Contours = std::vector<Contour>;
-  EXPECT_TRUE(
-      collapsed_holes(mesh, Contours{{ring, SnakeSide::Enclosed}, {hole, SnakeSide::Outside}})
-          .empty());
-  EXPECT_EQ(collapsed_holes(mesh, Contours{{ring, SnakeSide::Enclosed},
-                                           {sliver, SnakeSide::Outside},
-                                           {hole, SnakeSide::Outside}}),
+  EXPECT_TRUE(collapsed_holes(at, Contours{{ring, SnakeSide::Enclosed}, {hole, SnakeSide::Outside}})
+                  .empty());
+  EXPECT_EQ(collapsed_holes(at, Contours{{ring, SnakeSide::Enclosed},
+                                         {sliver, SnakeSide::Outside},
+                                         {hole, SnakeSide::Outside}}),
             std::vector<std::size_t>{1});
   // Only holes: a contour round a relief that encloses nothing is missing_parts' to refuse.
-  EXPECT_TRUE(collapsed_holes(mesh, Contours{{sliver, SnakeSide::Enclosed}}).empty());
+  EXPECT_TRUE(collapsed_holes(at, Contours{{sliver, SnakeSide::Enclosed}}).empty());
 }
 
 TEST(ContourRegion, InitialContoursTakeTheirSides) {

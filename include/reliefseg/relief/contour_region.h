@@ -47,11 +47,11 @@ std::vector<bool> hole_contours(const SurfaceMesh& mesh, std::span<const SnakeCu
 std::optional<std::size_t> misnested_contour(const SurfaceMesh& mesh,
                                              std::span<const Contour> contours);
 
-/// The holes' contours (Outside) that enclose less area than a square of the mesh's mean edge
-/// (about two faces; about their mean normal): they collapsed instead of moving out to the
-/// hole's wall, and the holes they were drawn in are not left out of the region. By area, not
-/// by the region: a sliver's pseudo-normals put points far from it on either side.
-std::vector<std::size_t> collapsed_holes(const SurfaceMesh& mesh,
+/// The holes' contours (Outside) that enclose less area than a square of `at.edge` (about two
+/// faces; about their mean normal): they collapsed instead of moving out to the hole's wall,
+/// and the holes they were drawn in are not left out of the region. By area, not by the
+/// region: a sliver's pseudo-normals put points far from it on either side.
+std::vector<std::size_t> collapsed_holes(const SurfaceContext& at,
                                          std::span<const Contour> contours);
 
 /// The user's contours as snakes of `segment_length` on the surface (initial_snake,
