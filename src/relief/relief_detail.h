@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 
 #include "detail/parallel.h"
 #include "detail/statistics.h"
@@ -42,6 +43,55 @@ inline Plane fit_plane(const SurfaceMesh& mesh, std::span<const Vertex> vertices
   Vec3 normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
   if (normal.dot(facing) < 0) normal = -normal;
   return {centroid, normal};
+}
+
+/// A least-squares quadric height field z = c0 + c1 x + c2 y + c3 x^2 + c4 xy + c5 y^2 over
+/// some vertices, in the frame of their principal axes (z along the least spread, on the side
+/// of `facing`: their vertex normals' sum, or zero where the side does not matter): a patch of a
+/// textured surface with its base's slope and curvature, whose heights over it are the texture's
+/// (over a plane they keep the curvature, of the order of R^2 / rho over a patch of radius R on a
+/// base of radius rho).
+struct Quadric {
+  Vec3 centre = Vec3::Zero();
+  Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  ///< columns: normal, then in-plane
+  Eigen::Matrix<double, 6, 1> c = Eigen::Matrix<double, 6, 1>::Zero();
+
+  /// A point's in-plane coordinates.
+  Eigen::Vector2d xy(const Vec3& p) const {
+    const Vec3 l = frame.transpose() * (p - centre);
+    return {l.y(), l.z()};
+  }
+  /// A point's height over the quadric, along the frame's normal.
+  double height(const Vec3& p) const {
+    const Vec3 l = frame.transpose() * (p - centre);
+    const double x = l.y(), y = l.z();
+    return l.x() - (c[0] + c[1] * x + c[2] * y + c[3] * x * x + c[4] * x * y + c[5] * y * y);
+  }
+};
+
+inline Quadric fit_quadric(const SurfaceMesh& mesh, std::span<const Vertex> vertices,
+                           const Vec3& facing) {
+  Quadric q;
+  for (Vertex v : vertices) q.centre += mesh.position(v);
+  q.centre /= double(vertices.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (Vertex v : vertices) {
+    const Vec3 d = mesh.position(v) - q.centre;
+    covariance += d * d.transpose();
+  }
+  q.frame = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors();
+  if (q.frame.col(0).dot(facing) < 0) q.frame.col(0) = -q.frame.col(0);
+  const auto n = Eigen::Index(vertices.size());
+  Eigen::MatrixXd a(n, 6);
+  Eigen::VectorXd w(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Vec3 l = q.frame.transpose() * (mesh.position(vertices[std::size_t(i)]) - q.centre);
+    const double x = l.y(), y = l.z();
+    a.row(i) << 1, x, y, x * x, x * y, y * y;
+    w(i) = l.x();
+  }
+  q.c = a.colPivHouseholderQr().solve(w);
+  return q;
 }
 
 /// The geodesic balls of radius kBackgroundBall h round some vertices on a relief's contours,

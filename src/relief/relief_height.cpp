@@ -38,7 +38,11 @@ class SnaxelStep {
     const detail::Plane plane = detail::fit_plane(mesh_, background_, normals_);
     std::vector<double> relief, background;
     for (Vertex v : relief_) relief.push_back(plane.offset(mesh_.position(v)));
-    for (Vertex v : background_) background.push_back(plane.offset(mesh_.position(v)));
+    // The texture over the background's quadric, not its plane, which keeps the base's
+    // curvature over the ball: on random scene 18 at 14k vertices (a vase, balls of 2 r =
+    // 14 mm) it read 2.13 over the plane and 0.24 over the quadric, for dimples 0.25 deep.
+    const detail::Quadric quadric = detail::fit_quadric(mesh_, background_, Vec3::Zero());
+    for (Vertex v : background_) background.push_back(quadric.height(mesh_.position(v)));
     // The relief's top, not its wall: its 90th percentile, or its 10th for an engraving,
     // whichever lies farther from the plane. (Not the median's sign: where the classifier's
     // halo, at the background's height, is most of the relief-labelled vertices, the median

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -10,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "relief_detail.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 
@@ -67,28 +67,14 @@ struct SpotSample {
 
 SpotSample sample_spot(const SurfaceMesh& mesh, const std::vector<Vertex>& spot,
                        std::size_t samples, std::mt19937_64& random) {
-  const auto n = Eigen::Index(spot.size());
-  Eigen::MatrixX3d p(n, 3);
-  for (Eigen::Index i = 0; i < n; ++i) p.row(i) = mesh.position(spot[std::size_t(i)]).transpose();
-  const Eigen::RowVector3d centre = p.colwise().mean();
-  p.rowwise() -= centre;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(p.transpose() * p);
-  const Eigen::MatrixX3d local = p * pca.eigenvectors();  // columns: normal, then in-plane
-  Eigen::MatrixXd a(n, 6);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double x = local(i, 1), y = local(i, 2);
-    a.row(i) << 1, x, y, x * x, x * y, y * y;
-  }
-  const Eigen::VectorXd w = local.col(0);
-  const Eigen::VectorXd residual = w - a * a.colPivHouseholderQr().solve(w);
-  std::vector<Eigen::Index> order(spot.size());
-  std::iota(order.begin(), order.end(), Eigen::Index(0));
+  const detail::Quadric quadric = detail::fit_quadric(mesh, spot, Vec3::Zero());
+  std::vector<Vertex> order = spot;
   std::shuffle(order.begin(), order.end(), random);
   order.resize(std::min(order.size(), samples));
   SpotSample s;
-  for (Eigen::Index i : order) {
-    s.xy.emplace_back(local(i, 1), local(i, 2));
-    s.z.push_back(residual(i));
+  for (Vertex v : order) {
+    s.xy.push_back(quadric.xy(mesh.position(v)));
+    s.z.push_back(quadric.height(mesh.position(v)));
   }
   return s;
 }

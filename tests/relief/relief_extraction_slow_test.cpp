@@ -25,8 +25,8 @@ class RandomScenes : public ::testing::TestWithParam<std::uint64_t> {};
 
 TEST_P(RandomScenes, EachMethodReachesItsFloorOrFails) {
   static const std::vector<Expected> expected = {{1, ExtractionMethod::Classify, std::nullopt},
-                                                 {1, ExtractionMethod::Smooth, std::nullopt},
-                                                 {1, ExtractionMethod::Auto, std::nullopt},
+                                                 {1, ExtractionMethod::Smooth, 0.893},
+                                                 {1, ExtractionMethod::Auto, 0.893},
                                                  {2, ExtractionMethod::Classify, 0.968},
                                                  {2, ExtractionMethod::Smooth, std::nullopt},
                                                  {2, ExtractionMethod::Auto, 0.968},

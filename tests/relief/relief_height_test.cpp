@@ -70,6 +70,21 @@ TEST(ReliefHeight, MeasuresTheBackgroundTexture) {
   EXPECT_NEAR(step.texture, 2 * a, 0.2 * a);
 }
 
+TEST(ReliefHeight, MeasuresTheTextureOverACurvedBaseNotItsSagitta) {
+  // The step scene on a base curving up as (x - 0.45)^2 (a radius of curvature of 0.5),
+  // untextured: over a ball of radius 0.25 the background's heights over its plane spread by
+  // 0.018 (the parabola less its chord), over its quadric by nothing.
+  StepScene scene(0.1);
+  for (Vertex v : scene.mesh.vertices()) {
+    Vec3& p = scene.mesh.position(v);
+    p.z() += (p.x() - 0.45) * (p.x() - 0.45);
+  }
+  const SurfaceContext at(scene.mesh);
+  const ReliefStep step = estimate_relief_step(at, line_at(scene.mesh, 0.45), scene.labels, 0.25);
+  EXPECT_LT(step.texture, 0.002);
+  EXPECT_GT(step.height, 0.08);
+}
+
 TEST(ReliefHeight, SaysHowMuchOfTheContourSeesNoStep) {
   // The step only below y = 0.5; above it the surface is flat, though labelled as before: a
   // contour along x = 0.45 has the relief's step beside it on its lower half only.
