@@ -150,16 +150,15 @@ std::vector<int> contour_region(const SurfaceMesh& mesh, std::span<const Contour
   return labels;
 }
 
-std::vector<bool> hole_contours(const SurfaceMesh& mesh, std::span<const SnakeCurve> contours) {
+std::vector<bool> hole_contours(const SurfaceContext& at, std::span<const SnakeCurve> contours) {
   std::vector<int> depth(contours.size(), 0);
   const auto closed =
       std::count_if(contours.begin(), contours.end(), [](const SnakeCurve& c) { return c.closed; });
   if (closed < 2) return std::vector<bool>(contours.size(), false);
-  const VertexData<Vec3> normals = vertex_normals(mesh);
   for (std::size_t k = 0; k < contours.size(); ++k) {
     if (!contours[k].closed || contours[k].size() < 2) continue;
     const std::array outer{Contour{contours[k], SnakeSide::Enclosed}};
-    const ContourSegments s = segments(mesh, normals, outer);
+    const ContourSegments s = segments(at.mesh, at.normals, outer);
     const VertexKdTree tree(s.points);
     for (std::size_t j = 0; j < contours.size(); ++j) {
       if (j == k || !contours[j].closed || contours[j].snaxels.empty()) continue;
@@ -171,11 +170,11 @@ std::vector<bool> hole_contours(const SurfaceMesh& mesh, std::span<const SnakeCu
   return holes;
 }
 
-std::optional<std::size_t> misnested_contour(const SurfaceMesh& mesh,
+std::optional<std::size_t> misnested_contour(const SurfaceContext& at,
                                              std::span<const Contour> contours) {
   std::vector<SnakeCurve> curves;
   for (const Contour& c : contours) curves.push_back(c.curve);
-  const std::vector<bool> holes = hole_contours(mesh, curves);
+  const std::vector<bool> holes = hole_contours(at, curves);
   for (std::size_t k = 0; k < contours.size(); ++k) {
     if (contours[k].curve.closed && holes[k] != (contours[k].side == SnakeSide::Outside)) return k;
   }
@@ -204,7 +203,7 @@ std::vector<Contour> initial_contours(
   std::vector<SnakeCurve> snakes;
   for (const Curve& c : contours)
     snakes.push_back(initial_snake(at.mesh, at.surface, c, segment_length));
-  const std::vector<bool> holes = hole_contours(at.mesh, snakes);
+  const std::vector<bool> holes = hole_contours(at, snakes);
   std::vector<Contour> result;
   for (std::size_t k = 0; k < snakes.size(); ++k) {
     const SnakeSide side = !snakes[k].closed ? open_side(snakes[k])

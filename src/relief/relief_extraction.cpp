@@ -283,7 +283,7 @@ std::optional<Failure> check_spots(const SurfaceMesh& mesh, const SpotVertices& 
 /// often a contour round a relief the classification labelled background shrank past its
 /// hole's contour (on a random scene, a wedge of background out to the patch's edge was
 /// relief, kappa 0.40 with exit 0).
-std::optional<Failure> check_nesting(const SurfaceMesh& mesh, std::span<const Contour> contours,
+std::optional<Failure> check_nesting(const SurfaceContext& at, std::span<const Contour> contours,
                                      std::span<const std::size_t> collapsed) {
   std::vector<Contour> kept;
   for (std::size_t k = 0; k < contours.size(); ++k) {
@@ -291,7 +291,7 @@ std::optional<Failure> check_nesting(const SurfaceMesh& mesh, std::span<const Co
       kept.push_back(contours[k]);
     }
   }
-  const std::optional<std::size_t> k = misnested_contour(mesh, kept);
+  const std::optional<std::size_t> k = misnested_contour(at, kept);
   if (!k) return std::nullopt;
   return Failure{FailureReason::HoleOutside,
                  kept[*k].side == SnakeSide::Outside
@@ -369,7 +369,7 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
   }
   result.collapsed_holes = collapsed_holes(at, result.boundary.final);
   if (!result.failure) {
-    result.failure = check_nesting(mesh, result.boundary.final, result.collapsed_holes);
+    result.failure = check_nesting(at, result.boundary.final, result.collapsed_holes);
   }
   if (result.failure) return result;
   cut_out(input, std::move(region), result);

@@ -118,7 +118,8 @@ TEST(ContourRegion, AContourInsideAnotherIsAHoleOfTheRelief) {
       snake_of(surface, test::circle(0.35, 0.5, 0.05, 12)),
       snake_of(surface, test::circle(0.85, 0.5, 0.1, 12)),
       snake_of(surface, {.closed = false, .points = {Vec3(0.7, 0.02, 0), Vec3(0.98, 0.1, 0)}})};
-  EXPECT_EQ(hole_contours(mesh, contours), (std::vector<bool>{false, true, false, false, false}));
+  const SurfaceContext at(mesh);
+  EXPECT_EQ(hole_contours(at, contours), (std::vector<bool>{false, true, false, false, false}));
   // Moving outwards, the hole's contour leaves its inside out of the region.
   const std::vector<int> region = contour_region(
       mesh,
@@ -129,8 +130,8 @@ TEST(ContourRegion, AContourInsideAnotherIsAHoleOfTheRelief) {
     EXPECT_EQ(region[v.idx()], r < 0.3 && r > 0.15) << r;
   }
   // One closed contour, or none: nothing to be a hole of.
-  EXPECT_EQ(hole_contours(mesh, std::span(contours).subspan(1, 1)), std::vector<bool>{false});
-  EXPECT_TRUE(hole_contours(mesh, {}).empty());
+  EXPECT_EQ(hole_contours(at, std::span(contours).subspan(1, 1)), std::vector<bool>{false});
+  EXPECT_TRUE(hole_contours(at, {}).empty());
 }
 
 TEST(ContourRegion, ContoursThatNoLongerNestAsTheirSidesSayAreFound) {
@@ -141,19 +142,20 @@ TEST(ContourRegion, ContoursThatNoLongerNestAsTheirSidesSayAreFound) {
   const SnakeCurve open =
       snake_of(surface, {.closed = false, .points = {Vec3(0.7, 0.02, 0), Vec3(0.98, 0.1, 0)}});
   using Contours = std::vector<Contour>;
+  const SurfaceContext at(mesh);
   EXPECT_FALSE(misnested_contour(
-      mesh,
+      at,
       Contours{{ring, SnakeSide::Enclosed}, {hole, SnakeSide::Outside}, {open, SnakeSide::Left}}));
   // The contour round the relief shrank to a small loop beside its hole's contour: the hole
   // lies inside nothing, and the region reaches from the hole's contour to the patch's edge.
   const SnakeCurve shrunk = snake_of(surface, test::circle(0.6, 0.5, 0.04, 8));
   const Contours lost{{shrunk, SnakeSide::Enclosed}, {hole, SnakeSide::Outside}};
-  EXPECT_EQ(misnested_contour(mesh, lost), std::optional<std::size_t>(1));
+  EXPECT_EQ(misnested_contour(at, lost), std::optional<std::size_t>(1));
   const std::vector<int> region = contour_region(mesh, lost);
   EXPECT_GT(std::count(region.begin(), region.end(), 1), std::ptrdiff_t(mesh.n_vertices() / 4));
   // A contour round a relief inside another one.
   EXPECT_EQ(
-      misnested_contour(mesh, Contours{{ring, SnakeSide::Enclosed}, {hole, SnakeSide::Enclosed}}),
+      misnested_contour(at, Contours{{ring, SnakeSide::Enclosed}, {hole, SnakeSide::Enclosed}}),
       std::optional<std::size_t>(1));
 }
 

@@ -36,15 +36,15 @@ std::vector<int> contour_region(const SurfaceMesh& mesh, std::span<const Contour
 /// closed contours (the counter of a letter, the gap between a figure's legs and the ground it
 /// stands on), whose relief lies outside them, so their snakes move outwards
 /// (SnakeSide::Outside). Nesting is tested at each contour's first snaxel, by the signed
-/// distance above. Open contours are not holes.
-std::vector<bool> hole_contours(const SurfaceMesh& mesh, std::span<const SnakeCurve> contours);
+/// distance above (with the context's vertex normals). Open contours are not holes.
+std::vector<bool> hole_contours(const SurfaceContext& at, std::span<const SnakeCurve> contours);
 
 /// The first closed contour whose side contradicts how the contours nest, if any: a hole's
 /// (Outside) that is not inside an odd number of the other closed contours, or one round a
 /// relief (Enclosed) that is. The region of such contours is not what they bound: a contour
 /// round a relief that shrank past the contour of its hole leaves that one nearest to the
 /// vertices beyond, and those on its outer side count as relief.
-std::optional<std::size_t> misnested_contour(const SurfaceMesh& mesh,
+std::optional<std::size_t> misnested_contour(const SurfaceContext& at,
                                              std::span<const Contour> contours);
 
 /// The holes' contours (Outside) that enclose less area than a square of `at.edge` (about two
