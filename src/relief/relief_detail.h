@@ -28,71 +28,75 @@ struct Plane {
   double offset(const Vec3& p) const { return (p - point).dot(normal); }
 };
 
+/// Some vertices' centroid and principal axes: the columns of `axes` by increasing spread, the
+/// first normal to the least-squares plane.
+struct PrincipalAxes {
+  Vec3 centre = Vec3::Zero();
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+};
+
+inline PrincipalAxes principal_axes(const SurfaceMesh& mesh, std::span<const Vertex> vertices) {
+  PrincipalAxes p;
+  for (Vertex v : vertices) p.centre += mesh.position(v);
+  p.centre /= double(vertices.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (Vertex v : vertices) {
+    const Vec3 d = mesh.position(v) - p.centre;
+    covariance += d * d.transpose();
+  }
+  p.axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors();
+  return p;
+}
+
 /// The least-squares plane of some vertices (through their centroid, normal to their least
 /// spread), its normal on the side their vertex `normals` face on the whole.
 inline Plane fit_plane(const SurfaceMesh& mesh, std::span<const Vertex> vertices,
                        const VertexData<Vec3>& normals) {
-  Vec3 centroid = Vec3::Zero(), facing = Vec3::Zero();
-  for (Vertex v : vertices) centroid += mesh.position(v), facing += normals[v];
-  centroid /= double(vertices.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (Vertex v : vertices) {
-    const Vec3 d = mesh.position(v) - centroid;
-    covariance += d * d.transpose();
-  }
-  Vec3 normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
-  if (normal.dot(facing) < 0) normal = -normal;
-  return {centroid, normal};
+  const PrincipalAxes p = principal_axes(mesh, vertices);
+  Vec3 facing = Vec3::Zero();
+  for (Vertex v : vertices) facing += normals[v];
+  const Vec3 normal = p.axes.col(0);
+  return {p.centre, normal.dot(facing) < 0 ? Vec3(-normal) : normal};
 }
 
 /// A least-squares quadric height field z = c0 + c1 x + c2 y + c3 x^2 + c4 xy + c5 y^2 over
-/// some vertices, in the frame of their principal axes (z along the least spread, on the side
-/// of `facing`: their vertex normals' sum, or zero where the side does not matter): a patch of a
-/// textured surface with its base's slope and curvature, whose heights over it are the texture's
-/// (over a plane they keep the curvature, of the order of R^2 / rho over a patch of radius R on a
-/// base of radius rho).
-struct Quadric {
-  Vec3 centre = Vec3::Zero();
-  Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();  ///< columns: normal, then in-plane
-  Eigen::Matrix<double, 6, 1> c = Eigen::Matrix<double, 6, 1>::Zero();
+/// some vertices, in the frame of their principal axes (z along the least spread, either way
+/// round): a patch of a textured surface with its base's slope and curvature, whose heights
+/// over it are the texture's (over a plane they keep the curvature, of the order of R^2 / rho
+/// over a patch of radius R on a base of radius rho).
+class Quadric {
+ public:
+  Quadric(const SurfaceMesh& mesh, std::span<const Vertex> vertices)
+      : frame_(principal_axes(mesh, vertices)) {
+    const auto n = Eigen::Index(vertices.size());
+    Eigen::MatrixXd a(n, 6);
+    Eigen::VectorXd w(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Vec3 l = local(mesh.position(vertices[std::size_t(i)]));
+      a.row(i) << 1, l.y(), l.z(), l.y() * l.y(), l.y() * l.z(), l.z() * l.z();
+      w(i) = l.x();
+    }
+    c_ = a.colPivHouseholderQr().solve(w);
+  }
 
   /// A point's in-plane coordinates.
   Eigen::Vector2d xy(const Vec3& p) const {
-    const Vec3 l = frame.transpose() * (p - centre);
+    const Vec3 l = local(p);
     return {l.y(), l.z()};
   }
   /// A point's height over the quadric, along the frame's normal.
   double height(const Vec3& p) const {
-    const Vec3 l = frame.transpose() * (p - centre);
+    const Vec3 l = local(p);
     const double x = l.y(), y = l.z();
-    return l.x() - (c[0] + c[1] * x + c[2] * y + c[3] * x * x + c[4] * x * y + c[5] * y * y);
+    return l.x() - (c_[0] + c_[1] * x + c_[2] * y + c_[3] * x * x + c_[4] * x * y + c_[5] * y * y);
   }
-};
 
-inline Quadric fit_quadric(const SurfaceMesh& mesh, std::span<const Vertex> vertices,
-                           const Vec3& facing) {
-  Quadric q;
-  for (Vertex v : vertices) q.centre += mesh.position(v);
-  q.centre /= double(vertices.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (Vertex v : vertices) {
-    const Vec3 d = mesh.position(v) - q.centre;
-    covariance += d * d.transpose();
-  }
-  q.frame = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors();
-  if (q.frame.col(0).dot(facing) < 0) q.frame.col(0) = -q.frame.col(0);
-  const auto n = Eigen::Index(vertices.size());
-  Eigen::MatrixXd a(n, 6);
-  Eigen::VectorXd w(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Vec3 l = q.frame.transpose() * (mesh.position(vertices[std::size_t(i)]) - q.centre);
-    const double x = l.y(), y = l.z();
-    a.row(i) << 1, x, y, x * x, x * y, y * y;
-    w(i) = l.x();
-  }
-  q.c = a.colPivHouseholderQr().solve(w);
-  return q;
-}
+ private:
+  Vec3 local(const Vec3& p) const { return frame_.axes.transpose() * (p - frame_.centre); }
+
+  PrincipalAxes frame_;
+  Eigen::Matrix<double, 6, 1> c_;
+};
 
 /// The geodesic balls of radius kBackgroundBall h round some vertices on a relief's contours,
 /// the vertices' signed distance from the contours (relief/contour_region.h) and, per ball, the

@@ -41,7 +41,7 @@ class SnaxelStep {
     // The texture over the background's quadric, not its plane, which keeps the base's
     // curvature over the ball: on random scene 18 at 14k vertices (a vase, balls of 2 r =
     // 14 mm) it read 2.13 over the plane and 0.24 over the quadric, for dimples 0.25 deep.
-    const detail::Quadric quadric = detail::fit_quadric(mesh_, background_, Vec3::Zero());
+    const detail::Quadric quadric(mesh_, background_);
     for (Vertex v : background_) background.push_back(quadric.height(mesh_.position(v)));
     // The relief's top, not its wall: its 90th percentile, or its 10th for an engraving,
     // whichever lies farther from the plane. (Not the median's sign: where the classifier's

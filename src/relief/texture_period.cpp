@@ -67,7 +67,7 @@ struct SpotSample {
 
 SpotSample sample_spot(const SurfaceMesh& mesh, const std::vector<Vertex>& spot,
                        std::size_t samples, std::mt19937_64& random) {
-  const detail::Quadric quadric = detail::fit_quadric(mesh, spot, Vec3::Zero());
+  const detail::Quadric quadric(mesh, spot);
   std::vector<Vertex> order = spot;
   std::shuffle(order.begin(), order.end(), random);
   order.resize(std::min(order.size(), samples));

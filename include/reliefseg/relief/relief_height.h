@@ -32,9 +32,11 @@ struct ReliefStep {
 /// 2.13 over the plane, 0.24 over the quadric). Both are medians over the snaxels whose balls
 /// hold at least 10 vertices of each class; `weak` weighs those whose step is not at least
 /// h / 2 on h's side by the length of contour each stands for. On a curved base the plane's
-/// sagitta biases the step (the quadric, extrapolated across the contour, made the
-/// classification approach's step checks refuse right results). \throw InvalidInput if radius
-/// is not positive, there is not one 0/1 label per vertex, or no snaxel sees both classes.
+/// sagitta biases the step; it stays over the plane because the quadric, fitted on the
+/// background's side and extrapolated across the contour, made the classification approach's
+/// step checks refuse right results (16 of the 19 results it changed on random seeds
+/// 10001-10040). \throw InvalidInput if radius is not positive, there is not one 0/1 label per
+/// vertex, or no snaxel sees both classes.
 ReliefStep estimate_relief_step(const SurfaceContext& at, std::span<const Contour> contours,
                                 std::span<const int> labels, double radius);
 
