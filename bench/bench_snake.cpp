@@ -30,7 +30,8 @@ void BM_TraceReliefBoundary60k(benchmark::State& state) {
   for (auto _ : state) {
     b = trace_classified_boundary(SurfaceContext(input().scene.mesh), input().classification.labels,
                                   input().scene.contours,
-                                  {.texture_radius = input().classification.radius});
+                                  {.texture_radius = input().classification.radius})
+            .boundary;
     benchmark::DoNotOptimize(b.final.data());
   }
   state.counters["contours"] = double(b.final.size());

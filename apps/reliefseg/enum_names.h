@@ -52,7 +52,8 @@ NLOHMANN_JSON_SERIALIZE_ENUM(FailureReason,
                               {FailureReason::ReliefLeftOut, "relief left out"},
                               {FailureReason::StepMissing, "step missing"},
                               {FailureReason::SpotsContradict, "spots contradict"},
-                              {FailureReason::HoleOutside, "hole outside"}})
+                              {FailureReason::HoleOutside, "hole outside"},
+                              {FailureReason::ContourOnRelief, "contour on relief"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(FsNormals, {{FsNormals::Auto, "auto"},
                                          {FsNormals::OneRing, "one-ring"},
                                          {FsNormals::QuadricFit, "quadric"},

@@ -33,7 +33,7 @@ class ClassifiedTracer {
         coarse_(coarse),
         classification_(classification_energy(at.mesh, labels)) {}
 
-  ReliefBoundary run(std::span<const Curve> curves) {
+  ClassifiedBoundary run(std::span<const Curve> curves) {
     auto start = detail::Clock::now();
     const double h = options_.relief_height;
     const double segment = coarse_.coarse_segment > 0 ? coarse_.coarse_segment
@@ -42,7 +42,9 @@ class ClassifiedTracer {
     std::vector<Contour> contours = initial_contours(
         at_, curves, segment, [&](const SnakeCurve& snake) { return relief_side(snake); });
     for (std::size_t k = 0; k < contours.size(); ++k) {
-      if (contours[k].side != SnakeSide::Outside) check_on_background(contours[k].curve, k);
+      if (contours[k].side == SnakeSide::Outside) continue;
+      if (std::optional<Failure> failure = on_background(contours[k].curve, k))
+        return {{}, failure};
     }
     std::vector<EvolutionReport> reports(contours.size());
     detail::evolve_apart(contours,
@@ -67,7 +69,7 @@ class ClassifiedTracer {
     b.height_estimated = estimated;
     b.coarse_seconds = coarse_seconds;
     b.optimisation_seconds = detail::seconds_since(start);
-    return b;
+    return {std::move(b), std::nullopt};
   }
 
  private:
@@ -156,18 +158,17 @@ class ClassifiedTracer {
   }
 
   /// Refuses a contour around the relief, or an open one, that runs over surface classified
-  /// relief for more than the texture radius: it crosses the relief (or lies within the
-  /// classifier's halo round it), and the coarse snake, on labels that are relief all the way
-  /// in, would run across the relief. Shorter stretches are specks and the halo's edge.
-  void check_on_background(const SnakeCurve& snake, std::size_t k) const {
+  /// relief for more than the texture radius (ClassifiedBoundary::failure says why). Shorter
+  /// stretches are specks and the halo's edge.
+  std::optional<Failure> on_background(const SnakeCurve& snake, std::size_t k) const {
     const double longest = on_relief(snake).longest;
-    if (longest > radius_) {
-      throw InvalidInput(fmt::format(
-          "contour {} runs over {:.3g} of surface classified as relief, more than the texture "
-          "radius {:.3g}: it crosses the relief or comes within the classification's halo "
-          "round it; draw it on the background, clear of the relief",
-          k, longest, radius_));
-    }
+    if (longest <= radius_) return std::nullopt;
+    return Failure{FailureReason::ContourOnRelief,
+                   fmt::format("contour {} runs over {:.3g} of surface classified as relief, more "
+                               "than the texture radius {:.3g}: it crosses the relief, or the "
+                               "classifier takes the background there for relief; draw it clear "
+                               "of the relief, or add background spots where it runs",
+                               k, longest, radius_)};
   }
 
   /// The side of an open snake with more relief, by the classification sampled across it at
@@ -201,10 +202,10 @@ class ClassifiedTracer {
 
 }  // namespace
 
-ReliefBoundary trace_classified_boundary(const SurfaceContext& at, std::span<const int> labels,
-                                         std::span<const Curve> contours,
-                                         const BoundaryOptions& options,
-                                         const ClassifiedCoarseOptions& coarse) {
+ClassifiedBoundary trace_classified_boundary(const SurfaceContext& at, std::span<const int> labels,
+                                             std::span<const Curve> contours,
+                                             const BoundaryOptions& options,
+                                             const ClassifiedCoarseOptions& coarse) {
   check_boundary_inputs(at, contours, options);
   if (!(coarse.coarse_segment >= 0)) {
     throw InvalidInput("the coarse segment length must not be negative");

@@ -80,8 +80,10 @@ void classify_and_trace(const SurfaceContext& at, const SpotVertices& spots,
   progress(options, "moving the snakes");
   BoundaryOptions boundary = options.boundary;
   boundary.texture_radius = result.classification->radius;
-  result.boundary = trace_classified_boundary(at, result.classification->labels, contours, boundary,
-                                              options.classified);
+  ClassifiedBoundary traced = trace_classified_boundary(at, result.classification->labels, contours,
+                                                        boundary, options.classified);
+  result.boundary = std::move(traced.boundary);
+  result.failure = std::move(traced.failure);
 }
 
 /// Regions of either side with fewer vertices than this are specks of a contour's wiggle (a
@@ -321,6 +323,7 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
   if (options.method == ExtractionMethod::Classify) {
     if (!spots) throw InvalidInput("the classification approach needs training spots");
     classify_and_trace(at, *spots, contours, options, result);
+    if (result.failure) return result;
   } else {
     progress(options, "smoothing and moving the snakes");
     result.method = ExtractionMethod::Smooth;
@@ -331,6 +334,7 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
     if (failure && auto_fallback) {
       result.fallback = failure;
       classify_and_trace(at, *spots, contours, options, result);
+      if (result.failure) return result;
     } else if (failure) {
       result.failure = failure;
       if (options.method == ExtractionMethod::Auto) {
@@ -354,6 +358,7 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
         result.fallback = check_spots(mesh, *spots, optimised.labels);
       }
       if (result.fallback) classify_and_trace(at, *spots, contours, options, result);
+      if (result.failure) return result;
     }
   }
   progress(options, "cutting the relief out");

@@ -525,17 +525,21 @@ TEST_F(Cli, ExtractCutsTheReliefOutAndReportsIt) {
     EXPECT_FALSE(fs::exists(nowhere));
   }
   // A contour round the right half of the bird, across its body and branch: the
-  // classification approach refuses it (the smoothing approach has no labels to tell).
+  // classification approach finds relief labels along it and cannot vouch for a result
+  // (exit 4 with the report; its labels cannot tell a contour across the relief from a false
+  // relief patch on the background). The smoothing approach has no labels to tell.
   const fs::path across = dir_ / "across.json";
   std::ofstream(across)
       << R"({"contours": [{"closed": true, "points": [[50,4,0],[97,4,0],[97,66,0],[50,66,0]]}]})";
   const CliRun crossing =
       run("extract " + quoted(bird / "mesh.ply") + " --spots " + quoted(bird / "spots.json") +
           " --contour " + quoted(across) + " --method classify -o " + quoted(dir_ / "across"));
-  EXPECT_EQ(crossing.code, 3) << crossing.err;
+  EXPECT_EQ(crossing.code, 4) << crossing.err;
   EXPECT_EQ(lines(crossing.err), 1u) << crossing.err;
   EXPECT_NE(crossing.err.find("classified as relief"), std::string::npos) << crossing.err;
-  EXPECT_FALSE(fs::exists(dir_ / "across"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "across" / "report.json"))["failure_reason"],
+            "contour on relief");
+  EXPECT_FALSE(fs::exists(dir_ / "across" / "relief.ply"));
 }
 
 /// Writes `off` as the OFF file `source` with one triangle added: its new corners `extra`

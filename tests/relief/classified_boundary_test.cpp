@@ -27,11 +27,20 @@ struct DiscRelief {
 };
 
 /// trace_classified_boundary with r = 0.08 (the texture radius) unless given.
-ReliefBoundary trace(const SurfaceMesh& mesh, std::span<const int> labels,
-                     const std::vector<Curve>& contours, BoundaryOptions options = {},
-                     const ClassifiedCoarseOptions& coarse = {}) {
+ClassifiedBoundary trace_or_fail(const SurfaceMesh& mesh, std::span<const int> labels,
+                                 const std::vector<Curve>& contours, BoundaryOptions options = {},
+                                 const ClassifiedCoarseOptions& coarse = {}) {
   if (options.texture_radius == 0) options.texture_radius = 0.08;
   return trace_classified_boundary(SurfaceContext(mesh), labels, contours, options, coarse);
+}
+
+/// Its boundary, where no check refused the contours.
+ReliefBoundary trace(const SurfaceMesh& mesh, std::span<const int> labels,
+                     const std::vector<Curve>& contours, const BoundaryOptions& options = {},
+                     const ClassifiedCoarseOptions& coarse = {}) {
+  ClassifiedBoundary b = trace_or_fail(mesh, labels, contours, options, coarse);
+  if (b.failure) ADD_FAILURE() << b.failure->message;
+  return std::move(b.boundary);
 }
 
 TEST(ClassifiedBoundary, TwoPhasesFindTheFootOfARaisedDisc) {
@@ -122,12 +131,6 @@ TEST(ClassifiedBoundary, RefusesUnusableInput) {
   EXPECT_THROW(trace(scene.mesh, scene.labels, contour, {.texture_radius = -1}), InvalidInput);
   EXPECT_THROW(trace(scene.mesh, std::vector<int>{0, 1}, contour), InvalidInput);
   EXPECT_THROW(trace(scene.mesh, scene.labels, contour, {.relief_height = -1}), InvalidInput);
-  // A contour across the disc (its lower arc on the relief): refused, whatever h.
-  for (double h : {0.0, DiscRelief::kHeight}) {
-    EXPECT_THROW(
-        trace(scene.mesh, scene.labels, {test::circle(0.5, 0.75, 0.2, 16)}, {.relief_height = h}),
-        InvalidInput);
-  }
   // Nothing but background: no step to measure, and the message names the parameter to give.
   const std::vector<int> background(scene.mesh.n_vertices(), 0);
   try {
@@ -137,6 +140,32 @@ TEST(ClassifiedBoundary, RefusesUnusableInput) {
     EXPECT_NE(std::string(e.what()).find("give the relief height h"), std::string::npos);
     EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << "a CLI flag";
   }
+}
+
+TEST(ClassifiedBoundary, AContourOverReliefLabelsIsAFailureNotABoundary) {
+  // A contour across the disc (its lower arc on the relief), and a contour on the background
+  // whose labels say relief along 0.2 of it (a false relief patch, as spots too small for the
+  // texture leave): the labels cannot tell the two apart, and both are refused, whatever h.
+  const DiscRelief scene;
+  std::vector<int> patch = scene.labels;
+  for (Vertex v : scene.mesh.vertices()) {
+    const Vec3& p = scene.mesh.position(v);
+    if (std::abs(p.x() - 0.5) < 0.1 && p.y() < 0.1) patch[v.idx()] = 1;
+  }
+  const std::vector<std::pair<std::vector<int>, Curve>> cases{
+      {scene.labels, test::circle(0.5, 0.75, 0.2, 16)}, {patch, test::circle(0.5, 0.5, 0.45, 16)}};
+  for (const auto& [labels, contour] : cases) {
+    for (double h : {0.0, DiscRelief::kHeight}) {
+      const ClassifiedBoundary b =
+          trace_or_fail(scene.mesh, labels, {contour}, {.relief_height = h});
+      ASSERT_TRUE(b.failure);
+      EXPECT_EQ(b.failure->reason, FailureReason::ContourOnRelief);
+      EXPECT_NE(b.failure->message.find("contour 0 runs over"), std::string::npos);
+      EXPECT_TRUE(b.boundary.final.empty());
+    }
+  }
+  // The same contour with the patch's labels off: a boundary.
+  EXPECT_FALSE(trace_or_fail(scene.mesh, scene.labels, {test::circle(0.5, 0.5, 0.45, 16)}).failure);
 }
 
 }  // namespace

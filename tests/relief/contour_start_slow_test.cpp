@@ -51,8 +51,10 @@ TEST(ContourStart, EveryStartAndDirectionGivesTheReliefOrSaysItFailed) {
         EXPECT_GE(score_labels(truth, x.labels).kappa, 0.95);
       }
       // The classification approach from the same labels, checked as extract_relief does.
-      const ReliefBoundary b =
+      const ClassifiedBoundary traced =
           trace_classified_boundary(at, classification.labels, contours, shared);
+      ASSERT_FALSE(traced.failure) << traced.failure->message;
+      const ReliefBoundary& b = traced.boundary;
       const std::vector<int> region = contour_region(scene.mesh, b.final);
       const double kappa = score_labels(truth, region).kappa;
       EXPECT_GE(kappa, 0.95);

@@ -93,8 +93,10 @@ TEST_P(ClassificationApproach, EveryStrategyThenBothSnakePhases) {
   // The snakes move on the labels of sffs with the marked-region filter, classify_relief's
   // defaults.
   const auto& [labels, c] = cases[0];
-  const ReliefBoundary b = trace_classified_boundary(SurfaceContext(scene.mesh), labels,
-                                                     scene.contours, {.texture_radius = c.radius});
+  const ClassifiedBoundary traced = trace_classified_boundary(
+      SurfaceContext(scene.mesh), labels, scene.contours, {.texture_radius = c.radius});
+  ASSERT_FALSE(traced.failure) << traced.failure->message;
+  const ReliefBoundary& b = traced.boundary;
   std::vector<Curve> coarse, final;
   for (const Contour& s : b.coarse) coarse.push_back(to_curve(s.curve));
   for (const Contour& s : b.final) final.push_back(to_curve(s.curve));

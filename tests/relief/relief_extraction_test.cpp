@@ -64,6 +64,30 @@ TEST(ReliefExtraction, AContourRoundNoReliefIsAFailure) {
   EXPECT_TRUE(x.labels.empty());
 }
 
+TEST(ReliefExtraction, AContourAcrossAReliefIsAFailureNotBadInput) {
+  // The left figure's contour alone, moved right until its left side runs across the
+  // figure's middle: the classification labels relief along it, as a false relief patch on
+  // the background would, so the result is refused (exit 4), not the input (exit 3).
+  ReliefScene scene = two_figures();
+  double figure_low = 1e300, figure_high = -1e300, contour_low = 1e300;
+  for (Vertex v : scene.mesh.vertices()) {
+    const double x = scene.mesh.position(v).x();
+    if (!scene.labels[v.idx()] || x > 50) continue;
+    figure_low = std::min(figure_low, x);
+    figure_high = std::max(figure_high, x);
+  }
+  std::vector<Curve> contour{scene.contours[0]};
+  for (const Vec3& p : contour[0].points) contour_low = std::min(contour_low, p.x());
+  for (Vec3& p : contour[0].points) p.x() += 0.5 * (figure_low + figure_high) - contour_low;
+  const ReliefExtraction x =
+      extract_relief(scene.mesh, resolve_spots(scene.mesh, left_spots(scene)), contour,
+                     {.method = ExtractionMethod::Classify});
+  ASSERT_TRUE(x.failure);
+  EXPECT_EQ(x.failure->reason, FailureReason::ContourOnRelief) << x.failure->message;
+  EXPECT_NE(x.failure->message.find("contour 0 runs over"), std::string::npos);
+  EXPECT_TRUE(x.labels.empty());
+}
+
 TEST(ReliefExtraction, AReliefMarkedBySpotsButLeftOutIsAFailure) {
   ReliefScene scene = two_figures();
   scene.contours.pop_back();  // spots on both figures, a contour round the left one only

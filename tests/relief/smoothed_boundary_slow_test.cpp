@@ -126,12 +126,14 @@ TEST(SmoothedBoundaryScenes, AutoOnARoughRectangleFarFromTheRelief) {
   EXPECT_GE(kappa, 0.95);  // the targets
   EXPECT_LE(d.predicted_to_truth.mean, 0.75);
   EXPECT_LE(d.predicted_to_truth.p95, 2);
-  // A rectangle round the right half of the bird crosses its body and branch: refused, by
+  // A rectangle round the right half of the bird crosses its body and branch: no result, by
   // either approach (smoothing finds the region it bounds below the background beside it and
-  // Auto classifies, which finds the contour on relief).
+  // Auto classifies, which finds the contour on relief labels).
   const std::vector<Curve> across{rectangle(50, lo.y() - m, hi.x() + m, hi.y() + m)};
   for (ExtractionMethod method : {ExtractionMethod::Auto, ExtractionMethod::Classify}) {
-    EXPECT_THROW(extract_relief(scene.mesh, spots, across, {.method = method}), InvalidInput);
+    const ReliefExtraction refused = extract_relief(scene.mesh, spots, across, {.method = method});
+    ASSERT_TRUE(refused.failure);
+    EXPECT_EQ(refused.failure->reason, FailureReason::ContourOnRelief) << refused.failure->message;
   }
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -22,6 +23,16 @@ struct ClassifiedCoarseOptions {
   CoarseSpread spread{.reach = 2, .halo = 2};
 };
 
+/// The classification approach's boundary, or the check that refused its contours.
+struct ClassifiedBoundary {
+  ReliefBoundary boundary;  ///< empty when `failure` is set
+  /// ContourOnRelief: a contour round the relief, or an open one, runs over relief labels for
+  /// more than r. Either it crosses the relief or the classifier takes the background there for
+  /// relief (spots too few or too small to describe its texture); the labels cannot tell which,
+  /// and from relief labels all the way in the coarse snake would run across the relief.
+  std::optional<Failure> failure;
+};
+
 /// Moves each initial contour to the relief boundary (paper 000 §4.3): the contour is snapped
 /// and joined on the surface (snake/snake_curve.h); the coarse evolution uses the
 /// classification energy E_f^c (eq. 14) with deflation, tension and bending, at the coarse
@@ -33,13 +44,12 @@ struct ClassifiedCoarseOptions {
 /// (the classifier's halo fills narrow holes) skips the coarse phase: it has no edge of the
 /// labels to move to. `labels` are the classification's, one 0/1 per vertex; r is
 /// `options.texture_radius` (the classification's radius).
-/// \throw InvalidInput for an unusable contour (snake/snake_curve.h), a contour round the
-///        relief or an open one that runs over relief labels for more than r (it crosses the
-///        relief), labels that are not one 0/1 per vertex, a negative segment length, as
-///        check_boundary_inputs, or a height that cannot be estimated.
-ReliefBoundary trace_classified_boundary(const SurfaceContext& at, std::span<const int> labels,
-                                         std::span<const Curve> contours,
-                                         const BoundaryOptions& options,
-                                         const ClassifiedCoarseOptions& coarse = {});
+/// \throw InvalidInput for an unusable contour (snake/snake_curve.h), labels that are not one
+///        0/1 per vertex, a negative segment length, as check_boundary_inputs, or a height that
+///        cannot be estimated.
+ClassifiedBoundary trace_classified_boundary(const SurfaceContext& at, std::span<const int> labels,
+                                             std::span<const Curve> contours,
+                                             const BoundaryOptions& options,
+                                             const ClassifiedCoarseOptions& coarse = {});
 
 }  // namespace reliefseg

@@ -53,6 +53,7 @@ enum class FailureReason {
   StepMissing,       ///< along part of the contours no relief step lies across them
   SpotsContradict,   ///< most of a training spot lies on the other class's side of the contours
   HoleOutside,       ///< a hole's contour no longer lies inside the contour round its relief
+  ContourOnRelief,   ///< a contour runs over surface classified as relief
 };
 
 struct Failure {

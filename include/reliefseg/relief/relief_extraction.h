@@ -67,7 +67,8 @@ struct ReliefExtraction {
 /// checked as smoothing checks its own, for a relief step across them all along
 /// (BoundaryOptions::max_stepless; a failure, not a relief, when it is missing). Final
 /// contours that no longer nest as their sides say (misnested_contour, holes' contours that
-/// collapsed left out) are a HoleOutside failure. Then the region the final contours bound
+/// collapsed left out) are a HoleOutside failure; a contour that runs over relief labels, a
+/// ContourOnRelief failure (relief/classified_boundary.h). Then the region the final contours bound
 /// (relief/contour_region.h) is cut out along them (relief/cut_mesh.h), after moving specks
 /// (regions of either side under 10 vertices, left by a contour's wiggle) to the side around them.
 /// Every step measures heights along the faces' normals and takes the relief to stand above
