@@ -260,19 +260,26 @@ TrainingSpots make_spots(const SceneSpec& spec, const SceneField& field, double 
   for (const Vec2& c : pick(inside, input.relief_spots, radius)) {
     spots.relief.push_back({.center = field.surface(c), .radius = radius});
   }
-  const auto background = [&](bool upper) {
-    return candidates(wanted + 1, [&](const Vec2& p) {
-      return field.distance(p) > wanted + 2 && (spec.texture != TextureKind::TwoTextures ||
-                                                synth_detail::in_upper_region(p) == upper);
+  const auto background = [&](bool upper, double r) {
+    return candidates(r + 1, [&](const Vec2& p) {
+      return field.distance(p) > r + 2 && (spec.texture != TextureKind::TwoTextures ||
+                                           synth_detail::in_upper_region(p) == upper);
     });
   };
-  // Both background textures of a two-texture scene get spots.
+  // Both background textures of a two-texture scene get spots; where a relief leaves no room
+  // for spots of the wanted radius (a relief over most of the patch), they shrink until some fit.
   const bool two = spec.texture == TextureKind::TwoTextures;
   for (bool upper : two ? std::vector<bool>{true, false} : std::vector<bool>{true}) {
     const std::size_t count =
         two ? (input.background_spots + (upper ? 1 : 0)) / 2 : input.background_spots;
-    for (const Vec2& c : pick(background(upper), count, wanted)) {
-      spots.background.push_back({.center = field.surface(c), .radius = wanted});
+    double r = wanted;
+    std::vector<Vec2> room = background(upper, r);
+    while (room.empty() && r > 2 * unit) {
+      r = std::max(0.8 * r, 2 * unit);
+      room = background(upper, r);
+    }
+    for (const Vec2& c : pick(room, count, r)) {
+      spots.background.push_back({.center = field.surface(c), .radius = r});
     }
   }
   return spots;

@@ -75,6 +75,20 @@ TEST(RandomScene, EveryDrawIsAValidScene) {
   }
 }
 
+TEST(RandomScene, AReliefOverMostOfThePatchStillGetsBackgroundSpots) {
+  // Seed 53: a relief whose spots of the drawn radius (1.81 periods) find no room on the
+  // background; they shrink until some fit, as the relief spots do.
+  const RandomScene r = make_random_scene({.seed = 53, .vertices = 14000});
+  const ReliefScene& scene = r.scene;
+  ASSERT_EQ(scene.spots.background.size(), r.spec.input.background_spots);
+  for (const Spot& spot : scene.spots.background) {
+    EXPECT_LT(spot.radius, r.spec.input.spot_radius_periods * r.spec.texture_period);
+  }
+  const SpotVertices spots = resolve_spots(scene.mesh, scene.spots);
+  EXPECT_GE(spots.background.size(), 10u);  // the classifier's least per class
+  for (Vertex v : spots.background) ASSERT_EQ(scene.labels[v.idx()], 0);
+}
+
 TEST(RandomScene, DrawsStayInTheDocumentedRanges) {
   for (const RandomScene& r : draws()) {
     SCOPED_TRACE(r.spec.name);
