@@ -127,33 +127,60 @@ class ClassifiedTracer {
   }
 
   /// How much of a snake lies on surface classified relief: in all, and its longest stretch
-  /// (sampled every half mean edge length).
+  /// with the point halfway along it (sampled every half mean edge length).
   struct OnRelief {
     double length = 0, longest = 0;
+    Vec3 middle = Vec3::Zero();  ///< of the longest stretch
   };
   OnRelief on_relief(const SnakeCurve& snake) const {
     const double spacing = 0.5 * at_.edge;
-    OnRelief on;
-    double run = 0, first = -1;  // first: the stretch the curve starts with
+    struct Sample {
+      Vec3 position;
+      double length;  ///< of the curve it stands for
+      bool relief;
+    };
+    std::vector<Sample> samples;
     const std::size_t segments = snake.closed ? snake.size() : snake.size() - 1;
     for (std::size_t i = 0; i < segments; ++i) {
       const Vec3& a = snake.position(i);
       const Vec3 ab = snake.position(snake.next(i)) - a;
-      const int samples = std::max(1, int(std::ceil(ab.norm() / spacing)));
-      for (int j = 0; j < samples; ++j) {
+      const int count = std::max(1, int(std::ceil(ab.norm() / spacing)));
+      for (int j = 0; j < count; ++j) {
         const ClosestPoint q =
-            at_.surface.closest(a + (j + 0.5) / samples * ab, snake.snaxels[i].point.face);
-        if (interpolate(at_.mesh, classification_, q.point) > 0) {
-          run += ab.norm() / samples;
-          on.length += ab.norm() / samples;
-          on.longest = std::max(on.longest, run);
-        } else {
-          if (first < 0) first = run;
-          run = 0;
-        }
+            at_.surface.closest(a + (j + 0.5) / count * ab, snake.snaxels[i].point.face);
+        samples.push_back(
+            {q.position, ab.norm() / count, interpolate(at_.mesh, classification_, q.point) > 0});
       }
     }
-    if (snake.closed && first > 0) on.longest = std::max(on.longest, first + run);  // wraps
+    // Taken from a background sample on, so that a closed curve's stretch across its start
+    // is one.
+    const std::size_t n = samples.size();
+    std::size_t first = 0;
+    if (snake.closed) {
+      while (first < n && samples[first].relief) ++first;
+      if (first == n) first = 0;  // relief all round: one stretch
+    }
+    const auto at = [&](std::size_t k) -> const Sample& { return samples[(first + k) % n]; };
+    OnRelief on;
+    bool in_run = false;
+    std::size_t begin = 0;
+    double run = 0;
+    for (std::size_t k = 0; k <= n; ++k) {
+      if (k < n && at(k).relief) {
+        if (!in_run) in_run = true, begin = k, run = 0;
+        run += at(k).length;
+        continue;
+      }
+      if (in_run && run > on.longest) {
+        on.longest = run;
+        double along = 0;
+        std::size_t m = begin;
+        while (along + at(m).length < 0.5 * run) along += at(m++).length;
+        on.middle = at(m).position;
+      }
+      if (in_run) on.length += run;
+      in_run = false;
+    }
     return on;
   }
 
@@ -161,14 +188,16 @@ class ClassifiedTracer {
   /// relief for more than the texture radius (ClassifiedBoundary::failure says why). Shorter
   /// stretches are specks and the halo's edge.
   std::optional<Failure> on_background(const SnakeCurve& snake, std::size_t k) const {
-    const double longest = on_relief(snake).longest;
-    if (longest <= radius_) return std::nullopt;
-    return Failure{FailureReason::ContourOnRelief,
-                   fmt::format("contour {} runs over {:.3g} of surface classified as relief, more "
-                               "than the texture radius {:.3g}: it crosses the relief, or the "
-                               "classifier takes the background there for relief; draw it clear "
-                               "of the relief, or add background spots where it runs",
-                               k, longest, radius_)};
+    const OnRelief on = on_relief(snake);
+    if (on.longest <= radius_) return std::nullopt;
+    return Failure{
+        FailureReason::ContourOnRelief,
+        fmt::format("contour {} runs over {:.3g} of surface classified as relief "
+                    "(its middle at {:.4g} {:.4g} {:.4g}), more than the texture "
+                    "radius {:.3g}: it crosses the relief, or the classifier takes "
+                    "the background there for relief; draw it clear of the relief, "
+                    "or add background spots where it runs",
+                    k, on.longest, on.middle.x(), on.middle.y(), on.middle.z(), radius_)};
   }
 
   /// The side of an open snake with more relief, by the classification sampled across it at

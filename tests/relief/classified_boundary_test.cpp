@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "reliefseg/core/errors.h"
 #include "reliefseg/synth/primitives.h"
 #include "snake/snake_test_support.h"
@@ -164,6 +166,17 @@ TEST(ClassifiedBoundary, AContourOverReliefLabelsIsAFailureNotABoundary) {
       EXPECT_TRUE(b.boundary.final.empty());
     }
   }
+  // The message says where: the middle of the stretch over the patch, at the circle's bottom.
+  const ClassifiedBoundary over_patch =
+      trace_or_fail(scene.mesh, patch, {test::circle(0.5, 0.5, 0.45, 16)});
+  ASSERT_TRUE(over_patch.failure);
+  const std::string& message = over_patch.failure->message;
+  const std::size_t at = message.find("its middle at ");
+  ASSERT_NE(at, std::string::npos) << message;
+  double x = 0, y = 0, z = 0;
+  ASSERT_EQ(std::sscanf(message.c_str() + at, "its middle at %lf %lf %lf", &x, &y, &z), 3);
+  EXPECT_NEAR(x, 0.5, 0.03) << message;
+  EXPECT_NEAR(y, 0.05, 0.03) << message;
   // The same contour with the patch's labels off: a boundary.
   EXPECT_FALSE(trace_or_fail(scene.mesh, scene.labels, {test::circle(0.5, 0.5, 0.45, 16)}).failure);
 }
