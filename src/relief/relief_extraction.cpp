@@ -323,7 +323,6 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
   if (options.method == ExtractionMethod::Classify) {
     if (!spots) throw InvalidInput("the classification approach needs training spots");
     classify_and_trace(at, *spots, contours, options, result);
-    if (result.failure) return result;
   } else {
     progress(options, "smoothing and moving the snakes");
     result.method = ExtractionMethod::Smooth;
@@ -334,7 +333,6 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
     if (failure && auto_fallback) {
       result.fallback = failure;
       classify_and_trace(at, *spots, contours, options, result);
-      if (result.failure) return result;
     } else if (failure) {
       result.failure = failure;
       if (options.method == ExtractionMethod::Auto) {
@@ -358,9 +356,9 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
         result.fallback = check_spots(mesh, *spots, optimised.labels);
       }
       if (result.fallback) classify_and_trace(at, *spots, contours, options, result);
-      if (result.failure) return result;
     }
   }
+  if (result.failure) return result;  // the classification approach refused its contours
   progress(options, "cutting the relief out");
   const auto start = detail::Clock::now();
   Region region = final_region(mesh, result);

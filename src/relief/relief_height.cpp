@@ -39,8 +39,7 @@ class SnaxelStep {
     std::vector<double> relief, background;
     for (Vertex v : relief_) relief.push_back(plane.offset(mesh_.position(v)));
     // The texture over the background's quadric, not its plane, which keeps the base's
-    // curvature over the ball: on random scene 18 at 14k vertices (a vase, balls of 2 r =
-    // 14 mm) it read 2.13 over the plane and 0.24 over the quadric, for dimples 0.25 deep.
+    // curvature over the ball (relief_height.h).
     const detail::Quadric quadric(mesh_, background_);
     for (Vertex v : background_) background.push_back(quadric.height(mesh_.position(v)));
     // The relief's top, not its wall: its 90th percentile, or its 10th for an engraving,
