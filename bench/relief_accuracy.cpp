@@ -95,10 +95,13 @@ std::vector<json> run_scene(const Settings& s, std::uint64_t seed, std::size_t v
         r["to_truth"] = score["boundary_distance"]["predicted_to_truth"];
         r["from_truth"] = score["boundary_distance"]["truth_to_predicted"];
       }
+    }
+    if (rc == 0 || rc == 4) {
       json report;
       std::ifstream(out / "report.json") >> report;
       r["problems"] = report["problems"];
       if (report.contains("fallback")) r["fallback"] = report["fallback_reason"];
+      if (rc == 4) r["failure_reason"] = report["failure_reason"];
     }
     records.push_back(std::move(r));
   }
@@ -115,10 +118,15 @@ double quantile(std::vector<double> x, double q) {
 json summarise(const std::vector<json>& runs) {
   std::vector<double> kappa, to_mean, to_p95, from_mean, from_p95, seconds;
   std::size_t exit4 = 0, errors = 0, wrong = 0, strong = 0, strong_ok = 0;
+  json reasons = json::object();
   for (const json& r : runs) {
     seconds.push_back(r["seconds"]);
     const int rc = r["exit"];
     exit4 += rc == 4;
+    if (rc == 4) {
+      const std::string reason = r.value("failure_reason", "?");
+      reasons[reason] = reasons.value(reason, 0) + 1;
+    }
     errors += rc != 0 && rc != 4;
     const bool step_clear = r["step_to_texture"].get<double>() >= 1.5;
     strong += step_clear;
@@ -133,6 +141,7 @@ json summarise(const std::vector<json>& runs) {
   const double n = double(runs.size());
   return {{"runs", runs.size()},
           {"exit_4_share", double(exit4) / n},
+          {"exit_4_reasons", reasons},
           {"other_failures", errors},
           {"kappa_median", quantile(kappa, 0.5)},
           {"kappa_p10", quantile(kappa, 0.1)},
@@ -201,10 +210,13 @@ int main(int argc, char** argv) {
         results[i] = run_scene(s, tasks[i].seed, tasks[i].vertices);
         const std::lock_guard lock(print);
         for (const json& r : results[i]) {
-          fmt::print(stderr, "seed {} {} {}: exit {} kappa {} {:.1f} s\n", tasks[i].seed,
+          fmt::print(stderr, "seed {} {} {}: exit {} kappa {} {:.1f} s{}\n", tasks[i].seed,
                      tasks[i].vertices, r.value("method", "?"), r.value("exit", -1),
                      r.contains("kappa") ? fmt::format("{:.3f}", r["kappa"].get<double>()) : "-",
-                     r.value("seconds", 0.0));
+                     r.value("seconds", 0.0),
+                     r.contains("failure_reason")
+                         ? " (" + r["failure_reason"].get<std::string>() + ")"
+                         : "");
         }
       }
     });
@@ -238,6 +250,17 @@ int main(int argc, char** argv) {
           m["truth_to_result_mean_median"].get<double>(),
           m["truth_to_result_p95_median"].get<double>(), m["seconds_median"].get<double>(),
           m["seconds_max"].get<double>());
+    }
+  }
+  fmt::print("\nexit 4 by failure_reason:\n");
+  for (const std::string& method : s.methods) {
+    for (std::size_t v : s.vertices) {
+      std::string line;
+      for (const auto& [reason, count] :
+           summary[method][std::to_string(v)]["exit_4_reasons"].items())
+        line += fmt::format(" {} {},", reason, count.get<int>());
+      if (!line.empty()) line.pop_back();
+      fmt::print("- {} {}:{}\n", method, v, line.empty() ? " none" : line);
     }
   }
   if (!s.json_path.empty()) {
