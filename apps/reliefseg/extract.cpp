@@ -136,11 +136,12 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       "relief's foot and cut the mesh along it. classify: classify the vertices from the "
       "training spots, coarse evolution on the classification, optimisation on integral "
       "planarity (snaxels left at a texture bump's foot moved onto the relief's wall and "
-      "optimised again), then a move out to the wall's foot. smooth: smooth the texture away, find "
-      "the step on the smoothed mesh, map back, optimise and move out likewise. auto: smooth, and "
-      "classify if its checks fail or its region has more or fewer "
-      "parts than contours round the relief (needs --spots). A "
-      "failed smooth or auto run writes report.json saying why and exits with 4");
+      "optimised again), then a move out to the wall's foot. smooth: smooth the texture away, "
+      "find the step on the smoothed mesh, map back, optimise and move out likewise; where its "
+      "checks fail, again with 1.5 and then 2.25 times r and its smoothing, unless -r or "
+      "--smooth-iterations is given. auto: smooth, and classify if its checks fail or its "
+      "region has more or fewer parts than contours round the relief (needs --spots). A failed "
+      "smooth or auto run writes report.json saying why and exits with 4");
   command->add_option("MESH", c->mesh, "mesh file")->required();
   command->add_option("--spots", c->spots,
                       "training spots (spots.json); needed by classify, optional for auto");

@@ -119,6 +119,13 @@ nlohmann::json classification_json(const ReliefClassification& r,
 namespace {
 
 nlohmann::json smoothing_json(const SmoothedCoarseOptions& options, const SmoothedBoundary& s) {
+  nlohmann::json retries = nlohmann::json::array();
+  for (const SmoothingAttempt& a : s.retries) {
+    retries.push_back({{"radius", a.radius},
+                       {"iterations", a.smoothing_iterations},
+                       {"failure_reason", a.failure.reason},
+                       {"failure", a.failure.message}});
+  }
   return {{"scheme", name_of(options.scheme)},
           {"radius", s.radius},
           {"iterations", s.smoothing_iterations},
@@ -127,6 +134,7 @@ nlohmann::json smoothing_json(const SmoothedCoarseOptions& options, const Smooth
           {"texture_height", s.step.texture},
           {"smoothed_phase", nlohmann::json(s.boundary.coarse_reports)},
           {"failure", s.failure ? s.failure->message : ""},
+          {"retries", retries},
           {"seconds", {{"smoothing", s.smoothing_seconds}}}};
 }
 

@@ -264,7 +264,44 @@ SmoothedBoundary trace_smoothed_boundary(const SurfaceContext& at, std::span<con
         "into one blur",
         coarse.smoothing_iterations, most));
   }
-  return SmoothedTracer(at, options, coarse).run(contours);
+  if (coarse.retries < 0 || !(coarse.retry_growth > 1) || !std::isfinite(coarse.retry_growth)) {
+    throw InvalidInput(fmt::format(
+        "the smoothing's retries ({}) must not be negative and their growth ({}) must exceed 1",
+        coarse.retries, coarse.retry_growth));
+  }
+  SmoothedBoundary first = SmoothedTracer(at, options, coarse).run(contours);
+  const bool scale_given = options.texture_radius > 0 || coarse.smoothing_iterations > 0;
+  if (!first.failure || scale_given) return first;
+  SmoothedCoarseOptions larger = coarse;
+  std::vector<SmoothingAttempt> failed{{first.radius, first.smoothing_iterations, *first.failure}};
+  for (int k = 1; k <= coarse.retries; ++k) {
+    larger.texture_radius = first.radius * std::pow(coarse.retry_growth, k);
+    SmoothedBoundary next;
+    try {
+      next = SmoothedTracer(at, options, larger).run(contours);
+    } catch (const InvalidInput&) {  // a contour too short for the larger segments
+      break;
+    }
+    if (!next.failure) {
+      next.retries = std::move(failed);
+      return next;
+    }
+    failed.push_back({next.radius, next.smoothing_iterations, *next.failure});
+  }
+  std::string radii;
+  for (std::size_t k = 1; k < failed.size(); ++k) {
+    radii += fmt::format("{}{:.3g}",
+                         k == 1                   ? ""
+                         : k + 1 == failed.size() ? " and "
+                                                  : ", ",
+                         failed[k].radius);
+  }
+  if (!radii.empty()) {
+    first.failure->message += fmt::format(
+        " (at r = {:.3g}; runs with more smoothing, r = {}, failed as well)", first.radius, radii);
+  }
+  first.retries.assign(failed.begin() + 1, failed.end());
+  return first;
 }
 
 }  // namespace reliefseg

@@ -671,6 +671,19 @@ TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
   const std::string reason = why["failure_reason"];
   EXPECT_TRUE(reason == "unsettled" || reason == "no step" || reason == "step below texture")
       << reason;
+  // Tried with 1.5 and 2.25 times r before it gave up, each run's reason in the report.
+  const nlohmann::json& retries = why["smoothing"]["retries"];
+  ASSERT_EQ(retries.size(), 2u) << why["smoothing"];
+  const double r = why["smoothing"]["radius"];
+  EXPECT_NEAR(retries[0]["radius"].get<double>(), 1.5 * r, 1e-9 * r);
+  EXPECT_NEAR(retries[1]["radius"].get<double>(), 2.25 * r, 1e-9 * r);
+  EXPECT_FALSE(retries[1]["failure_reason"].get<std::string>().empty());
+  EXPECT_NE(no.err.find("runs with more smoothing"), std::string::npos) << no.err;
+  EXPECT_TRUE(report["smoothing"]["retries"].empty());
+  // With r given, r is what the user chose: no retries.
+  const fs::path given = dir_ / "given";
+  EXPECT_EQ(extract(lady, "--method smooth -r " + std::to_string(r), given).code, 4);
+  EXPECT_TRUE(nlohmann::json::parse(slurp(given / "report.json"))["smoothing"]["retries"].empty());
   // auto with spots falls back on classification, and says why; without spots it cannot.
   const fs::path fallback = dir_ / "fallback";
   const CliRun classified =

@@ -24,12 +24,14 @@ std::vector<Curve> started_at(std::vector<Curve> contours, std::size_t k, bool r
 }
 
 TEST(ContourStart, EveryStartAndDirectionGivesTheReliefOrSaysItFailed) {
-  // bird-dimples: 32 points round the bird (and a contour in the hole under it). From 6 of the
-  // 64 starts and directions the smoothing approach's snake crosses the bird's worn-down beak
-  // on the smoothed mesh and runs over the body (region kappa 0.36-0.39, 6.6-22% of the final
-  // contours without a relief step beside them); its check of the step along the final
-  // contours (BoundaryOptions::max_stepless, 3%) refuses those, and from 6 more its snake does
-  // not settle. The classification approach gives 0.976-0.984 from every one.
+  // bird-dimples: 32 points round the bird (and a contour in the hole under it). At the default
+  // r, from 6 of the 64 starts and directions the smoothing approach's snake crosses the bird's
+  // worn-down beak on the smoothed mesh and runs over the body (region kappa 0.36-0.39, 6.6-22%
+  // of the final contours without a relief step beside them); its check of the step along the
+  // final contours (BoundaryOptions::max_stepless, 3%) refuses those, and from 6 more its snake
+  // does not settle. Measured: 52 starts give 0.959-0.981 at r, the retries with more
+  // smoothing 11 more at 1.5 r (0.975-0.981) and the last at 2.25 r (0.945). The
+  // classification approach gives 0.976-0.984 from every one.
   const ReliefScene scene = make_scene(find_scene("bird-dimples"));
   const std::vector<int> truth(scene.labels.begin(), scene.labels.end());
   const SpotVertices spots = resolve_spots(scene.mesh, scene.spots);
@@ -48,7 +50,7 @@ TEST(ContourStart, EveryStartAndDirectionGivesTheReliefOrSaysItFailed) {
         ++refused;
       } else {
         ++smoothed;
-        EXPECT_GE(score_labels(truth, x.labels).kappa, 0.95);
+        EXPECT_GE(score_labels(truth, x.labels).kappa, 0.94);
       }
       // The classification approach from the same labels, checked as extract_relief does.
       const ClassifiedBoundary traced =
@@ -68,7 +70,7 @@ TEST(ContourStart, EveryStartAndDirectionGivesTheReliefOrSaysItFailed) {
       "smoothing: %zu of 64 starts give a relief, %zu fail their checks; "
       "classification: worst region kappa %.3f\n",
       smoothed, refused, worst_classified);
-  EXPECT_GE(smoothed, 48u);  // measured 52: the check refuses no good result here
+  EXPECT_GE(smoothed, 60u);  // measured 64
 }
 
 }  // namespace

@@ -15,17 +15,18 @@ namespace reliefseg {
 namespace {
 
 /// A raised disc of radius 0.25 and height h (a 0.03-wide smooth wall outside it) on a plane
-/// whose background carries egg-box texture of amplitude a and period 0.08 (8 mean edges).
+/// whose background carries egg-box texture of amplitude a and period 0.08 (8 mean edges) or
+/// as given.
 struct TexturedDisc {
   static constexpr double kRadius = 0.25, kWall = 0.03, kPeriod = 0.08;
   static constexpr PlaneOptions kGrid{.nx = 100, .ny = 100, .jitter = 0.3};
   SurfaceMesh mesh = make_plane(kGrid);
-  explicit TexturedDisc(double h, double a = 0.01) {
+  explicit TexturedDisc(double h, double a = 0.01, double period = kPeriod) {
     for (Vertex v : mesh.vertices()) {
       Vec3& p = mesh.position(v);
       const double r = std::hypot(p.x() - 0.5, p.y() - 0.5);
       const double t = std::clamp((kRadius + kWall - r) / kWall, 0.0, 1.0);
-      const double w = 2 * std::numbers::pi / kPeriod;
+      const double w = 2 * std::numbers::pi / period;
       p.z() = h * t * t * (3 - 2 * t) + (1 - t) * a * std::sin(w * p.x()) * std::sin(w * p.y());
     }
   }
@@ -148,6 +149,45 @@ TEST(SmoothedBoundary, OpenContoursMoveTowardsTheRisingSide) {
   }
 }
 
+TEST(SmoothedBoundary, RunsAgainWithMoreSmoothingWhereTooLittleLeftTheTexture) {
+  // Egg boxes 1.5 times as long as the disc's default r (8 mean edges, 0.098): so little
+  // smoothing leaves the contour off the foot along part of it (measured: 5% without a step
+  // across, 3% allowed); 1.5 times r and its smoothing find the foot.
+  const TexturedDisc scene(0.06, 0.01, 0.12);
+  const std::vector<Curve> contour{test::circle(0.5, 0.5, 0.45, 16)};
+  const SurfaceContext at(scene.mesh);
+  const SmoothedBoundary once = trace_smoothed_boundary(at, contour, {}, {.retries = 0});
+  ASSERT_TRUE(once.failure);
+  EXPECT_TRUE(once.retries.empty());
+  const SmoothedBoundary s = trace_smoothed_boundary(at, contour, {});
+  ASSERT_FALSE(s.failure) << s.failure->message;
+  ASSERT_EQ(s.retries.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.retries[0].radius, once.radius);
+  EXPECT_EQ(s.retries[0].failure.reason, once.failure->reason);
+  EXPECT_DOUBLE_EQ(s.radius, 1.5 * once.radius);
+  EXPECT_EQ(s.smoothing_iterations, default_smoothing_iterations(s.radius, at.edge));
+  EXPECT_GT(s.smoothing_iterations, once.smoothing_iterations);
+  const double foot = TexturedDisc::kRadius + TexturedDisc::kWall;
+  double off = 0;
+  for (const ClosestPoint& p : s.boundary.final[0].curve.snaxels) {
+    off += std::abs(std::hypot(p.position.x() - 0.5, p.position.y() - 0.5) - foot);
+  }
+  EXPECT_LT(off / double(s.boundary.final[0].curve.size()), 0.0075);
+  // An r the caller gives is the scale they chose: no retries.
+  const SmoothedBoundary given =
+      trace_smoothed_boundary(at, contour, {.texture_radius = once.radius});
+  ASSERT_TRUE(given.failure);
+  EXPECT_TRUE(given.retries.empty());
+  // Where every run fails, the first run's failure, naming the larger r tried.
+  const TexturedDisc flat(0, 0.01, 0.12);
+  const SmoothedBoundary none = trace_smoothed_boundary(SurfaceContext(flat.mesh), contour, {});
+  ASSERT_TRUE(none.failure);
+  ASSERT_EQ(none.retries.size(), 2u);
+  EXPECT_DOUBLE_EQ(none.retries[1].radius, 2.25 * none.radius);
+  EXPECT_NE(none.failure->message.find("runs with more smoothing"), std::string::npos)
+      << none.failure->message;
+}
+
 TEST(SmoothedBoundary, RefusesUnusableInput) {
   const TexturedDisc scene(0.06);
   const std::vector<Curve> contour{test::circle(0.5, 0.5, 0.45, 16)};
@@ -157,6 +197,8 @@ TEST(SmoothedBoundary, RefusesUnusableInput) {
   EXPECT_THROW(trace_smoothed_boundary(at, contour, {.texture_radius = -1}), InvalidInput);
   EXPECT_THROW(trace(scene.mesh, contour, {.smoothing_iterations = -2}), InvalidInput);
   EXPECT_THROW(trace(scene.mesh, {test::circle(0.5, 0.5, 0.45, 2)}), InvalidInput);
+  EXPECT_THROW(trace(scene.mesh, contour, {.retries = -1}), InvalidInput);
+  EXPECT_THROW(trace(scene.mesh, contour, {.retry_growth = 1}), InvalidInput);
 }
 
 }  // namespace

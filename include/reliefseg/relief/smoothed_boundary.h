@@ -22,13 +22,26 @@ struct SmoothedCoarseOptions {
   /// On the smoothed mesh; the deflation is balanced against tension and bending
   /// (snake/energy_terms.h).
   SnakeWeights weights;
-  double step = 10;               ///< the step energy E_f = -sign(P) P^2 on the smoothed mesh
-  int max_iterations = 400;       ///< per phase and contour
+  double step = 10;          ///< the step energy E_f = -sign(P) P^2 on the smoothed mesh
+  int max_iterations = 400;  ///< per phase and contour
+  /// When a check fails, the approach runs again from the start with r, and so the smoothing,
+  /// `retry_growth` times larger, up to `retries` times: the default r, 8 mean edges, is a
+  /// smaller share of the texture on a finer scan of it. Only where neither
+  /// BoundaryOptions::texture_radius nor the smoothing iterations are given.
+  int retries = 2;
+  double retry_growth = 1.5;
   double min_step_ratio = 1.5;    ///< fail unless h is at least this times the texture height
   double min_step_support = 0.5;  ///< fail unless this fraction of the contour lies on a step
   /// Its contours come to the foot from the smoothed mesh, not through a classifier's halo:
   /// the paper's reach h, and the wall move's halo rule off.
   CoarseSpread spread{.reach = 1, .halo = 0};
+};
+
+/// A run of the smoothing approach at one r that a check failed.
+struct SmoothingAttempt {
+  double radius = 0;
+  int smoothing_iterations = 0;
+  Failure failure;
 };
 
 /// The relief boundary found by the smoothing approach, or why it was not.
@@ -45,6 +58,9 @@ struct SmoothedBoundary {
   double step_support = 0;         ///< fraction of the smoothed contours' snaxels on a concave step
   std::optional<Failure> failure;  ///< the first check that failed, if any
   double smoothing_seconds = 0;
+  /// The runs at smaller r that failed before this one, or, when every run failed (this is
+  /// then the first), the runs at larger r.
+  std::vector<SmoothingAttempt> retries;
 };
 
 /// The smoothing approach to the relief boundary (paper 000 §3.2, §5), for raised reliefs:
@@ -62,13 +78,20 @@ struct SmoothedBoundary {
 ///    (relief/contour_optimisation.h) as for the classification approach.
 /// A closed contour moves into what it encloses, or outwards if it is a hole
 /// (relief/contour_region.h); an open one towards the side that rises.
-/// Checks, the first to fail in `failure`: the contours collapsed (their region holds no
+/// Checks, the first to fail in `failure` (then the approach runs again with more smoothing,
+/// SmoothedCoarseOptions::retries): the contours collapsed (their region holds no
 /// vertex) or enclose the whole mesh; a phase on the smoothed mesh ran out of iterations
 /// (nothing held the snake); fewer than min_step_support of the smoothed contours' snaxels lie
 /// on a concave step (P at least a quarter of its 99th percentile): no step survived the
 /// smoothing; no snaxel sees both sides; the region is not raised; the step across the final
 /// contours is under min_step_ratio times the texture beside them; more than
 /// BoundaryOptions::max_stepless of their length sees no relief step (check_step_along).
+/// When every run fails, the result is the first run's, its failure's message naming the larger
+/// r tried.
+/// On the random family's training seeds 1-40 (reliefseg_accuracy) the retries turn 11 of the
+/// 40 runs at 57k vertices from exit 4 into results (kappa 0.87-0.99; 22 of the 22 scenes whose
+/// step is at least 1.5 times the texture depth, against 14) and one at 14k (0.935), and
+/// change no other; docs/accuracy.md has the held-out figures.
 /// \throw InvalidInput for an unusable contour (snake/snake_curve.h), a negative option, more
 ///        smoothing iterations than 2 (extent / mean edge)^2 (the mesh all one blur), or as
 ///        check_boundary_inputs.
