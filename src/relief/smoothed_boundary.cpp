@@ -273,7 +273,6 @@ SmoothedBoundary trace_smoothed_boundary(const SurfaceContext& at, std::span<con
   const bool scale_given = options.texture_radius > 0 || coarse.smoothing_iterations > 0;
   if (!first.failure || scale_given) return first;
   SmoothedCoarseOptions larger = coarse;
-  std::vector<SmoothingAttempt> failed{{first.radius, first.smoothing_iterations, *first.failure}};
   for (int k = 1; k <= coarse.retries; ++k) {
     larger.texture_radius = first.radius * std::pow(coarse.retry_growth, k);
     SmoothedBoundary next;
@@ -283,24 +282,19 @@ SmoothedBoundary trace_smoothed_boundary(const SurfaceContext& at, std::span<con
       break;
     }
     if (!next.failure) {
-      next.retries = std::move(failed);
+      next.retries = {{first.radius, first.smoothing_iterations, *first.failure}};
+      next.retries.insert(next.retries.end(), first.retries.begin(), first.retries.end());
       return next;
     }
-    failed.push_back({next.radius, next.smoothing_iterations, *next.failure});
+    first.retries.push_back({next.radius, next.smoothing_iterations, *next.failure});
   }
+  if (first.retries.empty()) return first;
   std::string radii;
-  for (std::size_t k = 1; k < failed.size(); ++k) {
-    radii += fmt::format("{}{:.3g}",
-                         k == 1                   ? ""
-                         : k + 1 == failed.size() ? " and "
-                                                  : ", ",
-                         failed[k].radius);
+  for (const SmoothingAttempt& a : first.retries) {
+    radii += fmt::format("{}{:.3g}", radii.empty() ? "" : ", ", a.radius);
   }
-  if (!radii.empty()) {
-    first.failure->message += fmt::format(
-        " (at r = {:.3g}; runs with more smoothing, r = {}, failed as well)", first.radius, radii);
-  }
-  first.retries.assign(failed.begin() + 1, failed.end());
+  first.failure->message += fmt::format(
+      " (at r = {:.3g}; runs with more smoothing, r = {}, failed as well)", first.radius, radii);
   return first;
 }
 
