@@ -59,7 +59,8 @@ void write_outputs(const ExtractCommand& c, const BuiltMesh& built, const ScanEx
     write_mesh(dir / "segmentation.ply", mesh,
                {.vertex_colors = colours, .vertex_labels = x.labels});
     if (c.base) {
-      // The period the spots showed, where the user gave none and they showed one.
+      // The period measured for the proxy (on the spots, or beside the contours), where the
+      // user gave none and one was measured.
       ReliefBaseOptions options = *c.base;
       if (options.texture_period == 0) options.texture_period = scan.proxy.period.period;
       const std::vector<std::uint8_t> labels(x.labels.begin(), x.labels.end());
@@ -173,11 +174,13 @@ void register_extract(CLI::App& app, const GlobalOptions& global) {
       "!--no-proxy", c->proxy.enabled,
       "extract on the mesh itself even where it is much finer than the texture needs (by "
       "default such a scan is remeshed to a twelfth of the texture period measured on the "
-      "background spots, the relief found there and the mesh cut along it)");
+      "background spots, or without spots beside the closed contours, the relief found there "
+      "and the mesh cut along it)");
   command->add_flag_callback(
       "--base", [c] { c->base = ReliefBaseOptions{}; },
       "also the base under the relief, its heights and their height map (as relief-base: "
-      "base.ply, filled.ply, height.npy, heightmap*; the texture period from the spots)");
+      "base.ply, filled.ply, height.npy, heightmap*; the texture period as measured for the "
+      "proxy)");
   add_smoothing_options(*command, c->options.smoothed);
   add_classifier_options(*command, c->options.classification);
   command->callback([c, &global] {

@@ -220,10 +220,12 @@ nlohmann::json extraction_json(const ReliefExtraction& x, const ExtractionOption
 }
 
 nlohmann::json proxy_json(const ProxyUse& proxy) {
-  nlohmann::json j = {{"used", proxy.mesh.has_value()},
-                      {"texture_period", proxy.period.period},
-                      {"input_edge", proxy.input_edge},
-                      {"seconds", {{"remeshing", proxy.remeshing_seconds}}}};
+  nlohmann::json j = {
+      {"used", proxy.mesh.has_value()},
+      {"texture_period", proxy.period.period},
+      {"texture_period_from", proxy.period_from},
+      {"input_edge", proxy.input_edge},
+      {"seconds", {{"period", proxy.period_seconds}, {"remeshing", proxy.remeshing_seconds}}}};
   if (proxy.mesh) {
     j["seconds"]["carry_back"] = proxy.carry_seconds;
     j["edge"] = proxy.edge;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -12,6 +13,8 @@
 #include "relief_detail.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
+#include "reliefseg/relief/contour_region.h"
+#include "reliefseg/texture/neighbourhoods.h"
 
 namespace reliefseg {
 
@@ -79,17 +82,18 @@ SpotSample sample_spot(const SurfaceMesh& mesh, const std::vector<Vertex>& spot,
   return s;
 }
 
-}  // namespace
-
-TexturePeriod estimate_texture_period(const SurfaceMesh& mesh, std::span<const Vertex> background,
-                                      const TexturePeriodOptions& options) {
+/// The period on spots given as vertex lists (estimate_texture_period's measure).
+TexturePeriod period_on_spots(const SurfaceMesh& mesh, std::span<const std::vector<Vertex>> groups,
+                              const TexturePeriodOptions& options) {
   if (options.samples_per_spot < 2) {
     throw InvalidInput("the texture period needs at least 2 samples per spot");
   }
   TexturePeriod result;
   std::mt19937_64 random(options.seed);
   std::vector<SpotSample> spots;
-  for (const std::vector<Vertex>& group : groups_of(mesh, background)) {
+  std::vector<Vertex> background;
+  for (const std::vector<Vertex>& group : groups) {
+    background.insert(background.end(), group.begin(), group.end());
     if (group.size() < kMinSpotVertices) continue;
     spots.push_back(sample_spot(mesh, group, options.samples_per_spot, random));
   }
@@ -157,6 +161,82 @@ TexturePeriod estimate_texture_period(const SurfaceMesh& mesh, std::span<const V
   }
   result.period = result.lag / kLagPerPeriod;
   return result;
+}
+
+}  // namespace
+
+TexturePeriod estimate_texture_period(const SurfaceMesh& mesh, std::span<const Vertex> background,
+                                      const TexturePeriodOptions& options) {
+  return period_on_spots(mesh, groups_of(mesh, background), options);
+}
+
+TexturePeriod texture_period_beside(const SurfaceContext& at, std::span<const Curve> contours,
+                                    const TexturePeriodOptions& options) {
+  constexpr int kDiscs = BallCollector::kBatch;  // a contour's discs, in one traversal
+  constexpr double kLargest = 1.0 / 10;          // the largest discs' radius, of the length
+  constexpr double kSpan = 5;                    // periods a reading's spots must span
+  check_curves(at.surface, std::vector<Curve>(contours.begin(), contours.end()));
+  std::vector<SnakeCurve> closed;
+  for (const Curve& c : contours) {
+    if (!c.closed) continue;
+    SnakeCurve snake;
+    for (const Vec3& p : c.points) snake.snaxels.push_back(at.surface.closest(p));
+    closed.push_back(resample(at.surface, snake, 2 * at.edge));
+  }
+  if (closed.empty()) return {};
+  const std::vector<bool> holes = hole_contours(at, closed);
+  std::vector<Contour> sided;
+  for (std::size_t k = 0; k < closed.size(); ++k) {
+    sided.push_back({closed[k], holes[k] ? SnakeSide::Outside : SnakeSide::Enclosed});
+  }
+  // Every contour's discs at six radii, smallest first: a collector of radius R gives balls
+  // R/4, R/2 and R from one traversal, so one of an eighth of the largest radius and one of it.
+  std::array<std::vector<std::vector<Vertex>>, 6> scales;
+  for (std::size_t k = 0; k < closed.size(); ++k) {
+    if (holes[k]) continue;  // a hole's background is hemmed in by the relief's walls
+    const SnakeCurve& c = closed[k];
+    const double length = curve_length(c);
+    std::vector<Vertex> centres;
+    double along = 0;
+    for (std::size_t i = 0; i < c.size() && int(centres.size()) < kDiscs; ++i) {
+      if (along >= double(centres.size()) * length / kDiscs) {
+        centres.push_back(nearest_vertex(at.mesh, c.snaxels[i].point));
+      }
+      along += (c.position(c.next(i)) - c.position(i)).norm();
+    }
+    for (const std::size_t collector : {0, 1}) {
+      BallCollector discs(at.mesh, Neighbourhood::Euclidean,
+                          kLargest * length / (collector == 0 ? 8 : 1));
+      discs.collect(centres);
+      for (const Balls& disc : discs.balls()) {
+        for (int ball = 0; ball < 3; ++ball) {
+          scales[3 * collector + std::size_t(ball)].emplace_back(disc.ball(ball).begin(),
+                                                                 disc.ball(ball).end());
+        }
+      }
+    }
+  }
+  // Per scale, the side of the contours its discs' new vertices lie on (0 not yet known, 1
+  // background, 2 the relief's), then the reading on the discs' background, each a spot.
+  std::vector<char> side(at.mesh.n_vertices(), 0);
+  for (std::vector<std::vector<Vertex>>& discs : scales) {
+    std::vector<Vertex> unknown;
+    for (const std::vector<Vertex>& disc : discs) {
+      for (Vertex v : disc) {
+        if (side[v.idx()] == 0) side[v.idx()] = 1, unknown.push_back(v);
+      }
+    }
+    const std::vector<double> distance = signed_contour_distance(at.mesh, sided, unknown);
+    for (std::size_t i = 0; i < unknown.size(); ++i) {
+      if (distance[i] >= 0) side[unknown[i].idx()] = 2;
+    }
+    for (std::vector<Vertex>& disc : discs) {
+      std::erase_if(disc, [&](Vertex v) { return side[v.idx()] == 2; });
+    }
+    const TexturePeriod period = period_on_spots(at.mesh, discs, options);
+    if (period.peaked && period.spot_diameter >= kSpan * period.period) return period;
+  }
+  return {};
 }
 
 }  // namespace reliefseg

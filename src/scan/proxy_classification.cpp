@@ -75,7 +75,8 @@ ScanClassification classify_scan(const SurfaceMesh& mesh, const TrainingSpots& s
     if (options.progress) options.progress("remeshing a proxy of the scan");
     const ClosestPointQuery input(mesh);
     x.proxy.remeshing_seconds = detail::seconds_since(start);
-    if (const std::optional<SpotVertices> on_proxy = make_proxy(input, spots, proxy, x.proxy)) {
+    const std::optional<SpotVertices> on_proxy = make_proxy(input, spots, proxy, x.proxy);
+    if (x.proxy.mesh) {
       ReliefClassification r = classify_relief(*x.proxy.mesh, *on_proxy, options);
       const auto carry = detail::Clock::now();
       x.classification = carried_back(mesh, *x.proxy.mesh, std::move(r));

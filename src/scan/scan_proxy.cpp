@@ -22,7 +22,8 @@ std::size_t faces_of_edge(const SurfaceMesh& mesh, double edge) {
 }  // namespace
 
 ProxyUse plan_proxy(const SurfaceMesh& mesh, const std::optional<SpotVertices>& on_input,
-                    const ProxyOptions& options) {
+                    const ProxyOptions& options,
+                    const std::optional<TexturePeriod>& beside_contours) {
   if (!(options.edges_per_period > 0) || !(options.finer_than > 0) || options.iterations < 1) {
     throw InvalidInput(fmt::format(
         "the proxy needs positive edges per period and finer-than ratio and at least one "
@@ -35,13 +36,17 @@ ProxyUse plan_proxy(const SurfaceMesh& mesh, const std::optional<SpotVertices>& 
     use.reason = "no proxy asked for";
     return use;
   }
-  if (!on_input || on_input->background.empty()) {
+  const bool spots = on_input && !on_input->background.empty();
+  if (!spots && !beside_contours) {
     use.reason = "no background spots to measure the texture period on";
     return use;
   }
-  use.period = estimate_texture_period(mesh, on_input->background);
+  const auto start = detail::Clock::now();
+  use.period_from = spots ? "the background spots" : "the background beside the contours";
+  use.period = spots ? estimate_texture_period(mesh, on_input->background) : *beside_contours;
+  use.period_seconds = detail::seconds_since(start);
   if (!(use.period.period > 0)) {
-    use.reason = "the background spots show no texture period";
+    use.reason = "no texture period measured on " + use.period_from;
     return use;
   }
   const double edge = use.period.period / options.edges_per_period;
@@ -60,7 +65,8 @@ ProxyUse plan_proxy(const SurfaceMesh& mesh, const std::optional<SpotVertices>& 
   return use;
 }
 
-std::optional<SpotVertices> make_proxy(const ClosestPointQuery& input, const TrainingSpots& spots,
+std::optional<SpotVertices> make_proxy(const ClosestPointQuery& input,
+                                       const std::optional<TrainingSpots>& spots,
                                        const ProxyOptions& options, ProxyUse& use) {
   const auto start = detail::Clock::now();
   FsRemeshing remeshed = fs_remesh(input, {.target_faces = faces_of_edge(input.mesh(), use.edge),
@@ -68,7 +74,8 @@ std::optional<SpotVertices> make_proxy(const ClosestPointQuery& input, const Tra
                                            .iterations = options.iterations});
   use.remeshing_seconds += detail::seconds_since(start);
   try {
-    std::optional<SpotVertices> on_proxy = resolve_spots(remeshed.mesh.mesh, spots);
+    std::optional<SpotVertices> on_proxy;
+    if (spots) on_proxy = resolve_spots(remeshed.mesh.mesh, *spots);
     use.mesh = std::move(remeshed.mesh.mesh);
     return on_proxy;
   } catch (const InvalidInput& e) {

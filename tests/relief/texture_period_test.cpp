@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -67,6 +68,37 @@ TEST(TexturePeriod, FindsTheScenesPeriods) {
       EXPECT_NEAR(p.period, truth, 0.15 * truth) << name << " at " << n;
     }
   }
+}
+
+// Without spots, on the background beside the scenes' closed contours (3 h out from their
+// reliefs), at two resolutions: within 15% of the generator's period, and the same whichever
+// point the contour starts at and whichever way it runs.
+TEST(TexturePeriod, FindsTheScenesPeriodsBesideTheirContours) {
+  for (const char* name : {"bird-dimples", "letters-knurl", "vase-bird"}) {
+    for (const std::size_t n : {20000u, 60000u}) {
+      const ReliefScene s = make_scene(find_scene(name), {.vertices = n});
+      const double truth = find_scene(name).texture_period;
+      const SurfaceContext at(s.mesh, s.contours);
+      const TexturePeriod p = texture_period_beside(at, s.contours);
+      EXPECT_NEAR(p.period, truth, 0.15 * truth) << name << " at " << n;
+      EXPECT_GE(p.spot_diameter, 5 * p.period);
+      std::vector<Curve> turned = s.contours;
+      for (Curve& c : turned) {
+        std::rotate(c.points.begin(), c.points.begin() + c.points.size() / 3, c.points.end());
+        std::reverse(c.points.begin(), c.points.end());
+      }
+      EXPECT_NEAR(texture_period_beside(at, turned).period, p.period, 0.1 * p.period)
+          << name << " at " << n;
+    }
+  }
+}
+
+// A band's open contours do not say which side is background before smoothing: no reading.
+TEST(TexturePeriod, NoneBesideOpenContours) {
+  const ReliefScene s = make_scene(find_scene("band-grooves"), {.vertices = 20000});
+  ASSERT_FALSE(s.contours.empty());
+  for (const Curve& c : s.contours) ASSERT_FALSE(c.closed);
+  EXPECT_EQ(texture_period_beside(SurfaceContext(s.mesh, s.contours), s.contours).period, 0);
 }
 
 }  // namespace

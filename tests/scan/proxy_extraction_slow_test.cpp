@@ -57,5 +57,23 @@ TEST(ProxyExtraction, AFinerScanOfTheSceneGivesTheSameRelief) {
   }
 }
 
+// Without spots, the period read beside the contour makes the same proxy of the 300k scan,
+// and smoothing there gives the relief it gives at 60k.
+TEST(ProxyExtraction, AFinerScanWithoutSpotsRunsOnAProxyByThePeriodBesideTheContour) {
+  const SceneSpec& spec = find_scene("bird-dimples");
+  const ExtractionOptions options{.method = ExtractionMethod::Smooth};
+  const ReliefScene coarse = make_scene(spec, {.vertices = 60000});
+  const ScanExtraction at_60k =
+      extract_relief_from_scan(coarse.mesh, std::nullopt, coarse.contours, options);
+  EXPECT_FALSE(at_60k.proxy.mesh);
+  const ReliefScene fine = make_scene(spec, {.vertices = 300000});
+  const ScanExtraction x =
+      extract_relief_from_scan(fine.mesh, std::nullopt, fine.contours, options);
+  ASSERT_TRUE(x.proxy.mesh) << x.proxy.reason;
+  EXPECT_EQ(x.proxy.period_from, "the background beside the contours");
+  EXPECT_NEAR(x.proxy.period.period, spec.texture_period, 0.15 * spec.texture_period);
+  EXPECT_NEAR(kappa_of(fine, x.relief), kappa_of(coarse, at_60k.relief), 0.02);
+}
+
 }  // namespace
 }  // namespace reliefseg

@@ -21,12 +21,17 @@ TEST(ProxyExtraction, RunsOnTheInputWhenItIsNoFinerThanTheTextureNeeds) {
   EXPECT_GT(test::scene_kappa(scene, x.relief.labels), 0.95);
 }
 
-TEST(ProxyExtraction, WithoutBackgroundSpotsRunsOnTheInput) {
+// Without spots the period is measured beside the contour: the 20k bird is no finer than it
+// needs, and the extraction runs on the input.
+TEST(ProxyExtraction, WithoutBackgroundSpotsMeasuresThePeriodBesideTheContours) {
   const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 20000});
   const ScanExtraction x = extract_relief_from_scan(scene.mesh, std::nullopt, scene.contours,
                                                     {.method = ExtractionMethod::Smooth});
   EXPECT_FALSE(x.proxy.mesh);
-  EXPECT_EQ(x.proxy.reason, "no background spots to measure the texture period on");
+  EXPECT_EQ(x.proxy.period_from, "the background beside the contours");
+  EXPECT_NEAR(x.proxy.period.period, 4, 0.6);
+  EXPECT_NE(x.proxy.reason.find("no finer than the texture needs"), std::string::npos)
+      << x.proxy.reason;
 }
 
 }  // namespace

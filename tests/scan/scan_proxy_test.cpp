@@ -25,10 +25,25 @@ TEST(ScanProxy, NoneWithoutBackgroundSpotsOrWhenNotAskedFor) {
   const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 20000});
   EXPECT_EQ(plan_proxy(scene.mesh, std::nullopt).reason,
             "no background spots to measure the texture period on");
+  EXPECT_EQ(plan_proxy(scene.mesh, std::nullopt, {}, TexturePeriod{}).reason,
+            "no texture period measured on the background beside the contours");
   const ProxyUse off =
       plan_proxy(scene.mesh, resolve_spots(scene.mesh, scene.spots), {.enabled = false});
   EXPECT_EQ(off.edge, 0);
   EXPECT_EQ(off.reason, "no proxy asked for");
+}
+
+// Without spots, the period measured beside the contours plans the proxy as the spots' would.
+TEST(ScanProxy, WithoutSpotsByThePeriodBesideTheContours) {
+  const ReliefScene scene = make_scene(find_scene("bird-dimples"), {.vertices = 20000});
+  const ProxyOptions options{.edges_per_period = 3};
+  const ProxyUse use = plan_proxy(scene.mesh, std::nullopt, options, TexturePeriod{.period = 4});
+  EXPECT_EQ(use.period_from, "the background beside the contours");
+  EXPECT_DOUBLE_EQ(use.edge, 4.0 / 3);
+  const ProxyUse spots = plan_proxy(scene.mesh, resolve_spots(scene.mesh, scene.spots), options,
+                                    TexturePeriod{.period = 4});
+  EXPECT_EQ(spots.period_from, "the background spots");
+  EXPECT_NE(spots.period.period, 4);
 }
 
 // With 3 edges a period asked for, the 20k bird (5 a period) is finer than that: its proxy has

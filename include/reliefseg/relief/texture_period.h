@@ -3,8 +3,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <vector>
 
-#include "reliefseg/core/surface_mesh.h"
+#include "reliefseg/core/annotations.h"
+#include "reliefseg/relief/contour.h"
 
 namespace reliefseg {
 
@@ -37,5 +39,25 @@ struct TexturePeriod {
 /// Spots of fewer than 30 vertices are skipped; no spot left gives period 0.
 TexturePeriod estimate_texture_period(const SurfaceMesh& mesh, std::span<const Vertex> background,
                                       const TexturePeriodOptions& options = {});
+
+/// The period measured where the user gives no background spot, on the background beside each
+/// closed contour round a relief (not a hole's, whose background is hemmed in by the relief's
+/// walls): 8 discs centred at evenly spaced points on it (Euclidean, reached without
+/// leaving the disc; texture/neighbourhoods.h), each less its vertices on the relief's side of
+/// the contours (contour_region.h), each a spot. The user draws the contours off the relief, so
+/// what is left is background, near the relief whatever else the scan holds. How large the discs
+/// must be against the period is not known beforehand, so six radii are tried, 1/320 to 1/10 of the
+/// contour's length a factor 2 apart, smallest first, and the first reading taken that peaks (a
+/// regular texture) and whose spots span at least 5 of its periods: smaller spots read short, as
+/// their quadric takes up part of the texture (on random scenes spans of 0.5-2.5 periods read
+/// 0.3-0.9 of the period). Chosen on random scenes 1-40 at 57k vertices (19 of the 35 with
+/// closed contours got a reading, at 0.78-1.12 of the true period); on held-out seeds
+/// 10001-10040, 18 of 30 did, at 0.80-1.27 (docs/large_scans.md). Stochastic textures (no
+/// peak) and contours shorter than 25 periods (the largest discs then span fewer than 5) get
+/// none (period 0), as do open contours: their relief's side is known only once the texture
+/// is smoothed away (smoothed_boundary.h).
+/// \throw InvalidInput as check_curves (core/annotations.h).
+TexturePeriod texture_period_beside(const SurfaceContext& at, std::span<const Curve> contours,
+                                    const TexturePeriodOptions& options = {});
 
 }  // namespace reliefseg

@@ -19,7 +19,9 @@ struct ScanExtraction {
 
 /// The relief extraction of a scan of any resolution (issue 33): at 1M vertices of the bird
 /// scene r = 8 edges is 0.2 texture periods and neither approach finds the relief on the scan
-/// itself. When plan_proxy (scan/scan_proxy.h) wants a proxy, the scan is remeshed to it, the
+/// itself. The texture period is measured on the background spots, or without spots on the
+/// background beside the closed contours (texture_period_beside, relief/texture_period.h). When
+/// plan_proxy (scan/scan_proxy.h) wants a proxy, the scan is remeshed to it, the
 /// spots and contours (points in model units) are resolved there, extract_relief runs there,
 /// and its final contours are carried back onto the input (each snaxel to its closest input
 /// point) and the input is cut along them (cut_relief_out); the boundary is then as exact as
