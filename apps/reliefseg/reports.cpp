@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "enum_names.h"
@@ -148,12 +149,19 @@ nlohmann::json extraction_json(const ReliefExtraction& x, const ExtractionOption
     problems.push_back(fmt::format("the relief region has {} connected parts, {} expected",
                                    x.relief_components, x.expected_components));
   }
-  // Nothing checks which side of a lone open contour the relief lies on but the spots: across
-  // a band, the other side holds the band and the background beyond its far edge.
-  if (!x.failure && !spots_given && b.final.size() == 1 && !b.final[0].curve.closed) {
+  // Nothing checks which side of an open contour the relief lies on but the spots: across a
+  // lone contour, the other side of a band holds the background beyond its far edge; without
+  // spots, held-out random band scenes gave kappa 0.27-0.83 with exit 0 (docs/smoothing.md).
+  const auto open = std::count_if(b.final.begin(), b.final.end(),
+                                  [](const Contour& c) { return !c.curve.closed; });
+  if (!x.failure && !spots_given && open == 1 && b.final.size() == 1) {
     problems.push_back(
         "one open contour and no training spots: the relief is taken to run from it to the "
         "mesh's border; a band needs a contour along each edge, and spots would check the side");
+  } else if (!x.failure && !spots_given && open > 0) {
+    problems.push_back(
+        "open contours and no training spots: nothing checks which side of each the relief "
+        "lies on (spots would)");
   }
   for (const std::size_t k : x.collapsed_holes) {
     problems.push_back(

@@ -204,8 +204,8 @@ class ClassifiedTracer {
   /// 1, 2, 4 and 8 texture radii.
   SnakeSide relief_side(const SnakeCurve& snake) const {
     const double r = radius_;
-    return detail::side_scoring_more(snake, at_.mesh, at_.surface, at_.normals,
-                                     {r, 2 * r, 4 * r, 8 * r},
+    const std::array distances{r, 2 * r, 4 * r, 8 * r};
+    return detail::side_scoring_more(snake, at_.mesh, at_.surface, at_.normals, distances,
                                      [&](std::size_t, const SnaxelFrame&, const ClosestPoint& q) {
                                        return interpolate(at_.mesh, classification_, q.point);
                                      });

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <numeric>
 #include <optional>
 #include <span>
@@ -176,7 +175,7 @@ inline Plane mean_normal_plane(const SurfaceMesh& mesh, std::span<const Vertex> 
 template <class Score>
 SnakeSide side_scoring_more(const SnakeCurve& snake, const SurfaceMesh& mesh,
                             const ClosestPointQuery& surface, const VertexData<Vec3>& normals,
-                            std::initializer_list<double> distances, Score score) {
+                            std::span<const double> distances, Score score) {
   const std::vector<SnaxelFrame> frames = snaxel_frames(snake, mesh, normals, SnakeSide::Left);
   double left = 0;
   for (std::size_t i = 0; i < snake.size(); ++i) {

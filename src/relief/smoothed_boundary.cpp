@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -74,6 +75,31 @@ Failure not_raised(double height) {
                             -height));
 }
 
+/// The median distance from the snaxels of an open snake to the nearest other open curve (its
+/// polyline), the curve the snake follows being the nearest; 0 with no other open curve.
+double gap_to_other_open(const SnakeCurve& snake, std::span<const Curve> curves) {
+  std::vector<double> medians;
+  for (const Curve& c : curves) {
+    if (c.closed || c.points.size() < 2) continue;
+    std::vector<double> distance;
+    for (std::size_t i = 0; i < snake.size(); ++i) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k + 1 < c.points.size(); ++k) {
+        const Vec3 &a = c.points[k], ab = c.points[k + 1] - a;
+        const double t = std::clamp(
+            (snake.position(i) - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+        nearest = std::min(nearest, (snake.position(i) - (a + t * ab)).norm());
+      }
+      distance.push_back(nearest);
+    }
+    std::nth_element(distance.begin(), distance.begin() + distance.size() / 2, distance.end());
+    medians.push_back(distance[distance.size() / 2]);
+  }
+  if (medians.size() < 2) return 0;
+  std::sort(medians.begin(), medians.end());
+  return medians[1];
+}
+
 class SmoothedTracer {
  public:
   SmoothedTracer(const SurfaceContext& at, const BoundaryOptions& options,
@@ -101,7 +127,7 @@ class SmoothedTracer {
       return resample(smoothed.at.surface, carried_to(smoothed.mesh, snake), segment);
     };
     for (Contour& c : initial_contours(at_, curves, segment, [&](const SnakeCurve& snake) {
-           return rising_side(smoothed, on_smoothed(snake));
+           return rising_side(smoothed, on_smoothed(snake), curves);
          })) {
       result_.on_smoothed.push_back({on_smoothed(c.curve), c.side});
     }
@@ -147,12 +173,19 @@ class SmoothedTracer {
     return report;
   }
 
-  /// The side of an open snake towards which the smoothed surface rises, sampled across it at
-  /// 1, 2 and 4 texture radii, heights along the snaxel's normal.
-  SnakeSide rising_side(const SmoothedSurface& smoothed, const SnakeCurve& snake) const {
-    const double r = radius_;
+  /// The side of an open snake towards which the smoothed surface rises, heights along the
+  /// snaxel's normal sampled across it at r, 2 r, 4 r, and on at twice the distance up to half
+  /// the gap to the nearest other open contour (a band's far side): the relief lies within
+  /// that gap, drawn 1-8 h from each contour, and r, 8 mean edges, shrinks with the mesh's
+  /// resolution (at 230k vertices of held-out random scene 10018, 4 r was 6.8 mm, the relief
+  /// 7.1 mm away, and the rise nearer the contour pointed to the other side).
+  SnakeSide rising_side(const SmoothedSurface& smoothed, const SnakeCurve& snake,
+                        std::span<const Curve> curves) const {
+    const double r = radius_, reach = std::max(4 * r, 0.5 * gap_to_other_open(snake, curves));
+    std::vector<double> distances;
+    for (double d = r; d <= reach * (1 + 1e-9); d *= 2) distances.push_back(d);
     return detail::side_scoring_more(
-        snake, smoothed.mesh, smoothed.at.surface, smoothed.at.normals, {r, 2 * r, 4 * r},
+        snake, smoothed.mesh, smoothed.at.surface, smoothed.at.normals, distances,
         [&](std::size_t i, const SnaxelFrame& frame, const ClosestPoint& q) {
           return (q.position - snake.position(i)).dot(frame.normal);
         });

@@ -621,6 +621,26 @@ TEST_F(Cli, PerVertexOutputsFollowTheInputsVertices) {
   EXPECT_EQ(sidecar["vertices"].size(), input);
 }
 
+// A band's two open contours and no spots: nothing checks which side of each the relief lies
+// on, and the result says so (report.json problems and stderr); with the spots it does not.
+TEST_F(Cli, ExtractSaysWhenNothingChecksTheSideOfOpenContours) {
+  const fs::path band = dir_ / "band";
+  ASSERT_EQ(run("-q synth band-grooves --vertices 8000 -o " + quoted(band)).code, 0);
+  const std::string extract = "extract " + quoted(band / "mesh.ply") + " --contour " +
+                              quoted(band / "contour.json") + " --method smooth";
+  const CliRun bare = run(extract + " -o " + quoted(dir_ / "bare"));
+  ASSERT_EQ(bare.code, 0) << bare.err;
+  const auto report = nlohmann::json::parse(slurp(dir_ / "bare" / "report.json"));
+  ASSERT_EQ(report["problems"].size(), 1u) << report["problems"];
+  EXPECT_NE(report["problems"][0].get<std::string>().find("open contours and no training spots"),
+            std::string::npos);
+  EXPECT_NE(bare.err.find("open contours and no training spots"), std::string::npos);
+  const CliRun spotted =
+      run(extract + " --spots " + quoted(band / "spots.json") + " -o " + quoted(dir_ / "spots"));
+  ASSERT_EQ(spotted.code, 0) << spotted.err;
+  EXPECT_TRUE(nlohmann::json::parse(slurp(dir_ / "spots" / "report.json"))["problems"].empty());
+}
+
 TEST_F(Cli, ExtractBySmoothingFallsBackOnClassificationOrSaysWhyItFailed) {
   const fs::path figure = dir_ / "figure", lady = dir_ / "lady";
   ASSERT_EQ(run("-q synth figure-pits --vertices 15000 -o " + quoted(figure)).code, 0);

@@ -9,7 +9,9 @@
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/relief/contour_region.h"
 #include "reliefseg/synth/primitives.h"
+#include "reliefseg/synth/relief_scene.h"
 #include "snake/snake_test_support.h"
+#include "test_support.h"
 
 namespace reliefseg {
 namespace {
@@ -147,6 +149,18 @@ TEST(SmoothedBoundary, OpenContoursMoveTowardsTheRisingSide) {
     for (const ClosestPoint& p : s.boundary.final[k].curve.snaxels) mean_y += p.position.y();
     EXPECT_NEAR(mean_y / double(s.boundary.final[k].curve.size()), k == 0 ? 0.27 : 0.73, 0.006);
   }
+}
+
+// band-grooves' open contours lie 3 h (7.2 mm) out from the band; with r = 1.2 mm, 4 r falls
+// short of it, and the rise across each contour is read on to half the gap between them: the
+// band is found (read at r, 2 r and 4 r alone, the run failed: no step across 4% of the final
+// contours).
+TEST(SmoothedBoundary, AnOpenContoursSideIsReadOnAcrossTheBandWhereFourRFallShort) {
+  const ReliefScene scene = make_scene(find_scene("band-grooves"), {.vertices = 20000});
+  const SurfaceContext at(scene.mesh, scene.contours);
+  const SmoothedBoundary s = trace_smoothed_boundary(at, scene.contours, {.texture_radius = 1.2});
+  ASSERT_FALSE(s.failure) << s.failure->message;
+  EXPECT_GT(test::scene_kappa(scene, contour_region(scene.mesh, s.boundary.final)), 0.95);
 }
 
 TEST(SmoothedBoundary, RunsAgainWithMoreSmoothingWhereTooLittleLeftTheTexture) {

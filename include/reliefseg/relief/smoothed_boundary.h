@@ -77,7 +77,8 @@ struct SmoothedBoundary {
 ///    they bound taken as relief) unless given, and finish_boundary optimises them there
 ///    (relief/contour_optimisation.h) as for the classification approach.
 /// A closed contour moves into what it encloses, or outwards if it is a hole
-/// (relief/contour_region.h); an open one towards the side that rises.
+/// (relief/contour_region.h); an open one towards the side that rises (across it at r, 2 r,
+/// 4 r and on, doubling, up to half the gap to the nearest other open contour).
 /// Checks, the first to fail in `failure` (then the approach runs again with more smoothing,
 /// SmoothedCoarseOptions::retries): the contours collapsed (their region holds no
 /// vertex) or enclose the whole mesh; a phase on the smoothed mesh ran out of iterations
