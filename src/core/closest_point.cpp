@@ -229,9 +229,7 @@ Vec3 MeshBorder::nearest(const Vec3& p) const {
   Vec3 best = p;
   double best_distance = std::numeric_limits<double>::infinity();
   for (const auto& [a, b] : segments_) {
-    const Vec3 ab = b - a;
-    const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-    const Vec3 q = a + t * ab;
+    const Vec3 q = nearest_on_segment(p, a, b);
     if ((q - p).norm() < best_distance) best_distance = (q - p).norm(), best = q;
   }
   return best;

@@ -82,13 +82,11 @@ double gap_to_other_open(const SnakeCurve& snake, std::span<const Curve> curves)
   for (const Curve& c : curves) {
     if (c.closed || c.points.size() < 2) continue;
     std::vector<double> distance;
-    for (std::size_t i = 0; i < snake.size(); ++i) {
+    for (const ClosestPoint& s : snake.snaxels) {
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k + 1 < c.points.size(); ++k) {
-        const Vec3 &a = c.points[k], ab = c.points[k + 1] - a;
-        const double t = std::clamp(
-            (snake.position(i) - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
-        nearest = std::min(nearest, (snake.position(i) - (a + t * ab)).norm());
+        const Vec3 q = nearest_on_segment(s.position, c.points[k], c.points[k + 1]);
+        nearest = std::min(nearest, (s.position - q).norm());
       }
       distance.push_back(nearest);
     }

@@ -34,6 +34,17 @@ TEST(Geometry, SphereAreaAndNormalsMatchTheAnalyticSphere) {
   }
 }
 
+TEST(Geometry, NearestOnSegmentProjectsAndClampsToTheEnds) {
+  const Vec3 a(0, 0, 0), b(2, 0, 0);
+  const auto gap = [&](const Vec3& p, const Vec3& from, const Vec3& to, const Vec3& expected) {
+    return (nearest_on_segment(p, from, to) - expected).norm();
+  };
+  EXPECT_LT(gap(Vec3(0.5, 1, 0), a, b, Vec3(0.5, 0, 0)), 1e-12);
+  EXPECT_LT(gap(Vec3(-1, 1, 0), a, b, a), 1e-12);
+  EXPECT_LT(gap(Vec3(3, 0, 1), a, b, b), 1e-12);
+  EXPECT_LT(gap(Vec3(1, 1, 1), a, a, a), 1e-12);  // a degenerate segment
+}
+
 TEST(Geometry, PlaneMeasures) {
   const SurfaceMesh plane = make_plane({.nx = 10, .ny = 5, .width = 2.0, .height = 1.0});
   double area = 0;

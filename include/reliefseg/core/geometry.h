@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <span>
 #include <string_view>
 
@@ -31,6 +32,12 @@ VertexData<Vec3> vertex_normals(const SurfaceMesh& mesh,
 
 /// Per vertex, a third of its faces' areas (its barycentric cell).
 VertexData<double> vertex_areas(const SurfaceMesh& mesh);
+/// The point of segment ab nearest p (a when the segment is degenerate).
+inline Vec3 nearest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  return a + std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0) * ab;
+}
+
 /// Euclidean length of an edge.
 inline double edge_length(const SurfaceMesh& mesh, Edge e) {
   return (mesh.position(mesh.to_vertex(mesh.halfedge(e, 0))) -
