@@ -53,7 +53,8 @@ NLOHMANN_JSON_SERIALIZE_ENUM(FailureReason,
                               {FailureReason::StepMissing, "step missing"},
                               {FailureReason::SpotsContradict, "spots contradict"},
                               {FailureReason::HoleOutside, "hole outside"},
-                              {FailureReason::ContourOnRelief, "contour on relief"}})
+                              {FailureReason::ContourOnRelief, "contour on relief"},
+                              {FailureReason::SidesDisagree, "sides disagree"}})
 NLOHMANN_JSON_SERIALIZE_ENUM(FsNormals, {{FsNormals::Auto, "auto"},
                                          {FsNormals::OneRing, "one-ring"},
                                          {FsNormals::QuadricFit, "quadric"},

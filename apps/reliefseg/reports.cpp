@@ -150,8 +150,9 @@ nlohmann::json extraction_json(const ReliefExtraction& x, const ExtractionOption
                                    x.relief_components, x.expected_components));
   }
   // Nothing checks which side of an open contour the relief lies on but the spots: across a
-  // lone contour, the other side of a band holds the background beyond its far edge; without
-  // spots, held-out random band scenes gave kappa 0.27-0.83 with exit 0 (docs/smoothing.md).
+  // lone contour, the other side of a band holds the background beyond its far edge. Without
+  // them only two contours' disagreeing sides are refused (`sides disagree`): a band whose two
+  // contours both took the wrong side gives a consistent wrong region (docs/smoothing.md).
   const auto open = std::count_if(b.final.begin(), b.final.end(),
                                   [](const Contour& c) { return !c.curve.closed; });
   if (!x.failure && !spots_given && open == 1 && b.final.size() == 1) {
@@ -160,8 +161,8 @@ nlohmann::json extraction_json(const ReliefExtraction& x, const ExtractionOption
         "mesh's border; a band needs a contour along each edge, and spots would check the side");
   } else if (!x.failure && !spots_given && open > 0) {
     problems.push_back(
-        "open contours and no training spots: nothing checks which side of each the relief "
-        "lies on (spots would)");
+        "open contours and no training spots: nothing checks which side of them the relief "
+        "lies on, only that their sides agree (spots would)");
   }
   for (const std::size_t k : x.collapsed_holes) {
     problems.push_back(

@@ -150,6 +150,34 @@ std::vector<int> contour_region(const SurfaceMesh& mesh, std::span<const Contour
   return labels;
 }
 
+double boundary_off_contours(const SurfaceMesh& mesh, const VertexData<double>& distance,
+                             double clearance) {
+  double length = 0;
+  for (Face f : mesh.faces()) {
+    std::array<Vec3, 3> p;
+    std::array<double, 3> d;
+    int k = 0, positive = 0;
+    bool far = true;
+    for (Vertex v : mesh.face_vertices(f)) {
+      p[k] = mesh.position(v), d[k] = distance[v];
+      far = far && std::abs(d[k]) > clearance;
+      positive += d[k] >= 0;
+      ++k;
+    }
+    if (!far || positive == 0 || positive == 3) continue;
+    // The zero set of the linear interpolation: a segment between the two edges it crosses.
+    std::array<Vec3, 2> ends;
+    int e = 0;
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      if ((d[i] >= 0) == (d[j] >= 0)) continue;
+      ends[std::size_t(e++)] = p[i] + d[i] / (d[i] - d[j]) * (p[j] - p[i]);
+    }
+    length += (ends[0] - ends[1]).norm();
+  }
+  return length;
+}
+
 std::vector<bool> hole_contours(const SurfaceContext& at, std::span<const SnakeCurve> contours) {
   std::vector<int> depth(contours.size(), 0);
   const auto closed =

@@ -303,6 +303,25 @@ std::optional<Failure> check_nesting(const SurfaceContext& at, std::span<const C
                        "as they were drawn"};
 }
 
+/// The region's boundary runs farther than h from every contour for more than 5 h
+/// (boundary_off_contours): nothing drew it, most often a band's open contours read on
+/// contradicting sides (one with the relief towards the other and one away from it), or an open
+/// contour that shrank to a stub. Chosen on training seeds: bands by smoothing without spots
+/// (38 scenes of seeds 81-400 at 14k and 57k vertices), 15-48 h on six of the seven wrong
+/// results (kappa 0.23-0.68; the seventh has both contours on the wrong side, which agree), at
+/// most 0.24 h on the 48 right ones; 2.4 h on a right result with a folded closed contour (seed
+/// 25 at 57k by classification, kappa 0.978).
+std::optional<Failure> check_sides(const SurfaceMesh& mesh, const Region& region, double h) {
+  const double off = boundary_off_contours(mesh, region.distance, h);
+  if (off <= 5 * h) return std::nullopt;
+  return Failure{FailureReason::SidesDisagree,
+                 fmt::format("the relief region's boundary runs {:.3g} away from every contour "
+                             "(farther than h = {:.3g}): the contours' sides contradict each "
+                             "other (of two open contours, one has the relief towards the other "
+                             "and one away), or an open contour shrank short of the border",
+                             off, h)};
+}
+
 /// The cut along the final contours, and what the region they bound counts.
 void cut_out(const SurfaceMesh& mesh, Region region, ReliefExtraction& result) {
   result.speck_vertices = region.specks;
@@ -354,6 +373,9 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
                         expected)};
       } else {
         result.fallback = check_spots(mesh, *spots, optimised.labels);
+        if (!result.fallback) {
+          result.fallback = check_sides(mesh, optimised, result.boundary.relief_height);
+        }
       }
       if (result.fallback) classify_and_trace(at, *spots, contours, options, result);
     }
@@ -374,6 +396,9 @@ ReliefExtraction extract_on(const SurfaceMesh& mesh, const SurfaceMesh& input,
   if (!result.failure) {
     result.failure = check_nesting(at, result.boundary.final, result.collapsed_holes);
   }
+  // Last: on the reversed surface's first try, an earlier check says that the relief stands
+  // the other way (NotRaised), which tries the other side.
+  if (!result.failure) result.failure = check_sides(mesh, region, result.boundary.relief_height);
   if (result.failure) return result;
   cut_out(input, std::move(region), result);
   result.region_seconds = detail::seconds_since(start);

@@ -108,6 +108,35 @@ TEST(ContourRegion, OpenContoursBoundTheSideTheyMovedInto) {
   EXPECT_THROW(contour_region(mesh, enclosing), InvalidInput);
 }
 
+TEST(ContourRegion, TheBoundaryRunsAwayFromTheContoursWhereTheirSidesDisagree) {
+  const SurfaceMesh mesh = make_plane({.nx = 60, .ny = 61});  // y = 0.5 between two rows
+  const ClosestPointQuery surface(mesh);
+  Curve lower{.closed = false}, upper{.closed = false};
+  for (int k = 0; k <= 20; ++k) {
+    lower.points.push_back(Vec3(0.05 * k, 0.3, 0));
+    upper.points.push_back(Vec3(1 - 0.05 * k, 0.7, 0));
+  }
+  std::vector<Contour> contours{{snake_of(surface, lower), SnakeSide::Left},
+                                {snake_of(surface, upper), SnakeSide::Left}};
+  const auto off = [&](double clearance) {
+    return boundary_off_contours(mesh, signed_contour_distance(mesh, contours), clearance);
+  };
+  // The band between them: the region's boundary is the two contours.
+  EXPECT_EQ(off(0.1), 0);
+  // The upper one now has the relief above it, as the lower one has: the region flips along
+  // y = 0.5, halfway between them, across the plane.
+  contours[1].side = SnakeSide::Right;
+  EXPECT_NEAR(off(0.1), 1, 1e-9);
+  // Beyond the clearance only: with the contours nearer than it to y = 0.5, nothing.
+  EXPECT_EQ(off(0.25), 0);
+  // Past an open contour's end, short of the border, the boundary runs on along y = 0.3:
+  // from 0.1 beyond the end at x = 0.5 to the border at x = 1, within a cell.
+  Curve half{.closed = false};
+  for (int k = 0; k <= 10; ++k) half.points.push_back(Vec3(0.05 * k, 0.3, 0));
+  contours = {{snake_of(surface, half), SnakeSide::Left}};
+  EXPECT_NEAR(off(0.1), 0.4, 1.0 / 60);
+}
+
 TEST(ContourRegion, AContourInsideAnotherIsAHoleOfTheRelief) {
   const SurfaceMesh mesh = make_plane({.nx = 50, .ny = 50, .jitter = 0.3});
   const ClosestPointQuery surface(mesh);

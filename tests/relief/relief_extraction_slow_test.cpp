@@ -67,6 +67,23 @@ TEST(ReliefExtraction, ClassifiedReliefAtTheMeshBorderIsNotLeftOut) {
   EXPECT_GE(kappa, 0.97);
 }
 
+TEST(ReliefExtraction, BandsWithoutSpotsGiveNoConfidentWrongAnswer) {
+  // Training draws of bands at 14k vertices whose two open contours smoothing read on
+  // disagreeing sides (one with the relief towards the other, one away): exit 0 at kappa 0.23,
+  // 0.61 and 0.46 before the region's boundary off the contours was checked.
+  for (const std::uint64_t seed : {127, 155, 330}) {
+    const ReliefScene scene = make_random_scene({.seed = seed, .vertices = 14000}).scene;
+    const ReliefExtraction x = extract_relief(scene.mesh, std::nullopt, scene.contours,
+                                              {.method = ExtractionMethod::Smooth});
+    if (x.failure) {
+      std::printf("random-%llu: %s\n", static_cast<unsigned long long>(seed),
+                  x.failure->message.c_str());
+      continue;
+    }
+    EXPECT_GE(test::scene_kappa(scene, x.labels), 0.85) << "random-" << seed;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Seeds, RandomScenes, ::testing::Values(1, 2, 4, 13),
                          [](const auto& info) { return "random_" + std::to_string(info.param); });
 

@@ -54,6 +54,7 @@ enum class FailureReason {
   SpotsContradict,   ///< most of a training spot lies on the other class's side of the contours
   HoleOutside,       ///< a hole's contour no longer lies inside the contour round its relief
   ContourOnRelief,   ///< a contour runs over surface classified as relief
+  SidesDisagree,     ///< the region's boundary runs away from the contours: their sides disagree
 };
 
 struct Failure {

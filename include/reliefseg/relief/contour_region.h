@@ -32,6 +32,17 @@ std::vector<double> signed_contour_distance(const SurfaceMesh& mesh,
 /// 0 elsewhere. \throw InvalidInput as signed_contour_distance.
 std::vector<int> contour_region(const SurfaceMesh& mesh, std::span<const Contour> contours);
 
+/// How far the region's boundary (the zero set of `distance`, the contours' signed distance,
+/// specks moved or not) runs away from the contours: the length of the zero set of its linear
+/// interpolation over the faces whose corners all lie farther than `clearance` from every
+/// contour. The boundary should be the contours; elsewhere nothing drew it: two contours'
+/// sides contradict each other (of a band's open contours, one with the relief towards the
+/// other and one away from it: the region flips halfway between them), a contour folded (a
+/// wedge of the wrong side flares out from its fold), or an open contour stops short of the
+/// border (the boundary runs on past its end).
+double boundary_off_contours(const SurfaceMesh& mesh, const VertexData<double>& distance,
+                             double clearance);
+
 /// Which contours are holes of the relief: the closed ones inside an odd number of the other
 /// closed contours (the counter of a letter, the gap between a figure's legs and the ground it
 /// stands on), whose relief lies outside them, so their snakes move outwards

@@ -68,7 +68,10 @@ struct ReliefExtraction {
 /// (BoundaryOptions::max_stepless; a failure, not a relief, when it is missing). Final
 /// contours that no longer nest as their sides say (misnested_contour, holes' contours that
 /// collapsed left out) are a HoleOutside failure; a contour that runs over relief labels, a
-/// ContourOnRelief failure (relief/classified_boundary.h). Then the region the final contours bound
+/// ContourOnRelief failure (relief/classified_boundary.h); a region whose boundary runs for more
+/// than 5 h farther than h from every contour (boundary_off_contours: the contours' sides
+/// contradict each other), a SidesDisagree failure, on which Auto falls back on Classify.
+/// Then the region the final contours bound
 /// (relief/contour_region.h) is cut out along them (relief/cut_mesh.h), after moving specks
 /// (regions of either side under 10 vertices, left by a contour's wiggle) to the side around them.
 /// Every step measures heights along the faces' normals and takes the relief to stand above
