@@ -68,9 +68,10 @@ TEST(ReliefExtraction, ClassifiedReliefAtTheMeshBorderIsNotLeftOut) {
 }
 
 TEST(ReliefExtraction, BandsWithoutSpotsGiveNoConfidentWrongAnswer) {
-  // Training draws of bands at 14k vertices whose two open contours smoothing read on
-  // disagreeing sides (one with the relief towards the other, one away): exit 0 at kappa 0.23,
-  // 0.61 and 0.46 before the region's boundary off the contours was checked.
+  // Training draws of bands at 14k vertices where smoothing left the open contours on
+  // contradicting sides (one with the relief towards the other, one away; on seed 127 one
+  // shrank to a stub at the border): exit 0 at kappa 0.23, 0.61 and 0.46 before the region's
+  // boundary away from the contours was checked.
   for (const std::uint64_t seed : {127, 155, 330}) {
     const ReliefScene scene = make_random_scene({.seed = seed, .vertices = 14000}).scene;
     const ReliefExtraction x = extract_relief(scene.mesh, std::nullopt, scene.contours,
