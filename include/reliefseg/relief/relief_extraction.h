@@ -71,9 +71,9 @@ struct ReliefExtraction {
 /// ContourOnRelief failure (relief/classified_boundary.h); a region whose boundary runs for more
 /// than 5 h farther than h from every contour (boundary_off_contours: the contours' sides
 /// contradict each other), a SidesDisagree failure, on which Auto falls back on Classify.
-/// Then the region the final contours bound
-/// (relief/contour_region.h) is cut out along them (relief/cut_mesh.h), after moving specks
-/// (regions of either side under 10 vertices, left by a contour's wiggle) to the side around them.
+/// Then the region the final contours bound (relief/contour_region.h) is cut out along them
+/// (relief/cut_mesh.h), after moving specks (regions of either side under 10 vertices, left by
+/// a contour's wiggle) to the side around them.
 /// Every step measures heights along the faces' normals and takes the relief to stand above
 /// the background. When the result is a region below the background (NotRaised: an engraving,
 /// or faces oriented inwards) or smoothing's contours on no concave step (NoStep: such a relief
