@@ -33,12 +33,12 @@ test-sanitize: setup
 	  ctest --test-dir build/sanitize --output-on-failure -j $(JOBS)
 
 # libFuzzer targets (clang): replay the committed corpus, then fuzz each reader (meshes,
-# spots, contours, labels) FUZZ_SECONDS.
+# spots, contours, labels, .npy) FUZZ_SECONDS.
 fuzz: setup
 	@cmake -S . -B build/fuzz $(CMAKE_FLAGS) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_COMPILER=clang++ -DRELIEFSEG_FUZZ=ON -DRELIEFSEG_TESTS=OFF -DRELIEFSEG_PYTHON=OFF >/dev/null
 	@cmake --build build/fuzz -j $(JOBS) --target fuzz_off fuzz_obj fuzz_ply fuzz_stl \
-	  fuzz_spots fuzz_curves fuzz_labels
+	  fuzz_spots fuzz_curves fuzz_labels fuzz_npy
 	@scripts/fuzz build/fuzz $(FUZZ_SECONDS)
 
 # Benchmarks, then CGAL's isotropic remeshing beside ours, the Princeton benchmark's scores of

@@ -1,6 +1,6 @@
 # One libFuzzer binary per reader, instrumented from the top-level options: the mesh readers on
 # their sources alone (RELIEFSEG_READER_SOURCES), the annotation readers (spots.json,
-# contour.json, labels) on the core library.
+# contour.json, labels) and the .npy reader (transfer's heightmap.npy) on the core library.
 list(TRANSFORM RELIEFSEG_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE readers)
 add_library(reliefseg_readers STATIC ${readers})
 target_include_directories(reliefseg_readers PUBLIC ${PROJECT_SOURCE_DIR}/include
@@ -15,7 +15,7 @@ foreach(format Off Obj Ply Stl)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
-foreach(reader spots curves labels)
+foreach(reader spots curves labels npy)
   add_executable(fuzz_${reader} fuzz_read_annotations.cpp)
   target_compile_definitions(fuzz_${reader} PRIVATE RELIEFSEG_FUZZ_READER=parse_${reader})
   target_link_libraries(fuzz_${reader} PRIVATE reliefseg_core)

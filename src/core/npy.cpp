@@ -6,7 +6,8 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
-#include <regex>
+#include <string>
+#include <vector>
 
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/io.h"
@@ -38,55 +39,122 @@ void write_npy(const std::filesystem::path& path, const Eigen::MatrixXd& values)
   write_file_atomically(path, out);
 }
 
-Eigen::MatrixXd read_npy(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(fmt::format("{}: cannot be opened", path.string()));
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw IoError(fmt::format("{}: cannot be read", path.string()));
-  const auto fault = [&](const std::string& what) {
-    return InvalidInput(fmt::format("{}: not a readable .npy file: {}", path.string(), what));
-  };
-  if (bytes.size() < 10 || bytes.compare(0, 6, "\x93NUMPY") != 0) throw fault("no NumPy magic");
+namespace {
+
+InvalidInput npy_fault(std::string_view name, std::string_view what) {
+  return InvalidInput(fmt::format("{}: not a readable .npy file: {}", name, what));
+}
+
+/// The header of a `.npy` file: a Python dictionary literal, read without evaluating it.
+class NpyHeader {
+ public:
+  NpyHeader(std::string_view text, std::string_view name) : text_(text), name_(name) {}
+
+  InvalidInput fault(std::string_view what) const { return npy_fault(name_, what); }
+
+  /// The text after `'key':` (either quotes, spaces allowed), or a fault naming the key.
+  std::string_view value(std::string_view key) const {
+    for (const char quote : {'\'', '"'}) {
+      const std::string quoted = fmt::format("{0}{1}{0}", quote, key);
+      const std::size_t at = text_.find(quoted);
+      if (at == std::string_view::npos) continue;
+      std::string_view rest = skip_spaces(text_.substr(at + quoted.size()));
+      if (rest.empty() || rest.front() != ':') break;
+      return skip_spaces(rest.substr(1));
+    }
+    throw fault(fmt::format("a header without {}", key));
+  }
+
+  /// 'descr': a quoted type string such as '<f4'.
+  std::string_view descr() const {
+    const std::string_view v = value("descr");
+    const char quote = v.empty() ? 0 : v.front();
+    const std::size_t end = quote == '\'' || quote == '"' ? v.find(quote, 1) : v.npos;
+    if (end == v.npos) throw fault("a descr that is not a quoted string");
+    return v.substr(1, end - 1);
+  }
+
+  bool fortran_order() const {
+    const std::string_view v = value("fortran_order");
+    if (v.starts_with("True")) return true;
+    if (v.starts_with("False")) return false;
+    throw fault("a fortran_order that is neither True nor False");
+  }
+
+  /// 'shape': a tuple of up to two sizes, each at most 2^31.
+  std::vector<std::size_t> shape() const {
+    std::string_view v = value("shape");
+    const std::size_t close = v.find(')');
+    if (v.empty() || v.front() != '(' || close == v.npos) throw fault("a shape that is no tuple");
+    const std::string_view list = v.substr(1, close - 1);
+    const auto bad = [&] {
+      return fault(fmt::format("shape ({}): one or two sizes of at most 2^31", list));
+    };
+    std::vector<std::size_t> dims;
+    std::string_view rest = skip_spaces(list);
+    while (!rest.empty()) {
+      std::size_t size = 0, digits = 0;
+      for (; digits < rest.size() && rest[digits] >= '0' && rest[digits] <= '9'; ++digits) {
+        size = size * 10 + std::size_t(rest[digits] - '0');
+        if (size > (std::size_t(1) << 31)) throw bad();
+      }
+      if (digits == 0 || dims.size() == 2) throw bad();
+      dims.push_back(size);
+      rest = skip_spaces(rest.substr(digits));
+      if (rest.empty()) break;
+      if (rest.front() != ',') throw bad();
+      rest = skip_spaces(rest.substr(1));
+    }
+    if (dims.empty()) throw bad();
+    return dims;
+  }
+
+ private:
+  static std::string_view skip_spaces(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+    return s;
+  }
+
+  std::string_view text_, name_;
+};
+
+}  // namespace
+
+Eigen::MatrixXd parse_npy(std::string_view bytes, std::string_view name) {
+  if (bytes.size() < 10 || !bytes.starts_with("\x93NUMPY")) throw npy_fault(name, "no NumPy magic");
   const int major = std::uint8_t(bytes[6]);
   std::size_t length = 0, preamble = 10;
   if (major == 1) {
     length = std::uint8_t(bytes[8]) | std::size_t(std::uint8_t(bytes[9])) << 8;
   } else if (major == 2 || major == 3) {
-    if (bytes.size() < 12) throw fault("a truncated header");
-    for (int k = 3; k >= 0; --k) length = length << 8 | std::uint8_t(bytes[8 + k]);
+    if (bytes.size() < 12) throw npy_fault(name, "a truncated header");
+    for (int k = 3; k >= 0; --k) length = length << 8 | std::uint8_t(bytes[8 + std::size_t(k)]);
     preamble = 12;
   } else {
-    throw fault(fmt::format("format version {}", major));
+    throw npy_fault(name, fmt::format("format version {}", major));
   }
-  if (bytes.size() < preamble + length) throw fault("a truncated header");
-  const std::string header = bytes.substr(preamble, length);
-  std::smatch descr, order, shape;
-  if (!std::regex_search(header, descr, std::regex(R"('descr'\s*:\s*'([<>|=]?)([fi])(\d+)')")) ||
-      !std::regex_search(header, order, std::regex(R"('fortran_order'\s*:\s*(True|False))")) ||
-      !std::regex_search(header, shape, std::regex(R"('shape'\s*:\s*\(([^)]*)\))"))) {
-    throw fault("a header without descr, fortran_order or shape");
+  constexpr std::size_t kMaxHeader = 10000;  // numpy.lib.format's max_header_size
+  if (length > kMaxHeader) {
+    throw npy_fault(
+        name, fmt::format("a header of {} bytes (NumPy reads at most {})", length, kMaxHeader));
   }
-  if (descr[1] == ">" || descr[2] != "f" || (descr[3] != "4" && descr[3] != "8")) {
-    throw fault(fmt::format("type {}{}{} (float32 or float64 little-endian only)", descr[1].str(),
-                            descr[2].str(), descr[3].str()));
+  if (bytes.size() < preamble + length) throw npy_fault(name, "a truncated header");
+  const NpyHeader header(bytes.substr(preamble, length), name);
+  const std::string_view descr = header.descr();
+  const bool fortran = header.fortran_order();
+  const std::vector<std::size_t> dims = header.shape();
+  const std::string_view type =
+      descr.empty() || descr.find_first_of("<|=") != 0 ? descr : descr.substr(1);
+  if (type != "f4" && type != "f8") {
+    throw header.fault(fmt::format("type {} (float32 or float64 little-endian only)", descr));
   }
-  if (order[1] == "True") throw fault("Fortran order");
-  std::vector<std::size_t> dims;
-  const std::string list = shape[1];
-  const std::regex number(R"(\s*(\d+)\s*(,|$))");
-  for (auto it = std::sregex_iterator(list.begin(), list.end(), number);
-       it != std::sregex_iterator(); ++it) {
-    dims.push_back(std::stoull((*it)[1].str()));
-  }
-  if (dims.empty() || dims.size() > 2 || dims[0] > (std::size_t(1) << 31) ||
-      (dims.size() == 2 && dims[1] > (std::size_t(1) << 31))) {
-    throw fault(fmt::format("shape ({}): one or two dimensions", list));
-  }
+  if (fortran) throw header.fault("Fortran order");
   const std::size_t rows = dims[0], cols = dims.size() == 2 ? dims[1] : 1;
-  const std::size_t width = descr[3] == "4" ? 4 : 8;
+  const std::size_t width = type == "f4" ? 4 : 8;
   const std::size_t data_bytes = bytes.size() - preamble - length;
   if ((cols != 0 && rows > data_bytes / width / cols) || data_bytes != rows * cols * width) {
-    throw fault(fmt::format("{} bytes of data for shape ({})", data_bytes, list));
+    throw header.fault(fmt::format("{} bytes of data for {} rows of {} float{}", data_bytes, rows,
+                                   cols, 8 * width));
   }
   Eigen::MatrixXd out(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
   const char* data = bytes.data() + preamble + length;
@@ -104,6 +172,14 @@ Eigen::MatrixXd read_npy(const std::filesystem::path& path) {
     }
   }
   return out;
+}
+
+Eigen::MatrixXd read_npy(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(fmt::format("{}: cannot be opened", path.string()));
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw IoError(fmt::format("{}: cannot be read", path.string()));
+  return parse_npy(bytes, path.string());
 }
 
 }  // namespace reliefseg

@@ -821,6 +821,14 @@ TEST_F(Cli, TransferPlacesTheReliefOnAnotherSurface) {
   std::ofstream(dir_ / "heightmap.npy", std::ios::binary) << "\x93NUMPY\x01";
   fs::copy_file(maps / "heightmap.json", dir_ / "heightmap.json");
   refused(quoted(dir_) + " --onto " + quoted(target) + " --at 60,0,50", "heightmap.npy");
+  // A header of two million bytes (the shape's digits) crashed the reader's regular
+  // expressions.
+  const std::string header =
+      "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::string(2000000, '1') + ")}";
+  std::string npy("\x93NUMPY\x02\x00", 8);
+  for (int k = 0; k < 4; ++k) npy.push_back(char(header.size() >> (8 * k) & 0xff));
+  std::ofstream(dir_ / "heightmap.npy", std::ios::binary) << npy << header;
+  refused(quoted(dir_) + " --onto " + quoted(target) + " --at 60,0,50", "a header of 2000053");
 }
 
 TEST_F(Cli, RemeshWritesLevelsMapsAndAReport) {

@@ -89,5 +89,49 @@ TEST(Npy, RefusesWhatItCannotRead) {
   EXPECT_THROW(read_npy(dir.path() / "missing.npy"), IoError);
 }
 
+/// A format 2.0 file: its header's length takes four bytes.
+std::string version2(const std::string& header, std::size_t data) {
+  std::string bytes("\x93NUMPY\x02\x00", 8);
+  for (int k = 0; k < 4; ++k) bytes.push_back(char(header.size() >> (8 * k) & 0xff));
+  return bytes + header + std::string(data, '\0');
+}
+
+TEST(Npy, ReadsTheHeaderAsADictionaryInAnyOrderAndQuoting) {
+  const Eigen::MatrixXd v = parse_npy(
+      version2("{\"shape\": ( 1 , 2 ), \"fortran_order\": False, \"descr\": \"<f4\"}\n", 8), "v");
+  ASSERT_EQ(v.rows(), 1);
+  ASSERT_EQ(v.cols(), 2);
+  EXPECT_EQ(v(0, 1), 0);
+}
+
+TEST(Npy, RefusesHostileHeadersWithAMessage) {
+  const auto refused = [](const std::string& bytes, const std::string& words) {
+    try {
+      parse_npy(bytes, "hostile.npy");
+      ADD_FAILURE() << words;
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("hostile.npy: not a readable .npy file: " + words),
+                std::string::npos)
+          << e.what();
+    }
+  };
+  const std::string fields = "{'descr': '<f4', 'fortran_order': False, 'shape': ";
+  // Two million digits in the shape: a regular expression's backtracking overflowed the stack
+  // on this (a crash of `transfer`); NumPy reads no header over 10,000 bytes.
+  refused(version2(fields + "(" + std::string(2000000, '1') + "), }\n", 4), "a header of");
+  refused(version2(fields + "(99999999999999999999999, 1), }\n", 4), "shape");  // was "stoull"
+  refused(version2(fields + "(4294967296, 0), }\n", 0), "shape");
+  refused(version2(fields + "(1, x), }\n", 4), "shape");  // was read as (1,)
+  refused(version2(fields + "(), }\n", 4), "shape");
+  refused(version2(fields + "[1, 1], }\n", 4), "a shape that is no tuple");
+  refused(version2("{'descr': <f4, 'fortran_order': False, 'shape': (1,)}", 4),
+          "a descr that is not a quoted string");
+  refused(version2("{'descr': '>f4', 'fortran_order': False, 'shape': (1,)}", 4), "type >f4");
+  refused(version2("{'descr': '<f4', 'fortran_order': 0, 'shape': (1,)}", 4),
+          "a fortran_order that is neither True nor False");
+  refused(version2("{'descr': '<f4', 'shape': (1,)}", 4), "a header without fortran_order");
+  refused(std::string("\x93NUMPY\x04\x00\x00\x00", 10), "format version 4");
+}
+
 }  // namespace
 }  // namespace reliefseg

@@ -7,6 +7,7 @@ import struct
 
 VALID = "tests/data/valid"
 BAD = "tests/data/malformed"
+NPY = "tests/data/npy"
 
 # A unit cube: 8 vertices, 6 quads (12 triangles), outward winding.
 V = [(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)]
@@ -160,6 +161,28 @@ def malformed(stl_body):
         write(f"{BAD}/{name}", data)
 
 
+def npy():
+    """Seeds of the .npy reader's fuzzer (transfer reads heightmap.npy): valid arrays as
+    write_npy and numpy.save write them, then ones it refuses (a size that does not match the
+    data, Fortran order, a malformed shape)."""
+    os.makedirs(NPY, exist_ok=True)
+
+    def file(header, data, version=1):
+        header += " " * (63 - (len(header) + 10 + 2 * (version > 1)) % 64) + "\n"
+        size = struct.pack("<H", len(header)) if version == 1 else struct.pack("<I", len(header))
+        return b"\x93NUMPY" + bytes([version, 0]) + size + header.encode() + data
+
+    f4 = struct.pack("<6f", 1, -2.5, float("nan"), 4, 5, 6)
+    write(f"{NPY}/f4_2x3.npy", file("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 3), }", f4))
+    write(f"{NPY}/f8_vector.npy",
+          file("{'descr': '<f8', 'fortran_order': False, 'shape': (2,), }", struct.pack("<2d", 0.25, -8)))
+    write(f"{NPY}/v2_any_order.npy",
+          file('{"shape": (1, 2), "fortran_order": False, "descr": "<f4"}', struct.pack("<2f", 1, 2), 2))
+    write(f"{NPY}/bad_size.npy", file("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 2), }", f4))
+    write(f"{NPY}/bad_fortran.npy", file("{'descr': '<f4', 'fortran_order': True, 'shape': (2, 3), }", f4))
+    write(f"{NPY}/bad_shape.npy", file("{'descr': '<f4', 'fortran_order': False, 'shape': (2, x), }", f4))
+
+
 if __name__ == "__main__":
     os.makedirs(VALID, exist_ok=True)
     os.makedirs(BAD, exist_ok=True)
@@ -167,3 +190,4 @@ if __name__ == "__main__":
     obj()
     ply()
     malformed(stl())
+    npy()
