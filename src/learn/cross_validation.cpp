@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
+#include <limits>
 #include <random>
 
 #include "detail/parallel.h"
@@ -66,6 +68,20 @@ void check_candidates(const Eigen::MatrixXd& x, std::span<const SvmCandidate> ca
   }
 }
 
+/// The number of folds, after checking the samples, labels, folds and candidates agree.
+int checked_fold_count(const Eigen::MatrixXd& x, std::span<const int> labels,
+                       std::span<const int> folds, std::span<const SvmCandidate> candidates) {
+  if (folds.size() != labels.size() || Eigen::Index(labels.size()) != x.rows()) {
+    throw InvalidInput(fmt::format("cross-validation: {} samples, {} labels, {} folds", x.rows(),
+                                   labels.size(), folds.size()));
+  }
+  if (!folds.empty() && *std::min_element(folds.begin(), folds.end()) < 0) {
+    throw InvalidInput("cross-validation: a fold number is negative");
+  }
+  check_candidates(x, candidates);
+  return folds.empty() ? 0 : *std::max_element(folds.begin(), folds.end()) + 1;
+}
+
 }  // namespace
 
 std::vector<int> stratified_folds(std::span<const int> labels, int folds, std::uint64_t seed) {
@@ -108,15 +124,7 @@ std::vector<Eigen::Index> stratified_subset(std::span<const int> labels, std::si
 std::vector<ConfusionMatrix> cross_validate(const Eigen::MatrixXd& x, std::span<const int> labels,
                                             std::span<const int> folds,
                                             std::span<const SvmCandidate> candidates) {
-  if (folds.size() != labels.size() || Eigen::Index(labels.size()) != x.rows()) {
-    throw InvalidInput(fmt::format("cross-validation: {} samples, {} labels, {} folds", x.rows(),
-                                   labels.size(), folds.size()));
-  }
-  const int fold_count = folds.empty() ? 0 : *std::max_element(folds.begin(), folds.end()) + 1;
-  if (!folds.empty() && *std::min_element(folds.begin(), folds.end()) < 0) {
-    throw InvalidInput("cross-validation: a fold number is negative");
-  }
-  check_candidates(x, candidates);
+  const int fold_count = checked_fold_count(x, labels, folds, candidates);
   const std::ptrdiff_t jobs = std::ptrdiff_t(candidates.size()) * fold_count;
   std::vector<ConfusionMatrix> per_job(static_cast<std::size_t>(jobs));
   parallel_jobs(jobs, [&](std::ptrdiff_t job) {
@@ -153,6 +161,43 @@ std::vector<double> cross_validated_kappas(const Eigen::MatrixXd& x, std::span<c
   std::vector<double> kappas;
   for (const ConfusionMatrix& confusion : cross_validate(x, labels, folds, candidates)) {
     kappas.push_back(cohen_kappa(confusion));
+  }
+  return kappas;
+}
+
+std::vector<double> cross_validated_kappas_until_perfect(const Eigen::MatrixXd& x,
+                                                         std::span<const int> labels,
+                                                         std::span<const int> folds,
+                                                         std::span<const SvmCandidate> candidates) {
+  const int fold_count = checked_fold_count(x, labels, folds, candidates);
+  const std::size_t count = candidates.size();
+  std::vector<ConfusionMatrix> per_job(count * std::size_t(fold_count));
+  std::vector<std::atomic<int>> folds_done(count);
+  // The lowest candidate known to be perfect; only candidates after it are skipped, so the
+  // first perfect one and every one before it are always assessed in full.
+  std::atomic<std::size_t> first_perfect = count;
+  parallel_jobs(std::ptrdiff_t(per_job.size()), [&](std::ptrdiff_t job) {
+    const std::size_t candidate = std::size_t(job) / std::size_t(fold_count);
+    if (candidate > first_perfect.load()) return;
+    per_job[std::size_t(job)] =
+        validate_fold(x, labels, folds, int(job % fold_count), candidates[candidate]);
+    if (folds_done[candidate].fetch_add(1) + 1 < fold_count) return;
+    ConfusionMatrix confusion;  // this job finished the candidate's last fold
+    for (int fold = 0; fold < fold_count; ++fold) {
+      confusion += per_job[candidate * std::size_t(fold_count) + std::size_t(fold)];
+    }
+    if (cohen_kappa(confusion) < 1) return;
+    std::size_t known = first_perfect.load();
+    while (candidate < known && !first_perfect.compare_exchange_weak(known, candidate)) {
+    }
+  });
+  std::vector<double> kappas(count, -std::numeric_limits<double>::infinity());
+  for (std::size_t candidate = 0; candidate < count && candidate <= first_perfect; ++candidate) {
+    ConfusionMatrix confusion;
+    for (int fold = 0; fold < fold_count; ++fold) {
+      confusion += per_job[candidate * std::size_t(fold_count) + std::size_t(fold)];
+    }
+    kappas[candidate] = cohen_kappa(confusion);
   }
   return kappas;
 }

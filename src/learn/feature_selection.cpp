@@ -47,6 +47,7 @@ class Sffs {
  private:
   /// Steps 2-7: adds the best column if it improves the current set.
   bool add() {
+    if (!result_.columns.empty() && result_.kappa >= 1) return false;  // nothing can beat it
     std::vector<std::vector<Eigen::Index>> sets;
     for (Eigen::Index column = 0; column < x_.cols(); ++column) {
       if (std::find(result_.columns.begin(), result_.columns.end(), column) !=
@@ -89,12 +90,21 @@ class Sffs {
     best = std::max(best, kappa);
   }
 
+  /// The sets' cross-validated kappas up to the first that reaches kappa 1: no set can beat
+  /// it, and best_of takes the first of the highest, so the sets after it (-infinity) cannot
+  /// change a choice. Spots that one feature separates are the common case: on training
+  /// seeds 1-80 (116 of 160 runs) the first such feature is column 17 at the median, so 18 of
+  /// the 81 single-feature sets are assessed.
   std::vector<double> assess(const std::vector<std::vector<Eigen::Index>>& sets) {
     std::vector<SvmCandidate> candidates;
     candidates.reserve(sets.size());
     for (const auto& columns : sets) candidates.push_back({columns, options_.svm});
-    result_.evaluations += candidates.size();
-    return cross_validated_kappas(x_, labels_, folds_, candidates);
+    std::vector<double> kappas =
+        cross_validated_kappas_until_perfect(x_, labels_, folds_, candidates);
+    result_.evaluations += std::size_t(std::count_if(kappas.begin(), kappas.end(), [](double k) {
+      return k > -std::numeric_limits<double>::infinity();
+    }));
+    return kappas;
   }
 
   const Eigen::MatrixXd& x_;

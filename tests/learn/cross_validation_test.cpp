@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <algorithm>
+#include <limits>
 
 #include "learn/learn_fixtures.h"
 #include "reliefseg/core/errors.h"
@@ -58,6 +61,34 @@ TEST(CrossValidation, SeparatesInformativeFromNoiseColumns) {
   for (std::size_t k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(again[k], cohen_kappa(cv[k]));
   EXPECT_THROW(cross_validate(data.x, data.labels, folds, std::vector<SvmCandidate>{{{4}, {}}}),
                InvalidInput);
+}
+
+TEST(CrossValidation, KappasUntilPerfectStopAfterTheFirstPerfectCandidate) {
+  // Columns 0 and 1 together separate the planted circle with its margin (kappa 1), the
+  // noise columns do not.
+  const test::PlantedData data = test::planted_circle(400, 2, 9);
+  const std::vector<int> folds = stratified_folds(data.labels, 3, 1);
+  const std::vector<SvmCandidate> candidates = {
+      {{2}, {}}, {{2, 3}, {}}, {{0, 1}, {.c = 100}}, {{3}, {}}, {{0, 1, 2}, {.c = 100}}};
+  const std::vector<double> all = cross_validated_kappas(data.x, data.labels, folds, candidates);
+  ASSERT_EQ(all[2], 1);
+  ASSERT_LT(all[0], 1);
+  ASSERT_LT(all[1], 1);
+  const int threads = omp_get_max_threads();
+  for (const int n : {1, 2}) {
+    omp_set_num_threads(n);
+    const std::vector<double> until =
+        cross_validated_kappas_until_perfect(data.x, data.labels, folds, candidates);
+    ASSERT_EQ(until.size(), 5u);
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(until[k], all[k]) << k;
+    for (std::size_t k = 3; k < 5; ++k)
+      EXPECT_EQ(until[k], -std::numeric_limits<double>::infinity());
+  }
+  omp_set_num_threads(threads);
+  // Without a perfect one, every candidate is assessed.
+  const std::vector<SvmCandidate> imperfect(candidates.begin(), candidates.begin() + 2);
+  EXPECT_EQ(cross_validated_kappas_until_perfect(data.x, data.labels, folds, imperfect),
+            std::vector<double>(all.begin(), all.begin() + 2));
 }
 
 }  // namespace

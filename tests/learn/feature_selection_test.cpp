@@ -25,7 +25,29 @@ TEST(FeatureSelection, SffsFindsThePlantedPairAmongNoise) {
   EXPECT_GT(selected.kappa, 0.97);
   ASSERT_FALSE(selected.trace.empty());
   EXPECT_EQ(selected.trace.back().kappa, selected.kappa);
-  EXPECT_GE(selected.evaluations, 14u + 13u);
+  // All 14 single columns (none separates the classes), then the pairs with the first one
+  // in column order up to its partner, which separates them: no pair can beat kappa 1.
+  ASSERT_EQ(selected.kappa, 1);
+  const Eigen::Index first = selected.trace.front().column, partner = 14 - first;
+  EXPECT_EQ(selected.evaluations, std::size_t(14 + partner + (partner < first ? 1 : 0)));
+}
+
+TEST(FeatureSelection, StopsAtTheFirstColumnThatSeparatesTheClasses) {
+  // Columns 3 and 30 each separate the classes (cross-validated kappa 1), the others do not:
+  // the search takes column 3, the first of the highest, having assessed columns 0-3 alone,
+  // and adds nothing to a perfect set.
+  const test::PlantedData data = test::planted_circle(600, 40, 23);
+  Eigen::MatrixXd x = data.x;
+  for (int i = 0; i < x.rows(); ++i) {
+    x(i, 3) = data.labels[std::size_t(i)] ? 1 + 0.1 * data.x(i, 5) : -1 + 0.1 * data.x(i, 6);
+    x(i, 30) = -x(i, 3);
+  }
+  const std::vector<int> folds = stratified_folds(data.labels, 3, 1);
+  const FeatureSubset selected = sffs(x, data.labels, folds);
+  EXPECT_EQ(selected.columns, (std::vector<Eigen::Index>{3}));
+  EXPECT_EQ(selected.kappa, 1);
+  EXPECT_EQ(selected.trace.size(), 1u);
+  EXPECT_EQ(selected.evaluations, 4u);
 }
 
 TEST(FeatureSelection, FloatingStepRemovesAColumnMadeRedundant) {

@@ -47,4 +47,13 @@ std::vector<double> cross_validated_kappas(const Eigen::MatrixXd& x, std::span<c
                                            std::span<const int> folds,
                                            std::span<const SvmCandidate> candidates);
 
+/// cross_validated_kappas up to the first candidate (in order) whose kappa is 1, which none
+/// can beat; those after it get -infinity. The trainings still run in parallel, in order, and
+/// a candidate's are skipped once one before it is known to be perfect; the kappas returned do
+/// not depend on the schedule.
+std::vector<double> cross_validated_kappas_until_perfect(const Eigen::MatrixXd& x,
+                                                         std::span<const int> labels,
+                                                         std::span<const int> folds,
+                                                         std::span<const SvmCandidate> candidates);
+
 }  // namespace reliefseg

@@ -32,7 +32,8 @@ struct SffsOptions {
 /// cross-validated kappa (eq. 13) of an RBF SVM as criterion: add the best column while that
 /// improves the current set's kappa; after each addition remove the column whose removal
 /// gives the best smaller set, while that beats the best set of that size seen so far. Ties go
-/// to the lowest column. Each step's candidate sets are assessed in parallel.
+/// to the lowest column. Each step's candidate sets are assessed in parallel, in column order,
+/// up to the first that reaches kappa 1, which none can beat (the search then ends).
 /// \throw InvalidInput as cross_validate.
 FeatureSubset sffs(const Eigen::MatrixXd& x, std::span<const int> labels,
                    std::span<const int> folds, const SffsOptions& options = {});
