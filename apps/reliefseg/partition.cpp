@@ -52,6 +52,15 @@ double peak_memory_mib() {
   return double(usage.ru_maxrss) / 1024.0;  // kilobytes on Linux
 }
 
+/// How a region's automatic k was chosen: each candidate k's drop, the distance of seed k + 1
+/// to the seeds before it over seed k's (the largest drop is the lowest ratio).
+nlohmann::json automatic_k_json(const PartRegion& region) {
+  nlohmann::json drops = nlohmann::json::object();
+  const std::vector<double>& d = region.seed_distances;
+  for (std::size_t k = 2; k < d.size(); ++k) drops[std::to_string(k)] = d[k] / d[k - 1];
+  return {{"chosen", region.children.size()}, {"seed_distance_ratio", drops}};
+}
+
 nlohmann::json hierarchy_json(const PartitionResult& r) {
   nlohmann::json regions = nlohmann::json::array();
   for (std::size_t i = 0; i < r.regions.size(); ++i) {
@@ -63,6 +72,7 @@ nlohmann::json hierarchy_json(const PartitionResult& r) {
         {"fs_faces", region.fs_faces},
         {"children", region.children}};
     if (region.segmented_on >= 0) node["segmented_on_fs_level"] = region.segmented_on;
+    if (!region.seed_distances.empty()) node["automatic_k"] = automatic_k_json(region);
     if (region.label >= 0) {
       node["label"] = region.label;
       node["input_faces"] = region.input_faces;
@@ -105,6 +115,9 @@ nlohmann::json report_json(const PartitionCommand& c, const BuiltMesh& built,
             {"band_rings", r.band_rings},
             {"bending_weight", c.options.smoothing.bending_weight}}},
           {"parts", parts},
+          {"automatic_k", r.regions.empty() || r.regions[0].seed_distances.empty()
+                              ? nlohmann::json()
+                              : automatic_k_json(r.regions[0])},
           {"problems", problems},
           {"mean_distance_terms", terms},
           {"smoothing",

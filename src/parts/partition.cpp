@@ -119,6 +119,7 @@ class Partitioner {
     PartRegion& r = result_.regions[region];
     r.segmented_on = level;
     r.fs_faces = target.size();
+    if (k == 0) r.seed_distances = clusters.seed_distances;
     const int first_child = int(result_.regions.size());
     const std::size_t count = clusters.representatives.size();
     for (std::size_t c = 0; c < count; ++c) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <set>
 
@@ -66,6 +67,17 @@ TEST(KMeansSegmentation, AutomaticKFindsTheSegmentsBetweenCuts) {
   EXPECT_TRUE(std::isinf(r.seed_distances[0]));
   EXPECT_GT(r.seed_distances[3], 100);  // the fourth seed still crosses a cut
   EXPECT_LT(r.seed_distances[4], 20);   // the fifth does not
+}
+
+TEST(KMeansSegmentation, AutomaticKTakesTheLastOfTheDropsNearTheLargest) {
+  const double inf = std::numeric_limits<double>::infinity();
+  // Ratios 0.5, 0.9, 0.22, 0.9: the largest drop, after 4 seeds.
+  EXPECT_EQ(automatic_k(std::vector<double>{inf, 100, 50, 45, 10, 9}, 10), 4u);
+  // 0.2 after 2 seeds, 0.23 after 4, within 20%: four parts stand apart about as clearly.
+  EXPECT_EQ(automatic_k(std::vector<double>{inf, 100, 20, 19, 4.4, 4.3}, 10), 4u);
+  // 0.2, then 0.32: the later drop is too weak.
+  EXPECT_EQ(automatic_k(std::vector<double>{inf, 100, 20, 19, 6, 5.9}, 10), 2u);
+  EXPECT_EQ(automatic_k(std::vector<double>{inf, 100, 20, 19, 4.4, 4.3}, 3), 2u);  // max_k
 }
 
 TEST(KMeansSegmentation, UserSeedsNameTheRegions) {

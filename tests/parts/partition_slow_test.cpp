@@ -20,25 +20,35 @@
 namespace reliefseg {
 namespace {
 
-TEST(PartitionOnPsb, RandIndexErrorAveragedOverTheModelsIsAtMost015) {
+/// partition's mean scores over psb-dev's 19 models against their human segmentations, with k
+/// the humans' most common count or, with `automatic`, chosen by partition.
+PartScores psb_dev_scores(bool automatic) {
   const std::vector<PsbModel> models = read_psb_dataset(test::data_dir() / "psb-dev");
-  ASSERT_EQ(models.size(), 19u);
+  EXPECT_EQ(models.size(), 19u);
   std::vector<PartScores> per_model;
   for (const PsbModel& model : models) {
     const SurfaceMesh mesh = read_mesh(model.mesh).mesh;
     PartitionOptions options;
-    options.k = model.most_common_count();
+    options.k = automatic ? 0 : model.most_common_count();
     const PartitionResult r = partition(mesh, options);
     std::vector<PartScores> scores;
     for (const auto& truth : model.truths) {
       scores.push_back(compare_segmentations(mesh, r.labels, truth));
     }
     per_model.push_back(average(scores));
-    RecordProperty(fmt::format("rand_index_{}", model.id),
-                   fmt::format("{:.4f}", per_model.back().rand_index));
   }
-  const PartScores mean = average(per_model);
-  EXPECT_LE(mean.rand_index, 0.15);
+  return average(per_model);
+}
+
+TEST(PartitionOnPsb, RandIndexErrorAveragedOverTheModelsIsAtMost015) {
+  const PartScores mean = psb_dev_scores(false);
+  EXPECT_LE(mean.rand_index, 0.15);  // measured 0.135
+  RecordProperty("rand_index_mean", fmt::format("{:.4f}", mean.rand_index));
+}
+
+TEST(PartitionOnPsb, WithTheAutomaticKTheRandIndexErrorIsAtMost018) {
+  const PartScores mean = psb_dev_scores(true);
+  EXPECT_LE(mean.rand_index, 0.18);  // measured 0.159 (0.199 by the largest drop alone)
   RecordProperty("rand_index_mean", fmt::format("{:.4f}", mean.rand_index));
 }
 

@@ -28,6 +28,14 @@ struct KMeansResult {
   bool converged = false;  ///< the representatives stopped changing before max_iterations
 };
 
+/// The automatic k (after Katz & Tal 2003) from farthest seeds' distances
+/// (KMeansResult::seed_distances, the first infinite): the k after which the next seed's
+/// distance falls the most, measured as a ratio d[k] / d[k-1] (their first-derivative rule on a
+/// log scale, so that one long part does not hide the drop after the last real one), or the
+/// last k whose ratio is within 20% of that lowest one: parts that stand apart about as clearly
+/// are not merged. k runs over 2 .. max_k (below seed_distances.size()); 2 when none does.
+std::size_t automatic_k(std::span<const double> seed_distances, std::size_t max_k);
+
 /// k-means clustering of triangles (paper 001 §5.1) on the faces `target` of a dual graph,
 /// distances being shortest paths through the target's own faces (Dijkstra on the graph's
 /// lengths; nothing is stored per pair, so memory is linear in the target's size):
@@ -41,9 +49,9 @@ struct KMeansResult {
 ///    the region (exact for smaller regions; distances are symmetric, so one Dijkstra per probe
 ///    scores every face; on the 19 PSB models exact medoids give the same mean score);
 /// 2-3 repeat until the representatives stop changing or max_iterations.
-/// Automatic k (after Katz & Tal 2003): seeds are picked up to max_k + 1 and k is the count after
-/// which the next seed's distance drops by the largest factor. Faces of a component of the target
-/// that holds no representative (more components than regions) join region 0.
+/// Automatic k: seeds are picked up to max_k + 1 and k is automatic_k of their distances. Faces
+/// of a component of the target that holds no representative (more components than regions)
+/// join region 0.
 /// \throw InvalidInput if the target is empty or names a face outside the graph, k exceeds the
 ///        target's size, a user seed is not in the target or is repeated, max_k < 2,
 ///        max_iterations < 1 or probes < 1.

@@ -47,6 +47,9 @@ struct PartRegion {
   std::size_t input_faces = 0;  ///< its input faces after mapping and smoothing (leaves)
   std::vector<int> children;
   int label = -1;  ///< leaves: the id written per input face
+  /// Split with the automatic k: its seeds' distances, the curve its k was read off
+  /// (kmeans_segmentation); empty otherwise.
+  std::vector<double> seed_distances;
 };
 
 struct PartitionTimings {
