@@ -7,7 +7,7 @@
 // segmentation_from_sdf_values, default parameters, k clusters) runs on the same models in the
 // same run. Prints a markdown table per model, then the mean per category and the averages.
 //   reliefseg_psb DATA_DIR [--seed S] [--c1 X] [--c2 Y] [--eta E] [--c C] [--rings N]
-//                 [-w W] [--faces N] [--texture-radius R] [--rounds R] [--auto-k 1]
+//                 [-w W] [--faces N] [--texture-radius R] [--rounds R] [--auto-k 1] [--max-k K]
 //                 [--skip-cgal 1]
 // (the PartitionOptions they set are named in the option parsing below).
 #include <fmt/format.h>
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
     fmt::print(stderr,
                "usage: reliefseg_psb DATA_DIR [--seed S] [--c1 X] [--c2 Y] [--eta E] "
                "[--c C] [--rings N] [-w W] [--faces N] [--texture-radius R] "
-               "[--rounds R] [--beta B] [--auto-k 1] [--skip-cgal 1]\n");
+               "[--rounds R] [--beta B] [--auto-k 1] [--max-k K] [--skip-cgal 1]\n");
     return 2;
   }
   const fs::path dir = argv[1];
@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
     if (flag == "-w") options.embedding.sensitivity = std::stod(argv[i + 1]);
     if (flag == "--texture-radius") options.distance.texture_radius = std::stod(argv[i + 1]);
     if (flag == "--probes") options.kmeans.probes = std::stoul(argv[i + 1]);
+    if (flag == "--max-k") options.kmeans.max_k = std::stoul(argv[i + 1]);
     if (flag == "--rounds") options.smoothing.rounds = std::stoi(argv[i + 1]);
     if (flag == "--beta") options.smoothing.bending_weight = std::stod(argv[i + 1]);
     if (flag == "--skip-cgal") skip_cgal = std::stoi(argv[i + 1]) != 0;
