@@ -15,16 +15,15 @@ namespace {
 
 constexpr std::uint64_t kDraws = 40;
 
-/// Seeds 1..kDraws at the benchmark's smaller size.
-const std::vector<RandomScene>& draws() {
-  static const std::vector<RandomScene> scenes = [] {
-    std::vector<RandomScene> result;
-    for (std::uint64_t seed = 1; seed <= kDraws; ++seed) {
-      result.push_back(make_random_scene({.seed = seed, .vertices = 14000}));
-    }
-    return result;
-  }();
-  return scenes;
+/// Seeds 1..kDraws at the benchmark's smaller size. Drawing them is most of the checks' time
+/// (about 8.5 s here, at 1k vertices as at 14k: not the mesh), and ctest runs each test in a
+/// process of its own, so one test checks them all.
+std::vector<RandomScene> draws() {
+  std::vector<RandomScene> result;
+  for (std::uint64_t seed = 1; seed <= kDraws; ++seed) {
+    result.push_back(make_random_scene({.seed = seed, .vertices = 14000}));
+  }
+  return result;
 }
 
 std::vector<Vec3> points_of(const std::vector<Curve>& curves) {
@@ -33,8 +32,9 @@ std::vector<Vec3> points_of(const std::vector<Curve>& curves) {
   return points;
 }
 
-TEST(RandomScene, EveryDrawIsAValidScene) {
-  for (const RandomScene& r : draws()) {
+/// Each draw is a valid scene: its truth, spots and contours are what the benchmark's runs get.
+void check_valid(const std::vector<RandomScene>& drawn) {
+  for (const RandomScene& r : drawn) {
     SCOPED_TRACE(r.spec.name + ": " + r.outline);
     const ReliefScene& scene = r.scene;
     const SurfaceMesh& mesh = scene.mesh;
@@ -89,8 +89,9 @@ TEST(RandomScene, AReliefOverMostOfThePatchStillGetsBackgroundSpots) {
   for (Vertex v : spots.background) ASSERT_EQ(scene.labels[v.idx()], 0);
 }
 
-TEST(RandomScene, DrawsStayInTheDocumentedRanges) {
-  for (const RandomScene& r : draws()) {
+/// The draws stay in the ranges docs/accuracy.md gives, and cover every kind.
+void check_ranges(const std::vector<RandomScene>& drawn) {
+  for (const RandomScene& r : drawn) {
     SCOPED_TRACE(r.spec.name);
     const SceneSpec& s = r.spec;
     const double h = s.step_height;
@@ -117,7 +118,7 @@ TEST(RandomScene, DrawsStayInTheDocumentedRanges) {
   std::set<SceneBase> bases;
   std::set<ReliefTop> tops;
   std::set<std::size_t> reliefs;
-  for (const RandomScene& r : draws()) {
+  for (const RandomScene& r : drawn) {
     textures.insert(r.spec.texture), bases.insert(r.spec.base), tops.insert(r.spec.top);
     reliefs.insert(r.reliefs);
   }
@@ -127,9 +128,10 @@ TEST(RandomScene, DrawsStayInTheDocumentedRanges) {
   EXPECT_EQ(reliefs, (std::set<std::size_t>{0, 1, 2, 3}));
 }
 
-TEST(RandomScene, OnAPlaneTheTruthIsTheOutlineAndTheTopStandsHHigh) {
+/// On a plane the truth is the outline, and the top stands h high.
+void check_planes(const std::vector<RandomScene>& drawn) {
   std::size_t planes = 0;
-  for (const RandomScene& r : draws()) {
+  for (const RandomScene& r : drawn) {
     if (r.spec.base != SceneBase::Plane) continue;
     SCOPED_TRACE(r.spec.name);
     ++planes;
@@ -149,6 +151,22 @@ TEST(RandomScene, OnAPlaneTheTruthIsTheOutlineAndTheTopStandsHHigh) {
     }
   }
   EXPECT_GT(planes, 3u);
+}
+
+TEST(RandomScene, FortyDrawsAreValidScenesInTheDocumentedRanges) {
+  const std::vector<RandomScene> drawn = draws();
+  {
+    SCOPED_TRACE("every draw is a valid scene");
+    check_valid(drawn);
+  }
+  {
+    SCOPED_TRACE("the draws stay in the documented ranges");
+    check_ranges(drawn);
+  }
+  {
+    SCOPED_TRACE("on a plane the truth is the outline and the top stands h high");
+    check_planes(drawn);
+  }
 }
 
 TEST(RandomScene, ASeedIsOneSceneAtAnyResolution) {
