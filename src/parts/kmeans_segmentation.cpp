@@ -221,10 +221,8 @@ Clustering lloyd(const LocalGraph& g, std::vector<Index> reps, const KMeansOptio
 
 std::size_t automatic_k(std::span<const double> seed_distances, std::size_t max_k) {
   // The largest drop's k alone was short of the humans' part count by 1 or more on 94 of
-  // psb-train's 129 models. The tolerance was chosen there: mean 1 - Rand 0.217, 0.208, 0.203,
-  // 0.204, 0.206, 0.209 at 0, 0.1, 0.15, 0.2, 0.25, 0.3 (psb-dev 0.199, 0.167 and 0.159 at 0,
-  // 0.1 and 0.2); a tolerance on the log of the ratio instead did less (0.214-0.208).
-  constexpr double kNearDrop = 0.2;
+  // psb-train's 129 models; the tolerance is psb-train's best (docs/partition.md).
+  constexpr double kNearDrop = 0.15;
   double lowest = kInf;
   for (std::size_t k = 2; k <= max_k && k < seed_distances.size(); ++k) {
     lowest = std::min(lowest, seed_distances[k] / seed_distances[k - 1]);

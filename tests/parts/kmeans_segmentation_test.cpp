@@ -73,11 +73,11 @@ TEST(KMeansSegmentation, AutomaticKTakesTheLastOfTheDropsNearTheLargest) {
   const double inf = std::numeric_limits<double>::infinity();
   // Ratios 0.5, 0.9, 0.22, 0.9: the largest drop, after 4 seeds.
   EXPECT_EQ(automatic_k(std::vector<double>{inf, 100, 50, 45, 10, 9}, 10), 4u);
-  // 0.2 after 2 seeds, 0.23 after 4, within 20%: four parts stand apart about as clearly.
-  EXPECT_EQ(automatic_k(std::vector<double>{inf, 100, 20, 19, 4.4, 4.3}, 10), 4u);
+  // 0.2 after 2 seeds, 0.226 after 4, within 15%: four parts stand apart about as clearly.
+  EXPECT_EQ(automatic_k(std::vector<double>{inf, 100, 20, 19, 4.3, 4.25}, 10), 4u);
   // 0.2, then 0.32: the later drop is too weak.
   EXPECT_EQ(automatic_k(std::vector<double>{inf, 100, 20, 19, 6, 5.9}, 10), 2u);
-  EXPECT_EQ(automatic_k(std::vector<double>{inf, 100, 20, 19, 4.4, 4.3}, 3), 2u);  // max_k
+  EXPECT_EQ(automatic_k(std::vector<double>{inf, 100, 20, 19, 4.3, 4.25}, 3), 2u);  // max_k
 }
 
 TEST(KMeansSegmentation, UserSeedsNameTheRegions) {

@@ -32,7 +32,7 @@ struct KMeansResult {
 /// (KMeansResult::seed_distances, the first infinite): the k after which the next seed's
 /// distance falls the most, measured as a ratio d[k] / d[k-1] (their first-derivative rule on a
 /// log scale, so that one long part does not hide the drop after the last real one), or the
-/// last k whose ratio is within 20% of that lowest one: parts that stand apart about as clearly
+/// last k whose ratio is within 15% of that lowest one: parts that stand apart about as clearly
 /// are not merged. k runs over 2 .. max_k (below seed_distances.size()); 2 when none does.
 std::size_t automatic_k(std::span<const double> seed_distances, std::size_t max_k);
 
