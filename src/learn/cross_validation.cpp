@@ -176,28 +176,27 @@ std::vector<double> cross_validated_kappas_until_perfect(const Eigen::MatrixXd& 
   // The lowest candidate known to be perfect; only candidates after it are skipped, so the
   // first perfect one and every one before it are always assessed in full.
   std::atomic<std::size_t> first_perfect = count;
+  const auto kappa_of = [&](std::size_t candidate) {
+    ConfusionMatrix confusion;
+    for (int fold = 0; fold < fold_count; ++fold) {
+      confusion += per_job[candidate * std::size_t(fold_count) + std::size_t(fold)];
+    }
+    return cohen_kappa(confusion);
+  };
   parallel_jobs(std::ptrdiff_t(per_job.size()), [&](std::ptrdiff_t job) {
     const std::size_t candidate = std::size_t(job) / std::size_t(fold_count);
     if (candidate > first_perfect.load()) return;
     per_job[std::size_t(job)] =
         validate_fold(x, labels, folds, int(job % fold_count), candidates[candidate]);
-    if (folds_done[candidate].fetch_add(1) + 1 < fold_count) return;
-    ConfusionMatrix confusion;  // this job finished the candidate's last fold
-    for (int fold = 0; fold < fold_count; ++fold) {
-      confusion += per_job[candidate * std::size_t(fold_count) + std::size_t(fold)];
-    }
-    if (cohen_kappa(confusion) < 1) return;
+    // The job that finishes a candidate's last fold scores it.
+    if (folds_done[candidate].fetch_add(1) + 1 < fold_count || kappa_of(candidate) < 1) return;
     std::size_t known = first_perfect.load();
     while (candidate < known && !first_perfect.compare_exchange_weak(known, candidate)) {
     }
   });
   std::vector<double> kappas(count, -std::numeric_limits<double>::infinity());
   for (std::size_t candidate = 0; candidate < count && candidate <= first_perfect; ++candidate) {
-    ConfusionMatrix confusion;
-    for (int fold = 0; fold < fold_count; ++fold) {
-      confusion += per_job[candidate * std::size_t(fold_count) + std::size_t(fold)];
-    }
-    kappas[candidate] = cohen_kappa(confusion);
+    kappas[candidate] = kappa_of(candidate);
   }
   return kappas;
 }
