@@ -97,7 +97,9 @@ set_tests_properties(Layering.RefusesAnUpwardInclude PROPERTIES
   PASS_REGULAR_EXPRESSION "include/reliefseg/core/upward.h: core includes relief, a module above it")
 
 # End-to-end checks that take tens of seconds: label "slow", run by `make test`, left out of the
-# sanitizer build.
+# sanitizer build. Their COST starts them, and the browser's test, before the unit tests: a
+# fresh clone has no ctest timings, and the longest (ContourStart, about 160 s) started last
+# would run alone on one core for most of its time.
 if(NOT RELIEFSEG_SLOW_TESTS)
   return()
 endif()
@@ -110,7 +112,7 @@ target_link_libraries(reliefseg_slow_tests PRIVATE reliefseg GTest::gtest GTest:
 target_compile_options(reliefseg_slow_tests PRIVATE ${RELIEFSEG_WARNINGS} -O1)
 target_compile_definitions(reliefseg_slow_tests PRIVATE
   RELIEFSEG_DATA_DIR="${RELIEFSEG_DATA_DIR}" RELIEFSEG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(reliefseg_slow_tests PROPERTIES LABELS slow TIMEOUT 1200
+gtest_discover_tests(reliefseg_slow_tests PROPERTIES LABELS slow TIMEOUT 1200 COST 100
   ENVIRONMENT ${RELIEFSEG_TEST_ENVIRONMENT})
 
 # The workbench in a real headless browser (web/test/, node's test runner driving Debian's
@@ -118,5 +120,5 @@ gtest_discover_tests(reliefseg_slow_tests PROPERTIES LABELS slow TIMEOUT 1200
 # screenshots and the 1M-triangle open time go to out/workbench/.
 add_test(NAME Workbench.Browser COMMAND node --test test/
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/web)
-set_tests_properties(Workbench.Browser PROPERTIES LABELS browser TIMEOUT 600
+set_tests_properties(Workbench.Browser PROPERTIES LABELS browser TIMEOUT 600 COST 100
   ENVIRONMENT "RELIEFSEG_CLI=$<TARGET_FILE:reliefseg_cli>;RELIEFSEG_SCREENSHOTS=${CMAKE_SOURCE_DIR}/out/workbench")
