@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/SparseCholesky>
+#include <Eigen/CholmodSupport>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -134,9 +134,11 @@ void check_pieces(const SurfaceMesh& mesh, const FitRegion& region) {
 }
 
 /// A sparse Cholesky factorisation and the structure of the system it was ordered for: a system
-/// of the same structure skips the ordering.
+/// of the same structure skips the ordering. CHOLMOD's supernodal factorisation, whose dense
+/// blocks go to BLAS (OpenBLAS, scripts/setup): at 60k vertices (47,705 unknowns, 939k
+/// non-zeros) 0.2-0.3 s a factorisation against 0.4-0.7 s for Eigen's SimplicialLDLT.
 struct FitSolver {
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky;
   std::vector<int> outer, inner;
 
   /// \throw InvalidInput if the system cannot be factorised.
