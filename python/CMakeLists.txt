@@ -12,7 +12,8 @@ find_package(Python COMPONENTS Interpreter Development.Module NumPy REQUIRED)
 
 set(RELIEFSEG_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/reliefseg)
 pybind11_add_module(reliefseg_python module.cpp mesh.cpp relief.cpp parts.cpp)
-set_target_properties(reliefseg_python PROPERTIES OUTPUT_NAME _reliefseg
+# One unity unit: pybind11's headers compiled once (26 s of CPU here against 49 s for the four).
+set_target_properties(reliefseg_python PROPERTIES OUTPUT_NAME _reliefseg UNITY_BUILD ON
   LIBRARY_OUTPUT_DIRECTORY ${RELIEFSEG_PYTHON_DIR})
 target_link_libraries(reliefseg_python PRIVATE reliefseg reliefseg_reports)
 target_include_directories(reliefseg_python PRIVATE ${PROJECT_SOURCE_DIR}/apps/reliefseg)
