@@ -18,6 +18,7 @@
 #include "reliefseg/core/editable_mesh.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
+#include "reliefseg/core/kd_tree.h"
 #include "reliefseg/core/surface_point.h"
 #include "reliefseg/core/topology.h"
 #include "reliefseg/relief/relief_base.h"
@@ -91,26 +92,38 @@ HeightMap blended_map(const HeightMap& map, double blend, int& pad) {
   return out;
 }
 
-/// The nearest point where the ray from `origin` along `direction` meets the mesh (Möller and
-/// Trumbore's test against every face: a placement is one ray).
+/// Where the line origin + t direction meets face f (Möller and Trumbore's test): t and the
+/// barycentric coordinates of b and c; none for a line in the face's plane or off the face.
+struct LineHit {
+  double t = 0, u = 0, v = 0;
+};
+std::optional<LineHit> line_hits_face(const SurfaceMesh& mesh, Face f, const Vec3& origin,
+                                      const Vec3& direction) {
+  const auto [a, b, c] = mesh.face_vertices(f);
+  const Vec3 e1 = mesh.position(b) - mesh.position(a), e2 = mesh.position(c) - mesh.position(a);
+  const Vec3 p = direction.cross(e2);
+  const double det = e1.dot(p);
+  if (std::abs(det) < 1e-300) return std::nullopt;
+  const Vec3 s = origin - mesh.position(a);
+  const double u = s.dot(p) / det;
+  if (u < 0 || u > 1) return std::nullopt;
+  const Vec3 q = s.cross(e1);
+  const double v = direction.dot(q) / det;
+  if (v < 0 || u + v > 1) return std::nullopt;
+  return LineHit{e2.dot(q) / det, u, v};
+}
+
+/// The nearest point where the ray from `origin` along `direction` meets the mesh (every
+/// face: a placement is one ray).
 std::optional<SurfacePoint> cast_ray(const SurfaceMesh& mesh, const Vec3& origin,
                                      const Vec3& direction) {
   std::optional<SurfacePoint> hit;
   double nearest = std::numeric_limits<double>::infinity();
   for (Face f : mesh.faces()) {
-    const auto [a, b, c] = mesh.face_vertices(f);
-    const Vec3 e1 = mesh.position(b) - mesh.position(a), e2 = mesh.position(c) - mesh.position(a);
-    const Vec3 p = direction.cross(e2);
-    const double det = e1.dot(p);
-    if (std::abs(det) < 1e-300) continue;
-    const Vec3 s = origin - mesh.position(a);
-    const double u = s.dot(p) / det;
-    if (u < 0 || u > 1) continue;
-    const Vec3 q = s.cross(e1);
-    const double v = direction.dot(q) / det;
-    if (v < 0 || u + v > 1) continue;
-    const double t = e2.dot(q) / det;
-    if (t >= 0 && t < nearest) nearest = t, hit = SurfacePoint{f, Vec3(1 - u - v, u, v)};
+    const std::optional<LineHit> h = line_hits_face(mesh, f, origin, direction);
+    if (h && h->t >= 0 && h->t < nearest) {
+      nearest = h->t, hit = SurfacePoint{f, Vec3(1 - h->u - h->v, h->u, h->v)};
+    }
   }
   return hit;
 }
@@ -619,12 +632,57 @@ class Transfer {
           "or move it",
           folds, point_text(where)));
     }
+    check_reach(before, points);
     out.added_vertices = mesh.n_vertices() - target_.n_vertices();
     out.mesh = make_mesh(std::move(points), compact.triangles, "the relief transfer");
     out.anchor = anchor_position_;
     out.normal = normal_;
     out.distortion = distortion_;
     return out;
+  }
+
+  /// No vertex's displacement passes through the target: the segment from its place on the
+  /// target to its place on the relief crosses no face of the target past its first
+  /// thousandth (where it leaves its own faces). Heights that reach another part of the
+  /// target (the far wall of a tube narrower than them, a sheet above the footprint) would
+  /// make a self-intersecting mesh; the faces' turning over (displace) sees only the heights
+  /// against the target's curvature where they stand.
+  void check_reach(const std::vector<Vec3>& before, const std::vector<Vec3>& points) const {
+    std::vector<Vec3> centres;
+    centres.reserve(target_.n_faces());
+    double circumradius = 0;  // the largest distance from a face's centroid to its corners
+    for (Face f : target_.faces()) {
+      const auto [a, b, c] = target_.face_vertices(f);
+      const Vec3 centre = (target_.position(a) + target_.position(b) + target_.position(c)) / 3;
+      for (Vertex v : {a, b, c}) {
+        circumradius = std::max(circumradius, (target_.position(v) - centre).norm());
+      }
+      centres.push_back(centre);
+    }
+    const VertexKdTree faces(std::move(centres));
+    std::vector<double> crossing(points.size(), kNaN);  // along the way, the first found
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Vec3 along = points[k] - before[k];
+      if (!(along.norm() > 0)) continue;
+      const Vec3 middle = before[k] + 0.5 * along;
+      for (const Neighbour& n : faces.within_radius(middle, 0.5 * along.norm() + circumradius)) {
+        const std::optional<LineHit> h =
+            line_hits_face(target_, Face(n.vertex.idx()), before[k], along);
+        if (h && h->t > 1e-3 && h->t <= 1) {
+          crossing[k] = h->t;
+          break;
+        }
+      }
+    }
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      if (std::isnan(crossing[k])) continue;
+      const Vec3 along = points[k] - before[k];
+      throw InvalidInput(fmt::format(
+          "transfer: the relief's heights reach through the target near {} (a height of {:.4g} "
+          "crosses it {:.4g} from its foot); lower --height-scale or move the relief",
+          point_text(before[k] + crossing[k] * along), along.norm(), crossing[k] * along.norm()));
+    }
   }
 
   const SurfaceMesh& target_;

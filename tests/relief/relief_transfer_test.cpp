@@ -243,6 +243,25 @@ TEST(ReliefTransfer, RefusesPlacementsItCannotMake) {
   EXPECT_NE(
       refusal(bowl, {.at = Vec3(0, 0, -20), .scale = 0.15, .height_scale = 12}).find("turn over"),
       std::string::npos);
+  // A second sheet over the plane, 1 mm above it: the bird's heights (up to 2.6 mm) reach
+  // through it, a third of them (0.87 mm) do not; 10 mm above, nothing does.
+  const auto sheets = [&](double gap) {
+    std::vector<Vec3> points;
+    std::vector<std::array<Index, 3>> triangles;
+    for (const double z : {0.0, gap}) {
+      const Index first = Index(points.size());
+      for (Vertex v : plane.vertices()) points.push_back(plane.position(v) + Vec3(0, 0, z));
+      for (Face f : plane.faces()) {
+        const auto [a, b, c] = plane.face_vertices(f);
+        triangles.push_back({first + a.idx(), first + b.idx(), first + c.idx()});
+      }
+    }
+    return make_mesh(std::move(points), triangles, "two sheets");
+  };
+  EXPECT_NE(refusal(sheets(1), {.at = Vec3(100, 100, 0)}).find("reach through the target"),
+            std::string::npos);
+  EXPECT_EQ(refusal(sheets(1), {.at = Vec3(100, 100, 0), .height_scale = 1.0 / 3}), "");
+  EXPECT_EQ(refusal(sheets(10), {.at = Vec3(100, 100, 0)}), "");
 }
 
 }  // namespace
