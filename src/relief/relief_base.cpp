@@ -141,8 +141,6 @@ struct FitSolver {
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky;
   std::vector<int> outer, inner;
 
-  FitSolver() { cholesky.cholmod().print = 0; }  // CHOLMOD prints its errors; ours are thrown
-
   /// \throw InvalidInput if the system cannot be factorised.
   Eigen::MatrixX3d solve(Eigen::SparseMatrix<double>& system, const Eigen::MatrixX3d& rhs) {
     system.makeCompressed();
