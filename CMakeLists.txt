@@ -32,10 +32,6 @@ find_package(OpenMP REQUIRED)
 find_package(PNG REQUIRED)
 find_library(LIBSVM_LIBRARY svm REQUIRED)
 find_path(LIBSVM_INCLUDE_DIR libsvm/svm.h REQUIRED)
-# SuiteSparse's CHOLMOD (Debian's libsuitesparse-dev ships neither a CMake package nor a
-# pkg-config file): the relief base's sparse Cholesky factorisations.
-find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 
 # Designated initialisers may leave members at their defaults (the API's habit). GCC 12 reports
 # false positives for maybe-uninitialized inside Eigen's fixed-size types and for restrict in
@@ -151,8 +147,6 @@ reliefseg_module(relief USES reliefseg_texture reliefseg_learn reliefseg_snake S
   src/relief/cut_mesh.cpp
   src/relief/relief_extraction.cpp
 )
-target_link_libraries(reliefseg_relief PRIVATE ${CHOLMOD_LIBRARY})
-target_include_directories(reliefseg_relief SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 reliefseg_module(parts USES reliefseg_texture SOURCES
   src/parts/input_surface.cpp
   src/parts/fs_embedding.cpp

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -134,11 +134,9 @@ void check_pieces(const SurfaceMesh& mesh, const FitRegion& region) {
 }
 
 /// A sparse Cholesky factorisation and the structure of the system it was ordered for: a system
-/// of the same structure skips the ordering. CHOLMOD's supernodal factorisation, whose dense
-/// blocks go to BLAS (OpenBLAS, scripts/setup): at 60k vertices (47,705 unknowns, 939k
-/// non-zeros) 0.2-0.3 s a factorisation against 0.4-0.7 s for Eigen's SimplicialLDLT.
+/// of the same structure skips the ordering.
 struct FitSolver {
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky;
   std::vector<int> outer, inner;
 
   /// \throw InvalidInput if the system cannot be factorised.
