@@ -45,12 +45,15 @@ class Cli : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   CliRun run(const std::string& args) const { return run_limited(0, args); }
-  /// Runs the CLI with its address space limited to `mb` megabytes (0: no limit).
+  /// Runs the CLI with its address space limited to `mb` megabytes (0: no limit). A run that
+  /// hangs ends after 300 s with timeout's exit code 124 (every run here takes seconds, the
+  /// sanitizer build's longest under a minute), so that the test fails then instead of holding
+  /// CI to ctest's limit: a run out of memory once hung at exit in a thread pool.
   CliRun run_limited(int mb, const std::string& args) const {
     const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
     const std::string limit = mb > 0 ? fmt::format("ulimit -v {}; ", mb * 1000) : "";
-    const std::string command = limit + "'" + RELIEFSEG_CLI + "' " + args + " >" + quoted(out) +
-                                " 2>" + quoted(err) + " </dev/null";
+    const std::string command = limit + "timeout -k 10 300 '" + RELIEFSEG_CLI + "' " + args + " >" +
+                                quoted(out) + " 2>" + quoted(err) + " </dev/null";
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
   }
