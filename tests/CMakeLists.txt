@@ -98,8 +98,8 @@ set_tests_properties(Layering.RefusesAnUpwardInclude PROPERTIES
 
 # End-to-end checks that take tens of seconds: label "slow", run by `make test`, left out of the
 # sanitizer build. Their COST starts them, and the browser's test, before the unit tests: a
-# fresh clone has no ctest timings, and the longest (ContourStart, about 160 s) started last
-# would run alone on one core for most of its time.
+# fresh clone has no ctest timings, and in declaration order these tests, about 70% of the
+# suite's time (ContourStart alone 160-190 s), would start last and leave a core idle.
 if(NOT RELIEFSEG_SLOW_TESTS)
   return()
 endif()
