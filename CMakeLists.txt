@@ -65,7 +65,7 @@ set(RELIEFSEG_READER_SOURCES
   src/core/io/stl.cpp
 )
 # One static library per module, each linking the modules it builds on, in the layering order
-# of CONVENTIONS.md (core, texture, learn, snake, relief, parts, scan, eval, synth): a call into a
+# of CONVENTIONS.md (core, texture, learn, snake, relief, parts, reuse, scan, eval, synth): a call into a
 # module above fails to link, and reliefseg_layering (cmake/check_layering.cmake) fails the
 # build on an include of one. src/ is the modules' private include directory (detail/: core's
 # internal helpers, shared by the modules). Each compiles as unity translation units of 8
@@ -133,10 +133,6 @@ reliefseg_module(relief USES reliefseg_texture reliefseg_learn reliefseg_snake S
   src/relief/texture_period.cpp
   src/relief/contour.cpp
   src/relief/contour_region.cpp
-  src/relief/relief_base.cpp
-  src/relief/conformal_flattening.cpp
-  src/relief/height_map.cpp
-  src/relief/relief_transfer.cpp
   src/relief/relief_height.cpp
   src/relief/relief_foot.cpp
   src/relief/relief_wall.cpp
@@ -158,6 +154,12 @@ reliefseg_module(parts USES reliefseg_texture SOURCES
   src/parts/kmeans_segmentation.cpp
   src/parts/boundary_smoothing.cpp
   src/parts/partition.cpp
+)
+reliefseg_module(reuse USES reliefseg_relief reliefseg_parts SOURCES
+  src/reuse/relief_base.cpp
+  src/reuse/conformal_flattening.cpp
+  src/reuse/height_map.cpp
+  src/reuse/relief_transfer.cpp
 )
 reliefseg_module(scan USES reliefseg_relief reliefseg_parts SOURCES
   src/scan/scan_proxy.cpp
@@ -187,7 +189,7 @@ set_source_files_properties(src/core/heat_geodesics.cpp src/parts/boundary_smoot
 # The whole library.
 add_library(reliefseg INTERFACE)
 target_link_libraries(reliefseg INTERFACE reliefseg_core reliefseg_texture reliefseg_learn
-  reliefseg_snake reliefseg_relief reliefseg_parts reliefseg_scan reliefseg_eval reliefseg_synth)
+  reliefseg_snake reliefseg_relief reliefseg_parts reliefseg_reuse reliefseg_scan reliefseg_eval reliefseg_synth)
 
 # The JSON reports of the library's results, the CLI's and the Python module's.
 add_library(reliefseg_reports STATIC apps/reliefseg/reports.cpp)

@@ -2,7 +2,7 @@
 # the public headers of its own module and of the modules before it in RELIEFSEG_MODULES only.
 # Run as `cmake -DSOURCE_DIR=<tree> -P check_layering.cmake`; fails naming each upward include.
 cmake_minimum_required(VERSION 3.25)
-set(modules core texture learn snake relief parts scan eval synth)
+set(modules core texture learn snake relief parts reuse scan eval synth)
 set(allowed "")
 set(violations "")
 foreach(module IN LISTS modules)

@@ -5,9 +5,9 @@
 #include <optional>
 
 #include "python_support.h"
-#include "reliefseg/relief/height_map.h"
-#include "reliefseg/relief/relief_base.h"
-#include "reliefseg/relief/relief_transfer.h"
+#include "reliefseg/reuse/height_map.h"
+#include "reliefseg/reuse/relief_base.h"
+#include "reliefseg/reuse/relief_transfer.h"
 #include "reliefseg/scan/proxy_classification.h"
 #include "reliefseg/scan/proxy_extraction.h"
 #include "reliefseg/texture/texture_features.h"

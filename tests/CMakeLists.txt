@@ -36,9 +36,9 @@ add_executable(reliefseg_tests
   snake/snake_evolution_test.cpp
   relief/marked_regions_test.cpp
   relief/texture_period_test.cpp
-  relief/relief_base_test.cpp
-  relief/height_map_test.cpp
-  relief/relief_transfer_test.cpp
+  reuse/relief_base_test.cpp
+  reuse/height_map_test.cpp
+  reuse/relief_transfer_test.cpp
   relief/relief_height_test.cpp
   relief/relief_foot_test.cpp
   relief/relief_wall_test.cpp

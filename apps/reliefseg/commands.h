@@ -21,9 +21,9 @@
 #include "reliefseg/core/mesh_builder.h"
 #include "reliefseg/parts/fs_hierarchy.h"
 #include "reliefseg/parts/partition.h"
-#include "reliefseg/relief/height_map.h"
-#include "reliefseg/relief/relief_base.h"
 #include "reliefseg/relief/relief_extraction.h"
+#include "reliefseg/reuse/height_map.h"
+#include "reliefseg/reuse/relief_base.h"
 #include "reliefseg/scan/scan_proxy.h"
 
 namespace reliefseg::cli {

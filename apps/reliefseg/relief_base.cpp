@@ -1,4 +1,4 @@
-#include "reliefseg/relief/relief_base.h"
+#include "reliefseg/reuse/relief_base.h"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -14,7 +14,7 @@
 #include "reliefseg/core/label_io.h"
 #include "reliefseg/core/npy.h"
 #include "reliefseg/core/png.h"
-#include "reliefseg/relief/height_map.h"
+#include "reliefseg/reuse/height_map.h"
 #include "reports.h"
 
 namespace reliefseg::cli {
@@ -157,8 +157,10 @@ nlohmann::json write_relief_base(const std::filesystem::path& dir, const Surface
           {"parameters",
            {{"cutoff_periods", options.cutoff_periods},
             {"margin_periods", options.margin_periods},
-            {"reach_cutoffs", options.reach_cutoffs}}},
+            {"reach_cutoffs", options.reach_cutoffs},
+            {"fit_edges_per_cutoff", options.fit_edges_per_cutoff}}},
           {"data_vertices", base.data_vertices},
+          {"fit_vertices", base.fit_vertices},
           {"background_rms", base.background_rms},
           {"relief", {{"vertices", relief.n_vertices()}, {"faces", relief.n_faces()}}},
           {"height", {{"min", *low}, {"max", *high}, {"mean", mean}}},

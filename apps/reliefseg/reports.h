@@ -12,8 +12,8 @@
 #include "reliefseg/eval/boundary_distance.h"
 #include "reliefseg/eval/label_scores.h"
 #include "reliefseg/eval/part_scores.h"
-#include "reliefseg/relief/conformal_flattening.h"
 #include "reliefseg/relief/relief_extraction.h"
+#include "reliefseg/reuse/conformal_flattening.h"
 #include "reliefseg/scan/scan_proxy.h"
 #include "reliefseg/snake/snake_evolution.h"
 

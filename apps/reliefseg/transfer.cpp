@@ -1,4 +1,4 @@
-#include "reliefseg/relief/relief_transfer.h"
+#include "reliefseg/reuse/relief_transfer.h"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "reliefseg/core/surface_mesh.h"
-#include "reliefseg/relief/conformal_flattening.h"
+#include "reliefseg/reuse/conformal_flattening.h"
 
 namespace reliefseg {
 

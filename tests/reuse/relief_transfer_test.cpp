@@ -1,4 +1,4 @@
-#include "reliefseg/relief/relief_transfer.h"
+#include "reliefseg/reuse/relief_transfer.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/mesh_builder.h"
-#include "reliefseg/relief/relief_base.h"
+#include "reliefseg/reuse/relief_base.h"
 #include "reliefseg/synth/primitives.h"
 #include "reliefseg/synth/relief_scene.h"
 

@@ -1,4 +1,4 @@
-#include "reliefseg/relief/relief_transfer.h"
+#include "reliefseg/reuse/relief_transfer.h"
 
 #include <fmt/format.h>
 
@@ -21,7 +21,7 @@
 #include "reliefseg/core/kd_tree.h"
 #include "reliefseg/core/surface_point.h"
 #include "reliefseg/core/topology.h"
-#include "reliefseg/relief/relief_base.h"
+#include "reliefseg/reuse/relief_base.h"
 
 namespace reliefseg {
 

@@ -1,4 +1,4 @@
-#include "reliefseg/relief/height_map.h"
+#include "reliefseg/reuse/height_map.h"
 
 #include <fmt/format.h>
 
@@ -15,7 +15,7 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
 #include "reliefseg/core/topology.h"
-#include "reliefseg/relief/conformal_flattening.h"
+#include "reliefseg/reuse/conformal_flattening.h"
 
 namespace reliefseg {
 

@@ -1,4 +1,4 @@
-#include "reliefseg/relief/relief_base.h"
+#include "reliefseg/reuse/relief_base.h"
 
 #include <fmt/format.h>
 
@@ -15,6 +15,7 @@
 #include "reliefseg/core/dijkstra.h"
 #include "reliefseg/core/errors.h"
 #include "reliefseg/core/geometry.h"
+#include "reliefseg/parts/fs_remeshing.h"
 #include "reliefseg/relief/texture_period.h"
 
 namespace reliefseg {
@@ -24,13 +25,15 @@ namespace {
 void check_options(const ReliefBaseOptions& o) {
   const auto finite = [](double x) { return std::isfinite(x); };
   if (!(o.texture_period >= 0) || !(o.cutoff_periods > 0) || !(o.margin_periods >= 0) ||
-      !(o.reach_cutoffs > 0) ||
+      !(o.reach_cutoffs > 0) || !(o.fit_edges_per_cutoff > 0) ||
       !(finite(o.texture_period) && finite(o.cutoff_periods) && finite(o.margin_periods) &&
-        finite(o.reach_cutoffs))) {
+        finite(o.reach_cutoffs) && finite(o.fit_edges_per_cutoff))) {
     throw InvalidInput(fmt::format(
-        "relief base: texture period {} (0 to measure it), cutoff {} and margin {} periods and "
-        "reach {} cutoffs must be finite, the cutoff and reach positive, the others not negative",
-        o.texture_period, o.cutoff_periods, o.margin_periods, o.reach_cutoffs));
+        "relief base: texture period {} (0 to measure it), cutoff {} and margin {} periods, "
+        "reach {} cutoffs and {} fit edges a cutoff must be finite, the cutoff, reach and fit "
+        "edges positive, the others not negative",
+        o.texture_period, o.cutoff_periods, o.margin_periods, o.reach_cutoffs,
+        o.fit_edges_per_cutoff));
   }
 }
 
@@ -133,33 +136,6 @@ void check_pieces(const SurfaceMesh& mesh, const FitRegion& region) {
   }
 }
 
-/// A sparse Cholesky factorisation and the structure of the system it was ordered for: a system
-/// of the same structure skips the ordering.
-struct FitSolver {
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky;
-  std::vector<int> outer, inner;
-
-  /// \throw InvalidInput if the system cannot be factorised.
-  Eigen::MatrixX3d solve(Eigen::SparseMatrix<double>& system, const Eigen::MatrixX3d& rhs) {
-    system.makeCompressed();
-    const int* o = system.outerIndexPtr();
-    const int* i = system.innerIndexPtr();
-    if (outer.size() != std::size_t(system.outerSize() + 1) ||
-        !std::equal(outer.begin(), outer.end(), o) ||
-        inner.size() != std::size_t(system.nonZeros()) ||
-        !std::equal(inner.begin(), inner.end(), i)) {
-      cholesky.analyzePattern(system);
-      outer.assign(o, o + system.outerSize() + 1);
-      inner.assign(i, i + system.nonZeros());
-    }
-    cholesky.factorize(system);
-    if (cholesky.info() != Eigen::Success) {
-      throw InvalidInput("relief base: the fit's system could not be factorised");
-    }
-    return cholesky.solve(rhs);
-  }
-};
-
 /// The operator the fit's bending term applies.
 enum class Bending {
   Umbrella,   ///< uniform weights: combinatorial, so blind to the relief's shape under the fit
@@ -182,22 +158,74 @@ double cotan_weight(const SurfaceMesh& surface, Edge e) {
   return sum;
 }
 
-/// The bending term's rows, one at each region vertex whose neighbours all lie in the region:
-/// the umbrella (the vertex minus its neighbours' mean) or the cotangent Laplacian per unit
-/// area times the root of the vertex's `area`. A border vertex takes the curve Laplacian along
-/// the border (its two border neighbours, as relief/mesh_smoothing.h's umbrella does): over all
-/// of them it would pull the border in along the surface where no data hold it; in the
-/// cotangent rows at the umbrella's weight relative to the interior (twice the root of its
+/// The fit's unknowns: vertices of the fit mesh and, per region vertex of the scan, where it
+/// lies on the fit mesh.
+struct FitUnknowns {
+  std::vector<Vertex> vertices;  ///< of the fit mesh
+  std::vector<Index> index;      ///< per fit-mesh vertex: its unknown, or invalid
+  std::vector<SurfacePoint> at;  ///< per region vertex of the scan (FitRegion order)
+  std::vector<char> has_data;    ///< per unknown: a data vertex lies on its faces
+};
+
+/// The fit mesh's vertices the fit solves for: the corners of each face a region vertex of the
+/// scan lies on (its closest point), and each vertex that lies on a face of the scan with a
+/// region corner (a fit face may hold no scan vertex at all).
+FitUnknowns fit_unknowns(const SurfaceMesh& mesh, const FsMesh& fit_mesh, const FitRegion& region) {
+  const SurfaceMesh& coarse = fit_mesh.mesh;
+  const ClosestPointQuery query(coarse);
+  FitUnknowns u{{},
+                std::vector<Index>(coarse.n_vertices(), kInvalidIndex),
+                std::vector<SurfacePoint>(region.vertices.size()),
+                {}};
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < region.vertices.size(); ++i) {
+    u.at[i] = query.closest(mesh.position(region.vertices[i])).point;
+  }
+  const auto take = [&](Vertex c) {
+    if (u.index[c.idx()] == kInvalidIndex) {
+      u.index[c.idx()] = Index(u.vertices.size());
+      u.vertices.push_back(c);
+    }
+  };
+  for (const SurfacePoint& p : u.at) {
+    for (Vertex c : coarse.face_vertices(p.face)) take(c);
+  }
+  std::vector<char> in_region(mesh.n_vertices(), 0);
+  for (Vertex v : region.vertices) in_region[v.idx()] = 1;
+  for (Vertex c : coarse.vertices()) {
+    const auto corners = mesh.face_vertices(fit_mesh.on_input[c].face);
+    if (std::any_of(corners.begin(), corners.end(), [&](Vertex v) { return in_region[v.idx()]; })) {
+      take(c);
+    }
+  }
+  std::vector<char> is_data(mesh.n_vertices(), 0);
+  for (Vertex v : region.data) is_data[v.idx()] = 1;
+  u.has_data.assign(u.vertices.size(), 0);
+  for (std::size_t i = 0; i < region.vertices.size(); ++i) {
+    if (!is_data[region.vertices[i].idx()]) continue;
+    for (Vertex c : coarse.face_vertices(u.at[i].face)) u.has_data[u.index[c.idx()]] = 1;
+  }
+  return u;
+}
+
+/// The bending term's rows, one at each unknown whose neighbours are all unknowns: the operator
+/// per unit area (the umbrella times 4 / e^2, e the fit mesh's mean edge: L ~ (e^2 / 4) grad^2)
+/// times the root of the vertex's area on `surface`. A border vertex takes the curve Laplacian
+/// along the border (its two border neighbours, as relief/mesh_smoothing.h's umbrella does):
+/// over all of them it would pull the border in along the surface where no data hold it; in
+/// the cotangent rows at the umbrella's weight relative to the interior (twice the root of its
 /// area).
-Eigen::SparseMatrix<double> bending_rows(const SurfaceMesh& surface, const FitRegion& region,
-                                         std::span<const Index> unknown, Bending bending,
-                                         const VertexData<double>& area) {
+Eigen::SparseMatrix<double> bending_rows(const SurfaceMesh& surface, const FitUnknowns& u,
+                                         Bending bending, const VertexData<double>& area,
+                                         double edge, std::vector<char>& has_row) {
+  has_row.assign(u.vertices.size(), 0);
   const bool cotangent = bending == Bending::Cotangent;
+  const double umbrella = 4 / (edge * edge);
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(7 * region.vertices.size());
+  entries.reserve(7 * u.vertices.size());
   Eigen::Index rows = 0;
   std::vector<std::pair<Vertex, double>> ring;  // neighbour, weight
-  for (Vertex v : region.vertices) {
+  for (Vertex v : u.vertices) {
     ring.clear();
     if (surface.is_boundary(v)) {
       const Halfedge border = surface.halfedge(v);  // a border vertex's: its outgoing border one
@@ -205,7 +233,7 @@ Eigen::SparseMatrix<double> bending_rows(const SurfaceMesh& surface, const FitRe
       const double la = (surface.position(a) - surface.position(v)).norm(),
                    lb = (surface.position(b) - surface.position(v)).norm();
       if (!cotangent) {
-        ring = {{a, 0.5}, {b, 0.5}};
+        ring = {{a, 0.5 * umbrella}, {b, 0.5 * umbrella}};
       } else if (la > 0 && lb > 0) {
         ring = {{a, 2 / (la * (la + lb))}, {b, 2 / (lb * (la + lb))}};
       }
@@ -215,60 +243,108 @@ Eigen::SparseMatrix<double> bending_rows(const SurfaceMesh& surface, const FitRe
                           cotangent ? 0.5 * cotan_weight(surface, surface.edge(h)) / area[v] : 1);
       }
       if (!cotangent) {
-        for (auto& entry : ring) entry.second = 1.0 / double(ring.size());
+        for (auto& entry : ring) entry.second = umbrella / double(ring.size());
       }
     }
     const bool inside = std::all_of(ring.begin(), ring.end(), [&](const auto& entry) {
-      return unknown[entry.first.idx()] != kInvalidIndex;
+      return u.index[entry.first.idx()] != kInvalidIndex;
     });
     if (!inside || ring.empty() || !(area[v] > 0)) continue;
     const double root = std::sqrt(area[v]) * (cotangent && surface.is_boundary(v) ? 2 : 1);
     double sum = 0;
     for (const auto& [a, w] : ring) {
-      entries.emplace_back(rows, unknown[a.idx()], root * w);
+      entries.emplace_back(rows, u.index[a.idx()], root * w);
       sum += w;
     }
-    entries.emplace_back(rows, unknown[v.idx()], -root * sum);
+    entries.emplace_back(rows, u.index[v.idx()], -root * sum);
+    has_row[std::size_t(u.index[v.idx()])] = 1;
     ++rows;
   }
-  Eigen::SparseMatrix<double> laplacian(rows, Eigen::Index(region.vertices.size()));
+  Eigen::SparseMatrix<double> laplacian(rows, Eigen::Index(u.vertices.size()));
   laplacian.setFromTriplets(entries.begin(), entries.end());
   return laplacian;
 }
 
-/// The thin-plate fit over the region: minimises sum_data w_v |B_v - x_v|^2 + lambda |L B|^2
-/// with L of `bending` on `surface` (the mesh's connectivity; its positions give the cotangent
-/// weights and areas), the data x_v the mesh's own positions. Umbrella: w_v = 1,
-/// lambda = (cutoff / (pi e))^4 (L ~ (e^2 / 4) grad^2 on a mesh of mean edge e). Cotangent: w_v
-/// the vertex's area, |L B|^2 the integral of |Laplacian B|^2, lambda = (cutoff / (2 pi))^4.
-/// Both pass half of a wavelength `cutoff`. In the cotangent fit a border vertex without data
-/// follows `surface` (the umbrella fit) as data: a thin plate's free border is its least
-/// determined part, and on reliefs crossing the mesh's border the cotangent fit alone lifts it
-/// there (random training seeds 18, 20: base RMS 7.2 -> 11.5% and 2.6 -> 3.4% of h; with the
-/// border following and its rows' weight, 9.4% and 2.6%).
-Eigen::MatrixX3d thin_plate_fit(const SurfaceMesh& mesh, const SurfaceMesh& surface,
-                                const FitRegion& region, std::span<const Index> unknown,
-                                double cutoff, Bending bending, FitSolver& solver) {
-  const bool cotangent = bending == Bending::Cotangent;
-  const VertexData<double> area = cotangent ? vertex_areas(surface) : VertexData<double>(mesh, 1.0);
-  const Eigen::SparseMatrix<double> laplacian =
-      bending_rows(surface, region, unknown, bending, area);
-  const double lambda = std::pow(cotangent ? cutoff / (2 * std::numbers::pi)
-                                           : cutoff / (std::numbers::pi * mean_edge_length(mesh)),
-                                 4);
-  Eigen::SparseMatrix<double> system =
-      lambda * Eigen::SparseMatrix<double>(laplacian.transpose() * laplacian);
-  Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(Eigen::Index(region.vertices.size()), 3);
-  std::vector<char> is_data(mesh.n_vertices(), 0);
-  const auto follow = [&](Vertex v, const Vec3& x) {
-    system.coeffRef(unknown[v.idx()], unknown[v.idx()]) += area[v];
-    rhs.row(unknown[v.idx()]) = area[v] * x.transpose();
-  };
-  for (Vertex v : region.data) is_data[v.idx()] = 1, follow(v, mesh.position(v));
-  for (Vertex v : region.vertices) {
-    if (cotangent && !is_data[v.idx()] && surface.is_boundary(v)) follow(v, surface.position(v));
+/// The fit mesh with the unknowns at `solved`.
+SurfaceMesh with_unknowns(const SurfaceMesh& coarse, const FitUnknowns& u,
+                          const Eigen::MatrixX3d& solved) {
+  SurfaceMesh surface = coarse;
+  for (std::size_t i = 0; i < u.vertices.size(); ++i) {
+    surface.position(u.vertices[i]) = solved.row(Eigen::Index(i)).transpose();
   }
-  return solver.solve(system, rhs);
+  return surface;
+}
+
+/// The thin-plate fit over the unknowns of the fit mesh, whose surface `surface` gives the
+/// cotangent weights and areas: minimises
+///     sum_data w_v |B(p_v) - x_v|^2 + lambda sum_unknowns a_j (L B)_j^2,
+/// B(p_v) the fit mesh's positions interpolated where scan vertex v lies on it, x_v its
+/// position, L the operator per unit area, lambda = (cutoff / (2 pi))^4 (both pass half of a
+/// wavelength `cutoff`). Umbrella: w_v the mean vertex area of the scan. Cotangent: w_v the
+/// area of v's faces projected onto `surface` there: the data are weighed by their area on the
+/// base, not on the textured surface, whose steep flanks would pull the mean level towards
+/// them (random training seed 5: base RMS 8.1% of h with the scan's own areas, 2.6% with
+/// these); and a border unknown without data follows `surface` (the umbrella fit) as data at
+/// its area: a thin plate's free border is its least determined part, and on reliefs crossing
+/// the mesh's border the cotangent fit alone lifts it there (random training seeds 18, 20).
+/// An unknown without a bending row of its own (at the solved region's edge, whose ring leaves
+/// it) follows `surface` in the same way: held by data alone, whose barycentric weights may be
+/// small, such vertices flew off by up to 137 mm (random training seed 24 at 20k: base max
+/// error 153% of h, 20% with them held).
+/// \throw InvalidInput if the system cannot be factorised.
+Eigen::MatrixX3d thin_plate_fit(const SurfaceMesh& mesh, const SurfaceMesh& surface,
+                                const FitRegion& region, const FitUnknowns& u, double cutoff,
+                                Bending bending) {
+  const bool cotangent = bending == Bending::Cotangent;
+  const VertexData<double> area = vertex_areas(surface);
+  std::vector<char> has_row;
+  const Eigen::SparseMatrix<double> laplacian =
+      bending_rows(surface, u, bending, area, mean_edge_length(surface), has_row);
+  const double lambda = std::pow(cutoff / (2 * std::numbers::pi), 4);
+  const auto n = Eigen::Index(u.vertices.size());
+  Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(n, 3);
+  std::vector<Eigen::Triplet<double>> entries;
+  const double mean_area = surface_area(mesh) / double(mesh.n_vertices());
+  std::vector<char> is_data(mesh.n_vertices(), 0);
+  for (Vertex v : region.data) is_data[v.idx()] = 1;
+  for (std::size_t i = 0; i < region.vertices.size(); ++i) {
+    const Vertex v = region.vertices[i];
+    if (!is_data[v.idx()]) continue;
+    const SurfacePoint& p = u.at[i];
+    double w = mean_area;
+    if (cotangent) {
+      const Vec3 normal = face_normal(surface, p.face);
+      w = 0;
+      for (Face f : mesh.incident_faces(v)) {
+        w += face_area(mesh, f) / 3 * std::abs(face_normal(mesh, f).dot(normal));
+      }
+    }
+    const auto corners = surface.face_vertices(p.face);
+    for (int a = 0; a < 3; ++a) {
+      const Index ia = u.index[corners[a].idx()];
+      rhs.row(ia) += w * p.bary[a] * mesh.position(v).transpose();
+      for (int b = 0; b < 3; ++b) {
+        entries.emplace_back(ia, u.index[corners[b].idx()], w * p.bary[a] * p.bary[b]);
+      }
+    }
+  }
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Vertex c = u.vertices[std::size_t(j)];
+    if (has_row[std::size_t(j)] &&
+        !(cotangent && !u.has_data[std::size_t(j)] && surface.is_boundary(c))) {
+      continue;
+    }
+    entries.emplace_back(j, j, area[c]);
+    rhs.row(j) += area[c] * surface.position(c).transpose();
+  }
+  Eigen::SparseMatrix<double> system(n, n);
+  system.setFromTriplets(entries.begin(), entries.end());
+  system += lambda * Eigen::SparseMatrix<double>(laplacian.transpose() * laplacian);
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky(system);
+  if (cholesky.info() != Eigen::Success) {
+    throw InvalidInput("relief base: the fit's system could not be factorised");
+  }
+  return cholesky.solve(rhs);
 }
 
 }  // namespace
@@ -317,40 +393,39 @@ ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::ui
   check_pieces(mesh, region);
   out.data_vertices = region.data.size();
 
-  std::vector<Index> unknown(mesh.n_vertices(), kInvalidIndex);
-  for (std::size_t i = 0; i < region.vertices.size(); ++i) {
-    unknown[region.vertices[i].idx()] = Index(i);
-  }
+  // The fit mesh: the scan remeshed isotropically at edge cutoff / fit_edges_per_cutoff (but
+  // no finer than the scan), the relief included; its vertices lie on the scan.
+  const ClosestPointQuery input(mesh);
+  const double edge = out.cutoff / options.fit_edges_per_cutoff;
+  const double faces =
+      std::min(surface_area(mesh) / (std::sqrt(3.0) / 4 * edge * edge), double(mesh.n_faces()));
+  const FsRemeshing remeshed =
+      fs_remesh(input, {.target_faces = std::max(kMinTargetFaces, std::size_t(std::llround(faces))),
+                        .embedding = {.sensitivity = 0}});
+  const SurfaceMesh& coarse = remeshed.mesh.mesh;
+  const FitUnknowns u = fit_unknowns(mesh, remeshed.mesh, region);
+  out.fit_vertices = u.vertices.size();
   // Two fits: the umbrella's, whose uniform weights do not see the relief's walls under the
-  // fill but bend it where the mesh's density changes (by 0.3 mm under a relief placed on a
-  // cylinder of radius 40 with coarser faces around it); then the cotangent one on the first
-  // fit's surface, which has the base's metric and no dependence on the density.
-  FitSolver solver;
-  const Eigen::MatrixX3d first =
-      thin_plate_fit(mesh, mesh, region, unknown, out.cutoff, Bending::Umbrella, solver);
-  SurfaceMesh surface = mesh;
-  for (std::size_t i = 0; i < region.vertices.size(); ++i) {
-    surface.position(region.vertices[i]) = first.row(Eigen::Index(i)).transpose();
-  }
-  const Eigen::MatrixX3d fitted =
-      thin_plate_fit(mesh, surface, region, unknown, out.cutoff, Bending::Cotangent, solver);
+  // fill but bend it where the mesh's density changes (the fit mesh is uniform in space, so
+  // denser than the base under steep walls); then the cotangent one on the first fit's
+  // surface, which has the base's metric and no dependence on the density.
+  const SurfaceMesh first = with_unknowns(
+      coarse, u, thin_plate_fit(mesh, coarse, region, u, out.cutoff, Bending::Umbrella));
+  const SurfaceMesh fitted = with_unknowns(
+      coarse, u, thin_plate_fit(mesh, first, region, u, out.cutoff, Bending::Cotangent));
+  // Each vertex's base is its closest point on the fitted surface: a relief that is a height
+  // field over its base projects onto it without folds, so the base under the relief (and its
+  // flattening) keeps the relief's layout.
   out.base = VertexData<Vec3>(mesh);
-  for (Vertex v : mesh.vertices()) {
-    const Index i = unknown[v.idx()];
-    out.base[v] = i == kInvalidIndex ? mesh.position(v) : Vec3(fitted.row(i).transpose());
-  }
-
-  SurfaceMesh base_mesh = mesh;
-  for (Vertex v : mesh.vertices()) base_mesh.position(v) = out.base[v];
-  const ClosestPointQuery query(base_mesh);
+  for (Vertex v : mesh.vertices()) out.base[v] = mesh.position(v);
   out.height = VertexData<double>(mesh, 0.0);
+  const ClosestPointQuery on_fit(fitted);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < region.vertices.size(); ++i) {
     const Vertex v = region.vertices[i];
-    const Halfedge h = mesh.halfedge(v);
-    const Face hint = mesh.face(h).is_valid() ? mesh.face(h) : mesh.face(mesh.opposite(h));
-    const ClosestPoint c = query.closest(mesh.position(v), hint);
-    const Vec3 normal = face_normal(base_mesh, c.point.face);
+    const ClosestPoint c = on_fit.closest(mesh.position(v), u.at[i].face);
+    out.base[v] = c.position;
+    const Vec3 normal = face_normal(fitted, c.point.face);
     out.height[v] = (mesh.position(v) - c.position).dot(normal) >= 0 ? c.distance : -c.distance;
   }
   double squares = 0;

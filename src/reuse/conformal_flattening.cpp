@@ -1,4 +1,4 @@
-#include "reliefseg/relief/conformal_flattening.h"
+#include "reliefseg/reuse/conformal_flattening.h"
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>

@@ -1,4 +1,4 @@
-#include "reliefseg/relief/height_map.h"
+#include "reliefseg/reuse/height_map.h"
 
 #include <gtest/gtest.h>
 

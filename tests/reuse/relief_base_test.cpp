@@ -1,4 +1,4 @@
-#include "reliefseg/relief/relief_base.h"
+#include "reliefseg/reuse/relief_base.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 #include "reliefseg/core/errors.h"
 #include "reliefseg/relief/cut_mesh.h"
 #include "reliefseg/relief/relief_extraction.h"
+#include "reliefseg/synth/random_scene.h"
 #include "reliefseg/synth/relief_scene.h"
 
 namespace reliefseg {
@@ -43,8 +44,8 @@ Errors errors_against_truth(const SceneSpec& spec, const SceneOptions& options,
 }
 
 TEST(ReliefBase, FollowsTheTrueBaseOnTheCatalogueScenes) {
-  // The true labels and period, 20k vertices. Measured 2026-12-24: base RMS 0.45-2.3% of h,
-  // largest error 2.0-8.7%, heights as the base; lady-weak-step 11% (its pits, 1 mm deep, are
+  // The true labels and period, 20k vertices. Measured 2026-12-25: base RMS 0.36-2.5% of h,
+  // largest error 1.7-9.3%, heights as the base; lady-weak-step 11% (its pits, 1 mm deep, are
   // deeper than its 0.8 mm step: their mean level under the relief is uncertain by more).
   for (const SceneSpec& spec : scene_catalogue()) {
     const SceneOptions options{.vertices = 20000};
@@ -110,6 +111,39 @@ TEST(ReliefBase, HoldsWithExtractsOwnLabels) {
   }
 }
 
+TEST(ReliefBase, TheFitFollowsTheReliefsAreaNotTheScansResolution) {
+  // The same scene at 20k and 60k vertices: the fit mesh (edge cutoff / 8) has the same size,
+  // a small share of the scan's, and the base is as close to the truth at both.
+  const SceneSpec& spec = find_scene("bird-dimples");
+  std::vector<std::size_t> fit_vertices;
+  for (const std::size_t vertices : {20000u, 60000u}) {
+    const SceneOptions options{.vertices = vertices};
+    const ReliefScene scene = make_scene(spec, options);
+    const ReliefBase base =
+        estimate_relief_base(scene.mesh, scene.labels, {.texture_period = spec.texture_period});
+    EXPECT_LT(base.fit_vertices, scene.mesh.n_vertices() / 5) << vertices;
+    fit_vertices.push_back(base.fit_vertices);
+    const Errors e = errors_against_truth(spec, options, scene, base);
+    EXPECT_LT(e.base_rms, 0.015) << vertices;  // measured 0.84% and 0.58%
+    EXPECT_LT(e.height_rms, 0.015) << vertices;
+  }
+  EXPECT_NEAR(double(fit_vertices[1]) / double(fit_vertices[0]), 1, 0.1);
+}
+
+TEST(ReliefBase, HoldsTheEdgeOfTheSolvedRegion) {
+  // Random training seed 24 at 20k vertices (three reliefs, 2 mm grooves): fit-mesh vertices at
+  // the edge of the solved region, held by data alone, flew off by up to 137 mm and the
+  // closest points of relief vertices found the slivers they drew (base max error 153% of h).
+  // Held in place: RMS 7.8%, max 20% (the old fit on the scan itself: 5.4%, 18%).
+  const RandomScene r = make_random_scene({.seed = 24, .vertices = 20000});
+  const ReliefBase base =
+      estimate_relief_base(r.scene.mesh, r.scene.labels, {.texture_period = r.spec.texture_period});
+  const Errors e = errors_against_truth(r.spec, r.options, r.scene, base);
+  EXPECT_LT(e.base_rms, 0.1);
+  EXPECT_LT(e.base_max, 0.3);
+  EXPECT_LT(e.height_rms, 0.1);
+}
+
 TEST(ReliefBase, TheBaseUnderAReliefMeshFollowsItVertexForVertex) {
   // The relief's faces: each vertex on a mesh vertex, whose base and height it takes exactly.
   // A relief cut along a curve (the mesh cut where x = 50): vertices inside faces, whose base
@@ -158,7 +192,8 @@ TEST(ReliefBase, RefusesInputItCannotFit) {
   EXPECT_THROW(estimate_relief_base(scene.mesh, labels, {.texture_period = 4}), InvalidInput);
   for (const ReliefBaseOptions& bad :
        {ReliefBaseOptions{.texture_period = -1}, ReliefBaseOptions{.cutoff_periods = 0},
-        ReliefBaseOptions{.margin_periods = std::nan("")}, ReliefBaseOptions{.reach_cutoffs = 0}}) {
+        ReliefBaseOptions{.margin_periods = std::nan("")}, ReliefBaseOptions{.reach_cutoffs = 0},
+        ReliefBaseOptions{.fit_edges_per_cutoff = 0}}) {
     EXPECT_THROW(estimate_relief_base(scene.mesh, scene.labels, bad), InvalidInput);
   }
 }

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "reliefseg/core/surface_mesh.h"
-#include "reliefseg/relief/conformal_flattening.h"
-#include "reliefseg/relief/height_map.h"
+#include "reliefseg/reuse/conformal_flattening.h"
+#include "reliefseg/reuse/height_map.h"
 
 namespace reliefseg {
 
