@@ -41,11 +41,12 @@ void check_options(const ReliefBaseOptions& o) {
 /// edge paths), and of those the data, the background beyond `margin`.
 struct FitRegion {
   std::vector<Vertex> relief, vertices, data;
+  std::vector<char> is_data;  ///< per mesh vertex: 1 for those in `data`
 };
 
 FitRegion fit_region(const SurfaceMesh& mesh, std::span<const std::uint8_t> labels, double margin,
                      double reach) {
-  FitRegion region;
+  FitRegion region{.is_data = std::vector<char>(mesh.n_vertices(), 0)};
   for (Vertex v : mesh.vertices()) {
     if (labels[v.idx()] == 1) region.relief.push_back(v);
   }
@@ -53,7 +54,10 @@ FitRegion fit_region(const SurfaceMesh& mesh, std::span<const std::uint8_t> labe
   for (const Reached& r : dijkstra.run(region.relief, reach)) {
     if (!mesh.halfedge(r.vertex).is_valid()) continue;
     region.vertices.push_back(r.vertex);
-    if (labels[r.vertex.idx()] == 0 && r.distance >= margin) region.data.push_back(r.vertex);
+    if (labels[r.vertex.idx()] == 0 && r.distance >= margin) {
+      region.data.push_back(r.vertex);
+      region.is_data[r.vertex.idx()] = 1;
+    }
   }
   return region;
 }
@@ -109,10 +113,8 @@ std::vector<Vertex> background_discs(const SurfaceMesh& mesh,
 /// Refuses a connected piece of the region with no data: nothing would hold its base in place
 /// (its system would be singular).
 void check_pieces(const SurfaceMesh& mesh, const FitRegion& region) {
-  std::vector<char> state(mesh.n_vertices(), 0);  // 1 in the region, 2 reached, 3 data
+  std::vector<char> state(mesh.n_vertices(), 0);  // 1 in the region, 2 reached
   for (Vertex v : region.vertices) state[v.idx()] = 1;
-  std::vector<char> is_data(mesh.n_vertices(), 0);
-  for (Vertex v : region.data) is_data[v.idx()] = 1;
   std::vector<Vertex> stack;
   for (Vertex seed : region.vertices) {
     if (state[seed.idx()] != 1) continue;
@@ -122,7 +124,7 @@ void check_pieces(const SurfaceMesh& mesh, const FitRegion& region) {
     while (!stack.empty()) {
       const Vertex v = stack.back();
       stack.pop_back();
-      has_data = has_data || is_data[v.idx()];
+      has_data = has_data || region.is_data[v.idx()];
       for (Vertex a : mesh.one_ring(v)) {
         if (state[a.idx()] == 1) state[a.idx()] = 2, stack.push_back(a);
       }
@@ -198,11 +200,9 @@ FitUnknowns fit_unknowns(const SurfaceMesh& mesh, const FsMesh& fit_mesh, const 
       take(c);
     }
   }
-  std::vector<char> is_data(mesh.n_vertices(), 0);
-  for (Vertex v : region.data) is_data[v.idx()] = 1;
   u.has_data.assign(u.vertices.size(), 0);
   for (std::size_t i = 0; i < region.vertices.size(); ++i) {
-    if (!is_data[region.vertices[i].idx()]) continue;
+    if (!region.is_data[region.vertices[i].idx()]) continue;
     for (Vertex c : coarse.face_vertices(u.at[i].face)) u.has_data[u.index[c.idx()]] = 1;
   }
   return u;
@@ -305,11 +305,9 @@ Eigen::MatrixX3d thin_plate_fit(const SurfaceMesh& mesh, const SurfaceMesh& surf
   Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(n, 3);
   std::vector<Eigen::Triplet<double>> entries;
   const double mean_area = surface_area(mesh) / double(mesh.n_vertices());
-  std::vector<char> is_data(mesh.n_vertices(), 0);
-  for (Vertex v : region.data) is_data[v.idx()] = 1;
   for (std::size_t i = 0; i < region.vertices.size(); ++i) {
     const Vertex v = region.vertices[i];
-    if (!is_data[v.idx()]) continue;
+    if (!region.is_data[v.idx()]) continue;
     const SurfacePoint& p = u.at[i];
     double w = mean_area;
     if (cotangent) {
@@ -395,13 +393,12 @@ ReliefBase estimate_relief_base(const SurfaceMesh& mesh, std::span<const std::ui
 
   // The fit mesh: the scan remeshed isotropically at edge cutoff / fit_edges_per_cutoff (but
   // no finer than the scan), the relief included; its vertices lie on the scan.
-  const ClosestPointQuery input(mesh);
   const double edge = out.cutoff / options.fit_edges_per_cutoff;
   const double faces =
       std::min(surface_area(mesh) / (std::sqrt(3.0) / 4 * edge * edge), double(mesh.n_faces()));
   const FsRemeshing remeshed =
-      fs_remesh(input, {.target_faces = std::max(kMinTargetFaces, std::size_t(std::llround(faces))),
-                        .embedding = {.sensitivity = 0}});
+      fs_remesh(mesh, {.target_faces = std::max(kMinTargetFaces, std::size_t(std::llround(faces))),
+                       .embedding = {.sensitivity = 0}});
   const SurfaceMesh& coarse = remeshed.mesh.mesh;
   const FitUnknowns u = fit_unknowns(mesh, remeshed.mesh, region);
   out.fit_vertices = u.vertices.size();
